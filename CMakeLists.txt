@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(graspscope VERSION 0.1.0 DESCRIPTION "Headless grasp-quality visualisation and labelling"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the graspscope libraries as shared libraries" ON)
+option(GRASPSCOPE_WERROR "Treat compiler warnings as errors" OFF)
+option(GRASPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASPSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GRASPSCOPE_BUILD_BENCH "Build the benchmark peers in bench/" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Warnings and sanitizers apply to the project's own targets only.
+add_library(graspscope_build_flags INTERFACE)
+target_compile_options(graspscope_build_flags INTERFACE -Wall -Wextra
+                       $<$<BOOL:${GRASPSCOPE_WERROR}>:-Werror>)
+if(GRASPSCOPE_SANITIZE)
+  target_compile_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer)
+  target_link_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+install(TARGETS graspscope_build_flags EXPORT graspscopeTargets)
+
+# Every dependency is a Debian 12 package (scripts/install-deps).
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PCL REQUIRED COMPONENTS common io)
+find_package(assimp REQUIRED)
+find_package(octomap REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+include(cmake/graspscope_library.cmake)
+set(GRASPSCOPE_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
+
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(sessions)
+add_subdirectory(overlays)
+add_subdirectory(export)
+add_subdirectory(app)
+add_subdirectory(assets)
+if(GRASPSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(GRASPSCOPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Installation: executable, libraries, headers, assets and a CMake package config.
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/graspscope/assets)
+include(CMakePackageConfigHelpers)
+install(EXPORT graspscopeTargets NAMESPACE graspscope::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspscope)
+configure_package_config_file(cmake/graspscopeConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/graspscopeConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspscope)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/graspscopeConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/graspscopeConfig.cmake
+              ${CMAKE_BINARY_DIR}/graspscopeConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/graspscope)

@@ -1,0 +1,16 @@
+// The subcommands of the graspscope executable; each lives in its own file and only parses
+// options and calls the libraries.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace graspscope::app {
+
+// A subcommand's work, run after parsing; returns the process exit code.
+using Action = std::function<int()>;
+
+void add_render_command(CLI::App& app, Action& action);
+void add_demo_command(CLI::App& app, Action& action);
+
+}  // namespace graspscope::app

@@ -1,0 +1,41 @@
+// graspscope: headless visualisation and labelling for parallel-jaw grasping under uncertainty.
+// Exit codes: 0 done, 1 the run failed, 2 bad input or usage.
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "graspscope: render objects and grasps off-screen, score and label grasps, make figures.\n"
+      "Units: metres, radians (degrees where an option says so), pixels. Exit codes: 0 done, 1 "
+      "the run failed, 2 bad input or usage."};
+  app.set_version_flag("--version", graspscope::version());
+  app.require_subcommand(1);
+  graspscope::app::Action action;
+  graspscope::app::add_render_command(app, action);
+  graspscope::app::add_demo_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "graspscope: %s (see graspscope --help)\n", e.what());
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const graspscope::Error& e) {
+    std::fprintf(stderr, "graspscope: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graspscope: failed: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,14 @@
+# The demo scene: six objects of assets/meshes on a table, seen straight down from 0.7 m by
+# gqcnn's Primesense camera (640 x 480, fx = fy = 525). Lengths in metres, angles in degrees.
+# stable_pose indexes each mesh's resting poses by probability (graspscope render writes them
+# to scene.json); the mug's pose 2 stands it upright.
+scene:
+  camera_height: 0.7
+  table: true
+  objects:
+    - {name: box, mesh: ../meshes/box.obj, stable_pose: 0, rotation_deg: 20, offset: [-0.14, 0.07]}
+    - {name: cylinder, mesh: ../meshes/cylinder.stl, stable_pose: 0, rotation_deg: 0, offset: [0.0, 0.09]}
+    - {name: mug, mesh: ../meshes/mug.obj, stable_pose: 2, rotation_deg: -30, offset: [0.14, 0.06]}
+    - {name: l_shape, mesh: ../meshes/l_shape.off, stable_pose: 0, rotation_deg: 45, offset: [-0.12, -0.09]}
+    - {name: sphere, mesh: ../meshes/sphere.ply, stable_pose: 0, rotation_deg: 0, offset: [0.02, -0.06]}
+    - {name: plate, mesh: ../meshes/plate.stl, stable_pose: 0, rotation_deg: -10, offset: [0.15, -0.1]}

@@ -1,0 +1,27 @@
+// Atomic file writes: every output is written to a temporary file in its own folder and renamed
+// into place, so a reader never sees a half-written file.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace graspscope {
+
+// Writes bytes to path atomically; creates missing parent folders.
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+// For libraries that write to a path themselves: write_to receives a temporary path in the same
+// folder (with the same extension); on return it is renamed to path. On an exception the
+// temporary file is removed and the exception propagates.
+void write_atomically(const std::filesystem::path& path,
+                      const std::function<void(const std::filesystem::path&)>& write_to);
+
+// Reads a whole file; Error naming the file when it is missing, a folder or unreadable.
+std::string read_file(const std::filesystem::path& path);
+
+// Error naming the path when it does not exist, is not a regular file or cannot be opened.
+void require_readable_file(const std::filesystem::path& path);
+
+}  // namespace graspscope

@@ -1,0 +1,13 @@
+// JSON files: reading with errors that name the file, line and column; atomic, deterministic
+// writing (sorted keys come from nlohmann's std::map-backed objects).
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace graspscope {
+
+nlohmann::json read_json_file(const std::filesystem::path& path);
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& value);
+
+}  // namespace graspscope

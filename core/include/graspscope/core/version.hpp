@@ -1,0 +1,8 @@
+// The toolkit's version, as recorded in every manifest.json.
+#pragma once
+
+namespace graspscope {
+
+const char* version();
+
+}  // namespace graspscope

@@ -1,0 +1,83 @@
+#include "graspscope/core/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "graspscope/core/error.hpp"
+
+namespace graspscope {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temporary_sibling(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  std::string name(1, '.');
+  name.append(path.stem().string());
+  name.append(".tmp").append(std::to_string(::getpid())).append("_");
+  name.append(std::to_string(counter++)).append(path.extension().string());
+  return path.parent_path() / name;
+}
+
+void ensure_parent(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent)) {
+    throw_file_error(parent, "cannot create output folder (" + ec.message() + ")");
+  }
+}
+
+}  // namespace
+
+void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write_to) {
+  ensure_parent(path);
+  const fs::path tmp = temporary_sibling(path);
+  try {
+    write_to(tmp);
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec)
+      throw_file_error(path, "cannot move the finished file into place (" + ec.message() + ")");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+}
+
+void write_file_atomically(const fs::path& path, std::string_view bytes) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw_file_error(path, "cannot open for writing");
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw_file_error(path, "write failed (disk full?)");
+  });
+}
+
+void require_readable_file(const fs::path& path) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) throw_file_error(path, "no such file");
+  if (fs::is_directory(status)) throw_file_error(path, "is a folder, expected a file");
+  if (!fs::is_regular_file(status)) throw_file_error(path, "is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_file_error(path, "cannot be opened for reading");
+}
+
+std::string read_file(const fs::path& path) {
+  require_readable_file(path);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw_file_error(path, "read failed");
+  return std::move(buffer).str();
+}
+
+}  // namespace graspscope

@@ -1,0 +1,240 @@
+#include "graspscope/export/render_job.hpp"
+
+#include <chrono>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/json_file.hpp"
+#include "graspscope/core/npy.hpp"
+#include "graspscope/core/progress.hpp"
+#include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/depth_figure.hpp"
+#include "graspscope/render/occupancy_map.hpp"
+#include "graspscope/render/point_cloud.hpp"
+#include "graspscope/render/renderer.hpp"
+
+namespace graspscope::exporting {
+namespace fs = std::filesystem;
+
+RenderFormats RenderFormats::parse(const std::string& list) {
+  if (list == "all") return RenderFormats{};
+  RenderFormats f{false, false, false, false, false, false, false, false};
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name == "npy")
+      f.depth_npy = true;
+    else if (name == "png")
+      f.depth_png = true;
+    else if (name == "color")
+      f.color = true;
+    else if (name == "mask")
+      f.mask = true;
+    else if (name == "camera")
+      f.camera = true;
+    else if (name == "cloud")
+      f.cloud = true;
+    else if (name == "occupancy")
+      f.occupancy = true;
+    else if (name == "scene")
+      f.scene = true;
+    else
+      throw Error("--formats: unknown format '" + name + "' (" + help() + ")");
+  }
+  return f;
+}
+
+const char* RenderFormats::help() {
+  return "all, or a comma-separated list of npy (depth.npy), png (depth.png), color (color.png), "
+         "mask (mask.npy, mask.png), camera (camera.intr, camera.tf), cloud (cloud.pcd), "
+         "occupancy (occupancy.bt), scene (scene.json)";
+}
+
+nlohmann::json RenderSummary::to_json() const {
+  return {{"renderer", renderer}, {"frames", frames}, {"seconds", seconds}, {"warnings", warnings}};
+}
+
+namespace {
+
+nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json scene_json(const sessions::BuiltScene& built) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < built.objects.size(); ++i) {
+    const auto& o = built.objects[i];
+    nlohmann::json poses = nlohmann::json::array();
+    for (const auto& p : o.stable_poses) {
+      poses.push_back(
+          {{"probability", p.probability}, {"face_normal", vector_json(p.face_normal)}});
+    }
+    nlohmann::json inertia = nlohmann::json::array();
+    for (int r = 0; r < 3; ++r)
+      inertia.push_back({o.mass.inertia(r, 0), o.mass.inertia(r, 1), o.mass.inertia(r, 2)});
+    objects.push_back(
+        {{"name", o.name},
+         {"id", built.scene.objects[i].id},
+         {"mesh", o.mesh.string()},
+         {"vertices", o.vertex_count},
+         {"triangles", o.triangle_count},
+         {"closed", o.mass.closed},
+         {"volume_m3", o.mass.volume},
+         {"mass_kg", o.mass.mass},
+         {"density_kg_m3", 1000.0},
+         {"center_of_mass_m", vector_json(o.mass.center_of_mass)},
+         {"inertia_kg_m2", inertia},
+         {"bounding_box_m",
+          {vector_json(o.mass.bounding_box.min()), vector_json(o.mass.bounding_box.max())}},
+         {"stable_pose", o.stable_pose},
+         {"stable_poses", poses},
+         {"pose_object_to_world", matrix_json(built.scene.objects[i].pose.matrix())},
+         {"warnings", o.warnings}});
+  }
+  return {{"objects", objects}, {"table", built.scene.table.enabled}};
+}
+
+cv::Mat colorize_mask(const cv::Mat& mask) {
+  cv::Mat bgr(mask.size(), CV_8UC3);
+  for (int r = 0; r < mask.rows; ++r) {
+    for (int c = 0; c < mask.cols; ++c) {
+      const overlays::Rgb color = overlays::id_color(mask.at<std::uint16_t>(r, c));
+      bgr.at<cv::Vec3b>(r, c) = {color.b, color.g, color.r};
+    }
+  }
+  return bgr;
+}
+
+void write_png(const cv::Mat& image, const fs::path& path) {
+  write_atomically(path, [&](const fs::path& tmp) {
+    if (!cv::imwrite(tmp.string(), image)) throw_file_error(path, "cannot write PNG");
+  });
+}
+
+NpyArray mat_to_npy(const cv::Mat& image, NpyType type) {
+  GS_CHECK(image.isContinuous(), "image must be continuous");
+  return make_npy(type,
+                  {static_cast<std::size_t>(image.rows), static_cast<std::size_t>(image.cols)},
+                  image.data);
+}
+
+class ViewWriter {
+ public:
+  ViewWriter(const RenderJob& job, const fs::path& out, Manifest& manifest)
+      : job_(job), out_(out), manifest_(manifest) {}
+
+  void write(const render::Frame& frame, const render::Scene& scene, const std::string& prefix) {
+    const RenderFormats& f = job_.formats;
+    if (f.depth_npy) {
+      write_npy(out_ / prefix / "depth.npy", mat_to_npy(frame.depth, NpyType::kFloat32));
+      manifest_.add(prefix + "depth.npy", "depth (float32 H x W, metres, 0 = no return)");
+    }
+    if (f.depth_png) {
+      overlays::write_depth_figure(frame.depth, out_ / prefix / "depth.png");
+      manifest_.add(prefix + "depth.png", "depth figure (gray_r, colour bar in metres)");
+    }
+    if (f.color) {
+      write_png(frame.color, out_ / prefix / "color.png");
+      manifest_.add(prefix + "color.png", "shaded colour image");
+    }
+    if (f.mask) {
+      write_npy(out_ / prefix / "mask.npy", mat_to_npy(frame.mask, NpyType::kUint16));
+      manifest_.add(prefix + "mask.npy",
+                    "segmentation (uint16 H x W object ids, 0 = table/background)");
+      write_png(colorize_mask(frame.mask), out_ / prefix / "mask.png");
+      manifest_.add(prefix + "mask.png", "segmentation figure");
+    }
+    if (f.camera) {
+      render::write_intrinsics(scene.intrinsics, out_ / prefix / "camera.intr");
+      manifest_.add(prefix + "camera.intr", "camera intrinsics (autolab_core .intr)");
+      render::write_transform(scene.camera_pose, out_ / prefix / "camera.tf");
+      manifest_.add(prefix + "camera.tf", "camera pose T_camera_world (autolab_core .tf)");
+    }
+    if (f.cloud || f.occupancy) {
+      const auto camera_points = render::deproject_depth(frame.depth, scene.intrinsics);
+      const auto world_points = render::transform_points(camera_points, scene.camera_pose);
+      if (f.cloud) {
+        const bool world = job_.cloud_frame == CloudFrame::kWorld;
+        render::write_pcd(world ? world_points : camera_points, out_ / prefix / "cloud.pcd");
+        manifest_.add(prefix + "cloud.pcd", world ? "point cloud (world frame, metres)"
+                                                  : "point cloud (camera frame, metres)");
+      }
+      if (f.occupancy) {
+        const render::OccupancyMap map(world_points, scene.camera_pose.translation.cast<float>(),
+                                       job_.octree_resolution);
+        map.write_bt(out_ / prefix / "occupancy.bt");
+        manifest_.add(prefix + "occupancy.bt", "occupancy OcTree (OctoMap .bt, world frame)");
+      }
+    }
+  }
+
+ private:
+  const RenderJob& job_;
+  fs::path out_;
+  Manifest& manifest_;
+};
+
+std::string view_folder(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "views/%05d/", index);
+  return name;
+}
+
+}  // namespace
+
+RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob& job,
+                             const fs::path& out, Manifest& manifest) {
+  const auto start = std::chrono::steady_clock::now();
+  RenderSummary summary;
+  for (const auto& o : built.objects) {
+    summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
+  }
+  auto renderer = render::make_renderer();
+  summary.renderer = renderer->description();
+  render::RenderRequest request;
+  request.depth =
+      job.formats.depth_npy || job.formats.depth_png || job.formats.cloud || job.formats.occupancy;
+  request.color = job.formats.color;
+  request.mask = job.formats.mask;
+  request.table = job.table;
+
+  ViewWriter writer(job, out, manifest);
+  const RandomStream root(job.seed);
+  render::Scene scene = built.scene;
+  const int frames = std::max(job.views, 1);
+  Progress progress("render views", static_cast<std::size_t>(frames),
+                    job.progress && job.views > 0 && Progress::stderr_is_terminal());
+  for (int i = 0; i < frames; ++i) {
+    RandomStream random = root.substream(static_cast<std::uint64_t>(i));
+    std::string prefix;
+    if (job.views > 0) {
+      const Eigen::Vector2d object_xy =
+          scene.objects.empty() ? Eigen::Vector2d::Zero()
+                                : Eigen::Vector2d(scene.objects[0].pose.translation().head<2>());
+      scene.camera_pose = render::sample_view(job.view_ranges, object_xy, random).camera_pose;
+      prefix = view_folder(i);
+    }
+    render::Frame frame = renderer->render(scene, request);
+    if (job.noise && !frame.depth.empty())
+      render::apply_depth_noise(frame.depth, *job.noise, random);
+    writer.write(frame, scene, prefix);
+    progress.advance();
+  }
+  if (job.formats.scene) {
+    write_json_file(out / "scene.json", scene_json(built));
+    manifest.add("scene.json", "scene: objects, mass properties, stable poses");
+  }
+  summary.frames = frames;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_json_file(out / "timings.json", {{"seconds", summary.seconds}, {"frames", frames}});
+  manifest.write(out);
+  return summary;
+}
+
+}  // namespace graspscope::exporting

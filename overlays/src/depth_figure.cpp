@@ -1,0 +1,126 @@
+#include "graspscope/overlays/depth_figure.hpp"
+
+#include <cairo.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/overlays/colormap.hpp"
+
+namespace graspscope::overlays {
+namespace {
+
+constexpr int kPanelWidth = 130;  // pixels right of the image for the colour bar and its labels
+constexpr double kFontSize = 13.0;
+
+void set_rgb(cairo_t* cr, Rgb c) {
+  cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+}
+
+// Tick step of 1, 2 or 5 times a power of ten giving about five ticks.
+double tick_step(double span) {
+  const double raw = span / 5.0;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (raw <= m * power) return m * power;
+  }
+  return 10.0 * power;
+}
+
+}  // namespace
+
+void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
+                        const DepthFigureOptions& options) {
+  GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
+  const Colormap map = Colormap::named(options.colormap);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int r = 0; r < depth.rows; ++r) {
+    for (int c = 0; c < depth.cols; ++c) {
+      const float d = depth.at<float>(r, c);
+      if (d > 0) {
+        lo = std::min<double>(lo, d);
+        hi = std::max<double>(hi, d);
+      }
+    }
+  }
+  if (options.min_depth) lo = *options.min_depth;
+  if (options.max_depth) hi = *options.max_depth;
+  const bool any_return = std::isfinite(lo) && std::isfinite(hi);
+  if (!any_return) lo = 0.0, hi = 1.0;
+  if (hi - lo < 1e-6) hi = lo + 1e-3;
+
+  const int width = depth.cols + kPanelWidth, height = std::max(depth.rows, 220);
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+
+  // The image, pixel for pixel.
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int r = 0; r < depth.rows; ++r) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + r * stride);
+    for (int c = 0; c < depth.cols; ++c) {
+      const float d = depth.at<float>(r, c);
+      const Rgb color = d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
+      row[c] = (std::uint32_t{color.r} << 16) | (std::uint32_t{color.g} << 8) | color.b;
+    }
+  }
+  cairo_surface_mark_dirty(surface);
+
+  // Colour bar: near (lo) at the top, far (hi) at the bottom, ticks in metres.
+  const double bar_x = depth.cols + 14, bar_w = 18, bar_top = 28, bar_bottom = height - 64;
+  for (int y = static_cast<int>(bar_top); y < static_cast<int>(bar_bottom); ++y) {
+    set_rgb(cr, map.at((y - bar_top) / (bar_bottom - bar_top)));
+    cairo_rectangle(cr, bar_x, y, bar_w, 1);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, bar_x + 0.5, bar_top + 0.5, bar_w, bar_bottom - bar_top);
+  cairo_stroke(cr);
+
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, kFontSize);
+  const double step = tick_step(hi - lo);
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9; t += step) {
+    const double y = bar_top + (t - lo) / (hi - lo) * (bar_bottom - bar_top);
+    cairo_move_to(cr, bar_x + bar_w, y + 0.5);
+    cairo_line_to(cr, bar_x + bar_w + 5, y + 0.5);
+    cairo_stroke(cr);
+    char label[32];
+    std::snprintf(label, sizeof label, "%.*f", decimals, t);
+    cairo_move_to(cr, bar_x + bar_w + 8, y + kFontSize * 0.35);
+    cairo_show_text(cr, label);
+  }
+  cairo_move_to(cr, bar_x - 6, bar_top - 10);
+  cairo_show_text(cr, "depth (m)");
+
+  // Legend swatch for pixels without a return.
+  const double swatch_y = bar_bottom + 22;
+  set_rgb(cr, kNoReturnColor);
+  cairo_rectangle(cr, bar_x, swatch_y, bar_w, 14);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_move_to(cr, bar_x + bar_w + 8, swatch_y + 12);
+  cairo_show_text(cr, "no return");
+
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  write_atomically(png, [&](const std::filesystem::path& tmp) {
+    const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.string().c_str());
+    if (status != CAIRO_STATUS_SUCCESS) {
+      cairo_surface_destroy(surface);
+      throw_file_error(png, std::string("cannot write PNG: ") + cairo_status_to_string(status));
+    }
+  });
+  cairo_surface_destroy(surface);
+}
+
+}  // namespace graspscope::overlays

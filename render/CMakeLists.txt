@@ -1,0 +1,24 @@
+graspscope_add_library(render
+  src/triangle_mesh.cpp
+  src/primitives.cpp
+  src/mesh_header_check.cpp
+  src/mesh_io.cpp
+  src/mass_properties.cpp
+  src/convex_hull.cpp
+  src/stable_poses.cpp
+  src/camera_intrinsics.cpp
+  src/rigid_transform.cpp
+  src/viewsphere.cpp
+  src/scene.cpp
+  src/gl_projection.cpp
+  src/gl_scene_drawer.cpp
+  src/osmesa_renderer.cpp
+  src/depth_noise.cpp
+  src/point_cloud.cpp
+  src/occupancy_map.cpp)
+target_link_libraries(graspscope_render
+  PUBLIC graspscope::core Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r PkgConfig::OSMESA
+          ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${OCTOMAP_LIBRARIES})
+target_include_directories(graspscope_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_compile_definitions(graspscope_render PRIVATE ${PCL_DEFINITIONS})

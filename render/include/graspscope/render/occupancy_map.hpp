@@ -1,0 +1,34 @@
+// Occupancy of a scene as an OctoMap OcTree, built from a point cloud by casting a ray from the
+// sensor origin to every point (free along the ray, occupied at its end); written as .bt.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace graspscope::render {
+
+class OccupancyMap {
+ public:
+  // points and origin in one frame (usually world), metres; resolution is the leaf size.
+  OccupancyMap(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& sensor_origin,
+               double resolution, double max_range = -1.0);
+  explicit OccupancyMap(const std::filesystem::path& bt_file);
+  ~OccupancyMap();
+  OccupancyMap(OccupancyMap&&) noexcept;
+  OccupancyMap& operator=(OccupancyMap&&) noexcept;
+
+  double resolution() const;
+  std::size_t leaf_count() const;
+  // kUnknown where no ray passed.
+  enum class Cell { kFree, kOccupied, kUnknown };
+  Cell query(const Eigen::Vector3d& point) const;
+  void write_bt(const std::filesystem::path& path) const;
+
+ private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace graspscope::render

@@ -1,0 +1,26 @@
+// Depth images as point clouds: deprojection through K into the camera or world frame, and the
+// field's cloud files (.pcd, .ply) written through PCL.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/rigid_transform.hpp"
+
+namespace graspscope::render {
+
+// One point per pixel with depth > 0, in row-major pixel order, camera frame (metres).
+std::vector<Eigen::Vector3f> deproject_depth(const cv::Mat& depth,
+                                             const CameraIntrinsics& intrinsics);
+std::vector<Eigen::Vector3f> transform_points(const std::vector<Eigen::Vector3f>& points,
+                                              const RigidTransform& transform);
+
+// Binary PCD (PCL's format) and binary little-endian PLY with float x, y, z; atomically.
+void write_pcd(const std::vector<Eigen::Vector3f>& points, const std::filesystem::path& path);
+void write_ply(const std::vector<Eigen::Vector3f>& points, const std::filesystem::path& path);
+std::vector<Eigen::Vector3f> read_pcd(const std::filesystem::path& path);
+
+}  // namespace graspscope::render

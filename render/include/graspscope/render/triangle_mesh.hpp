@@ -1,0 +1,23 @@
+// The toolkit's one mesh type: an indexed triangle mesh in metres, plus the geometry helpers that
+// need no state (bounding box, transforms, surface area).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace graspscope::render {
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;   // metres
+  std::vector<Eigen::Vector3i> triangles;  // indices into vertices, counter-clockwise = outward
+};
+
+Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh);
+TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& transform);
+void scale_in_place(TriangleMesh& mesh, double factor);
+double surface_area(const TriangleMesh& mesh);
+// Appends other's triangles (a scene made of several closed parts stays closed).
+void append(TriangleMesh& mesh, const TriangleMesh& other);
+
+}  // namespace graspscope::render

@@ -1,0 +1,13 @@
+// Guards the importer against files whose headers claim more elements than the file can hold
+// (a PLY "element vertex 1000000000" in 200 bytes), which would otherwise exhaust memory.
+#pragma once
+
+#include <filesystem>
+
+namespace graspscope::render {
+
+// Throws graspscope::Error naming the file when a PLY, OFF or binary STL header is inconsistent
+// with the file size; does nothing for other formats.
+void check_mesh_header(const std::filesystem::path& path);
+
+}  // namespace graspscope::render

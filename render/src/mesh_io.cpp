@@ -1,0 +1,192 @@
+#include "graspscope/render/mesh_io.hpp"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "mesh_header_check.hpp"
+
+namespace graspscope::render {
+namespace fs = std::filesystem;
+namespace {
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// Welds vertices with identical coordinates so that per-face formats (STL) become indexed and
+// closedness can be judged from shared edges; drops triangles that collapse to an edge or point.
+TriangleMesh weld(const std::vector<Eigen::Vector3d>& corners, std::size_t* dropped) {
+  TriangleMesh mesh;
+  std::map<std::array<double, 3>, int> index_of;
+  std::vector<int> remap(corners.size());
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const std::array<double, 3> key{corners[i].x(), corners[i].y(), corners[i].z()};
+    auto [it, inserted] = index_of.emplace(key, static_cast<int>(mesh.vertices.size()));
+    if (inserted) mesh.vertices.push_back(corners[i]);
+    remap[i] = it->second;
+  }
+  *dropped = 0;
+  for (std::size_t i = 0; i + 2 < corners.size(); i += 3) {
+    const Eigen::Vector3i t(remap[i], remap[i + 1], remap[i + 2]);
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++*dropped;
+      continue;
+    }
+    mesh.triangles.push_back(t);
+  }
+  return mesh;
+}
+
+void collect_triangles(const aiScene& scene, const fs::path& path,
+                       std::vector<Eigen::Vector3d>* corners) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        std::ostringstream what;
+        what << "vertex " << v << " of mesh " << m << " is not finite (" << p.x << ", " << p.y
+             << ", " << p.z << ")";
+        throw_file_error(path, what.str());
+      }
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          throw_file_error(path, "face " + std::to_string(f) + " refers to a missing vertex");
+        const aiVector3D& p = mesh.mVertices[face.mIndices[k]];
+        corners->emplace_back(p.x, p.y, p.z);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void MeshLoadOptions::validate(const std::string& source) const {
+  if (!std::isfinite(scale) || scale <= 0)
+    throw Error(source + ": scale must be a positive number, got " + std::to_string(scale));
+  if (fit_size && (!std::isfinite(*fit_size) || *fit_size <= 0))
+    throw Error(source + ": fit-size must be a positive number of metres, got " +
+                std::to_string(*fit_size));
+  if (fit_size && scale != 1.0) throw Error(source + ": give either scale or fit-size, not both");
+}
+
+LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
+  options.validate(path.string());
+  require_readable_file(path);
+  if (fs::file_size(path) == 0) throw_file_error(path, "is empty");
+  check_mesh_header(path);
+
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                           aiProcess_ValidateDataStructure);
+  if (scene == nullptr) {
+    std::string reason = importer.GetErrorString();
+    if (reason.empty()) reason = "not a mesh file assimp can read";
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    throw_file_error(path, "cannot read mesh: " + reason);
+  }
+  std::vector<Eigen::Vector3d> corners;
+  collect_triangles(*scene, path, &corners);
+  if (corners.empty()) throw_file_error(path, "contains no triangles");
+
+  LoadedMesh loaded;
+  std::size_t dropped = 0;
+  loaded.mesh = weld(corners, &dropped);
+  if (loaded.mesh.triangles.empty()) throw_file_error(path, "contains only degenerate triangles");
+  if (dropped > 0) {
+    loaded.warnings.push_back(path.string() + ": dropped " + std::to_string(dropped) +
+                              " degenerate triangles");
+  }
+  double factor = options.scale;
+  if (options.fit_size) {
+    const double extent = bounding_box(loaded.mesh).sizes().maxCoeff();
+    if (!(extent > 0)) throw_file_error(path, "has zero extent; cannot fit it to a size");
+    factor = *options.fit_size / extent;
+  }
+  scale_in_place(loaded.mesh, factor);
+  loaded.applied_scale = factor;
+  return loaded;
+}
+
+namespace {
+
+void write_off(const TriangleMesh& mesh, const fs::path& path) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << mesh.vertices.size() << ' ' << mesh.triangles.size() << " 0\n";
+  for (const auto& v : mesh.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+  for (const auto& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  write_file_atomically(path, out.str());
+}
+
+std::string exporter_format(const fs::path& path) {
+  static const std::map<std::string, std::string> formats = {{".obj", "objnomtl"},
+                                                             {".stl", "stlb"},
+                                                             {".ply", "plyb"},
+                                                             {".dae", "collada"},
+                                                             {".glb", "glb2"}};
+  const auto it = formats.find(lower_extension(path));
+  if (it == formats.end())
+    throw_file_error(path, "unsupported mesh output extension (use .obj .stl .ply .off .dae .glb)");
+  return it->second;
+}
+
+}  // namespace
+
+void write_mesh(const TriangleMesh& mesh, const fs::path& path) {
+  if (lower_extension(path) == ".off") return write_off(mesh, path);
+  const std::string format = exporter_format(path);
+
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
+  scene.mNumMaterials = 1;
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
+  scene.mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mRootNode->mNumMeshes = 1;
+  aiMesh& out = *scene.mMeshes[0];
+  out.mMaterialIndex = 0;
+  out.mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  out.mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+  out.mVertices = new aiVector3D[out.mNumVertices];
+  for (unsigned i = 0; i < out.mNumVertices; ++i) {
+    const auto& v = mesh.vertices[i];
+    out.mVertices[i] = aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()),
+                                  static_cast<ai_real>(v.z()));
+  }
+  out.mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+  out.mFaces = new aiFace[out.mNumFaces];
+  for (unsigned i = 0; i < out.mNumFaces; ++i) {
+    out.mFaces[i].mNumIndices = 3;
+    out.mFaces[i].mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k)
+      out.mFaces[i].mIndices[k] = static_cast<unsigned>(mesh.triangles[i][k]);
+  }
+  write_atomically(path, [&](const fs::path& tmp) {
+    Assimp::Exporter exporter;
+    if (exporter.Export(&scene, format, tmp.string()) != AI_SUCCESS)
+      throw_file_error(path, std::string("cannot write mesh: ") + exporter.GetErrorString());
+  });
+}
+
+}  // namespace graspscope::render

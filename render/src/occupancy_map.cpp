@@ -1,0 +1,54 @@
+#include "graspscope/render/occupancy_map.hpp"
+
+#include <octomap/OcTree.h>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+
+namespace graspscope::render {
+
+struct OccupancyMap::Tree {
+  explicit Tree(double resolution) : octree(resolution) {}
+  octomap::OcTree octree;
+};
+
+OccupancyMap::OccupancyMap(const std::vector<Eigen::Vector3f>& points,
+                           const Eigen::Vector3f& origin, double resolution, double max_range) {
+  GS_CHECK(resolution > 0, "octree resolution must be positive");
+  tree_ = std::make_unique<Tree>(resolution);
+  octomap::Pointcloud cloud;
+  cloud.reserve(points.size());
+  for (const auto& p : points) cloud.push_back(p.x(), p.y(), p.z());
+  tree_->octree.insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()),
+                                 max_range);
+  tree_->octree.updateInnerOccupancy();
+}
+
+OccupancyMap::OccupancyMap(const std::filesystem::path& bt_file) {
+  require_readable_file(bt_file);
+  tree_ = std::make_unique<Tree>(0.1);
+  if (!tree_->octree.readBinary(bt_file.string()))
+    throw_file_error(bt_file, "not a readable OctoMap .bt file");
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
+OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
+
+double OccupancyMap::resolution() const { return tree_->octree.getResolution(); }
+std::size_t OccupancyMap::leaf_count() const { return tree_->octree.getNumLeafNodes(); }
+
+OccupancyMap::Cell OccupancyMap::query(const Eigen::Vector3d& p) const {
+  const octomap::OcTreeNode* node = tree_->octree.search(p.x(), p.y(), p.z());
+  if (node == nullptr) return Cell::kUnknown;
+  return tree_->octree.isNodeOccupied(node) ? Cell::kOccupied : Cell::kFree;
+}
+
+void OccupancyMap::write_bt(const std::filesystem::path& path) const {
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    if (!tree_->octree.writeBinaryConst(tmp.string()))
+      throw_file_error(path, "cannot write OctoMap");
+  });
+}
+
+}  // namespace graspscope::render

@@ -1,0 +1,78 @@
+// The OSMesa back end: a core-profile OpenGL 3.3 context on Mesa's software rasteriser
+// (llvmpipe); drawing is GlSceneDrawer's.
+#define GL_GLEXT_PROTOTYPES
+#include <GL/osmesa.h>
+#include <malloc.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "gl_scene_drawer.hpp"
+#include "graspscope/render/renderer.hpp"
+
+namespace graspscope::render {
+namespace {
+
+class OsMesaRenderer final : public Renderer {
+ public:
+  OsMesaRenderer() {
+    // llvmpipe allocates and frees large per-frame buffers; with glibc's default thresholds they
+    // go back to the kernel every frame and are faulted in again, which made 10k-triangle frames
+    // over 2x slower (bench/render_views.sh). Keep them in the heap instead.
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (context_ == nullptr)
+      throw std::runtime_error("renderer: OSMesa could not create an OpenGL 3.3 core context");
+    // Drawing goes to an off-screen framebuffer object; the context buffer only has to exist.
+    buffer_.resize(kBufferSide * kBufferSide * 4);
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide, kBufferSide)) {
+      OSMesaDestroyContext(context_);
+      throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+    }
+    description_ =
+        std::string("OSMesa, ") + reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    drawer_ = std::make_unique<GlSceneDrawer>();
+  }
+
+  ~OsMesaRenderer() override {
+    drawer_.reset();
+    OSMesaDestroyContext(context_);
+  }
+
+  Frame render(const Scene& scene, const RenderRequest& request) override {
+    return drawer_->draw(scene, request);
+  }
+
+  std::string description() const override { return description_; }
+
+ private:
+  static constexpr int kBufferSide = 16;
+  OSMesaContext context_ = nullptr;
+  std::vector<unsigned char> buffer_;
+  std::string description_;
+  std::unique_ptr<GlSceneDrawer> drawer_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> make_renderer(RenderBackend backend) {
+  switch (backend) {
+    case RenderBackend::kOsMesa:
+      return std::make_unique<OsMesaRenderer>();
+  }
+  throw std::runtime_error("renderer: unknown back end");
+}
+
+}  // namespace graspscope::render

@@ -1,0 +1,155 @@
+#include "graspscope/render/stable_poses.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+
+#include "convex_hull.hpp"
+#include "graspscope/core/error.hpp"
+
+namespace graspscope::render {
+namespace {
+
+constexpr double kCoplanarCos = 1.0 - 1e-9;  // hull triangles closer than this share a face
+
+// Solid angle of triangle (a, b, c) seen from the origin (Van Oosterom and Strackee).
+double solid_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  const double numerator = std::abs(a.dot(b.cross(c)));
+  const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+  return 2.0 * std::atan2(numerator, denominator);
+}
+
+double point_segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// A planar face of the hull: the coplanar hull triangles that make it up.
+struct HullFace {
+  Eigen::Vector3d normal;
+  std::vector<int> triangles;
+  double prior = 0.0;
+  int topples_to = -1;  // -1: stable
+};
+
+class UnionFind {
+ public:
+  explicit UnionFind(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int i) { return parent_[i] == i ? i : parent_[i] = find(parent_[i]); }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+}  // namespace
+
+std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vector3d& com,
+                                     double min_probability) {
+  const auto& points = mesh.vertices;
+  const std::vector<Eigen::Vector3i> tris = convex_hull_triangles(points);
+  const int n = static_cast<int>(tris.size());
+  std::vector<Eigen::Vector3d> normals(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& t = tris[i];
+    normals[i] = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).normalized();
+  }
+
+  // Edge -> the two hull triangles that share it.
+  std::map<std::pair<int, int>, std::vector<int>> edge_triangles;
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k)
+      edge_triangles[std::minmax(tris[i][k], tris[i][(k + 1) % 3])].push_back(i);
+  }
+  UnionFind groups(n);
+  for (const auto& [edge, owners] : edge_triangles) {
+    if (owners.size() == 2 && normals[owners[0]].dot(normals[owners[1]]) > kCoplanarCos) {
+      groups.unite(owners[0], owners[1]);
+    }
+  }
+  std::map<int, int> face_of_root;
+  std::vector<HullFace> faces;
+  std::vector<int> face_of(n);
+  for (int i = 0; i < n; ++i) {
+    auto [it, inserted] = face_of_root.emplace(groups.find(i), static_cast<int>(faces.size()));
+    if (inserted) faces.push_back({normals[i], {}, 0.0, -1});
+    faces[it->second].triangles.push_back(i);
+    face_of[i] = it->second;
+  }
+
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    HullFace& face = faces[f];
+    for (int i : face.triangles) {
+      const auto& t = tris[i];
+      face.prior += solid_angle(points[t[0]] - com, points[t[1]] - com, points[t[2]] - com);
+    }
+    face.prior /= 4.0 * std::numbers::pi;
+
+    // Project the centre of mass onto the face plane; the face holds when it lands inside.
+    const Eigen::Vector3d& any = points[tris[face.triangles[0]][0]];
+    const Eigen::Vector3d p = com - (com - any).dot(face.normal) * face.normal;
+    const double tolerance = 1e-12 * (1.0 + (com - any).squaredNorm());
+    bool inside = false;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i : face.triangles) {
+      const auto& t = tris[i];
+      bool in_triangle = true;
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d& a = points[t[k]];
+        const Eigen::Vector3d& b = points[t[(k + 1) % 3]];
+        if ((b - a).cross(p - a).dot(face.normal) < -tolerance) in_triangle = false;
+        // Boundary edges of the face are those whose other triangle lies in another face.
+        const auto& owners = edge_triangles[std::minmax(t[k], t[(k + 1) % 3])];
+        const int other = owners[0] == i ? owners[1] : owners[0];
+        if (face_of[other] == static_cast<int>(f)) continue;
+        const double distance = point_segment_distance(p, a, b);
+        if (distance < nearest) {
+          nearest = distance;
+          face.topples_to = face_of[other];
+        }
+      }
+      inside = inside || in_triangle;
+    }
+    if (inside) face.topples_to = -1;
+  }
+
+  // Flow every face's prior down its topple chain to the face that holds.
+  std::map<int, double> sink_probability;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    int at = static_cast<int>(f);
+    for (std::size_t steps = 0; faces[at].topples_to >= 0 && steps < faces.size(); ++steps) {
+      at = faces[at].topples_to;
+    }
+    sink_probability[at] += faces[f].prior;
+  }
+
+  std::vector<StablePose> poses;
+  for (const auto& [f, probability] : sink_probability) {
+    if (faces[f].topples_to >= 0) continue;  // a topple cycle: no face of it holds
+    StablePose pose;
+    pose.probability = probability;
+    pose.face_normal = faces[f].normal;
+    const Eigen::Matrix3d rotation =
+        Eigen::Quaterniond::FromTwoVectors(faces[f].normal, -Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    const Eigen::Vector3d rotated_com = rotation * com;
+    const double floor = (rotation * points[tris[faces[f].triangles[0]][0]]).z();
+    pose.pose.linear() = rotation;
+    pose.pose.translation() = Eigen::Vector3d(-rotated_com.x(), -rotated_com.y(), -floor);
+    poses.push_back(pose);
+  }
+  std::stable_sort(poses.begin(), poses.end(), [](const StablePose& a, const StablePose& b) {
+    return a.probability > b.probability;
+  });
+  std::erase_if(poses, [&](const StablePose& p) { return p.probability < min_probability; });
+  GS_CHECK(!poses.empty() || min_probability > 0, "no stable pose on a closed hull");
+  return poses;
+}
+
+}  // namespace graspscope::render

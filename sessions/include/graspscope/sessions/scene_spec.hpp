@@ -1,0 +1,63 @@
+// A scene as a user describes it (objects by mesh file, stable-pose index, in-plane rotation and
+// offset; the table; the camera) and its construction into a render::Scene. Read from the
+// `scene:` section of a YAML file; this is the scene part of a session file.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspscope/render/mass_properties.hpp"
+#include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/scene.hpp"
+#include "graspscope/render/stable_poses.hpp"
+
+namespace graspscope::sessions {
+
+struct ObjectSpec {
+  std::string name;
+  std::filesystem::path mesh;
+  render::MeshLoadOptions load;
+  int stable_pose = 0;                               // index into the poses sorted by probability
+  double rotation = 0.0;                             // radians about the table normal
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // metres on the table
+};
+
+struct CameraSpec {
+  render::CameraIntrinsics intrinsics = render::primesense_intrinsics();
+  double height = 0.7;                         // metres, straight down, when no pose is given
+  std::optional<render::RigidTransform> pose;  // camera -> world
+};
+
+struct SceneSpec {
+  std::vector<ObjectSpec> objects;
+  bool table = true;
+  CameraSpec camera;
+};
+
+struct PlacedObject {
+  std::string name;
+  std::filesystem::path mesh;
+  render::MassProperties mass;
+  std::vector<render::StablePose> stable_poses;
+  int stable_pose = 0;
+  std::size_t vertex_count = 0, triangle_count = 0;
+  std::vector<std::string> warnings;
+};
+
+struct BuiltScene {
+  render::Scene scene;
+  std::vector<PlacedObject> objects;
+};
+
+// Loads every mesh, computes its mass properties and stable poses and places it; Error naming the
+// mesh file when its stable-pose index does not exist.
+BuiltScene build_scene(const SceneSpec& spec);
+
+// Reads the `scene:` section of a YAML file; paths are relative to the file's folder. Errors name
+// the file, line and key.
+SceneSpec read_scene_file(const std::filesystem::path& path);
+
+}  // namespace graspscope::sessions

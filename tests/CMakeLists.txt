@@ -1,0 +1,53 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(graspscope_test_support STATIC support/test_support.cpp)
+target_include_directories(graspscope_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(graspscope_test_support PUBLIC graspscope::core GTest::gtest)
+target_compile_definitions(graspscope_test_support PUBLIC
+  GRASPSCOPE_BINARY="$<TARGET_FILE:graspscope>"
+  GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRASPSCOPE_BUILD_DIR="${PROJECT_BINARY_DIR}")
+
+# One test executable per room; every TEST becomes its own ctest entry.
+function(graspscope_add_test_suite room)
+  set(target tests_${room})
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE graspscope_test_support GTest::gtest_main
+                        graspscope_build_flags)
+  gtest_discover_tests(${target} TEST_PREFIX "${room}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300)
+endfunction()
+
+graspscope_add_test_suite(core
+  core/npy_test.cpp
+  core/atomic_file_test.cpp
+  core/json_file_test.cpp
+  core/random_stream_test.cpp
+  core/manifest_test.cpp)
+
+graspscope_add_test_suite(render
+  render/primitives_test.cpp
+  render/mass_properties_test.cpp
+  render/stable_poses_test.cpp
+  render/mesh_io_test.cpp
+  render/camera_intrinsics_test.cpp
+  render/rigid_transform_test.cpp
+  render/viewsphere_test.cpp
+  render/renderer_test.cpp
+  render/depth_noise_test.cpp
+  render/point_cloud_test.cpp
+  render/occupancy_map_test.cpp)
+target_link_libraries(tests_render PRIVATE graspscope::render)
+
+graspscope_add_test_suite(sessions
+  sessions/scene_spec_test.cpp)
+target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
+
+graspscope_add_test_suite(app
+  app/render_command_test.cpp
+  app/bad_input_test.cpp
+  app/demo_command_test.cpp
+  app/install_test.cpp)
+target_link_libraries(tests_app PRIVATE graspscope::render)
+add_dependencies(tests_app graspscope)

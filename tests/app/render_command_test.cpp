@@ -1,0 +1,165 @@
+// End-to-end: the graspscope executable, its files, and numpy / Python reading them.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_graspscope;
+using testing::run_python;
+using testing::ScratchDir;
+using testing::shell_quote;
+
+std::string q(const fs::path& p) { return shell_quote(p.string()); }
+
+TEST(RenderCommand, DefaultsWriteEveryFileAndNumpyReadsThem) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.obj");
+  const auto result = run_graspscope("render " + q(dir / "box.obj") + " --out " + q(dir / "out"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* name :
+       {"depth.npy", "depth.png", "color.png", "mask.npy", "mask.png", "camera.intr", "camera.tf",
+        "cloud.pcd", "occupancy.bt", "scene.json", "manifest.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / name)) << name;
+  }
+  // The most probable pose of the box lies on a 0.045 x 0.06 face: 0.03 tall, so its top is at
+  // 0.67 m; the table at 0.7 m; the box footprint is 0.045 x 0.06 m.
+  const auto check = run_python(R"(
+import sys, json, numpy as np
+out = sys.argv[1]
+d = np.load(out + "/depth.npy"); m = np.load(out + "/mask.npy")
+assert d.dtype == np.float32 and d.shape == (480, 640), (d.dtype, d.shape)
+assert m.dtype == np.uint16 and m.shape == (480, 640)
+assert abs(d[0, 0] - 0.7) < 5e-4 and abs(d[240, 320] - 0.67) < 5e-4, (d[0, 0], d[240, 320])
+area_m2 = (m == 1).sum() * (0.67 / 525.0) ** 2
+assert abs(area_m2 - 0.045 * 0.06) < 0.06 * 0.045 * 0.06, area_m2
+k = json.load(open(out + "/camera.intr"))
+assert (k["_fx"], k["_cx"], k["_cy"], k["_width"], k["_height"]) == (525.0, 319.5, 239.5, 640, 480)
+lines = open(out + "/camera.tf").read().split("\n")
+assert lines[0] == "camera" and lines[1] == "world" and lines[2].split() == ["0.000000000", "0.000000000", "0.700000000"], lines
+# cloud.pcd (binary) equals the deprojection of depth.npy, moved to the world frame.
+raw = open(out + "/cloud.pcd", "rb").read()
+head, body = raw.split(b"DATA binary\n", 1)
+fields = {l.split()[0]: l.split()[1:] for l in head.split(b"\n") if l}
+assert fields[b"FIELDS"][:3] == [b"x", b"y", b"z"], fields
+n = int(fields[b"POINTS"][0])
+stride = sum(int(s) * int(c) for s, c in zip(fields[b"SIZE"], fields[b"COUNT"])) // 4
+pts = np.frombuffer(body, dtype="<f4", count=n * stride).reshape(n, stride)[:, :3]
+rows, cols = np.nonzero(d > 0)
+z = d[rows, cols]
+cam = np.stack([(cols - 319.5) / 525.0 * z, (rows - 239.5) / 525.0 * z, z], axis=1)
+world = np.stack([cam[:, 0], -cam[:, 1], 0.7 - cam[:, 2]], axis=1)
+assert n == len(z) and np.abs(pts - world).max() < 1e-5, np.abs(pts - world).max()
+man = json.load(open(out + "/manifest.json"))
+assert man["schema"] == "graspscope.manifest/1" and man["made_by"]["subcommand"] == "render"
+paths = {a["path"] for a in man["artifacts"]}
+assert {"depth.npy", "cloud.pcd", "occupancy.bt", "scene.json"} <= paths, paths
+print("ok")
+)",
+                                q(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
+TEST(RenderCommand, FormatsChooseTheFiles) {
+  ScratchDir dir;
+  render::write_mesh(render::make_cylinder(0.02, 0.08), dir / "c.stl");
+  const auto result =
+      run_graspscope("render " + q(dir / "c.stl") + " --out " + q(dir / "out") + " --formats npy");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"depth.npy", "manifest.json", "timings.json"}));
+  const auto bad = run_graspscope("render " + q(dir / "c.stl") + " --out " + q(dir / "o2") +
+                                  " --formats npy,jpeg");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown format 'jpeg'"), std::string::npos) << bad.err;
+}
+
+TEST(RenderCommand, ViewsAreSeededAndReproducible) {
+  ScratchDir dir;
+  render::write_mesh(render::make_mug(0.035, 0.09, 0.005, 24), dir / "mug.ply");
+  const std::string args =
+      "render " + q(dir / "mug.ply") + " --views 3 --noise --seed 4 --formats npy,camera --out ";
+  ASSERT_EQ(run_graspscope(args + q(dir / "a")).exit_code, 0);
+  ASSERT_EQ(run_graspscope(args + q(dir / "b")).exit_code, 0);
+  const auto other =
+      run_graspscope("render " + q(dir / "mug.ply") +
+                     " --views 3 --noise --seed 5 --formats npy,camera --out " + q(dir / "c"));
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  for (const char* view : {"00000", "00001", "00002"}) {
+    for (const char* file : {"depth.npy", "camera.tf"}) {
+      const fs::path rel = fs::path("views") / view / file;
+      ASSERT_TRUE(fs::exists(dir / "a" / rel)) << rel;
+      EXPECT_EQ(testing::read_text(dir / "a" / rel), testing::read_text(dir / "b" / rel)) << rel;
+      EXPECT_NE(testing::read_text(dir / "a" / rel), testing::read_text(dir / "c" / rel)) << rel;
+    }
+  }
+  EXPECT_EQ(testing::read_text(dir / "a/manifest.json"),
+            testing::read_text(dir / "b/manifest.json"));
+  EXPECT_NE(testing::read_text(dir / "a/views/00000/camera.tf"),
+            testing::read_text(dir / "a/views/00001/camera.tf"));
+  EXPECT_FALSE(fs::exists(dir / "a/views/00003"));
+}
+
+TEST(RenderCommand, CameraOptionsAndFiles) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.04, 0.04, 0.04}), dir / "cube.off");
+  testing::write_text(dir / "k.intr",
+                      R"({"_fx": 300, "_fy": 300, "_cx": 99.5, "_cy": 79.5, "_skew": 0,
+    "_width": 200, "_height": 160, "_frame": "camera", "_K": 0})");
+  auto result =
+      run_graspscope("render " + q(dir / "cube.off") + " --intrinsics " + q(dir / "k.intr") +
+                     " --fx 310 --camera-height 0.5 --no-table --formats npy,camera --json --out " +
+                     q(dir / "out"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(result.out);
+  EXPECT_EQ(summary["frames"], 1);
+  EXPECT_NE(summary["renderer"].get<std::string>().find("OSMesa"), std::string::npos);
+  const auto check = run_python(R"(
+import sys, json, numpy as np
+d = np.load(sys.argv[1] + "/depth.npy")
+assert d.shape == (160, 200) and d[0, 0] == 0.0 and abs(d[80, 100] - 0.46) < 5e-4, (d.shape, d[0, 0], d[80, 100])
+assert json.load(open(sys.argv[1] + "/camera.intr"))["_fx"] == 310
+print("ok")
+)",
+                                q(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+  // A camera pose file replaces the top-down camera.
+  testing::write_text(dir / "pose.tf", "camera\nworld\n0 0 0.9\n1 0 0\n0 -1 0\n0 0 -1\n");
+  result = run_graspscope("render " + q(dir / "cube.off") + " --camera-pose " + q(dir / "pose.tf") +
+                          " --formats npy --out " + q(dir / "p"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto pose_check = run_python(R"(
+import sys, numpy as np
+d = np.load(sys.argv[1] + "/depth.npy")
+assert abs(d[240, 320] - 0.86) < 5e-4 and abs(d[0, 0] - 0.9) < 5e-4, (d[240, 320], d[0, 0])
+print("ok")
+)",
+                                     q(dir / "p"));
+  EXPECT_EQ(pose_check.out, "ok\n") << pose_check.err;
+}
+
+TEST(RenderCommand, HelpExplainsEveryOptionWithDefaultsAndUnits) {
+  const auto result = run_graspscope("render --help");
+  EXPECT_EQ(result.exit_code, 0);
+  for (const char* text :
+       {"--scale", "--fit-size", "--stable-pose", "--camera-height", "--intrinsics",
+        "--camera-pose", "--width", "--fx", "--cy", "--noise", "--seed", "--no-table", "--views",
+        "--formats", "metres", "pixels", "0.7", "525"}) {
+    EXPECT_NE(result.out.find(text), std::string::npos) << text;
+  }
+  const auto top = run_graspscope("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("render"), std::string::npos);
+  EXPECT_NE(top.out.find("demo"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace graspscope

@@ -1,0 +1,80 @@
+#include "graspscope/sessions/scene_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "test_support.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+using testing::ScratchDir;
+using testing::write_text;
+
+TEST(SceneSpec, PlacesObjectsOnTheTableInTheirStablePose) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.stl");
+  write_text(dir / "scene.yaml",
+             "scene:\n  camera_height: 0.6\n  objects:\n"
+             "    - {mesh: box.stl, stable_pose: 4, rotation_deg: 90, offset: [0.1, -0.05]}\n"
+             "    - {name: second, mesh: box.stl}\n");
+  const SceneSpec spec = read_scene_file(dir / "scene.yaml");
+  ASSERT_EQ(spec.objects.size(), 2u);
+  EXPECT_NEAR(spec.objects[0].rotation, std::numbers::pi / 2, 1e-15);
+  const BuiltScene built = build_scene(spec);
+  ASSERT_EQ(built.scene.objects.size(), 2u);
+  EXPECT_EQ(built.objects[0].name, "box");
+  EXPECT_EQ(built.objects[1].name, "second");
+  EXPECT_EQ(built.scene.objects[0].id, 1);
+  EXPECT_EQ(built.scene.objects[1].id, 2);
+  EXPECT_NEAR(built.scene.camera_pose.translation.z(), 0.6, 1e-15);
+  // Pose 4 rests on a 0.03 x 0.045 face (normal along z): the box stands 0.06 tall.
+  const auto placed =
+      render::transformed(*built.scene.objects[0].mesh, built.scene.objects[0].pose);
+  const auto box = render::bounding_box(placed);
+  EXPECT_NEAR(box.min().z(), 0.0, 1e-8);
+  EXPECT_NEAR(box.max().z(), 0.06, 1e-8);  // STL stores float32
+  const Eigen::Vector3d com = built.scene.objects[0].pose * built.objects[0].mass.center_of_mass;
+  EXPECT_NEAR(com.x(), 0.1, 1e-8);
+  EXPECT_NEAR(com.y(), -0.05, 1e-8);
+  // Pose 0 rests on the largest face: 0.03 tall.
+  const auto first = render::bounding_box(
+      render::transformed(*built.scene.objects[1].mesh, built.scene.objects[1].pose));
+  EXPECT_NEAR(first.max().z(), 0.03, 1e-8);
+}
+
+void expect_bad_yaml(const std::string& text, const std::string& fragment) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.stl");
+  write_text(dir / "scene.yaml", text);
+  try {
+    build_scene(read_scene_file(dir / "scene.yaml"));
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(SceneSpec, BadFilesNameTheFileLineAndKey) {
+  expect_bad_yaml("scene: [unclosed\n", "scene.yaml:");
+  expect_bad_yaml("other: 1\n", "missing: the file needs a 'scene:' section");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, colour: red}\n",
+                  "scene.yaml:3: scene.objects[0].colour: unknown key");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, scale: big}\n",
+                  "scene.objects[0].scale: expected a number, found 'big'");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, offset: [1]}\n",
+                  "expected [x, y] in metres");
+  expect_bad_yaml("scene:\n  objects: []\n",
+                  "scene.objects: expected a list of at least one object");
+  expect_bad_yaml("scene:\n  camera_height: -1\n  objects:\n    - {mesh: box.stl}\n",
+                  "must be positive");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: missing.stl}\n", "missing.stl: no such file");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, stable_pose: 6}\n",
+                  "stable pose 6 does not exist: the mesh has 6 stable poses");
+}
+
+}  // namespace
+}  // namespace graspscope::sessions

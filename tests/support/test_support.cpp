@@ -1,0 +1,76 @@
+#include "test_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace graspscope::testing {
+namespace fs = std::filesystem;
+
+ScratchDir::ScratchDir() {
+  std::random_device device;
+  path_ = fs::temp_directory_path() /
+          ("graspscope_test_" + std::to_string(::getpid()) + "_" + std::to_string(device()));
+  fs::create_directories(path_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+}
+
+std::string shell_quote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) {
+    if (c == '\'') {
+      quoted += "'\\''";
+    } else {
+      quoted += c;
+    }
+  }
+  return quoted + "'";
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+CommandResult run_command(const std::string& command_line) {
+  const ScratchDir capture;
+  const fs::path out = capture / "stdout", err = capture / "stderr";
+  const std::string full = "(" + command_line + ") >" + shell_quote(out.string()) + " 2>" +
+                           shell_quote(err.string()) + " </dev/null";
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(full.c_str());
+  CommandResult result;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = read_text(out);
+  result.err = read_text(err);
+  return result;
+}
+
+CommandResult run_graspscope(const std::string& arguments) {
+  return run_command(shell_quote(GRASPSCOPE_BINARY) + " " + arguments);
+}
+
+CommandResult run_python(const std::string& program, const std::string& arguments) {
+  return run_command("/usr/bin/python3 -c " + shell_quote(program) + " " + arguments);
+}
+
+fs::path source_dir() { return GRASPSCOPE_SOURCE_DIR; }
+
+}  // namespace graspscope::testing
