@@ -25,6 +25,9 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 add_library(graspscope_build_flags INTERFACE)
 target_compile_options(graspscope_build_flags INTERFACE -Wall -Wextra
                        $<$<BOOL:${GRASPSCOPE_WERROR}>:-Werror>)
+# Link only the libraries a binary uses: PCL's link interface lists every VTK module, and each
+# shared library costs start-up time in every process.
+target_link_options(graspscope_build_flags INTERFACE -Wl,--as-needed)
 if(GRASPSCOPE_SANITIZE)
   target_compile_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer)
@@ -35,7 +38,7 @@ install(TARGETS graspscope_build_flags EXPORT graspscopeTargets)
 # Every dependency is a Debian 12 package (scripts/install-deps).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(assimp REQUIRED)
 find_package(octomap REQUIRED)

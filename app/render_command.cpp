@@ -27,7 +27,7 @@ struct RenderOptions {
   std::uint64_t seed = 0;
   bool no_table = false;
   int views = 0;
-  std::string formats = "all";
+  std::string formats = "default";
   std::string cloud_frame = "world";
   double octree_resolution = 0.005;
   bool json = false;

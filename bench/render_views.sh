@@ -118,7 +118,7 @@ for i in "${!meshes[@]}"; do
   name=${meshes[$i]}
   n=${views_per_mesh[$i]}
   mesh="$work/meshes/$name.ply"
-  raw=() raw_p=() raw_d=() raw_dp=() py=() py_p=() gs_runs=()
+  raw=() raw_p=() raw_d=() raw_dp=() py=() py_p=() gs_runs=() gs_table_runs=()
   for ((r = 1; r <= repeats; r++)); do
     echo "== $name ($n views) repeat $r/$repeats" >&2
     res=$(run_loop "bench_raw_osmesa" "$n" "$raw_bin" "$mesh" "$n")
@@ -135,20 +135,30 @@ for i in "${!meshes[@]}"; do
     py+=("$f") py_p+=("$p")
     echo "   raw ${raw[-1]}  raw-default-malloc ${raw_d[-1]}  python ${py[-1]} views/s" >&2
     if [[ $have_gs -eq 1 ]]; then
-      out="$work/gs_out"
-      rm -rf "$out"
-      t0=$(now_ns)
-      if ! "$gs_bin" render "$mesh" --views "$n" --formats npy --out "$out" \
-        >"$work/gs.log" 2>&1; then
-        echo "render_views.sh: graspscope render failed:" >&2
-        tail -n 30 "$work/gs.log" >&2
-        exit 1
-      fi
-      t1=$(now_ns)
-      gs_runs+=("$(rate "$n" "$t0" "$t1")")
-      npy_count=$( (find "$out" -name '*.npy' 2>/dev/null || true) | wc -l)
-      echo "   graspscope ${gs_runs[-1]} views/s (whole process, $npy_count .npy files)" >&2
-      [[ $npy_count -gt 0 ]] || echo "render_views.sh: warning: graspscope wrote no .npy file" >&2
+      # --no-table draws what the peers draw (the mesh alone); the second run adds the table
+      # plane under it, as users render by default.
+      for table in no yes; do
+        out="$work/gs_out"
+        rm -rf "$out"
+        flags=(--views "$n" --formats npy --out "$out")
+        [[ $table == yes ]] || flags+=(--no-table)
+        t0=$(now_ns)
+        if ! "$gs_bin" render "$mesh" "${flags[@]}" >"$work/gs.log" 2>&1; then
+          echo "render_views.sh: graspscope render failed:" >&2
+          tail -n 30 "$work/gs.log" >&2
+          exit 1
+        fi
+        t1=$(now_ns)
+        npy_count=$( (find "$out" -name '*.npy' 2>/dev/null || true) | wc -l)
+        [[ $npy_count -eq $n ]] || echo "render_views.sh: warning: graspscope wrote $npy_count of $n .npy files" >&2
+        if [[ $table == yes ]]; then
+          gs_table_runs+=("$(rate "$n" "$t0" "$t1")")
+          echo "   graspscope on a table ${gs_table_runs[-1]} views/s (whole process)" >&2
+        else
+          gs_runs+=("$(rate "$n" "$t0" "$t1")")
+          echo "   graspscope ${gs_runs[-1]} views/s (whole process, $npy_count .npy files)" >&2
+        fi
+      done
     fi
   done
   tris=$(sed -n 's/^element face \([0-9]*\).*/\1/p' "$mesh" | head -n 1)
@@ -162,8 +172,10 @@ for i in "${!meshes[@]}"; do
   med[$name.py_p]=$(median "${py_p[@]}")
   if [[ $have_gs -eq 1 ]]; then
     med[$name.gs]=$(median "${gs_runs[@]}")
+    med[$name.gs_table]=$(median "${gs_table_runs[@]}")
   else
     med[$name.gs]=skipped
+    med[$name.gs_table]=skipped
   fi
 done
 
@@ -191,11 +203,19 @@ echo
 echo "Raw and PyOpenGL columns: the render loop only (context, mesh load and upload excluded)."
 echo "graspscope: the whole process, mesh load and .npy writing included. The same, whole process:"
 echo
-echo "| mesh | raw C++ process | raw, default malloc, process | PyOpenGL process | graspscope |"
-echo "|---|---:|---:|---:|---:|"
+echo "| mesh | raw C++ process | raw, default malloc, process | PyOpenGL process | graspscope" \
+  "| graspscope/raw | graspscope/python | graspscope on a table |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 for name in "${meshes[@]}"; do
+  gs_med=${med[$name.gs]}
+  if [[ $gs_med == skipped ]]; then
+    r_raw=n/a r_py=n/a
+  else
+    r_raw=$(ratio "$gs_med" "${med[$name.raw_p]}")
+    r_py=$(ratio "$gs_med" "${med[$name.py_p]}")
+  fi
   echo "| $name | ${med[$name.raw_p]} | ${med[$name.raw_dp]} | ${med[$name.py_p]}" \
-    "| ${med[$name.gs]} |"
+    "| $gs_med | $r_raw | $r_py | ${med[$name.gs_table]} |"
 done
 if [[ $have_gs -eq 0 ]]; then
   echo

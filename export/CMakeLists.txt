@@ -1,5 +1,4 @@
 graspscope_add_library(export
   src/render_job.cpp)
 target_link_libraries(graspscope_export
-  PUBLIC graspscope::sessions graspscope::overlays
-  PRIVATE opencv_imgcodecs)
+  PUBLIC graspscope::sessions graspscope::overlays)

@@ -3,6 +3,7 @@ graspscope_add_library(render
   src/primitives.cpp
   src/mesh_header_check.cpp
   src/mesh_io.cpp
+  src/mesh_edges.cpp
   src/mass_properties.cpp
   src/convex_hull.cpp
   src/stable_poses.cpp
@@ -18,7 +19,5 @@ graspscope_add_library(render
   src/occupancy_map.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r PkgConfig::OSMESA
-          ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${OCTOMAP_LIBRARIES})
-target_include_directories(graspscope_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-target_compile_definitions(graspscope_render PRIVATE ${PCL_DEFINITIONS})
+  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r PkgConfig::OSMESA ${OCTOMAP_LIBRARIES})
+target_include_directories(graspscope_render SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -24,7 +24,8 @@ graspscope_add_test_suite(core
   core/atomic_file_test.cpp
   core/json_file_test.cpp
   core/random_stream_test.cpp
-  core/manifest_test.cpp)
+  core/manifest_test.cpp
+  core/progress_test.cpp)
 
 graspscope_add_test_suite(render
   render/primitives_test.cpp
@@ -38,7 +39,9 @@ graspscope_add_test_suite(render
   render/depth_noise_test.cpp
   render/point_cloud_test.cpp
   render/occupancy_map_test.cpp)
-target_link_libraries(tests_render PRIVATE graspscope::render)
+# PCL's readers are the tests' reference for the cloud files.
+target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
+target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp)

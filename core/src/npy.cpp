@@ -1,6 +1,7 @@
 #include "graspscope/core/npy.hpp"
 
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <regex>
 
@@ -62,12 +63,13 @@ NpyArray make_npy(NpyType type, std::vector<std::size_t> shape, const void* data
   return array;
 }
 
-std::string encode_npy(const NpyArray& array) {
-  GS_CHECK(array.bytes.size() == array.element_count() * npy_type_size(array.type),
-           "NPY byte count does not match its shape");
-  std::string header = "{'descr': '" + std::string(npy_descr(array.type)) +
-                       "', 'fortran_order': False, 'shape': " + shape_text(array.shape) + ", }";
-  // Pad with spaces so that magic + version + length + header + '\n' is a multiple of 64.
+namespace {
+
+// Magic, version 1.0, header length and the header dict, padded so the data starts at a multiple
+// of 64 bytes.
+std::string npy_preamble(NpyType type, const std::vector<std::size_t>& shape) {
+  std::string header = "{'descr': '" + std::string(npy_descr(type)) +
+                       "', 'fortran_order': False, 'shape': " + shape_text(shape) + ", }";
   const std::size_t preamble = kMagicSize + 2 + 2;
   std::size_t total = preamble + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');
@@ -79,7 +81,15 @@ std::string encode_npy(const NpyArray& array) {
   out.push_back('\x00');
   out.push_back(static_cast<char>(header.size() & 0xff));
   out.push_back(static_cast<char>(header.size() >> 8));
-  out += header;
+  return out + header;
+}
+
+}  // namespace
+
+std::string encode_npy(const NpyArray& array) {
+  GS_CHECK(array.bytes.size() == array.element_count() * npy_type_size(array.type),
+           "NPY byte count does not match its shape");
+  std::string out = npy_preamble(array.type, array.shape);
   out.append(reinterpret_cast<const char*>(array.bytes.data()), array.bytes.size());
   return out;
 }
@@ -150,6 +160,21 @@ NpyArray decode_npy(std::string_view bytes, const std::string& source) {
 
 void write_npy(const std::filesystem::path& path, const NpyArray& array) {
   write_file_atomically(path, encode_npy(array));
+}
+
+void write_npy(const std::filesystem::path& path, NpyType type,
+               const std::vector<std::size_t>& shape, const void* data) {
+  std::size_t count = 1;
+  for (std::size_t d : shape) count *= d;
+  const std::string preamble = npy_preamble(type, shape);
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(preamble.data(), static_cast<std::streamsize>(preamble.size()));
+    out.write(static_cast<const char*>(data),
+              static_cast<std::streamsize>(count * npy_type_size(type)));
+    out.close();
+    if (!out) throw_file_error(path, "write failed (disk full?)");
+  });
 }
 
 NpyArray read_npy(const std::filesystem::path& path) {

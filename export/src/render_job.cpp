@@ -1,7 +1,6 @@
 #include "graspscope/export/render_job.hpp"
 
 #include <chrono>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -11,6 +10,7 @@
 #include "graspscope/core/progress.hpp"
 #include "graspscope/overlays/colormap.hpp"
 #include "graspscope/overlays/depth_figure.hpp"
+#include "graspscope/overlays/png_file.hpp"
 #include "graspscope/render/occupancy_map.hpp"
 #include "graspscope/render/point_cloud.hpp"
 #include "graspscope/render/renderer.hpp"
@@ -19,37 +19,37 @@ namespace graspscope::exporting {
 namespace fs = std::filesystem;
 
 RenderFormats RenderFormats::parse(const std::string& list) {
-  if (list == "all") return RenderFormats{};
-  RenderFormats f{false, false, false, false, false, false, false, false};
+  if (list == "default") return RenderFormats{};
+  RenderFormats f{};
+  if (list == "all") {
+    f.cloud_ply = true;
+    return f;
+  }
+  f = RenderFormats{false, false, false, false, false, false, false, false, false};
   std::stringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
-    if (name == "npy")
-      f.depth_npy = true;
-    else if (name == "png")
-      f.depth_png = true;
-    else if (name == "color")
-      f.color = true;
-    else if (name == "mask")
-      f.mask = true;
-    else if (name == "camera")
-      f.camera = true;
-    else if (name == "cloud")
-      f.cloud = true;
-    else if (name == "occupancy")
-      f.occupancy = true;
-    else if (name == "scene")
-      f.scene = true;
-    else
-      throw Error("--formats: unknown format '" + name + "' (" + help() + ")");
+    bool* flag = name == "npy"         ? &f.depth_npy
+                 : name == "png"       ? &f.depth_png
+                 : name == "color"     ? &f.color
+                 : name == "mask"      ? &f.mask
+                 : name == "camera"    ? &f.camera
+                 : name == "cloud"     ? &f.cloud
+                 : name == "ply"       ? &f.cloud_ply
+                 : name == "occupancy" ? &f.occupancy
+                 : name == "scene"     ? &f.scene
+                                       : nullptr;
+    if (flag == nullptr) throw Error("--formats: unknown format '" + name + "' (" + help() + ")");
+    *flag = true;
   }
   return f;
 }
 
 const char* RenderFormats::help() {
-  return "all, or a comma-separated list of npy (depth.npy), png (depth.png), color (color.png), "
-         "mask (mask.npy, mask.png), camera (camera.intr, camera.tf), cloud (cloud.pcd), "
-         "occupancy (occupancy.bt), scene (scene.json)";
+  return "default (all but ply), all, or a comma-separated list of npy (depth.npy), png "
+         "(depth.png), color (color.png), mask (mask.npy, mask.png), camera (camera.intr, "
+         "camera.tf), cloud (cloud.pcd), ply (cloud.ply), occupancy (occupancy.bt), scene "
+         "(scene.json)";
 }
 
 nlohmann::json RenderSummary::to_json() const {
@@ -111,17 +111,11 @@ cv::Mat colorize_mask(const cv::Mat& mask) {
   return bgr;
 }
 
-void write_png(const cv::Mat& image, const fs::path& path) {
-  write_atomically(path, [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), image)) throw_file_error(path, "cannot write PNG");
-  });
-}
-
-NpyArray mat_to_npy(const cv::Mat& image, NpyType type) {
+void write_image_npy(const cv::Mat& image, NpyType type, const fs::path& path) {
   GS_CHECK(image.isContinuous(), "image must be continuous");
-  return make_npy(type,
-                  {static_cast<std::size_t>(image.rows), static_cast<std::size_t>(image.cols)},
-                  image.data);
+  write_npy(path, type,
+            {static_cast<std::size_t>(image.rows), static_cast<std::size_t>(image.cols)},
+            image.data);
 }
 
 class ViewWriter {
@@ -132,7 +126,7 @@ class ViewWriter {
   void write(const render::Frame& frame, const render::Scene& scene, const std::string& prefix) {
     const RenderFormats& f = job_.formats;
     if (f.depth_npy) {
-      write_npy(out_ / prefix / "depth.npy", mat_to_npy(frame.depth, NpyType::kFloat32));
+      write_image_npy(frame.depth, NpyType::kFloat32, out_ / prefix / "depth.npy");
       manifest_.add(prefix + "depth.npy", "depth (float32 H x W, metres, 0 = no return)");
     }
     if (f.depth_png) {
@@ -140,14 +134,14 @@ class ViewWriter {
       manifest_.add(prefix + "depth.png", "depth figure (gray_r, colour bar in metres)");
     }
     if (f.color) {
-      write_png(frame.color, out_ / prefix / "color.png");
+      overlays::write_png(frame.color, out_ / prefix / "color.png");
       manifest_.add(prefix + "color.png", "shaded colour image");
     }
     if (f.mask) {
-      write_npy(out_ / prefix / "mask.npy", mat_to_npy(frame.mask, NpyType::kUint16));
+      write_image_npy(frame.mask, NpyType::kUint16, out_ / prefix / "mask.npy");
       manifest_.add(prefix + "mask.npy",
                     "segmentation (uint16 H x W object ids, 0 = table/background)");
-      write_png(colorize_mask(frame.mask), out_ / prefix / "mask.png");
+      overlays::write_png(colorize_mask(frame.mask), out_ / prefix / "mask.png");
       manifest_.add(prefix + "mask.png", "segmentation figure");
     }
     if (f.camera) {
@@ -156,14 +150,20 @@ class ViewWriter {
       render::write_transform(scene.camera_pose, out_ / prefix / "camera.tf");
       manifest_.add(prefix + "camera.tf", "camera pose T_camera_world (autolab_core .tf)");
     }
-    if (f.cloud || f.occupancy) {
+    if (f.cloud || f.cloud_ply || f.occupancy) {
       const auto camera_points = render::deproject_depth(frame.depth, scene.intrinsics);
       const auto world_points = render::transform_points(camera_points, scene.camera_pose);
+      const bool world = job_.cloud_frame == CloudFrame::kWorld;
+      const auto& cloud = world ? world_points : camera_points;
+      const char* kind =
+          world ? "point cloud (world frame, metres)" : "point cloud (camera frame, metres)";
       if (f.cloud) {
-        const bool world = job_.cloud_frame == CloudFrame::kWorld;
-        render::write_pcd(world ? world_points : camera_points, out_ / prefix / "cloud.pcd");
-        manifest_.add(prefix + "cloud.pcd", world ? "point cloud (world frame, metres)"
-                                                  : "point cloud (camera frame, metres)");
+        render::write_pcd(cloud, out_ / prefix / "cloud.pcd");
+        manifest_.add(prefix + "cloud.pcd", kind);
+      }
+      if (f.cloud_ply) {
+        render::write_ply(cloud, out_ / prefix / "cloud.ply");
+        manifest_.add(prefix + "cloud.ply", kind);
       }
       if (f.occupancy) {
         const render::OccupancyMap map(world_points, scene.camera_pose.translation.cast<float>(),
@@ -198,8 +198,8 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   auto renderer = render::make_renderer();
   summary.renderer = renderer->description();
   render::RenderRequest request;
-  request.depth =
-      job.formats.depth_npy || job.formats.depth_png || job.formats.cloud || job.formats.occupancy;
+  request.depth = job.formats.depth_npy || job.formats.depth_png || job.formats.cloud ||
+                  job.formats.cloud_ply || job.formats.occupancy;
   request.color = job.formats.color;
   request.mask = job.formats.mask;
   request.table = job.table;

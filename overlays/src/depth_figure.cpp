@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "graspscope/core/atomic_file.hpp"
+#include "cairo_png.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/colormap.hpp"
 
@@ -113,13 +113,12 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
 
   cairo_destroy(cr);
   cairo_surface_flush(surface);
-  write_atomically(png, [&](const std::filesystem::path& tmp) {
-    const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.string().c_str());
-    if (status != CAIRO_STATUS_SUCCESS) {
-      cairo_surface_destroy(surface);
-      throw_file_error(png, std::string("cannot write PNG: ") + cairo_status_to_string(status));
-    }
-  });
+  try {
+    write_surface_png(surface, png);
+  } catch (...) {
+    cairo_surface_destroy(surface);
+    throw;
+  }
   cairo_surface_destroy(surface);
 }
 

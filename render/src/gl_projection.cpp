@@ -11,8 +11,10 @@ Eigen::Matrix4f projection_from_intrinsics(const CameraIntrinsics& k, double nea
   p(0, 0) = 2 * k.fx / w;
   p(0, 1) = 2 * k.skew / w;
   p(0, 2) = (2 * k.cx + 1) / w - 1;
-  p(1, 1) = -2 * k.fy / h;
-  p(1, 2) = 1 - (2 * k.cy + 1) / h;
+  // GL's window rows run bottom-up; mapping image row v to window row v makes glReadPixels return
+  // the image top row first, so no flip is needed after reading back.
+  p(1, 1) = 2 * k.fy / h;
+  p(1, 2) = (2 * k.cy + 1) / h - 1;
   p(2, 2) = (far + near) / (far - near);
   p(2, 3) = -2 * far * near / (far - near);
   p(3, 2) = 1;

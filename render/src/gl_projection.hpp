@@ -1,5 +1,5 @@
 // The OpenGL projection that reproduces a pinhole camera's K exactly (pixel centres at +0.5,
-// rows flipped on read-back), and clip planes fitted tightly around a scene.
+// image rows in read-back order), and clip planes fitted tightly around a scene.
 #pragma once
 
 #include <Eigen/Geometry>

@@ -173,8 +173,6 @@ void GlSceneDrawer::ensure_framebuffer(int width, int height) {
   attach(&color_target_, GL_RGBA8, GL_COLOR_ATTACHMENT1);
   attach(&id_target_, GL_R16UI, GL_COLOR_ATTACHMENT2);
   attach(&z_buffer_, GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
-  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glDrawBuffers(3, buffers);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("renderer: the off-screen framebuffer is incomplete");
 }
@@ -184,6 +182,11 @@ Frame GlSceneDrawer::draw(const Scene& scene, const RenderRequest& request) {
   ensure_framebuffer(intr.width, intr.height);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, intr.width, intr.height);
+  // Only the images asked for are written: each attachment costs llvmpipe per fragment.
+  const GLenum buffers[] = {request.depth ? GLenum{GL_COLOR_ATTACHMENT0} : GLenum{GL_NONE},
+                            request.color ? GLenum{GL_COLOR_ATTACHMENT1} : GLenum{GL_NONE},
+                            request.mask ? GLenum{GL_COLOR_ATTACHMENT2} : GLenum{GL_NONE}};
+  glDrawBuffers(3, buffers);
 
   const Eigen::Isometry3d world_to_camera = scene.camera_pose.isometry().inverse();
   const bool with_table = scene.table.enabled && request.table;
@@ -220,13 +223,12 @@ Frame GlSceneDrawer::draw(const Scene& scene, const RenderRequest& request) {
   }
   glBindVertexArray(0);
 
-  // OpenGL's rows run bottom-up; images run top-down.
+  // The projection puts image row 0 in window row 0, so read-back order is image order.
   Frame frame;
   auto read = [&](GLenum attachment, GLenum format, GLenum type, int cv_type) {
     cv::Mat image(intr.height, intr.width, cv_type);
     glReadBuffer(attachment);
     glReadPixels(0, 0, intr.width, intr.height, format, type, image.data);
-    cv::flip(image, image, 0);
     return image;
   };
   if (request.depth) frame.depth = read(GL_COLOR_ATTACHMENT0, GL_RED, GL_FLOAT, CV_32FC1);

@@ -1,10 +1,9 @@
 #include "graspscope/render/mass_properties.hpp"
 
 #include <cmath>
-#include <map>
-#include <utility>
 
 #include "graspscope/core/error.hpp"
+#include "mesh_edges.hpp"
 
 namespace graspscope::render {
 namespace {
@@ -41,22 +40,17 @@ void finish(const Moments& m, double density, MassProperties& out) {
 }  // namespace
 
 EdgeReport edge_report(const TriangleMesh& mesh) {
-  // Directed edge counts per undirected edge: a closed, consistently wound mesh uses each edge
-  // once in each direction.
-  std::map<std::pair<int, int>, std::pair<int, int>> uses;
-  for (const auto& t : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      auto& count = uses[std::minmax(a, b)];
-      (a < b ? count.first : count.second) += 1;
-    }
-  }
+  // A closed, consistently wound mesh uses each edge once in each direction.
+  const std::vector<EdgeUse> uses = sorted_edge_uses(mesh.triangles);
   EdgeReport report;
-  for (const auto& [edge, count] : uses) {
-    const int total = count.first + count.second;
+  for (std::size_t begin = 0, end = 0; begin < uses.size(); begin = end) {
+    int forward = 0;
+    for (end = begin; end < uses.size() && uses[end].key == uses[begin].key; ++end)
+      forward += uses[end].forward;
+    const std::size_t total = end - begin;
     if (total == 1) ++report.boundary_edges;
     if (total > 2) ++report.nonmanifold_edges;
-    if (total == 2 && count.first != 1) ++report.misoriented_edges;
+    if (total == 2 && forward != 1) ++report.misoriented_edges;
   }
   return report;
 }

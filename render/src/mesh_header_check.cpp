@@ -16,13 +16,6 @@ namespace {
 
 constexpr std::size_t kMaxHeaderBytes = 1 << 16;
 
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 std::string read_prefix(const fs::path& path, std::size_t bytes) {
   std::ifstream in(path, std::ios::binary);
   std::string prefix(bytes, '\0');
@@ -151,9 +144,16 @@ void check_stl(const fs::path& path, std::uintmax_t file_size) {
 
 }  // namespace
 
+std::string lowercase_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
 void check_mesh_header(const fs::path& path) {
   const std::uintmax_t size = fs::file_size(path);
-  const std::string ext = lower_extension(path);
+  const std::string ext = lowercase_extension(path);
   if (ext == ".ply") check_ply(path, size);
   if (ext == ".off") check_off(path, size);
   if (ext == ".stl") check_stl(path, size);

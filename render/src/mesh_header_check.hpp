@@ -3,8 +3,12 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace graspscope::render {
+
+// ".PLY" -> ".ply": mesh formats are chosen by extension, whatever its case.
+std::string lowercase_extension(const std::filesystem::path& path);
 
 // Throws graspscope::Error naming the file when a PLY, OFF or binary STL header is inconsistent
 // with the file size; does nothing for other formats.

@@ -5,11 +5,11 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
-#include <array>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -20,24 +20,34 @@ namespace graspscope::render {
 namespace fs = std::filesystem;
 namespace {
 
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 // Welds vertices with identical coordinates so that per-face formats (STL) become indexed and
 // closedness can be judged from shared edges; drops triangles that collapse to an edge or point.
 TriangleMesh weld(const std::vector<Eigen::Vector3d>& corners, std::size_t* dropped) {
   TriangleMesh mesh;
-  std::map<std::array<double, 3>, int> index_of;
-  std::vector<int> remap(corners.size());
+  // Sort corner indices by position; runs of equal positions become one vertex, numbered in
+  // order of first appearance so that the result does not depend on the sort.
+  std::vector<int> order(corners.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](int a, int b) {
+    const auto &p = corners[a], &q = corners[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<int> first(corners.size());  // the first corner with the same position
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const bool same = i > 0 && corners[order[i]] == corners[order[i - 1]];
+    first[order[i]] = same ? first[order[i - 1]] : order[i];
+  }
+  std::vector<int> remap(corners.size(), -1);
   for (std::size_t i = 0; i < corners.size(); ++i) {
-    const std::array<double, 3> key{corners[i].x(), corners[i].y(), corners[i].z()};
-    auto [it, inserted] = index_of.emplace(key, static_cast<int>(mesh.vertices.size()));
-    if (inserted) mesh.vertices.push_back(corners[i]);
-    remap[i] = it->second;
+    if (remap[first[i]] < 0) {
+      remap[first[i]] = static_cast<int>(mesh.vertices.size());
+      mesh.vertices.push_back(corners[i]);
+    }
+    remap[i] = remap[first[i]];
   }
   *dropped = 0;
   for (std::size_t i = 0; i + 2 < corners.size(); i += 3) {
@@ -144,7 +154,7 @@ std::string exporter_format(const fs::path& path) {
                                                              {".ply", "plyb"},
                                                              {".dae", "collada"},
                                                              {".glb", "glb2"}};
-  const auto it = formats.find(lower_extension(path));
+  const auto it = formats.find(lowercase_extension(path));
   if (it == formats.end())
     throw_file_error(path, "unsupported mesh output extension (use .obj .stl .ply .off .dae .glb)");
   return it->second;
@@ -153,7 +163,7 @@ std::string exporter_format(const fs::path& path) {
 }  // namespace
 
 void write_mesh(const TriangleMesh& mesh, const fs::path& path) {
-  if (lower_extension(path) == ".off") return write_off(mesh, path);
+  if (lowercase_extension(path) == ".off") return write_off(mesh, path);
   const std::string format = exporter_format(path);
 
   aiScene scene;

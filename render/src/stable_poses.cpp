@@ -9,6 +9,7 @@
 
 #include "convex_hull.hpp"
 #include "graspscope/core/error.hpp"
+#include "mesh_edges.hpp"
 
 namespace graspscope::render {
 namespace {
@@ -61,26 +62,33 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
     normals[i] = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).normalized();
   }
 
-  // Edge -> the two hull triangles that share it.
-  std::map<std::pair<int, int>, std::vector<int>> edge_triangles;
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k)
-      edge_triangles[std::minmax(tris[i][k], tris[i][(k + 1) % 3])].push_back(i);
+  // neighbour[i][k]: the hull triangle across edge k of triangle i (a hull is closed, so every
+  // edge has exactly two triangles).
+  std::vector<Eigen::Vector3i> neighbour(n, Eigen::Vector3i::Constant(-1));
+  const std::vector<EdgeUse> uses = sorted_edge_uses(tris);
+  for (std::size_t u = 0; u + 1 < uses.size(); ++u) {
+    if (uses[u].key != uses[u + 1].key) continue;
+    neighbour[uses[u].triangle][uses[u].corner] = uses[u + 1].triangle;
+    neighbour[uses[u + 1].triangle][uses[u + 1].corner] = uses[u].triangle;
   }
   UnionFind groups(n);
-  for (const auto& [edge, owners] : edge_triangles) {
-    if (owners.size() == 2 && normals[owners[0]].dot(normals[owners[1]]) > kCoplanarCos) {
-      groups.unite(owners[0], owners[1]);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      GS_CHECK(neighbour[i][k] >= 0, "convex hull is not closed");
+      if (normals[i].dot(normals[neighbour[i][k]]) > kCoplanarCos) groups.unite(i, neighbour[i][k]);
     }
   }
-  std::map<int, int> face_of_root;
+  std::vector<int> face_of_root(n, -1);
   std::vector<HullFace> faces;
   std::vector<int> face_of(n);
   for (int i = 0; i < n; ++i) {
-    auto [it, inserted] = face_of_root.emplace(groups.find(i), static_cast<int>(faces.size()));
-    if (inserted) faces.push_back({normals[i], {}, 0.0, -1});
-    faces[it->second].triangles.push_back(i);
-    face_of[i] = it->second;
+    int& face = face_of_root[groups.find(i)];
+    if (face < 0) {
+      face = static_cast<int>(faces.size());
+      faces.push_back({normals[i], {}, 0.0, -1});
+    }
+    faces[face].triangles.push_back(i);
+    face_of[i] = face;
   }
 
   for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -105,8 +113,7 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
         const Eigen::Vector3d& b = points[t[(k + 1) % 3]];
         if ((b - a).cross(p - a).dot(face.normal) < -tolerance) in_triangle = false;
         // Boundary edges of the face are those whose other triangle lies in another face.
-        const auto& owners = edge_triangles[std::minmax(t[k], t[(k + 1) % 3])];
-        const int other = owners[0] == i ? owners[1] : owners[0];
+        const int other = neighbour[i][k];
         if (face_of[other] == static_cast<int>(f)) continue;
         const double distance = point_segment_distance(p, a, b);
         if (distance < nearest) {

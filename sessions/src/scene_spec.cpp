@@ -34,13 +34,13 @@ BuiltScene build_scene(const SceneSpec& spec) {
     for (const auto& w : placed.mass.warnings)
       placed.warnings.push_back(object.mesh.string() + ": " + w);
     placed.stable_poses = render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
-    const double best = placed.stable_poses.front().probability;
+    const render::StablePose most_probable = placed.stable_poses.front();
+    const double best = most_probable.probability;
     std::erase_if(placed.stable_poses,
                   [](const auto& p) { return p.probability < kMinPoseProbability; });
     if (placed.stable_poses.empty()) {
       // Round objects have no face that holds often; rest them on the likeliest one anyway.
-      placed.stable_poses = {
-          render::stable_poses(loaded.mesh, placed.mass.center_of_mass, best).front()};
+      placed.stable_poses = {most_probable};
       placed.warnings.push_back(object.mesh.string() +
                                 ": no stable pose has p >= 0.01 (a round "
                                 "object?); using the most probable one, p = " +

@@ -87,7 +87,9 @@ TEST(RenderCommand, ViewsAreSeededAndReproducible) {
   render::write_mesh(render::make_mug(0.035, 0.09, 0.005, 24), dir / "mug.ply");
   const std::string args =
       "render " + q(dir / "mug.ply") + " --views 3 --noise --seed 4 --formats npy,camera --out ";
-  ASSERT_EQ(run_graspscope(args + q(dir / "a")).exit_code, 0);
+  const auto first = run_graspscope(args + q(dir / "a"));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.err.find("render views"), std::string::npos) << "no progress off a terminal";
   ASSERT_EQ(run_graspscope(args + q(dir / "b")).exit_code, 0);
   const auto other =
       run_graspscope("render " + q(dir / "mug.ply") +

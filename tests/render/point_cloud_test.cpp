@@ -1,8 +1,10 @@
 #include "graspscope/render/point_cloud.hpp"
 
 #include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
 
-#include "graspscope/core/error.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::render {
@@ -29,11 +31,18 @@ TEST(PointCloud, PcdAndPlyFilesRoundTrip) {
   RigidTransform t = look_at({0, 0, 0.7}, {0, 0, 0});
   const auto world = transform_points(points, t);
   EXPECT_NEAR(world[1].z(), 0.05f, 1e-6);  // 0.65 below a camera at 0.7
+  // PCL's own readers are the reference for both formats.
   write_pcd(points, dir / "c.pcd");
-  const auto back = read_pcd(dir / "c.pcd");
-  ASSERT_EQ(back.size(), 3u);
-  EXPECT_EQ(back[0], points[0]);
+  pcl::PointCloud<pcl::PointXYZ> pcd;
+  ASSERT_EQ(pcl::io::loadPCDFile((dir / "c.pcd").string(), pcd), 0);
+  ASSERT_EQ(pcd.size(), 3u);
+  EXPECT_EQ(pcd[0].getVector3fMap(), points[0]);
+  EXPECT_EQ(pcd[2].getVector3fMap(), points[2]);
   write_ply(points, dir / "c.ply");
+  pcl::PointCloud<pcl::PointXYZ> ply;
+  ASSERT_EQ(pcl::io::loadPLYFile((dir / "c.ply").string(), ply), 0);
+  ASSERT_EQ(ply.size(), 3u);
+  EXPECT_EQ(ply[1].getVector3fMap(), points[1]);
   // An independent reader: numpy on the binary PLY body.
   const auto result = testing::run_python(R"(
 import sys, numpy as np
@@ -48,11 +57,12 @@ print("ok")
   EXPECT_EQ(result.out, "ok\n") << result.err;
 }
 
-TEST(PointCloud, BadPcdIsAnError) {
+TEST(PointCloud, EmptyCloudIsAValidFile) {
   testing::ScratchDir dir;
-  testing::write_text(dir / "bad.pcd", "not a pcd");
-  EXPECT_THROW(read_pcd(dir / "bad.pcd"), Error);
-  EXPECT_THROW(read_pcd(dir / "missing.pcd"), Error);
+  write_pcd({}, dir / "empty.pcd");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  EXPECT_EQ(pcl::io::loadPCDFile((dir / "empty.pcd").string(), cloud), 0);
+  EXPECT_EQ(cloud.size(), 0u);
 }
 
 }  // namespace

@@ -36,6 +36,9 @@ std::string encode_npy(const NpyArray& array);
 NpyArray decode_npy(std::string_view bytes, const std::string& source);
 
 void write_npy(const std::filesystem::path& path, const NpyArray& array);
+// Writes contiguous values without copying them first (for images written every frame).
+void write_npy(const std::filesystem::path& path, NpyType type,
+               const std::vector<std::size_t>& shape, const void* data);
 NpyArray read_npy(const std::filesystem::path& path);
 
 }  // namespace graspscope

@@ -19,16 +19,18 @@ namespace graspscope::exporting {
 
 // Which files each view writes.
 struct RenderFormats {
-  bool depth_npy = true;  // depth.npy, float32 H x W metres
-  bool depth_png = true;  // depth.png, colour-mapped with a colour bar
-  bool color = true;      // color.png
-  bool mask = true;       // mask.npy (uint16 ids) and mask.png
-  bool camera = true;     // camera.intr and camera.tf
-  bool cloud = true;      // cloud.pcd
-  bool occupancy = true;  // occupancy.bt
-  bool scene = true;      // scene.json: objects, mass properties, stable poses, camera
+  bool depth_npy = true;   // depth.npy, float32 H x W metres
+  bool depth_png = true;   // depth.png, colour-mapped with a colour bar
+  bool color = true;       // color.png
+  bool mask = true;        // mask.npy (uint16 ids) and mask.png
+  bool camera = true;      // camera.intr and camera.tf
+  bool cloud = true;       // cloud.pcd
+  bool occupancy = true;   // occupancy.bt
+  bool scene = true;       // scene.json: objects, mass properties, stable poses, camera
+  bool cloud_ply = false;  // cloud.ply (the same points as cloud.pcd)
 
-  // "all" or a comma-separated list of npy, png, color, mask, camera, cloud, occupancy, scene.
+  // "default" (all but ply), "all", or a comma-separated list of npy, png, color, mask, camera,
+  // cloud, ply, occupancy, scene.
   static RenderFormats parse(const std::string& list);
   static const char* help();
 };

@@ -1,5 +1,7 @@
 // Depth images as point clouds: deprojection through K into the camera or world frame, and the
-// field's cloud files (.pcd, .ply) written through PCL.
+// field's cloud files: binary PCD as PCL writes it, and binary PLY. (Written here rather than by
+// libpcl_io, which links 29 VTK libraries and adds 0.05 s to every process start; the tests read
+// the files back with PCL.)
 #pragma once
 
 #include <Eigen/Core>
@@ -18,9 +20,8 @@ std::vector<Eigen::Vector3f> deproject_depth(const cv::Mat& depth,
 std::vector<Eigen::Vector3f> transform_points(const std::vector<Eigen::Vector3f>& points,
                                               const RigidTransform& transform);
 
-// Binary PCD (PCL's format) and binary little-endian PLY with float x, y, z; atomically.
+// Binary PCD v0.7 and binary little-endian PLY with float x, y, z; atomically.
 void write_pcd(const std::vector<Eigen::Vector3f>& points, const std::filesystem::path& path);
 void write_ply(const std::vector<Eigen::Vector3f>& points, const std::filesystem::path& path);
-std::vector<Eigen::Vector3f> read_pcd(const std::filesystem::path& path);
 
 }  // namespace graspscope::render

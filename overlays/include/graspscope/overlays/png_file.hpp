@@ -1,0 +1,13 @@
+// PNG files of 8-bit images through cairo (already the figure back end), so that writing a PNG
+// does not pull in OpenCV's image codecs and their ~120 shared libraries at start-up.
+#pragma once
+
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+
+namespace graspscope::overlays {
+
+// image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1); written atomically.
+void write_png(const cv::Mat& image, const std::filesystem::path& path);
+
+}  // namespace graspscope::overlays

@@ -1,0 +1,31 @@
+#include "graspscope/core/progress.hpp"
+
+#include <gtest/gtest.h>
+
+namespace graspscope {
+namespace {
+
+TEST(Progress, DrawsOnlyWhenEnabled) {
+  ::testing::internal::CaptureStderr();
+  {
+    Progress quiet("render views", 3, false);
+    quiet.advance();
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  ::testing::internal::CaptureStderr();
+  {
+    Progress shown("render views", 2, true);
+    shown.advance();
+    shown.advance();
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "\rrender views 0/2\rrender views 1/2\rrender views 2/2\n");
+}
+
+TEST(Progress, QuietWhenStderrIsNotATerminal) {
+  // ctest captures stderr into a pipe or file.
+  EXPECT_FALSE(Progress::stderr_is_terminal());
+}
+
+}  // namespace
+}  // namespace graspscope
