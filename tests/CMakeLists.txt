@@ -7,7 +7,8 @@ target_link_libraries(graspscope_test_support PUBLIC graspscope::core GTest::gte
 target_compile_definitions(graspscope_test_support PUBLIC
   GRASPSCOPE_BINARY="$<TARGET_FILE:graspscope>"
   GRASPSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GRASPSCOPE_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  GRASPSCOPE_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  $<$<BOOL:${GRASPSCOPE_SANITIZE}>:GRASPSCOPE_SANITIZE>)
 
 # One test executable per room; every TEST becomes its own ctest entry.
 function(graspscope_add_test_suite room)

@@ -204,6 +204,15 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   request.mask = job.formats.mask;
   request.table = job.table;
 
+  job.view_ranges.validate("views");
+  if (job.noise) job.noise->validate("noise");
+  // Views look at the first object's centre of mass (plus the sampled offset).
+  const Eigen::Vector2d object_xy =
+      built.objects.empty()
+          ? Eigen::Vector2d::Zero()
+          : Eigen::Vector2d(
+                (built.scene.objects[0].pose * built.objects[0].mass.center_of_mass).head<2>());
+
   ViewWriter writer(job, out, manifest);
   const RandomStream root(job.seed);
   render::Scene scene = built.scene;
@@ -214,9 +223,6 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
     RandomStream random = root.substream(static_cast<std::uint64_t>(i));
     std::string prefix;
     if (job.views > 0) {
-      const Eigen::Vector2d object_xy =
-          scene.objects.empty() ? Eigen::Vector2d::Zero()
-                                : Eigen::Vector2d(scene.objects[0].pose.translation().head<2>());
       scene.camera_pose = render::sample_view(job.view_ranges, object_xy, random).camera_pose;
       prefix = view_folder(i);
     }

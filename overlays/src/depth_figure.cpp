@@ -5,9 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
-#include "cairo_png.hpp"
+#include "cairo_image.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/colormap.hpp"
 
@@ -55,23 +56,17 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
 
   const int width = depth.cols + kPanelWidth, height = std::max(depth.rows, 220);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owner(surface,
+                                                                           cairo_surface_destroy);
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
 
   // The image, pixel for pixel.
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int r = 0; r < depth.rows; ++r) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + r * stride);
-    for (int c = 0; c < depth.cols; ++c) {
-      const float d = depth.at<float>(r, c);
-      const Rgb color = d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
-      row[c] = (std::uint32_t{color.r} << 16) | (std::uint32_t{color.g} << 8) | color.b;
-    }
-  }
-  cairo_surface_mark_dirty(surface);
+  put_pixels(surface, depth.rows, depth.cols, [&](int r, int c) {
+    const float d = depth.at<float>(r, c);
+    return d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
+  });
 
   // Colour bar: near (lo) at the top, far (hi) at the bottom, ticks in metres.
   const double bar_x = depth.cols + 14, bar_w = 18, bar_top = 28, bar_bottom = height - 64;
@@ -112,14 +107,7 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
   cairo_show_text(cr, "no return");
 
   cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  try {
-    write_surface_png(surface, png);
-  } catch (...) {
-    cairo_surface_destroy(surface);
-    throw;
-  }
-  cairo_surface_destroy(surface);
+  write_surface_png(surface, png);
 }
 
 }  // namespace graspscope::overlays

@@ -23,10 +23,16 @@ struct BadCase {
 
 void expect_clean_failure(const std::string& arguments, const fs::path& named,
                           const std::string& expect, const fs::path& out) {
-  // 1.5 GiB of address space is plenty for a good mesh of this size, far too little for a
-  // header's claim of billions of elements.
-  const auto result = testing::run_command("ulimit -v 1500000; " + shell_quote(GRASPSCOPE_BINARY) +
-                                           " " + arguments);
+  // 1.5 GiB is plenty for a good mesh of this size, far too little for a header's claim of
+  // billions of elements. Sanitizer builds reserve terabytes of shadow address space, so there
+  // the limit is on resident memory instead.
+#ifdef GRASPSCOPE_SANITIZE
+  const std::string limit = "ASAN_OPTIONS=detect_leaks=0:hard_rss_limit_mb=1500 ";
+#else
+  const std::string limit = "ulimit -v 1500000; ";
+#endif
+  const auto result =
+      testing::run_command(limit + shell_quote(GRASPSCOPE_BINARY) + " " + arguments);
   EXPECT_EQ(result.exit_code, 2) << arguments << "\n" << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
   EXPECT_NE(result.err.find(named.string()), std::string::npos) << result.err;

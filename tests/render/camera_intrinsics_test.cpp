@@ -64,13 +64,8 @@ TEST(CameraIntrinsics, BadIntrFilesAreErrors) {
   ScratchDir dir;
   auto expect_bad = [&](const std::string& text, const std::string& reason) {
     write_text(dir / "bad.intr", text);
-    try {
-      read_intrinsics(dir / "bad.intr");
-      ADD_FAILURE() << "no error for " << text;
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find((dir / "bad.intr").string()), std::string::npos);
-      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
-    }
+    testing::expect_file_error([&] { read_intrinsics(dir / "bad.intr"); }, dir / "bad.intr",
+                               reason);
   };
   expect_bad("{\"_fx\": 1", "invalid JSON");
   expect_bad("[]", "expected a JSON object");

@@ -75,15 +75,7 @@ TEST(MeshIo, DegenerateTrianglesAreDroppedWithAWarning) {
 
 // Every bad input: graspscope::Error whose message starts with the path and names the reason.
 void expect_bad(const fs::path& path, const std::string& reason) {
-  try {
-    load_mesh(path);
-    ADD_FAILURE() << path << ": no error (expected '" << reason << "')";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind(path.string() + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find(reason), std::string::npos) << what << " (expected '" << reason << "')";
-    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
-  }
+  testing::expect_file_error([&] { load_mesh(path); }, path, reason);
 }
 
 std::string random_bytes(std::size_t n, unsigned seed) {

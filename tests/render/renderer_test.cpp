@@ -24,6 +24,25 @@ SceneObject object(TriangleMesh mesh, const Eigen::Vector3d& position, std::uint
   return o;
 }
 
+// The pixels of one object id: how many, and their centroid (x, y).
+struct Blob {
+  int count = 0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+};
+
+Blob mask_blob(const cv::Mat& mask, std::uint16_t id) {
+  Blob blob;
+  for (int r = 0; r < mask.rows; ++r) {
+    for (int c = 0; c < mask.cols; ++c) {
+      if (mask.at<std::uint16_t>(r, c) != id) continue;
+      blob.centroid += Eigen::Vector2d(c, r);
+      ++blob.count;
+    }
+  }
+  if (blob.count > 0) blob.centroid /= blob.count;
+  return blob;
+}
+
 Scene top_down_scene(double height) {
   Scene scene;
   scene.intrinsics = primesense_intrinsics();
@@ -116,23 +135,12 @@ TEST(Renderer, PointsLandOnThePixelsKPredicts) {
   scene.table.enabled = false;
   const Eigen::Vector3d centre(0.0731, 0.0412, 0.1);
   scene.objects.push_back(object(make_box({0.02, 0.02, 0.001}), centre, 1));
-  const Frame frame = renderer().render(scene);
-  double sum_x = 0, sum_y = 0;
-  int count = 0;
-  for (int r = 0; r < frame.mask.rows; ++r) {
-    for (int c = 0; c < frame.mask.cols; ++c) {
-      if (frame.mask.at<std::uint16_t>(r, c) == 1) {
-        sum_x += c;
-        sum_y += r;
-        ++count;
-      }
-    }
-  }
-  ASSERT_GT(count, 100);
+  const Blob blob = mask_blob(renderer().render(scene).mask, 1);
+  ASSERT_GT(blob.count, 100);
   const Eigen::Vector3d top_centre =
       scene.camera_pose.isometry().inverse() * (centre + Eigen::Vector3d(0, 0, 0.0005));
   const Eigen::Vector2d expected = scene.intrinsics.project(top_centre);
-  EXPECT_LT((Eigen::Vector2d(sum_x / count, sum_y / count) - expected).norm(), 0.5);
+  EXPECT_LT((blob.centroid - expected).norm(), 0.5);
   // And the projection agrees with the analytic pinhole for this camera.
   EXPECT_NEAR(expected.x(), 319.5 + 525 * 0.0731 / 0.5995, 1e-9);
 }
@@ -149,18 +157,12 @@ TEST(Renderer, SkewedAndOffCentreIntrinsics) {
   scene.intrinsics.skew = 20;
   const Eigen::Vector3d centre(-0.03, 0.02, 0.05);
   scene.objects.push_back(object(make_box({0.02, 0.02, 0.001}), centre, 1));
-  const Frame frame = renderer().render(scene);
-  double sum_x = 0, sum_y = 0;
-  int count = 0;
-  for (int r = 0; r < frame.mask.rows; ++r) {
-    for (int c = 0; c < frame.mask.cols; ++c) {
-      if (frame.mask.at<std::uint16_t>(r, c) == 1) sum_x += c, sum_y += r, ++count;
-    }
-  }
-  ASSERT_GT(count, 50);
+  // The image of the square is a parallelogram (skew); its centroid is still the centre's image.
+  const Blob blob = mask_blob(renderer().render(scene).mask, 1);
+  ASSERT_GT(blob.count, 50);
   const Eigen::Vector2d expected = scene.intrinsics.project(
       scene.camera_pose.isometry().inverse() * (centre + Eigen::Vector3d(0, 0, 0.0005)));
-  EXPECT_LT((Eigen::Vector2d(sum_x / count, sum_y / count) - expected).norm(), 0.5);
+  EXPECT_LT((blob.centroid - expected).norm(), 0.5);
 }
 
 TEST(Renderer, WithoutTableBackgroundHasNoReturn) {

@@ -62,13 +62,7 @@ TEST(RigidTransform, BadTfFilesAreErrors) {
   ScratchDir dir;
   auto expect_bad = [&](const std::string& text, const std::string& reason) {
     write_text(dir / "bad.tf", text);
-    try {
-      read_transform(dir / "bad.tf");
-      ADD_FAILURE() << "no error for " << text;
-    } catch (const Error& e) {
-      EXPECT_EQ(std::string(e.what()).rfind((dir / "bad.tf").string() + ": ", 0), 0u) << e.what();
-      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
-    }
+    testing::expect_file_error([&] { read_transform(dir / "bad.tf"); }, dir / "bad.tf", reason);
   };
   expect_bad("", "frame names");
   expect_bad("camera\nworld\n0 0 0.7\n1 0 0\n0 1 0\n", "number 10");

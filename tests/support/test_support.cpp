@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include "graspscope/core/error.hpp"
 
 namespace graspscope::testing {
 namespace fs = std::filesystem;
@@ -72,5 +75,18 @@ CommandResult run_python(const std::string& program, const std::string& argument
 }
 
 fs::path source_dir() { return GRASPSCOPE_SOURCE_DIR; }
+
+void expect_file_error(const std::function<void()>& action, const fs::path& path,
+                       const std::string& reason) {
+  try {
+    action();
+    ADD_FAILURE() << path << ": no error (expected '" << reason << "')";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(path.string() + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find(reason), std::string::npos) << what << " (expected '" << reason << "')";
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+  }
+}
 
 }  // namespace graspscope::testing

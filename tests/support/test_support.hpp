@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace graspscope::testing {
@@ -32,6 +33,10 @@ CommandResult run_command(const std::string& command_line);
 CommandResult run_graspscope(const std::string& arguments);
 // Runs a Python program with Debian's interpreter; arguments follow the program.
 CommandResult run_python(const std::string& program, const std::string& arguments = "");
+
+// action must throw graspscope::Error with a one-line message "PATH: ..." containing reason.
+void expect_file_error(const std::function<void()>& action, const std::filesystem::path& path,
+                       const std::string& reason);
 
 std::string shell_quote(const std::string& text);
 void write_text(const std::filesystem::path& path, const std::string& text);

@@ -1,4 +1,4 @@
-#include "cairo_png.hpp"
+#include "cairo_image.hpp"
 
 #include <string>
 
