@@ -124,8 +124,8 @@ ObjectSpec read_object(const YamlReader& yaml, const YAML::Node& node, const std
                  {"name", "mesh", "scale", "fit_size", "stable_pose", "rotation_deg", "offset"});
   ObjectSpec object;
   if (!node["mesh"]) yaml.fail(node, key + ".mesh", "missing (path to a mesh file)");
-  object.mesh =
-      yaml.file().parent_path() / yaml.scalar<std::string>(node["mesh"], key + ".mesh", "a path");
+  const fs::path mesh = yaml.scalar<std::string>(node["mesh"], key + ".mesh", "a path");
+  object.mesh = (yaml.file().parent_path() / mesh).lexically_normal();
   if (node["name"]) object.name = yaml.scalar<std::string>(node["name"], key + ".name", "a string");
   if (node["scale"]) object.load.scale = yaml.number(node["scale"], key + ".scale");
   if (node["fit_size"]) object.load.fit_size = yaml.number(node["fit_size"], key + ".fit_size");
