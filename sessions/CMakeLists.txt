@@ -1,5 +1,9 @@
 graspscope_add_library(sessions
-  src/scene_spec.cpp)
+  src/scene_spec.cpp
+  src/gripper.cpp
+  src/grasp2d.cpp
+  src/grasp_json.cpp
+  src/antipodal_sampler.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp opencv_imgproc)

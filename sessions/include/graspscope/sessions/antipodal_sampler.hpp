@@ -1,0 +1,73 @@
+// gqcnn's antipodal depth-image grasp sampler: edges where the smoothed, downsampled depth
+// gradient is steep (or depth is missing), 2-D contact normals from the depth gradient, pairs of
+// edge pixels whose normals oppose within the friction cone and that fit in the gripper, then
+// seeded rejection sampling of grasp centres and depths. Every stage's counts are kept, so that
+// "no grasps" says which stage dropped them.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "graspscope/core/random_stream.hpp"
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/grasp2d.hpp"
+
+namespace graspscope::sessions {
+
+// Defaults: gqcnn's Dex-Net 2.0 replication configuration.
+struct AntipodalSamplerOptions {
+  double friction = 0.8;                     // friction coefficient mu of the cone test
+  double depth_gradient_threshold = 0.0025;  // metres per (downsampled) pixel
+  double gaussian_sigma = 1.0;               // pixels, smoothing before the gradient
+  int downsample = 2;                        // edge detection on an image this many times smaller
+  int max_rejection_samples = 4000;          // antipodal pairs drawn (with replacement)
+  int min_distance_from_border = 45;         // pixels between the grasp centre and the image border
+  double min_depth_offset = 0.005;           // metres below the nearest depth at the centre
+  double max_depth_offset = 0.04;
+  double gripper_width = 0.05;      // metres: the opening, and the widest grasp
+  double min_grasp_distance = 2.5;  // pixels + angle_distance_weight * radians between grasps
+  double angle_distance_weight = 5.0;
+  int depth_window = 1;  // half-size in pixels of the window for the centre depth
+  void validate(const std::string& source) const;
+};
+
+struct SamplerDiagnostics {
+  std::size_t edge_pixels = 0;           // steep-gradient or missing-depth pixels kept
+  std::size_t edge_pixels_off_mask = 0;  // dropped because outside the object mask
+  std::size_t pairs = 0;                 // ordered pairs of distinct edge pixels
+  std::size_t pairs_opposed = 0;         // normals opposed within the friction cone's angle
+  std::size_t pairs_within_width = 0;    // ... and closer than the gripper opening in pixels
+  std::size_t pairs_antipodal = 0;     // ... and both normals inside the friction cone of the axis
+  std::size_t draws = 0;               // antipodal pairs drawn
+  std::size_t rejected_width = 0;      // contacts farther apart in 3-D than the opening
+  std::size_t rejected_border = 0;     // centre closer to the image border than allowed
+  std::size_t rejected_depth = 0;      // no depth at the centre
+  std::size_t rejected_too_close = 0;  // too close to a grasp already kept
+  std::size_t accepted = 0;
+  // One line: what each stage kept, and, when nothing was kept, the stage that dropped it all.
+  std::string summary() const;
+  nlohmann::json to_json() const;
+};
+
+struct EdgePoint {
+  Eigen::Vector2d pixel;   // (x, y), full resolution
+  Eigen::Vector2d normal;  // unit, image plane, pointing towards increasing depth (off the object)
+};
+
+struct AntipodalSample {
+  std::vector<Grasp2D> grasps;
+  SamplerDiagnostics diagnostics;
+  std::vector<EdgePoint> edges;  // the sampler's edge points with their normals (thesis Figure 5.1)
+};
+
+// depth: H x W float32 metres (0 = no return); mask: optional H x W uint8/uint16, non-zero =
+// object.
+AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
+                                        int num_grasps, const AntipodalSamplerOptions& options,
+                                        RandomStream& random, const cv::Mat& mask = cv::Mat());
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,18 @@
+// Parallel-jaw gripper geometry, with ABB YuMi-like defaults (the thesis's gripper): used by the
+// samplers (maximum opening), the collision check (jaw boxes) and the figures (glyph sizes).
+#pragma once
+
+#include <string>
+
+namespace graspscope::sessions {
+
+struct Gripper {
+  double max_opening = 0.05;  // metres between the jaws' inner faces, fully open
+  double jaw_width = 0.005;   // metres: each jaw's thickness along the jaw axis
+  double jaw_length = 0.02;   // metres: each jaw's extent across the jaw axis
+  double jaw_depth = 0.03;    // metres: how far the jaws reach below the palm, along the approach
+  // Error naming source and the parameter when a value is not a positive number of metres.
+  void validate(const std::string& source) const;
+};
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,242 @@
+#include "graspscope/sessions/antipodal_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "graspscope/core/error.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+// numpy.gradient: central differences inside, one-sided differences on the border.
+void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
+  d_rows.create(image.size(), CV_32FC1);
+  d_cols.create(image.size(), CV_32FC1);
+  const int rows = image.rows, cols = image.cols;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int r0 = std::max(r - 1, 0), r1 = std::min(r + 1, rows - 1);
+      const int c0 = std::max(c - 1, 0), c1 = std::min(c + 1, cols - 1);
+      d_rows.at<float>(r, c) =
+          r1 > r0 ? (image.at<float>(r1, c) - image.at<float>(r0, c)) / (r1 - r0) : 0.f;
+      d_cols.at<float>(r, c) =
+          c1 > c0 ? (image.at<float>(r, c1) - image.at<float>(r, c0)) / (c1 - c0) : 0.f;
+    }
+  }
+}
+
+bool on_mask(const cv::Mat& mask, int r, int c) {
+  if (mask.empty()) return true;
+  return mask.depth() == CV_16U ? mask.at<std::uint16_t>(r, c) != 0
+                                : mask.at<std::uint8_t>(r, c) != 0;
+}
+
+// The angle between two grasp axes, ignoring direction (a grasp at a and a + pi is the same).
+double axis_angle(const Grasp2D& a, const Grasp2D& b) {
+  return std::acos(std::clamp(std::abs(a.axis().dot(b.axis())), 0.0, 1.0));
+}
+
+}  // namespace
+
+void AntipodalSamplerOptions::validate(const std::string& source) const {
+  auto require = [&](bool ok, const std::string& what) {
+    if (!ok) throw Error(source + ": sampler." + what);
+  };
+  require(std::isfinite(friction) && friction > 0, "friction must be positive");
+  require(std::isfinite(depth_gradient_threshold) && depth_gradient_threshold > 0,
+          "depth_gradient_threshold must be positive metres");
+  require(std::isfinite(gaussian_sigma) && gaussian_sigma >= 0,
+          "gaussian_sigma must be >= 0 pixels");
+  require(downsample >= 1 && downsample <= 16, "downsample must be 1..16");
+  require(max_rejection_samples >= 1, "max_rejection_samples must be >= 1");
+  require(min_distance_from_border >= 0, "min_distance_from_border must be >= 0 pixels");
+  require(std::isfinite(min_depth_offset) && std::isfinite(max_depth_offset) &&
+              min_depth_offset <= max_depth_offset,
+          "depth offsets need min_depth_offset <= max_depth_offset");
+  require(std::isfinite(gripper_width) && gripper_width > 0,
+          "gripper_width must be positive metres");
+  require(min_grasp_distance >= 0 && angle_distance_weight >= 0,
+          "min_grasp_distance and angle_distance_weight must be >= 0");
+  require(depth_window >= 1, "depth_window must be >= 1 pixel");
+}
+
+std::string SamplerDiagnostics::summary() const {
+  std::ostringstream out;
+  out << edge_pixels << " edge pixels";
+  if (edge_pixels_off_mask > 0) out << " (" << edge_pixels_off_mask << " off the mask dropped)";
+  out << ", " << pairs_opposed << " of " << pairs << " pairs with opposed normals, "
+      << pairs_within_width << " within the opening, " << pairs_antipodal << " antipodal; " << draws
+      << " drawn: " << rejected_width << " too wide in 3-D, " << rejected_border
+      << " near the border, " << rejected_depth << " without depth, " << rejected_too_close
+      << " too close to another; " << accepted << " grasps";
+  if (accepted == 0) {
+    const char* why =
+        edge_pixels == 0          ? "no edges: the depth image is flat at this threshold"
+        : pairs_opposed == 0      ? "no pair of edge points faces each other"
+        : pairs_within_width == 0 ? "every opposed pair is wider than the gripper opening"
+        : pairs_antipodal == 0    ? "no pair lies in both friction cones"
+        : rejected_border >= rejected_width && rejected_border >= rejected_depth
+            ? "the grasp centres lie too close to the image border"
+        : rejected_width >= rejected_depth ? "the contacts are wider than the gripper in 3-D"
+                                           : "there is no depth at the grasp centres";
+    out << " (no grasps: " << why << ")";
+  }
+  return out.str();
+}
+
+nlohmann::json SamplerDiagnostics::to_json() const {
+  return {{"edge_pixels", edge_pixels},
+          {"edge_pixels_off_mask", edge_pixels_off_mask},
+          {"pairs", pairs},
+          {"pairs_opposed", pairs_opposed},
+          {"pairs_within_width", pairs_within_width},
+          {"pairs_antipodal", pairs_antipodal},
+          {"draws", draws},
+          {"rejected_width", rejected_width},
+          {"rejected_border", rejected_border},
+          {"rejected_depth", rejected_depth},
+          {"rejected_too_close", rejected_too_close},
+          {"accepted", accepted},
+          {"summary", summary()}};
+}
+
+AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
+                                        int num_grasps, const AntipodalSamplerOptions& o,
+                                        RandomStream& random, const cv::Mat& mask) {
+  o.validate("sampler");
+  GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
+  GS_CHECK(mask.empty() || mask.size() == depth.size(), "mask must match the depth image");
+  AntipodalSample result;
+  SamplerDiagnostics& diag = result.diagnostics;
+
+  // 1. Smooth (scipy.ndimage.gaussian_filter: reflect border, kernel radius 4 sigma) and find
+  //    edges on the downsampled image.
+  cv::Mat smoothed = depth.clone();
+  if (o.gaussian_sigma > 0) {
+    const int radius = static_cast<int>(4.0 * o.gaussian_sigma + 0.5);
+    cv::GaussianBlur(depth, smoothed, cv::Size(2 * radius + 1, 2 * radius + 1), o.gaussian_sigma,
+                     o.gaussian_sigma, cv::BORDER_REFLECT);
+  }
+  cv::Mat small;
+  cv::resize(smoothed, small, cv::Size(depth.cols / o.downsample, depth.rows / o.downsample), 0, 0,
+             cv::INTER_LINEAR);
+  cv::Mat g_rows, g_cols;
+  gradient(small, g_rows, g_cols);
+  cv::Mat full_rows, full_cols;
+  gradient(smoothed, full_rows, full_cols);
+  for (int r = 0; r < small.rows; ++r) {
+    for (int c = 0; c < small.cols; ++c) {
+      const float gr = g_rows.at<float>(r, c), gc = g_cols.at<float>(r, c);
+      const bool edge =
+          std::hypot(gr, gc) > o.depth_gradient_threshold || !(small.at<float>(r, c) > 0);
+      if (!edge) continue;
+      const int fr = r * o.downsample, fc = c * o.downsample;
+      if (!on_mask(mask, fr, fc)) {
+        ++diag.edge_pixels_off_mask;
+        continue;
+      }
+      Eigen::Vector2d normal(full_cols.at<float>(fr, fc), full_rows.at<float>(fr, fc));
+      normal = normal.norm() > 0 ? normal.normalized() : Eigen::Vector2d(0, 1);
+      result.edges.push_back({Eigen::Vector2d(fc, fr), normal});
+    }
+  }
+  diag.edge_pixels = result.edges.size();
+
+  // 2. Candidate contact pairs.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < depth.rows; ++r) {
+    for (int c = 0; c < depth.cols; ++c) {
+      const float d = smoothed.at<float>(r, c);
+      if (d > 0 && on_mask(mask, r, c)) nearest = std::min<double>(nearest, d);
+    }
+  }
+  Grasp2D widest;
+  widest.depth = std::isfinite(nearest) ? nearest : 1.0;
+  widest.width = o.gripper_width;
+  const double max_width_px = widest.width_px(k);
+  const double cone = std::atan(o.friction);
+  const double opposed = -std::cos(cone);
+  std::vector<std::pair<int, int>> antipodal;
+  const int n = static_cast<int>(result.edges.size());
+  diag.pairs = n > 1 ? static_cast<std::size_t>(n) * (n - 1) : 0;
+  for (int i = 0; i < n; ++i) {
+    const EdgePoint& a = result.edges[i];
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const EdgePoint& b = result.edges[j];
+      if (a.normal.dot(b.normal) >= opposed) continue;
+      ++diag.pairs_opposed;
+      const Eigen::Vector2d v = a.pixel - b.pixel;
+      const double distance = v.norm();
+      if (!(distance > 0 && distance < max_width_px)) continue;
+      ++diag.pairs_within_width;
+      const Eigen::Vector2d axis = v / distance;
+      const double beta1 = std::acos(std::clamp(a.normal.dot(axis), -1.0, 1.0));
+      const double beta2 = std::acos(std::clamp(b.normal.dot(-axis), -1.0, 1.0));
+      if (beta1 < cone && beta2 < cone) antipodal.emplace_back(i, j);
+    }
+  }
+  diag.pairs_antipodal = antipodal.size();
+  if (antipodal.empty() || num_grasps <= 0) return result;
+
+  // 3. Rejection sampling of grasps from the antipodal pairs.
+  std::uniform_int_distribution<std::size_t> pick(0, antipodal.size() - 1);
+  const int window = o.depth_window, border = o.min_distance_from_border;
+  for (int draw = 0;
+       draw < o.max_rejection_samples && static_cast<int>(result.grasps.size()) < num_grasps;
+       ++draw) {
+    ++diag.draws;
+    const auto [i, j] = antipodal[pick(random.engine())];
+    const Eigen::Vector2d p1 = result.edges[i].pixel, p2 = result.edges[j].pixel;
+    const Eigen::Vector3d x1 =
+        k.deproject(p1, depth.at<float>(static_cast<int>(p1.y()), static_cast<int>(p1.x())));
+    const Eigen::Vector3d x2 =
+        k.deproject(p2, depth.at<float>(static_cast<int>(p2.y()), static_cast<int>(p2.x())));
+    if ((x2 - x1).norm() > o.gripper_width) {
+      ++diag.rejected_width;
+      continue;
+    }
+    Grasp2D g;
+    g.center = (p1 + p2) / 2;
+    const Eigen::Vector2d d = p2 - p1;
+    g.angle = std::atan2(d.y(), d.x());
+    g.width = o.gripper_width;
+    g.contacts = std::array<Eigen::Vector2d, 2>{p1, p2};
+    if (g.center.x() < border || g.center.x() >= depth.cols - border || g.center.y() < border ||
+        g.center.y() >= depth.rows - border) {
+      ++diag.rejected_border;
+      continue;
+    }
+    // The nearest (smoothed, masked) depth in a small window at the centre.
+    const int cr = static_cast<int>(g.center.y()), cc = static_cast<int>(g.center.x());
+    double centre_depth = std::numeric_limits<double>::infinity();
+    for (int r = std::max(cr - window, 0); r < std::min(cr + window, depth.rows); ++r) {
+      for (int c = std::max(cc - window, 0); c < std::min(cc + window, depth.cols); ++c) {
+        const float value = on_mask(mask, r, c) ? smoothed.at<float>(r, c) : 0.f;
+        centre_depth = std::min<double>(centre_depth, value);
+      }
+    }
+    if (!(centre_depth > 0) || !std::isfinite(centre_depth)) {
+      ++diag.rejected_depth;
+      continue;
+    }
+    g.depth = centre_depth + random.uniform(o.min_depth_offset, o.max_depth_offset);
+    const bool too_close =
+        std::any_of(result.grasps.begin(), result.grasps.end(), [&](const Grasp2D& kept) {
+          return (kept.center - g.center).norm() + o.angle_distance_weight * axis_angle(kept, g) <=
+                 o.min_grasp_distance;
+        });
+    if (too_close) {
+      ++diag.rejected_too_close;
+      continue;
+    }
+    result.grasps.push_back(g);
+  }
+  diag.accepted = result.grasps.size();
+  return result;
+}
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,131 @@
+#include "graspscope/sessions/antipodal_sampler.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "graspscope/render/renderer.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+// A box of the given size on the table, rotated by yaw, seen straight down from 0.7 m.
+render::Frame render_box(const Eigen::Vector3d& size, double yaw) {
+  static std::unique_ptr<render::Renderer> renderer = render::make_renderer();
+  render::Scene scene;
+  scene.intrinsics = render::primesense_intrinsics();
+  scene.camera_pose = render::top_down_camera(0.7);
+  render::SceneObject box;
+  box.mesh = std::make_shared<const render::TriangleMesh>(render::make_box(size));
+  box.pose.translate(Eigen::Vector3d(0.01, -0.02, size.z() / 2));
+  box.pose.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  scene.objects.push_back(box);
+  return renderer->render(scene);
+}
+
+TEST(AntipodalSampler, GraspsOnABoxSpanItsNarrowSide) {
+  const double yaw = 0.4;
+  const Eigen::Vector3d size(0.03, 0.08, 0.04);  // only the 0.03 m side fits the 0.05 m opening
+  const render::Frame frame = render_box(size, yaw);
+  const auto k = render::primesense_intrinsics();
+  RandomStream random(1);
+  const AntipodalSample s = sample_antipodal_grasps(frame.depth, k, 50, {}, random);
+  ASSERT_GE(s.grasps.size(), 20u) << s.diagnostics.summary();
+  EXPECT_EQ(s.diagnostics.accepted, s.grasps.size());
+  // The box's x axis (its 0.03 m side) in the image: world x -> image x, world y -> image -y.
+  const Eigen::Vector2d narrow(std::cos(yaw), -std::sin(yaw));
+  const double top_depth = 0.7 - size.z();
+  // Antipodal with mu = 0.8: the axis lies within atan(0.8) = 38.7 degrees of the side normals
+  // (a little more for normals taken from pixelised edges).
+  const double cone = std::atan(0.8);
+  for (const Grasp2D& g : s.grasps) {
+    EXPECT_GT(std::abs(g.axis().dot(narrow)), std::cos(cone + 0.05)) << "axis across the narrow side";
+    EXPECT_GE(g.depth, top_depth + 0.005 - 1e-3);
+    EXPECT_LE(g.depth, top_depth + 0.04 + 1e-3);
+    EXPECT_EQ(g.width, 0.05);
+    ASSERT_TRUE(g.contacts.has_value());
+    // The contacts lie on the two long sides: the box width apart along the side normal, give or
+    // take the edge band (the steep gradient spans up to 2 downsampled = 4 image pixels on either
+    // side of the outline, 1.26 mm each at this depth).
+    const Eigen::Vector2d span = (*g.contacts)[1] - (*g.contacts)[0];
+    EXPECT_NEAR(std::abs(span.dot(narrow)) * top_depth / 525, 0.03, 8 * top_depth / 525);
+    EXPECT_GE(g.center.x(), 45);
+    EXPECT_LT(g.center.x(), 640 - 45);
+  }
+}
+
+TEST(AntipodalSampler, SameSeedSameGrasps) {
+  const render::Frame frame = render_box({0.03, 0.05, 0.04}, 0.0);
+  const auto k = render::primesense_intrinsics();
+  RandomStream a(3), b(3), c(4);
+  const auto sa = sample_antipodal_grasps(frame.depth, k, 30, {}, a);
+  const auto sb = sample_antipodal_grasps(frame.depth, k, 30, {}, b);
+  const auto sc = sample_antipodal_grasps(frame.depth, k, 30, {}, c);
+  ASSERT_EQ(sa.grasps.size(), sb.grasps.size());
+  for (std::size_t i = 0; i < sa.grasps.size(); ++i) {
+    EXPECT_EQ(sa.grasps[i].center, sb.grasps[i].center);
+    EXPECT_EQ(sa.grasps[i].depth, sb.grasps[i].depth);
+  }
+  EXPECT_NE(sa.grasps[0].depth, sc.grasps[0].depth);
+}
+
+TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
+  const auto k = render::primesense_intrinsics();
+  RandomStream random(1);
+  // A box wider than the gripper on every side.
+  const auto wide =
+      sample_antipodal_grasps(render_box({0.08, 0.09, 0.04}, 0.0).depth, k, 10, {}, random);
+  EXPECT_TRUE(wide.grasps.empty());
+  EXPECT_GT(wide.diagnostics.pairs_opposed, 0u);
+  EXPECT_EQ(wide.diagnostics.pairs_within_width, 0u);
+  EXPECT_NE(wide.diagnostics.summary().find("wider than the gripper opening"), std::string::npos)
+      << wide.diagnostics.summary();
+  // A flat table: no edges at all.
+  cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(0.7));
+  const auto none = sample_antipodal_grasps(flat, k, 10, {}, random);
+  EXPECT_EQ(none.diagnostics.edge_pixels, 0u);
+  EXPECT_NE(none.diagnostics.summary().find("no edges"), std::string::npos);
+  // The whole box outside the mask: its edges are dropped, not silently ignored.
+  const render::Frame frame = render_box({0.03, 0.05, 0.04}, 0.0);
+  const cv::Mat empty_mask = cv::Mat::zeros(480, 640, CV_8UC1);
+  const auto masked = sample_antipodal_grasps(frame.depth, k, 10, {}, random, empty_mask);
+  EXPECT_EQ(masked.diagnostics.edge_pixels, 0u);
+  EXPECT_GT(masked.diagnostics.edge_pixels_off_mask, 0u);
+  // Stage counts never grow down the pipeline.
+  const auto s = sample_antipodal_grasps(frame.depth, k, 10, {}, random, frame.mask);
+  const auto& d = s.diagnostics;
+  EXPECT_GE(d.pairs, d.pairs_opposed);
+  EXPECT_GE(d.pairs_opposed, d.pairs_within_width);
+  EXPECT_GE(d.pairs_within_width, d.pairs_antipodal);
+  EXPECT_EQ(d.draws, d.rejected_width + d.rejected_border + d.rejected_depth +
+                         d.rejected_too_close + d.accepted);
+  EXPECT_EQ(d.accepted, 10u);
+}
+
+TEST(AntipodalSampler, BorderDistanceIsEnforced) {
+  const auto k = render::primesense_intrinsics();
+  AntipodalSamplerOptions o;
+  o.min_distance_from_border = 300;  // nothing in a 640 x 480 image is that far from a border
+  RandomStream random(1);
+  const auto s =
+      sample_antipodal_grasps(render_box({0.03, 0.05, 0.04}, 0.0).depth, k, 10, o, random);
+  EXPECT_TRUE(s.grasps.empty());
+  EXPECT_GT(s.diagnostics.rejected_border, 0u);
+  EXPECT_EQ(s.diagnostics.rejected_border + s.diagnostics.rejected_width, s.diagnostics.draws);
+  EXPECT_NE(s.diagnostics.summary().find("border"), std::string::npos);
+}
+
+TEST(AntipodalSampler, BadOptionsAreErrors) {
+  AntipodalSamplerOptions o;
+  o.friction = -1;
+  EXPECT_THROW(o.validate("session.yaml"), Error);
+  o = {};
+  o.min_depth_offset = 0.05;
+  EXPECT_THROW(o.validate("session.yaml"), Error);
+}
+
+}  // namespace
+}  // namespace graspscope::sessions
