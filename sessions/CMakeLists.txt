@@ -3,7 +3,9 @@ graspscope_add_library(sessions
   src/gripper.cpp
   src/grasp2d.cpp
   src/grasp_json.cpp
-  src/antipodal_sampler.cpp)
+  src/depth_window.cpp
+  src/antipodal_sampler.cpp
+  src/uniform_sampler.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
   PRIVATE yaml-cpp opencv_imgproc)

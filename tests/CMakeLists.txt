@@ -47,7 +47,8 @@ target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp
   sessions/grasp2d_test.cpp
-  sessions/antipodal_sampler_test.cpp)
+  sessions/antipodal_sampler_test.cpp
+  sessions/uniform_sampler_test.cpp)
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
 
 graspscope_add_test_suite(app

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
 namespace {
@@ -26,12 +27,6 @@ void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
           c1 > c0 ? (image.at<float>(r, c1) - image.at<float>(r, c0)) / (c1 - c0) : 0.f;
     }
   }
-}
-
-bool on_mask(const cv::Mat& mask, int r, int c) {
-  if (mask.empty()) return true;
-  return mask.depth() == CV_16U ? mask.at<std::uint16_t>(r, c) != 0
-                                : mask.at<std::uint8_t>(r, c) != 0;
 }
 
 // The angle between two grasp axes, ignoring direction (a grasp at a and a + pi is the same).
@@ -184,7 +179,7 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
 
   // 3. Rejection sampling of grasps from the antipodal pairs.
   std::uniform_int_distribution<std::size_t> pick(0, antipodal.size() - 1);
-  const int window = o.depth_window, border = o.min_distance_from_border;
+  const int border = o.min_distance_from_border;
   for (int draw = 0;
        draw < o.max_rejection_samples && static_cast<int>(result.grasps.size()) < num_grasps;
        ++draw) {
@@ -210,16 +205,9 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
       ++diag.rejected_border;
       continue;
     }
-    // The nearest (smoothed, masked) depth in a small window at the centre.
-    const int cr = static_cast<int>(g.center.y()), cc = static_cast<int>(g.center.x());
-    double centre_depth = std::numeric_limits<double>::infinity();
-    for (int r = std::max(cr - window, 0); r < std::min(cr + window, depth.rows); ++r) {
-      for (int c = std::max(cc - window, 0); c < std::min(cc + window, depth.cols); ++c) {
-        const float value = on_mask(mask, r, c) ? smoothed.at<float>(r, c) : 0.f;
-        centre_depth = std::min<double>(centre_depth, value);
-      }
-    }
-    if (!(centre_depth > 0) || !std::isfinite(centre_depth)) {
+    // The nearest (smoothed) depth on the mask in a small window at the centre.
+    const double centre_depth = nearest_depth(smoothed, g.center, o.depth_window, mask);
+    if (!(centre_depth > 0)) {
       ++diag.rejected_depth;
       continue;
     }

@@ -42,7 +42,8 @@ TEST(AntipodalSampler, GraspsOnABoxSpanItsNarrowSide) {
   // (a little more for normals taken from pixelised edges).
   const double cone = std::atan(0.8);
   for (const Grasp2D& g : s.grasps) {
-    EXPECT_GT(std::abs(g.axis().dot(narrow)), std::cos(cone + 0.05)) << "axis across the narrow side";
+    EXPECT_GT(std::abs(g.axis().dot(narrow)), std::cos(cone + 0.05))
+        << "axis across the narrow side";
     EXPECT_GE(g.depth, top_depth + 0.005 - 1e-3);
     EXPECT_LE(g.depth, top_depth + 0.04 + 1e-3);
     EXPECT_EQ(g.width, 0.05);

@@ -1,0 +1,37 @@
+// Grasps spread evenly over the image, on and off the object: a grid of centres times a fan of
+// angles, or random centres and angles. Grasp-function heatmaps need the off-object grasps too
+// (the thesis's hindsight, 5.1.1 and 6), which the antipodal sampler never proposes.
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "graspscope/core/random_stream.hpp"
+#include "graspscope/sessions/grasp2d.hpp"
+
+namespace graspscope::sessions {
+
+struct UniformSamplerOptions {
+  bool grid = true;                   // true: a grid of centres; false: `count` random centres
+  int step = 8;                       // pixels between grid centres
+  int angles = 8;                     // grid: angles k * pi / angles, k = 0 .. angles - 1
+  int count = 1000;                   // random: number of grasps (angle uniform in [0, pi))
+  int min_distance_from_border = 45;  // pixels
+  double depth_offset = 0.02;         // metres below the nearest depth at the centre
+  double gripper_width = 0.05;
+  int depth_window = 1;  // half-size in pixels of the window for the centre depth
+  void validate(const std::string& source) const;
+};
+
+struct UniformSample {
+  std::vector<Grasp2D> grasps;
+  std::vector<bool> on_object;     // per grasp: the centre lies on the mask (all true without one)
+  std::size_t rejected_depth = 0;  // centres without depth
+};
+
+// depth: H x W float32 metres; mask: optional H x W uint8/uint16, non-zero = object.
+UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& options,
+                                    RandomStream& random, const cv::Mat& mask = cv::Mat());
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,64 @@
+#include "graspscope/sessions/uniform_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/sessions/depth_window.hpp"
+
+namespace graspscope::sessions {
+
+void UniformSamplerOptions::validate(const std::string& source) const {
+  auto require = [&](bool ok, const std::string& what) {
+    if (!ok) throw Error(source + ": uniform_sampler." + what);
+  };
+  require(step >= 1, "step must be >= 1 pixel");
+  require(angles >= 1, "angles must be >= 1");
+  require(count >= 0, "count must be >= 0");
+  require(min_distance_from_border >= 0, "min_distance_from_border must be >= 0 pixels");
+  require(std::isfinite(depth_offset), "depth_offset must be a finite number of metres");
+  require(std::isfinite(gripper_width) && gripper_width > 0,
+          "gripper_width must be positive metres");
+  require(depth_window >= 0, "depth_window must be >= 0 pixels");
+}
+
+UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& o,
+                                    RandomStream& random, const cv::Mat& mask) {
+  o.validate("uniform sampler");
+  GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
+  UniformSample result;
+  const int b = o.min_distance_from_border;
+  auto add = [&](const Eigen::Vector2d& centre, double angle) {
+    const double surface = nearest_depth(depth, centre, o.depth_window);
+    if (!(surface > 0)) {
+      ++result.rejected_depth;
+      return;
+    }
+    Grasp2D g;
+    g.center = centre;
+    g.angle = angle;
+    g.depth = surface + o.depth_offset;
+    g.width = o.gripper_width;
+    result.grasps.push_back(g);
+    result.on_object.push_back(on_mask(mask, static_cast<int>(std::lround(centre.y())),
+                                       static_cast<int>(std::lround(centre.x()))));
+  };
+  if (o.grid) {
+    for (int y = b; y < depth.rows - b; y += o.step) {
+      for (int x = b; x < depth.cols - b; x += o.step) {
+        for (int a = 0; a < o.angles; ++a) add({x, y}, std::numbers::pi * a / o.angles);
+      }
+    }
+    return result;
+  }
+  if (depth.cols - 2 * b <= 0 || depth.rows - 2 * b <= 0) return result;
+  for (int i = 0; i < o.count; ++i) {
+    const Eigen::Vector2d centre(random.uniform(b, depth.cols - b),
+                                 random.uniform(b, depth.rows - b));
+    add(centre, random.uniform(0.0, std::numbers::pi));
+  }
+  return result;
+}
+
+}  // namespace graspscope::sessions
