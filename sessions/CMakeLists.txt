@@ -5,7 +5,8 @@ graspscope_add_library(sessions
   src/grasp_json.cpp
   src/depth_window.cpp
   src/antipodal_sampler.cpp
-  src/uniform_sampler.cpp)
+  src/uniform_sampler.cpp
+  src/grasp_crop.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
   PRIVATE yaml-cpp opencv_imgproc)

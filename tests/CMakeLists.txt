@@ -48,7 +48,8 @@ graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp
   sessions/grasp2d_test.cpp
   sessions/antipodal_sampler_test.cpp
-  sessions/uniform_sampler_test.cpp)
+  sessions/uniform_sampler_test.cpp
+  sessions/grasp_crop_test.cpp)
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
 
 graspscope_add_test_suite(app
