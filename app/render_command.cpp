@@ -52,9 +52,16 @@ int run(const RenderOptions& o, const CLI::App& command) {
   if (o.cx) k.cx = *o.cx;
   if (o.cy) k.cy = *o.cy;
   k.validate("camera intrinsics");
-  if (!(o.camera_height > 0)) throw Error("--camera-height must be positive metres");
   spec.camera.height = o.camera_height;
-  if (!o.camera_pose_file.empty()) spec.camera.pose = render::read_transform(o.camera_pose_file);
+  if (!o.camera_pose_file.empty()) {
+    spec.camera.pose = render::read_transform(o.camera_pose_file);
+    if (spec.camera.pose->from_frame != k.frame || spec.camera.pose->to_frame != "world") {
+      throw_file_error(o.camera_pose_file, "the pose goes from '" + spec.camera.pose->from_frame +
+                                               "' to '" + spec.camera.pose->to_frame +
+                                               "'; expected from the camera frame '" + k.frame +
+                                               "' to 'world' (T_camera_world)");
+    }
+  }
 
   exporting::RenderJob job;
   job.formats = exporting::RenderFormats::parse(o.formats);
@@ -72,7 +79,9 @@ int run(const RenderOptions& o, const CLI::App& command) {
   nlohmann::json options;
   for (const CLI::Option* option : command.get_options()) {
     // The output folder is not recorded: the same run gives the same manifest wherever it goes.
-    if (option->count() > 0 && option->get_name() != "--help" && option->get_name() != "--out")
+    // Nor is --json, which changes only what goes to stdout.
+    if (option->count() > 0 && option->get_name() != "--help" && option->get_name() != "--out" &&
+        option->get_name() != "--json")
       options[option->get_name()] = option->as<std::string>();
   }
   Manifest manifest("render", options, o.seed);
@@ -119,14 +128,16 @@ void add_render_command(CLI::App& app, Action& action) {
          "Index of the stable pose, 0 = the most probable (poses with p >= 0.01, by probability)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--camera-height", options->camera_height,
-                  "Height of the top-down camera above the table, metres")
-      ->capture_default_str();
+  auto* height = cmd->add_option("--camera-height", options->camera_height,
+                                 "Height of the top-down camera above the table, metres")
+                     ->capture_default_str()
+                     ->check(CLI::PositiveNumber);
   cmd->add_option(
       "--intrinsics", options->intrinsics_file,
       "Camera intrinsics, autolab_core .intr JSON (the flags below override its values)");
-  cmd->add_option("--camera-pose", options->camera_pose_file,
-                  "Camera pose T_camera_world, autolab_core .tf (replaces the top-down camera)");
+  auto* pose = cmd->add_option(
+      "--camera-pose", options->camera_pose_file,
+      "Camera pose T_camera_world, autolab_core .tf (replaces the top-down camera)");
   cmd->add_option("--width", options->width, "Image width, pixels [640]");
   cmd->add_option("--height", options->height, "Image height, pixels [480]");
   cmd->add_option("--fx", options->fx, "Focal length x, pixels [525]");
@@ -138,17 +149,23 @@ void add_render_command(CLI::App& app, Action& action) {
       "Add Dex-Net 2.0 depth noise: Gamma(1000, 0.001) per image times depth, plus with "
       "probability 0.5 Gaussian-process noise (sigma 0.005 m on an H/4 x W/4 grid, bicubic)");
   cmd->add_option("--seed", options->seed, "Seed of every random choice (views, noise)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-table", options->no_table,
                 "Render the object alone, without the table plane");
   cmd->add_option(
          "--views", options->views,
          "Render N randomised viewsphere views (radius 0.65-0.75 m, elevation 0.1-5 deg, any "
-         "azimuth and roll, looked-at point within 0.1 m) into --out/views/NNNNN/")
-      ->check(CLI::Range(0, 1000000));
+         "azimuth and roll, looked-at point within 0.1 m) into --out/views/NNNNN/; 0 = the "
+         "one top-down (or --camera-pose) view")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000))
+      ->excludes(height)
+      ->excludes(pose);
   cmd->add_option("--formats", options->formats, exporting::RenderFormats::help())
       ->capture_default_str();
-  cmd->add_option("--cloud-frame", options->cloud_frame, "Frame of cloud.pcd: world or camera")
+  cmd->add_option("--cloud-frame", options->cloud_frame,
+                  "Frame of cloud.pcd and cloud.ply: world or camera")
       ->capture_default_str()
       ->check(CLI::IsMember({"world", "camera"}));
   cmd->add_option("--octree-resolution", options->octree_resolution,

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <regex>
+#include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
@@ -126,7 +127,9 @@ NpyArray decode_npy(std::string_view bytes, const std::string& source) {
   const std::string descr = m[1];
   bool known = false;
   for (const auto& t : kTypes) {
-    if (descr == t.descr || (t.size == 1 && descr.substr(1) == std::string(t.descr).substr(1))) {
+    // One-byte types have no byte order: '|u1', '<u1' and '>u1' are the same.
+    if (descr == t.descr ||
+        (t.size == 1 && descr.size() == 3 && descr.substr(1) == std::string(t.descr).substr(1))) {
       array.type = t.type;
       known = true;
     }
@@ -135,12 +138,18 @@ NpyArray decode_npy(std::string_view bytes, const std::string& source) {
   if (!std::regex_search(header, m, order_re)) fail("NPY header has no 'fortran_order'");
   if (m[1] == "True") fail("Fortran-ordered NPY arrays are not supported (save with C order)");
   if (!std::regex_search(header, m, shape_re)) fail("NPY header has no 'shape'");
-  const std::string dims = m[1];
-  static const std::regex dim_re(R"(\s*(\d+)\s*(,|$))");
+  // The shape is a tuple of non-negative integers: "()", "(5,)", "(480, 640)".
+  std::stringstream dims{std::string(m[1])};
   std::size_t count = 1;
-  for (auto it = std::sregex_iterator(dims.begin(), dims.end(), dim_re);
-       it != std::sregex_iterator(); ++it) {
-    const std::string digits = (*it)[1];
+  for (std::string item; std::getline(dims, item, ',');) {
+    const auto first = item.find_first_not_of(' '), last = item.find_last_not_of(' ');
+    if (first == std::string::npos) {
+      if (dims.eof()) break;  // the trailing comma of "(5,)"
+      fail("NPY shape has an empty dimension");
+    }
+    const std::string digits = item.substr(first, last - first + 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos)
+      fail("NPY shape dimension '" + digits + "' is not a non-negative integer");
     if (digits.size() > 15) fail("NPY shape dimension too large: " + digits);
     const std::size_t d = std::stoull(digits);
     array.shape.push_back(d);
@@ -164,8 +173,7 @@ void write_npy(const std::filesystem::path& path, const NpyArray& array) {
 
 void write_npy(const std::filesystem::path& path, NpyType type,
                const std::vector<std::size_t>& shape, const void* data) {
-  std::size_t count = 1;
-  for (std::size_t d : shape) count *= d;
+  const std::size_t count = NpyArray{type, shape, {}}.element_count();
   const std::string preamble = npy_preamble(type, shape);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

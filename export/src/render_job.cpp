@@ -1,6 +1,8 @@
 #include "graspscope/export/render_job.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -25,7 +27,7 @@ RenderFormats RenderFormats::parse(const std::string& list) {
     f.cloud_ply = true;
     return f;
   }
-  f = RenderFormats{false, false, false, false, false, false, false, false, false};
+  f = RenderFormats::none();
   std::stringstream in(list);
   std::string name;
   while (std::getline(in, name, ',')) {
@@ -42,6 +44,14 @@ RenderFormats RenderFormats::parse(const std::string& list) {
     if (flag == nullptr) throw Error("--formats: unknown format '" + name + "' (" + help() + ")");
     *flag = true;
   }
+  return f;
+}
+
+RenderFormats RenderFormats::none() {
+  RenderFormats f;
+  for (bool* flag : {&f.depth_npy, &f.depth_png, &f.color, &f.mask, &f.camera, &f.cloud,
+                     &f.occupancy, &f.scene, &f.cloud_ply})
+    *flag = false;
   return f;
 }
 
@@ -75,9 +85,14 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
       poses.push_back(
           {{"probability", p.probability}, {"face_normal", vector_json(p.face_normal)}});
     }
-    nlohmann::json inertia = nlohmann::json::array();
-    for (int r = 0; r < 3; ++r)
-      inertia.push_back({o.mass.inertia(r, 0), o.mass.inertia(r, 1), o.mass.inertia(r, 2)});
+    // A solid's mass and inertia need a closed mesh; an open one has only a surface centroid.
+    nlohmann::json inertia = nullptr, mass = nullptr;
+    if (!o.mass.from_surface) {
+      mass = o.mass.mass;
+      inertia = nlohmann::json::array();
+      for (int r = 0; r < 3; ++r)
+        inertia.push_back({o.mass.inertia(r, 0), o.mass.inertia(r, 1), o.mass.inertia(r, 2)});
+    }
     objects.push_back(
         {{"name", o.name},
          {"id", built.scene.objects[i].id},
@@ -85,9 +100,10 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
          {"vertices", o.vertex_count},
          {"triangles", o.triangle_count},
          {"closed", o.mass.closed},
+         {"from_surface", o.mass.from_surface},
          {"volume_m3", o.mass.volume},
-         {"mass_kg", o.mass.mass},
-         {"density_kg_m3", 1000.0},
+         {"mass_kg", mass},
+         {"density_kg_m3", sessions::kObjectDensity},
          {"center_of_mass_m", vector_json(o.mass.center_of_mass)},
          {"inertia_kg_m2", inertia},
          {"bounding_box_m",
@@ -97,7 +113,10 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
          {"pose_object_to_world", matrix_json(built.scene.objects[i].pose.matrix())},
          {"warnings", o.warnings}});
   }
-  return {{"objects", objects}, {"table", built.scene.table.enabled}};
+  const nlohmann::json camera = {
+      {"intrinsics", render::intrinsics_json(built.scene.intrinsics)},
+      {"pose_camera_to_world", matrix_json(built.scene.camera_pose.isometry().matrix())}};
+  return {{"objects", objects}, {"table", built.scene.table.enabled}, {"camera", camera}};
 }
 
 cv::Mat colorize_mask(const cv::Mat& mask) {
@@ -180,6 +199,24 @@ class ViewWriter {
   Manifest& manifest_;
 };
 
+// How far from the world origin anything in the output can lie: the table, the objects and the
+// camera (its own pose, or the farthest a viewsphere view about an object can be).
+double scene_reach(const sessions::BuiltScene& built, const RenderJob& job) {
+  double objects = 0.0;
+  for (const auto& object : built.scene.objects) {
+    const auto box = render::bounding_box(render::transformed(*object.mesh, object.pose));
+    objects = std::max({objects, box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff()});
+  }
+  const auto& v = job.view_ranges;
+  const double camera = job.views > 0
+                            ? objects + v.max_radius +
+                                  std::hypot(std::max(std::abs(v.min_x), std::abs(v.max_x)),
+                                             std::max(std::abs(v.min_y), std::abs(v.max_y)))
+                            : built.scene.camera_pose.translation.cwiseAbs().maxCoeff();
+  const double table = built.scene.table.enabled && job.table ? built.scene.table.half_size : 0.0;
+  return std::max({objects, camera, table});
+}
+
 std::string view_folder(int index) {
   char name[32];
   std::snprintf(name, sizeof name, "views/%05d/", index);
@@ -191,6 +228,17 @@ std::string view_folder(int index) {
 RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob& job,
                              const fs::path& out, Manifest& manifest) {
   const auto start = std::chrono::steady_clock::now();
+  job.view_ranges.validate("views");
+  if (job.noise) job.noise->validate("noise");
+  if (job.formats.occupancy) {
+    // OctoMap's 16-bit keys reach 32767 leaves from the origin; check before writing anything.
+    const double reach = scene_reach(built, job);
+    if (!(job.octree_resolution > 0) || reach >= 32767.0 * job.octree_resolution)
+      throw Error("--octree-resolution " + std::to_string(job.octree_resolution) +
+                  " m is too fine for a scene reaching " + std::to_string(reach) +
+                  " m from the origin (OctoMap spans 32767 leaves each way; use at least " +
+                  std::to_string(reach / 32767.0) + " m)");
+  }
   RenderSummary summary;
   for (const auto& o : built.objects) {
     summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
@@ -204,8 +252,6 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   request.mask = job.formats.mask;
   request.table = job.table;
 
-  job.view_ranges.validate("views");
-  if (job.noise) job.noise->validate("noise");
   // Views look at the first object's centre of mass (plus the sampled offset).
   const Eigen::Vector2d object_xy =
       built.objects.empty()
@@ -219,18 +265,38 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   const int frames = std::max(job.views, 1);
   Progress progress("render views", static_cast<std::size_t>(frames),
                     job.progress && job.views > 0 && Progress::stderr_is_terminal());
+  // What was drawn for each frame: its camera, its viewsphere coordinates, its noise.
+  nlohmann::json frame_records = nlohmann::json::array();
   for (int i = 0; i < frames; ++i) {
     RandomStream random = root.substream(static_cast<std::uint64_t>(i));
     std::string prefix;
+    nlohmann::json record;
     if (job.views > 0) {
-      scene.camera_pose = render::sample_view(job.view_ranges, object_xy, random).camera_pose;
+      const render::ViewSample view = render::sample_view(job.view_ranges, object_xy, random);
+      scene.camera_pose = view.camera_pose;
+      scene.camera_pose.from_frame = scene.intrinsics.frame;
       prefix = view_folder(i);
+      record["view"] = {{"radius_m", view.radius},
+                        {"elevation_rad", view.elevation},
+                        {"azimuth_rad", view.azimuth},
+                        {"roll_rad", view.roll},
+                        {"offset_m", {view.x, view.y}}};
     }
     render::Frame frame = renderer->render(scene, request);
-    if (job.noise && !frame.depth.empty())
-      render::apply_depth_noise(frame.depth, *job.noise, random);
+    if (job.noise && !frame.depth.empty()) {
+      const render::DepthNoiseApplied noise =
+          render::apply_depth_noise(frame.depth, *job.noise, random);
+      record["noise"] = {{"gamma_factor", noise.gamma_factor}, {"gp_applied", noise.gp_applied}};
+    }
     writer.write(frame, scene, prefix);
+    record["folder"] = prefix.empty() ? "." : prefix;
+    record["pose_camera_to_world"] = matrix_json(scene.camera_pose.isometry().matrix());
+    frame_records.push_back(record);
     progress.advance();
+  }
+  if (job.views > 0 || job.noise) {
+    write_json_file(out / "frames.json", frame_records);
+    manifest.add("frames.json", "per frame: camera pose, viewsphere coordinates, noise drawn");
   }
   if (job.formats.scene) {
     write_json_file(out / "scene.json", scene_json(built));
@@ -239,6 +305,7 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   summary.frames = frames;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_json_file(out / "timings.json", {{"seconds", summary.seconds}, {"frames", frames}});
+  manifest.add("timings.json", "run time (the one file that differs between identical runs)");
   manifest.write(out);
   return summary;
 }

@@ -73,16 +73,14 @@ CameraIntrinsics read_intrinsics(const std::filesystem::path& path) {
   return intr;
 }
 
+nlohmann::json intrinsics_json(const CameraIntrinsics& intr) {
+  return {{"_fx", intr.fx},       {"_fy", intr.fy},       {"_cx", intr.cx},
+          {"_cy", intr.cy},       {"_skew", intr.skew},   {"_height", intr.height},
+          {"_width", intr.width}, {"_frame", intr.frame}, {"_K", 0}};
+}
+
 void write_intrinsics(const CameraIntrinsics& intr, const std::filesystem::path& path) {
-  write_json_file(path, {{"_fx", intr.fx},
-                         {"_fy", intr.fy},
-                         {"_cx", intr.cx},
-                         {"_cy", intr.cy},
-                         {"_skew", intr.skew},
-                         {"_height", intr.height},
-                         {"_width", intr.width},
-                         {"_frame", intr.frame},
-                         {"_K", 0}});
+  write_json_file(path, intrinsics_json(intr));
 }
 
 }  // namespace graspscope::render

@@ -104,7 +104,7 @@ MassProperties mass_properties(const TriangleMesh& mesh, double density) {
     const double area = 0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]).norm();
     accumulate(m, area, corners, 3);
   }
-  GS_CHECK(m.measure > 0, "mesh with triangles but no area");
+  if (!(m.measure > 0)) throw Error("mesh has no surface area (every triangle is degenerate)");
   finish(m, density, out);
   return out;
 }

@@ -152,11 +152,20 @@ std::string lowercase_extension(const fs::path& path) {
 }
 
 void check_mesh_header(const fs::path& path) {
+  // The importer recognises PLY and OFF by their first bytes whatever the extension, so they are
+  // recognised the same way here; binary STL has no magic and is known by its extension.
   const std::uintmax_t size = fs::file_size(path);
-  const std::string ext = lowercase_extension(path);
-  if (ext == ".ply") check_ply(path, size);
-  if (ext == ".off") check_off(path, size);
-  if (ext == ".stl") check_stl(path, size);
+  const std::string head = read_prefix(path, 16);
+  std::istringstream first_word(head);
+  std::string magic;
+  first_word >> magic;
+  if (head.rfind("ply", 0) == 0) {
+    check_ply(path, size);
+  } else if (magic.size() >= 3 && magic.compare(magic.size() - 3, 3, "OFF") == 0) {
+    check_off(path, size);
+  } else if (lowercase_extension(path) == ".stl") {
+    check_stl(path, size);
+  }
 }
 
 }  // namespace graspscope::render

@@ -10,8 +10,9 @@ namespace graspscope::render {
 // ".PLY" -> ".ply": mesh formats are chosen by extension, whatever its case.
 std::string lowercase_extension(const std::filesystem::path& path);
 
-// Throws graspscope::Error naming the file when a PLY, OFF or binary STL header is inconsistent
-// with the file size; does nothing for other formats.
+// Throws graspscope::Error naming the file when a PLY or OFF header (known by the file's first
+// bytes) or a binary STL header (known by its extension) claims more than the file size allows;
+// does nothing for other formats.
 void check_mesh_header(const std::filesystem::path& path);
 
 }  // namespace graspscope::render

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Welds vertices with identical coordinates so that per-face formats (STL) become indexed and
-// closedness can be judged from shared edges; drops triangles that collapse to an edge or point.
+// closedness can be judged from shared edges; drops triangles of zero area (collapsed to an edge
+// or a point, or with collinear corners).
 TriangleMesh weld(const std::vector<Eigen::Vector3d>& corners, std::size_t* dropped) {
   TriangleMesh mesh;
   // Sort corner indices by position; runs of equal positions become one vertex, numbered in
@@ -52,7 +53,10 @@ TriangleMesh weld(const std::vector<Eigen::Vector3d>& corners, std::size_t* drop
   *dropped = 0;
   for (std::size_t i = 0; i + 2 < corners.size(); i += 3) {
     const Eigen::Vector3i t(remap[i], remap[i + 1], remap[i + 2]);
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const bool zero_area =
+        (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).squaredNorm() == 0.0;
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || zero_area) {
       ++*dropped;
       continue;
     }
@@ -121,7 +125,8 @@ LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
   LoadedMesh loaded;
   std::size_t dropped = 0;
   loaded.mesh = weld(corners, &dropped);
-  if (loaded.mesh.triangles.empty()) throw_file_error(path, "contains only degenerate triangles");
+  if (loaded.mesh.triangles.empty())
+    throw_file_error(path, "contains only degenerate triangles (no surface area)");
   if (dropped > 0) {
     loaded.warnings.push_back(path.string() + ": dropped " + std::to_string(dropped) +
                               " degenerate triangles");

@@ -2,6 +2,8 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 
@@ -14,7 +16,18 @@ struct OccupancyMap::Tree {
 
 OccupancyMap::OccupancyMap(const std::vector<Eigen::Vector3f>& points,
                            const Eigen::Vector3f& origin, double resolution, double max_range) {
-  GS_CHECK(resolution > 0, "octree resolution must be positive");
+  if (!(resolution > 0)) throw Error("octree resolution must be positive metres");
+  // OctoMap addresses leaves with 16-bit keys centred on the origin: the tree spans
+  // +-32768 leaves; points beyond it would be dropped with a warning each.
+  const double reach = 32767.0 * resolution;
+  double farthest = origin.cwiseAbs().maxCoeff();
+  for (const auto& p : points) farthest = std::max<double>(farthest, p.cwiseAbs().maxCoeff());
+  if (farthest >= reach) {
+    throw Error("octree resolution " + std::to_string(resolution) + " m cannot hold points " +
+                std::to_string(farthest) +
+                " m from the origin (OctoMap's reach is 32767 leaves; use " +
+                "a resolution above " + std::to_string(farthest / 32767.0) + " m)");
+  }
   tree_ = std::make_unique<Tree>(resolution);
   octomap::Pointcloud cloud;
   cloud.reserve(points.size());

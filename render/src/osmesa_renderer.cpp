@@ -41,9 +41,14 @@ class OsMesaRenderer final : public Renderer {
       OSMesaDestroyContext(context_);
       throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
     }
-    description_ =
-        std::string("OSMesa, ") + reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    drawer_ = std::make_unique<GlSceneDrawer>();
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    description_ = std::string("OSMesa, ") + (renderer != nullptr ? renderer : "unknown renderer");
+    try {
+      drawer_ = std::make_unique<GlSceneDrawer>();
+    } catch (...) {
+      OSMesaDestroyContext(context_);
+      throw;
+    }
   }
 
   ~OsMesaRenderer() override {

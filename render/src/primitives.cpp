@@ -148,13 +148,14 @@ TriangleMesh make_mug(double radius, double height, double wall, int segments) {
   const double inner = radius - wall;
   TriangleMesh mug = make_revolved(
       {{0, 0}, {radius, 0}, {radius, height}, {inner, height}, {inner, wall}, {0, wall}}, segments);
-  // Handle: a tube (radius tube) swept along a half circle in the xz plane, ends inside the wall.
-  const double tube = 0.2 * height / 2.5;
+  // Handle: a tube swept along a half circle in the xz plane about the middle of the wall; its
+  // capped ends stand upright in the middle of the wall, so nothing shows inside the cup.
+  const double tube = 0.08 * height;
   const double sweep = 0.3 * height;
   const Eigen::Vector3d centre(radius - wall / 2, 0, height / 2);
   const int along = 24, around = 16;
   TriangleMesh handle;
-  const double start = -0.6 * std::numbers::pi, end = 0.6 * std::numbers::pi;
+  const double start = -0.5 * std::numbers::pi, end = 0.5 * std::numbers::pi;
   for (int i = 0; i <= along; ++i) {
     const double a = start + (end - start) * i / along;
     const Eigen::Vector3d spine = centre + sweep * Eigen::Vector3d(std::cos(a), 0, std::sin(a));

@@ -36,6 +36,7 @@ struct HullFace {
   Eigen::Vector3d normal;
   std::vector<int> triangles;
   double prior = 0.0;
+  double height = 0.0;  // of the centre of mass above the face's plane
   int topples_to = -1;  // -1: stable
 };
 
@@ -101,6 +102,7 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
 
     // Project the centre of mass onto the face plane; the face holds when it lands inside.
     const Eigen::Vector3d& any = points[tris[face.triangles[0]][0]];
+    face.height = -(com - any).dot(face.normal);
     const Eigen::Vector3d p = com - (com - any).dot(face.normal) * face.normal;
     const double tolerance = 1e-12 * (1.0 + (com - any).squaredNorm());
     bool inside = false;
@@ -126,19 +128,34 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
     if (inside) face.topples_to = -1;
   }
 
-  // Flow every face's prior down its topple chain to the face that holds.
-  std::map<int, double> sink_probability;
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    int at = static_cast<int>(f);
-    for (std::size_t steps = 0; faces[at].topples_to >= 0 && steps < faces.size(); ++steps) {
+  // Toppling lowers the centre of mass, so chains should end; should rounding close a loop, the
+  // loop's lowest face holds, so that no probability is lost.
+  const int face_count = static_cast<int>(faces.size());
+  std::vector<int> walked_from(face_count, -1);
+  for (int f = 0; f < face_count; ++f) {
+    int at = f;
+    while (at >= 0 && walked_from[at] < 0) {
+      walked_from[at] = f;
       at = faces[at].topples_to;
     }
+    if (at < 0 || walked_from[at] != f) continue;  // reached a sink, or a chain walked before
+    int lowest = at;
+    for (int x = faces[at].topples_to; x != at; x = faces[x].topples_to) {
+      if (faces[x].height < faces[lowest].height) lowest = x;
+    }
+    faces[lowest].topples_to = -1;
+  }
+
+  // Flow every face's prior down its topple chain to the face that holds.
+  std::map<int, double> sink_probability;
+  for (int f = 0; f < face_count; ++f) {
+    int at = f;
+    while (faces[at].topples_to >= 0) at = faces[at].topples_to;
     sink_probability[at] += faces[f].prior;
   }
 
   std::vector<StablePose> poses;
   for (const auto& [f, probability] : sink_probability) {
-    if (faces[f].topples_to >= 0) continue;  // a topple cycle: no face of it holds
     StablePose pose;
     pose.probability = probability;
     pose.face_normal = faces[f].normal;

@@ -62,6 +62,8 @@ std::string SamplerDiagnostics::summary() const {
   std::ostringstream out;
   out << edge_pixels << " edge pixels";
   if (edge_pixels_off_mask > 0) out << " (" << edge_pixels_off_mask << " off the mask dropped)";
+  if (edge_pixels_without_normal > 0)
+    out << " (" << edge_pixels_without_normal << " without a gradient direction dropped)";
   out << ", " << pairs_opposed << " of " << pairs << " pairs with opposed normals, "
       << pairs_within_width << " within the opening, " << pairs_antipodal << " antipodal; " << draws
       << " drawn: " << rejected_width << " too wide in 3-D, " << rejected_border
@@ -85,6 +87,7 @@ std::string SamplerDiagnostics::summary() const {
 nlohmann::json SamplerDiagnostics::to_json() const {
   return {{"edge_pixels", edge_pixels},
           {"edge_pixels_off_mask", edge_pixels_off_mask},
+          {"edge_pixels_without_normal", edge_pixels_without_normal},
           {"pairs", pairs},
           {"pairs_opposed", pairs_opposed},
           {"pairs_within_width", pairs_within_width},
@@ -122,20 +125,33 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   gradient(small, g_rows, g_cols);
   cv::Mat full_rows, full_cols;
   gradient(smoothed, full_rows, full_cols);
+  // A pixel without depth is an edge (as in gqcnn) only where it borders a return: the outline of
+  // a hole, not the whole empty background of a render without a table.
+  auto borders_a_return = [&](int r, int c) {
+    for (const auto& [dr, dc] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+      const int nr = r + dr, nc = c + dc;
+      if (nr >= 0 && nr < small.rows && nc >= 0 && nc < small.cols && small.at<float>(nr, nc) > 0)
+        return true;
+    }
+    return false;
+  };
   for (int r = 0; r < small.rows; ++r) {
     for (int c = 0; c < small.cols; ++c) {
       const float gr = g_rows.at<float>(r, c), gc = g_cols.at<float>(r, c);
-      const bool edge =
-          std::hypot(gr, gc) > o.depth_gradient_threshold || !(small.at<float>(r, c) > 0);
-      if (!edge) continue;
+      const bool steep = std::hypot(gr, gc) > o.depth_gradient_threshold;
+      const bool hole_outline = !(small.at<float>(r, c) > 0) && borders_a_return(r, c);
+      if (!steep && !hole_outline) continue;
       const int fr = r * o.downsample, fc = c * o.downsample;
       if (!on_mask(mask, fr, fc)) {
         ++diag.edge_pixels_off_mask;
         continue;
       }
-      Eigen::Vector2d normal(full_cols.at<float>(fr, fc), full_rows.at<float>(fr, fc));
-      normal = normal.norm() > 0 ? normal.normalized() : Eigen::Vector2d(0, 1);
-      result.edges.push_back({Eigen::Vector2d(fc, fr), normal});
+      const Eigen::Vector2d gradient(full_cols.at<float>(fr, fc), full_rows.at<float>(fr, fc));
+      if (!(gradient.norm() > 0)) {
+        ++diag.edge_pixels_without_normal;
+        continue;
+      }
+      result.edges.push_back({Eigen::Vector2d(fc, fr), gradient.normalized()});
     }
   }
   diag.edge_pixels = result.edges.size();

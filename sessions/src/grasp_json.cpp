@@ -28,7 +28,7 @@ class GraspReader {
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error(where_ + "." + key + ": " + what);
+    throw Error(where_ + (key.empty() ? "" : "." + key) + ": " + what);
   }
 
  private:

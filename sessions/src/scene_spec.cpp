@@ -21,6 +21,8 @@ BuiltScene build_scene(const SceneSpec& spec) {
   built.scene.intrinsics = spec.camera.intrinsics;
   built.scene.camera_pose =
       spec.camera.pose ? *spec.camera.pose : render::top_down_camera(spec.camera.height);
+  // autolab_core's convention: the pose goes from the intrinsics' frame to the world.
+  built.scene.camera_pose.from_frame = spec.camera.intrinsics.frame;
   std::uint16_t next_id = 1;
   for (const ObjectSpec& object : spec.objects) {
     render::LoadedMesh loaded = render::load_mesh(object.mesh, object.load);
@@ -30,10 +32,14 @@ BuiltScene build_scene(const SceneSpec& spec) {
     placed.vertex_count = loaded.mesh.vertices.size();
     placed.triangle_count = loaded.mesh.triangles.size();
     placed.warnings = loaded.warnings;
-    placed.mass = render::mass_properties(loaded.mesh);
+    try {
+      placed.mass = render::mass_properties(loaded.mesh, kObjectDensity);
+      placed.stable_poses = render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
+    } catch (const Error& e) {
+      throw_file_error(object.mesh, e.what());  // a flat or degenerate mesh
+    }
     for (const auto& w : placed.mass.warnings)
       placed.warnings.push_back(object.mesh.string() + ": " + w);
-    placed.stable_poses = render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
     const render::StablePose most_probable = placed.stable_poses.front();
     const double best = most_probable.probability;
     std::erase_if(placed.stable_poses,
@@ -49,10 +55,12 @@ BuiltScene build_scene(const SceneSpec& spec) {
     placed.stable_pose = object.stable_pose;
     const int count = static_cast<int>(placed.stable_poses.size());
     if (object.stable_pose < 0 || object.stable_pose >= count) {
-      throw_file_error(object.mesh, "stable pose " + std::to_string(object.stable_pose) +
-                                        " does not exist: the mesh has " + std::to_string(count) +
-                                        " stable poses with p >= 0.01 (indices 0.." +
-                                        std::to_string(count - 1) + ")");
+      const std::string what = "stable pose " + std::to_string(object.stable_pose) +
+                               " does not exist: " + object.mesh.string() + " has " +
+                               std::to_string(count) + " stable poses with p >= 0.01 (indices 0.." +
+                               std::to_string(count - 1) + ")";
+      if (object.origin.empty()) throw_file_error(object.mesh, what);
+      throw Error(object.origin + ".stable_pose: " + what);
     }
     Eigen::Isometry3d on_table = Eigen::Isometry3d::Identity();
     on_table.translation() << object.offset.x(), object.offset.y(), 0.0;
@@ -76,16 +84,30 @@ class YamlReader {
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
                          const std::string& what) const {
-    std::string where = file_.string();
-    if (node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
-    throw Error(where + ": " + key + ": " + what);
+    throw Error(where(node) + ": " + key + ": " + what);
+  }
+
+  // "scene.yaml:7", the file and the node's line.
+  std::string where(const YAML::Node& node) const {
+    std::string at = file_.string();
+    if (node.Mark().line >= 0) at.append(1, ':').append(std::to_string(node.Mark().line + 1));
+    return at;
+  }
+
+  // What a node holds, on one line, for "expected X, found Y".
+  static std::string describe(const YAML::Node& node) {
+    if (node.IsScalar()) return std::string(1, '\'').append(node.Scalar()).append(1, '\'');
+    if (node.IsMap()) return "a mapping";
+    if (node.IsSequence()) return "a list";
+    return "nothing";
   }
 
   void only_keys(const YAML::Node& map, const std::string& key,
                  const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, key, "expected a mapping");
     for (const auto& entry : map) {
-      const auto name = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) fail(entry.first, key, "keys must be plain names");
+      const std::string name = entry.first.Scalar();
       if (!allowed.contains(name)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -100,7 +122,7 @@ class YamlReader {
       if (!std::isfinite(value)) fail(node, key, "must be a finite number");
       return value;
     } catch (const YAML::Exception&) {
-      fail(node, key, "expected a number, found '" + YAML::Dump(node) + "'");
+      fail(node, key, "expected a number, found " + describe(node));
     }
   }
 
@@ -109,7 +131,7 @@ class YamlReader {
     try {
       return node.as<T>();
     } catch (const YAML::Exception&) {
-      fail(node, key, std::string("expected ") + expected + ", found '" + YAML::Dump(node) + "'");
+      fail(node, key, std::string("expected ") + expected + ", found " + describe(node));
     }
   }
 
@@ -123,13 +145,14 @@ ObjectSpec read_object(const YamlReader& yaml, const YAML::Node& node, const std
   yaml.only_keys(node, key,
                  {"name", "mesh", "scale", "fit_size", "stable_pose", "rotation_deg", "offset"});
   ObjectSpec object;
+  object.origin = yaml.where(node) + ": " + key;
   if (!node["mesh"]) yaml.fail(node, key + ".mesh", "missing (path to a mesh file)");
   const fs::path mesh = yaml.scalar<std::string>(node["mesh"], key + ".mesh", "a path");
   object.mesh = (yaml.file().parent_path() / mesh).lexically_normal();
   if (node["name"]) object.name = yaml.scalar<std::string>(node["name"], key + ".name", "a string");
   if (node["scale"]) object.load.scale = yaml.number(node["scale"], key + ".scale");
   if (node["fit_size"]) object.load.fit_size = yaml.number(node["fit_size"], key + ".fit_size");
-  object.load.validate(yaml.file().string() + ": " + key);
+  object.load.validate(object.origin);
   if (node["stable_pose"])
     object.stable_pose = yaml.scalar<int>(node["stable_pose"], key + ".stable_pose", "an integer");
   if (node["rotation_deg"])

@@ -68,6 +68,15 @@ TEST(BadInput, MeshFilesGiveOneLineAndExitTwo) {
       {"claims.stl", stl + std::string(500, '\0'), "claims 3000000000 triangles"},
       {"truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n",
        "no end_header"},
+      // A PLY under another name is still read as PLY, so its header is still checked.
+      {"claims.dat",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n" +
+           std::string(100, '\0'),
+       "claims 2000000000 'vertex' elements"},
+      {"triangle.obj", "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nf 1 2 3\n", "convex hull"},
+      {"flat.obj", "v 0 0 0\nv 0.05 0 0\nv 0.05 0.05 0\nv 0 0.05 0\nf 1 2 3\nf 1 3 4\n", "flat"},
+      {"collinear.obj", "v 0 0 0\nv 0.01 0 0\nv 0.02 0 0\nf 1 2 3\n", "degenerate"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
@@ -103,6 +112,8 @@ TEST(BadInput, CameraFilesAndValues) {
       "expected 12 finite numbers", out);
   expect_clean_failure("render " + mesh + " --stable-pose 40", dir / "box.obj",
                        "stable pose 40 does not exist", out);
+  expect_clean_failure("render " + mesh + " --octree-resolution 1e-7", "--octree-resolution",
+                       "too fine", out);
   const auto usage = testing::run_graspscope("render " + mesh + " --fx -3");
   EXPECT_EQ(usage.exit_code, 2);
   EXPECT_NE(usage.err.find("fx"), std::string::npos) << usage.err;

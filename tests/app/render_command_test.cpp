@@ -108,6 +108,14 @@ TEST(RenderCommand, ViewsAreSeededAndReproducible) {
   EXPECT_NE(testing::read_text(dir / "a/views/00000/camera.tf"),
             testing::read_text(dir / "a/views/00001/camera.tf"));
   EXPECT_FALSE(fs::exists(dir / "a/views/00003"));
+  // frames.json records each view's coordinates and the noise it got.
+  const auto frames = nlohmann::json::parse(testing::read_text(dir / "a/frames.json"));
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[1]["folder"], "views/00001/");
+  const double radius = frames[1]["view"]["radius_m"];
+  EXPECT_GE(radius, 0.65);
+  EXPECT_LE(radius, 0.75);
+  EXPECT_GT(frames[2]["noise"]["gamma_factor"].get<double>(), 0.8);
 }
 
 TEST(RenderCommand, CameraOptionsAndFiles) {
@@ -148,14 +156,46 @@ print("ok")
   EXPECT_EQ(pose_check.out, "ok\n") << pose_check.err;
 }
 
+// The help text of one option: its line and the wrapped description lines under it.
+std::string option_help(const std::string& help, const std::string& option) {
+  const auto start = help.find("  " + option);
+  if (start == std::string::npos) return "";
+  const auto end = help.find("\n  -", start + 1);
+  return help.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
 TEST(RenderCommand, HelpExplainsEveryOptionWithDefaultsAndUnits) {
   const auto result = run_graspscope("render --help");
   EXPECT_EQ(result.exit_code, 0);
-  for (const char* text :
-       {"--scale", "--fit-size", "--stable-pose", "--camera-height", "--intrinsics",
-        "--camera-pose", "--width", "--fx", "--cy", "--noise", "--seed", "--no-table", "--views",
-        "--formats", "metres", "pixels", "0.7", "525"}) {
-    EXPECT_NE(result.out.find(text), std::string::npos) << text;
+  // Each option's own entry names its default and, where it has one, its unit.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
+      {"--scale", {"=1"}},
+      {"--fit-size", {"metres"}},
+      {"--stable-pose", {"=0"}},
+      {"--camera-height", {"=0.7", "metres"}},
+      {"--width", {"[640]", "pixels"}},
+      {"--height", {"[480]", "pixels"}},
+      {"--fx", {"[525]", "pixels"}},
+      {"--fy", {"[525]"}},
+      {"--cx", {"[319.5]"}},
+      {"--cy", {"[239.5]"}},
+      {"--seed", {"=0"}},
+      {"--views", {"=0"}},
+      {"--formats", {"=default"}},
+      {"--cloud-frame", {"=world"}},
+      {"--octree-resolution", {"=0.005", "metres"}},
+      {"--noise", {"0.005 m"}},
+      {"--intrinsics", {".intr"}},
+      {"--camera-pose", {".tf"}},
+      {"--no-table", {"table"}}};
+  for (const auto& [option, fragments] : expected) {
+    const std::string entry = option_help(result.out, option);
+    ASSERT_FALSE(entry.empty()) << option << " is missing from the help";
+    for (const auto& fragment : fragments) {
+      EXPECT_NE(entry.find(fragment), std::string::npos)
+          << option << " help lacks " << fragment << ":\n"
+          << entry;
+    }
   }
   const auto top = run_graspscope("--help");
   EXPECT_EQ(top.exit_code, 0);

@@ -92,6 +92,15 @@ TEST(Npy, BadFilesAreErrorsNamingTheFile) {
   std::string fortran = good;
   fortran.replace(fortran.find("False"), 5, "True ");
   expect_error(fortran, "Fortran");
+  std::string negative = good;
+  negative.replace(negative.find("(2, 3)"), 6, "(2, -3)");
+  expect_error(negative, "is not a non-negative integer");
+  std::string fraction = good;
+  fraction.replace(fraction.find("(2, 3)"), 6, "(2, 3.5)");
+  expect_error(fraction, "is not a non-negative integer");
+  std::string empty_descr = good;
+  empty_descr.replace(empty_descr.find("'<f4'"), 5, "''   ");
+  expect_error(empty_descr, "unsupported NPY dtype ''");
   std::string big_endian = good;
   big_endian.replace(big_endian.find("<f4"), 3, ">f4");
   expect_error(big_endian, "unsupported NPY dtype");

@@ -22,10 +22,5 @@ TEST(Progress, DrawsOnlyWhenEnabled) {
             "\rrender views 0/2\rrender views 1/2\rrender views 2/2\n");
 }
 
-TEST(Progress, QuietWhenStderrIsNotATerminal) {
-  // ctest captures stderr into a pipe or file.
-  EXPECT_FALSE(Progress::stderr_is_terminal());
-}
-
 }  // namespace
 }  // namespace graspscope

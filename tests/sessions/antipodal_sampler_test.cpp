@@ -65,6 +65,8 @@ TEST(AntipodalSampler, SameSeedSameGrasps) {
   const auto sa = sample_antipodal_grasps(frame.depth, k, 30, {}, a);
   const auto sb = sample_antipodal_grasps(frame.depth, k, 30, {}, b);
   const auto sc = sample_antipodal_grasps(frame.depth, k, 30, {}, c);
+  ASSERT_FALSE(sa.grasps.empty()) << sa.diagnostics.summary();
+  ASSERT_FALSE(sc.grasps.empty());
   ASSERT_EQ(sa.grasps.size(), sb.grasps.size());
   for (std::size_t i = 0; i < sa.grasps.size(); ++i) {
     EXPECT_EQ(sa.grasps[i].center, sb.grasps[i].center);

@@ -55,11 +55,12 @@ void expect_bad_yaml(const std::string& text, const std::string& fragment) {
     ADD_FAILURE() << "no error for:\n" << text;
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
   }
 }
 
 TEST(SceneSpec, BadFilesNameTheFileLineAndKey) {
-  expect_bad_yaml("scene: [unclosed\n", "scene.yaml:");
+  expect_bad_yaml("scene: [unclosed\n", "invalid YAML");
   expect_bad_yaml("other: 1\n", "missing: the file needs a 'scene:' section");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, colour: red}\n",
                   "scene.yaml:3: scene.objects[0].colour: unknown key");
@@ -73,7 +74,12 @@ TEST(SceneSpec, BadFilesNameTheFileLineAndKey) {
                   "must be positive");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: missing.stl}\n", "missing.stl: no such file");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, stable_pose: 6}\n",
-                  "stable pose 6 does not exist: the mesh has 6 stable poses");
+                  "scene.yaml:3: scene.objects[0].stable_pose: stable pose 6 does not exist");
+  expect_bad_yaml(
+      "scene:\n  objects:\n    - mesh: box.stl\n      scale:\n        a: 1\n        b: 2\n",
+      "scene.objects[0].scale: expected a number, found a mapping");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl}\n  [1, 2]: 3\n",
+                  "keys must be plain names");
 }
 
 }  // namespace

@@ -17,7 +17,6 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void advance(std::size_t steps = 1);
-  bool enabled() const { return enabled_; }
 
  private:
   void draw() const;

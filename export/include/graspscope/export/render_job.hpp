@@ -32,6 +32,7 @@ struct RenderFormats {
   // "default" (all but ply), "all", or a comma-separated list of npy, png, color, mask, camera,
   // cloud, ply, occupancy, scene.
   static RenderFormats parse(const std::string& list);
+  static RenderFormats none();
   static const char* help();
 };
 

@@ -13,7 +13,7 @@ struct Rgb {
 
 class Colormap {
  public:
-  // "gray" (black -> white) or "gray_r" (white -> black, the default for depth: near is dark).
+  // "gray" (black -> white) or "gray_r" (white -> black, the default for depth: near is light).
   static Colormap named(const std::string& name);
   Rgb at(double t) const;  // t clamped to [0, 1]
   const std::string& name() const { return name_; }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace graspscope::render {
@@ -34,6 +35,7 @@ CameraIntrinsics primesense_intrinsics();
 // autolab_core .intr JSON: {"_fx", "_fy", "_cx", "_cy", "_skew", "_height", "_width", "_frame",
 // "_K"}.
 CameraIntrinsics read_intrinsics(const std::filesystem::path& path);
+nlohmann::json intrinsics_json(const CameraIntrinsics& intrinsics);
 void write_intrinsics(const CameraIntrinsics& intrinsics, const std::filesystem::path& path);
 
 }  // namespace graspscope::render

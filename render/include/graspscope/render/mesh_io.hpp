@@ -25,8 +25,9 @@ struct LoadedMesh {
 };
 
 // Throws graspscope::Error naming the file and the reason for every bad input: missing path,
-// folder, empty or truncated file, unreadable format, no triangles, non-finite vertices, or a
-// header that claims more elements than the file holds (checked before any allocation).
+// folder, empty or truncated file, unreadable format, no triangles, non-finite vertices, or a PLY,
+// OFF or binary STL header that claims more elements than the file holds (checked before the
+// importer allocates anything).
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
 
 // Writes OFF natively and OBJ, STL (binary), PLY (binary), DAE and GLB through assimp's

@@ -11,7 +11,8 @@ namespace graspscope::render {
 
 class OccupancyMap {
  public:
-  // points and origin in one frame (usually world), metres; resolution is the leaf size.
+  // points and origin in one frame (usually world), metres; resolution is the leaf size. Error
+  // when the tree cannot reach every point (OctoMap spans 32767 leaves each way).
   OccupancyMap(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& sensor_origin,
                double resolution, double max_range = -1.0);
   explicit OccupancyMap(const std::filesystem::path& bt_file);

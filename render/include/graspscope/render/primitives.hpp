@@ -12,8 +12,9 @@ namespace graspscope::render {
 TriangleMesh make_box(const Eigen::Vector3d& size);
 TriangleMesh make_cylinder(double radius, double height, int segments = 64);
 TriangleMesh make_sphere(double radius, int subdivisions = 3);  // icosphere
-// A cup of outer radius, wall and bottom thickness, with a handle (a separate closed tube that
-// reaches into the wall) on +x.
+// A cup of outer radius, wall and bottom thickness, with a handle on +x: a separate closed tube
+// whose ends are capped in the middle of the wall. mass_properties counts the small overlap of the
+// two parts twice.
 TriangleMesh make_mug(double radius, double height, double wall, int segments = 64);
 // An extruded L: legs of the given lengths and width, extruded by height along z.
 TriangleMesh make_l_shape(double leg_x, double leg_y, double width, double height);

@@ -1,8 +1,8 @@
 // gqcnn's antipodal depth-image grasp sampler: edges where the smoothed, downsampled depth
-// gradient is steep (or depth is missing), 2-D contact normals from the depth gradient, pairs of
-// edge pixels whose normals oppose within the friction cone and that fit in the gripper, then
-// seeded rejection sampling of grasp centres and depths. Every stage's counts are kept, so that
-// "no grasps" says which stage dropped them.
+// gradient is steep (or on the outline of missing depth), 2-D contact normals from the depth
+// gradient, pairs of edge pixels whose normals oppose within the friction cone and that fit in the
+// gripper, then seeded rejection sampling of grasp centres and depths. Every stage's counts are
+// kept, so that "no grasps" says which stage dropped them.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,11 +36,12 @@ struct AntipodalSamplerOptions {
 };
 
 struct SamplerDiagnostics {
-  std::size_t edge_pixels = 0;           // steep-gradient or missing-depth pixels kept
-  std::size_t edge_pixels_off_mask = 0;  // dropped because outside the object mask
-  std::size_t pairs = 0;                 // ordered pairs of distinct edge pixels
-  std::size_t pairs_opposed = 0;         // normals opposed within the friction cone's angle
-  std::size_t pairs_within_width = 0;    // ... and closer than the gripper opening in pixels
+  std::size_t edge_pixels = 0;                 // steep-gradient or missing-depth pixels kept
+  std::size_t edge_pixels_off_mask = 0;        // dropped because outside the object mask
+  std::size_t edge_pixels_without_normal = 0;  // dropped: the smoothed depth is flat there
+  std::size_t pairs = 0;                       // ordered pairs of distinct edge pixels
+  std::size_t pairs_opposed = 0;               // normals opposed within the friction cone's angle
+  std::size_t pairs_within_width = 0;          // ... and closer than the gripper opening in pixels
   std::size_t pairs_antipodal = 0;     // ... and both normals inside the friction cone of the axis
   std::size_t draws = 0;               // antipodal pairs drawn
   std::size_t rejected_width = 0;      // contacts farther apart in 3-D than the opening

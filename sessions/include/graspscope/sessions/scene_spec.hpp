@@ -16,6 +16,10 @@
 
 namespace graspscope::sessions {
 
+// Objects are taken as uniform solids of this density (kg/m^3, about that of water and many
+// household plastics) for their mass and inertia.
+constexpr double kObjectDensity = 1000.0;
+
 struct ObjectSpec {
   std::string name;
   std::filesystem::path mesh;
@@ -23,6 +27,9 @@ struct ObjectSpec {
   int stable_pose = 0;                               // index into the poses sorted by probability
   double rotation = 0.0;                             // radians about the table normal
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // metres on the table
+  // Where the object was described ("scene.yaml:7: scene.objects[1]"), for errors found later;
+  // empty when it came from the command line.
+  std::string origin;
 };
 
 struct CameraSpec {
@@ -53,7 +60,8 @@ struct BuiltScene {
 };
 
 // Loads every mesh, computes its mass properties and stable poses and places it; Error naming the
-// mesh file when its stable-pose index does not exist.
+// mesh file (or the object's place in the scene file) when it cannot be analysed or its
+// stable-pose index does not exist.
 BuiltScene build_scene(const SceneSpec& spec);
 
 // Reads the `scene:` section of a YAML file; paths are relative to the file's folder. Errors name
