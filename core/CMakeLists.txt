@@ -3,9 +3,10 @@ graspscope_add_library(core
   src/error.cpp
   src/atomic_file.cpp
   src/npy.cpp
+  src/npz.cpp
   src/json_file.cpp
   src/random_stream.cpp
   src/progress.cpp
   src/manifest.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
-target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP)

@@ -26,7 +26,8 @@ graspscope_add_test_suite(core
   core/json_file_test.cpp
   core/random_stream_test.cpp
   core/manifest_test.cpp
-  core/progress_test.cpp)
+  core/progress_test.cpp
+  core/npz_test.cpp)
 
 graspscope_add_test_suite(render
   render/primitives_test.cpp
