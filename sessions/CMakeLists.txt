@@ -6,7 +6,8 @@ graspscope_add_library(sessions
   src/depth_window.cpp
   src/antipodal_sampler.cpp
   src/uniform_sampler.cpp
-  src/grasp_crop.cpp)
+  src/grasp_crop.cpp
+  src/tensor_dataset.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
   PRIVATE yaml-cpp opencv_imgproc)
