@@ -51,7 +51,8 @@ graspscope_add_test_suite(sessions
   sessions/antipodal_sampler_test.cpp
   sessions/uniform_sampler_test.cpp
   sessions/grasp_crop_test.cpp
-  sessions/tensor_dataset_test.cpp)
+  sessions/tensor_dataset_test.cpp
+  sessions/grasp_collision_test.cpp)
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
 
 graspscope_add_test_suite(app

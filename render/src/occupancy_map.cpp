@@ -57,6 +57,29 @@ OccupancyMap::Cell OccupancyMap::query(const Eigen::Vector3d& p) const {
   return tree_->octree.isNodeOccupied(node) ? Cell::kOccupied : Cell::kFree;
 }
 
+bool OccupancyMap::occupied_in_box(const Eigen::Isometry3d& box_pose,
+                                   const Eigen::Vector3d& half_extents) const {
+  // The box's axis-aligned bounds in the map frame limit the leaves visited.
+  Eigen::AlignedBox3d bounds;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d local((corner & 1) ? half_extents.x() : -half_extents.x(),
+                                (corner & 2) ? half_extents.y() : -half_extents.y(),
+                                (corner & 4) ? half_extents.z() : -half_extents.z());
+    bounds.extend(box_pose * local);
+  }
+  const Eigen::Isometry3d to_box = box_pose.inverse();
+  octomap::OcTree& tree = tree_->octree;
+  const octomap::point3d lo(bounds.min().x(), bounds.min().y(), bounds.min().z());
+  const octomap::point3d hi(bounds.max().x(), bounds.max().y(), bounds.max().z());
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const octomap::point3d c = it.getCoordinate();
+    const Eigen::Vector3d local = to_box * Eigen::Vector3d(c.x(), c.y(), c.z());
+    if ((local.cwiseAbs().array() <= half_extents.array()).all()) return true;
+  }
+  return false;
+}
+
 void OccupancyMap::write_bt(const std::filesystem::path& path) const {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     if (!tree_->octree.writeBinaryConst(tmp.string()))

@@ -2,7 +2,7 @@
 // sensor origin to every point (free along the ray, occupied at its end); written as .bt.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -25,6 +25,10 @@ class OccupancyMap {
   // kUnknown where no ray passed.
   enum class Cell { kFree, kOccupied, kUnknown };
   Cell query(const Eigen::Vector3d& point) const;
+  // Whether the centre of any occupied leaf lies inside the box (box frame -> map frame, centred,
+  // half extents in metres).
+  bool occupied_in_box(const Eigen::Isometry3d& box_pose,
+                       const Eigen::Vector3d& half_extents) const;
   void write_bt(const std::filesystem::path& path) const;
 
  private:

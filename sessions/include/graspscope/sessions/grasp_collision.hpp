@@ -1,0 +1,50 @@
+// Is a grasp in collision? Each jaw sweeps a box as the gripper is lowered along the approach
+// (the optical axis) from the camera down to the grasp depth, open to the grasp's width. The
+// boxes are checked against an OctoMap built from the depth image (works for real images, no
+// meshes needed) or exactly against the scene's meshes and the table plane.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/occupancy_map.hpp"
+#include "graspscope/render/rigid_transform.hpp"
+#include "graspscope/render/scene.hpp"
+#include "graspscope/sessions/grasp2d.hpp"
+#include "graspscope/sessions/gripper.hpp"
+
+namespace graspscope::sessions {
+
+struct JawBox {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // box frame -> world, at its centre
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // metres
+};
+
+// The two swept jaw boxes in the world frame: inner faces width / 2 either side of the centre
+// along the jaw axis, jaw_width thick, jaw_length across, from the camera to the grasp depth.
+std::array<JawBox, 2> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+                                 const render::RigidTransform& camera_pose, const Gripper& gripper);
+
+enum class CollisionCheck { kOccupancy, kMesh };
+const char* collision_check_name(CollisionCheck check);  // "occupancy", "mesh"
+
+struct CollisionResult {
+  bool in_collision = false;
+  CollisionCheck check = CollisionCheck::kMesh;
+  int jaw = -1;  // the first jaw found in collision, -1 when free
+};
+
+CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+                                const render::RigidTransform& camera_pose, const Gripper& gripper,
+                                const render::OccupancyMap& occupancy);
+// Exact: every object's triangles (separating-axis test) and the table plane z = 0.
+CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
+                                const Gripper& gripper);
+
+// Separating-axis test of a triangle (world frame) against a box.
+bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c, const JawBox& box);
+
+}  // namespace graspscope::sessions

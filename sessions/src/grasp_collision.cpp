@@ -1,0 +1,107 @@
+#include "graspscope/sessions/grasp_collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graspscope::sessions {
+
+std::array<JawBox, 2> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+                                 const render::RigidTransform& camera_pose,
+                                 const Gripper& gripper) {
+  // Grasp frame (gqcnn): x = approach (optical axis), y = jaw axis, z = x cross y.
+  const render::RigidTransform in_camera = grasp.pose_in_camera(k);
+  const Eigen::Vector3d centre = in_camera.translation;
+  const Eigen::Vector3d approach = in_camera.rotation.col(0), axis = in_camera.rotation.col(1);
+  // Along the approach, from the camera (camera z = 0) down to the tips at the grasp depth.
+  const double reach = centre.z();
+  std::array<JawBox, 2> jaws;
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? -1.0 : 1.0;
+    const Eigen::Vector3d jaw_centre =
+        centre + sign * (grasp.width + gripper.jaw_width) / 2 * axis - reach / 2 * approach;
+    Eigen::Isometry3d box_in_camera = Eigen::Isometry3d::Identity();
+    box_in_camera.linear() = in_camera.rotation;
+    box_in_camera.translation() = jaw_centre;
+    jaws[side].pose = camera_pose.isometry() * box_in_camera;
+    jaws[side].half_extents =
+        Eigen::Vector3d(reach / 2, gripper.jaw_width / 2, gripper.jaw_length / 2);
+  }
+  return jaws;
+}
+
+const char* collision_check_name(CollisionCheck check) {
+  return check == CollisionCheck::kOccupancy ? "occupancy" : "mesh";
+}
+
+CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+                                const render::RigidTransform& camera_pose, const Gripper& gripper,
+                                const render::OccupancyMap& occupancy) {
+  CollisionResult result;
+  result.check = CollisionCheck::kOccupancy;
+  const auto jaws = swept_jaws(grasp, k, camera_pose, gripper);
+  for (int j = 0; j < 2; ++j) {
+    if (occupancy.occupied_in_box(jaws[j].pose, jaws[j].half_extents)) {
+      result.in_collision = true;
+      result.jaw = j;
+      return result;
+    }
+  }
+  return result;
+}
+
+bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c, const JawBox& box) {
+  // In the box frame the box is axis-aligned and centred; test the 13 separating axes.
+  const Eigen::Isometry3d to_box = box.pose.inverse();
+  const Eigen::Vector3d v[3] = {to_box * a, to_box * b, to_box * c};
+  const Eigen::Vector3d& h = box.half_extents;
+  auto separated = [&](const Eigen::Vector3d& axis) {
+    if (axis.squaredNorm() < 1e-30) return false;  // parallel edges: not an axis
+    const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+    const double radius =
+        h.x() * std::abs(axis.x()) + h.y() * std::abs(axis.y()) + h.z() * std::abs(axis.z());
+    return std::min({p0, p1, p2}) > radius || std::max({p0, p1, p2}) < -radius;
+  };
+  const Eigen::Vector3d edges[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  for (int i = 0; i < 3; ++i) {
+    if (separated(Eigen::Vector3d::Unit(i))) return false;
+  }
+  if (separated(edges[0].cross(edges[1]))) return false;
+  for (int i = 0; i < 3; ++i) {
+    for (int e = 0; e < 3; ++e) {
+      if (separated(Eigen::Vector3d::Unit(i).cross(edges[e]))) return false;
+    }
+  }
+  return true;
+}
+
+CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
+                                const Gripper& gripper) {
+  CollisionResult result;
+  result.check = CollisionCheck::kMesh;
+  const auto jaws = swept_jaws(grasp, scene.intrinsics, scene.camera_pose, gripper);
+  for (int j = 0; j < 2 && !result.in_collision; ++j) {
+    const JawBox& box = jaws[j];
+    // The table: the plane z = 0 under a box whose lowest corner reaches below it.
+    double lowest = box.pose.translation().z();
+    for (int axis = 0; axis < 3; ++axis)
+      lowest -= box.half_extents[axis] * std::abs(box.pose.linear()(2, axis));
+    if (scene.table.enabled && lowest < 0.0) result.in_collision = true;
+    for (const auto& object : scene.objects) {
+      if (result.in_collision) break;
+      const auto& mesh = *object.mesh;
+      for (const auto& t : mesh.triangles) {
+        if (triangle_intersects_box(object.pose * mesh.vertices[t[0]],
+                                    object.pose * mesh.vertices[t[1]],
+                                    object.pose * mesh.vertices[t[2]], box)) {
+          result.in_collision = true;
+          break;
+        }
+      }
+    }
+    if (result.in_collision) result.jaw = j;
+  }
+  return result;
+}
+
+}  // namespace graspscope::sessions
