@@ -64,14 +64,14 @@ int run(const RenderOptions& o, const CLI::App& command) {
   }
 
   exporting::RenderJob job;
-  job.formats = exporting::RenderFormats::parse(o.formats);
+  job.files.formats = exporting::RenderFormats::parse(o.formats);
   job.views = o.views;
   job.seed = o.seed;
   job.table = !o.no_table;
   if (o.noise) job.noise = render::DepthNoise{};
-  job.cloud_frame =
+  job.files.cloud_frame =
       o.cloud_frame == "camera" ? exporting::CloudFrame::kCamera : exporting::CloudFrame::kWorld;
-  job.octree_resolution = o.octree_resolution;
+  job.files.octree_resolution = o.octree_resolution;
 
   // Everything that can be wrong with the input fails here, before the first file is written.
   const sessions::BuiltScene built = sessions::build_scene(spec);

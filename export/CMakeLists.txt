@@ -1,4 +1,5 @@
 graspscope_add_library(export
+  src/frame_files.cpp
   src/render_job.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

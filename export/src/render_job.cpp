@@ -3,64 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
-#include "graspscope/core/npy.hpp"
 #include "graspscope/core/progress.hpp"
-#include "graspscope/overlays/colormap.hpp"
-#include "graspscope/overlays/depth_figure.hpp"
-#include "graspscope/overlays/png_file.hpp"
-#include "graspscope/render/occupancy_map.hpp"
-#include "graspscope/render/point_cloud.hpp"
 #include "graspscope/render/renderer.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
-
-RenderFormats RenderFormats::parse(const std::string& list) {
-  if (list == "default") return RenderFormats{};
-  RenderFormats f{};
-  if (list == "all") {
-    f.cloud_ply = true;
-    return f;
-  }
-  f = RenderFormats::none();
-  std::stringstream in(list);
-  std::string name;
-  while (std::getline(in, name, ',')) {
-    bool* flag = name == "npy"         ? &f.depth_npy
-                 : name == "png"       ? &f.depth_png
-                 : name == "color"     ? &f.color
-                 : name == "mask"      ? &f.mask
-                 : name == "camera"    ? &f.camera
-                 : name == "cloud"     ? &f.cloud
-                 : name == "ply"       ? &f.cloud_ply
-                 : name == "occupancy" ? &f.occupancy
-                 : name == "scene"     ? &f.scene
-                                       : nullptr;
-    if (flag == nullptr) throw Error("--formats: unknown format '" + name + "' (" + help() + ")");
-    *flag = true;
-  }
-  return f;
-}
-
-RenderFormats RenderFormats::none() {
-  RenderFormats f;
-  for (bool* flag : {&f.depth_npy, &f.depth_png, &f.color, &f.mask, &f.camera, &f.cloud,
-                     &f.occupancy, &f.scene, &f.cloud_ply})
-    *flag = false;
-  return f;
-}
-
-const char* RenderFormats::help() {
-  return "default (all but ply), all, or a comma-separated list of npy (depth.npy), png "
-         "(depth.png), color (color.png), mask (mask.npy, mask.png), camera (camera.intr, "
-         "camera.tf), cloud (cloud.pcd), ply (cloud.ply), occupancy (occupancy.bt), scene "
-         "(scene.json)";
-}
 
 nlohmann::json RenderSummary::to_json() const {
   return {{"renderer", renderer}, {"frames", frames}, {"seconds", seconds}, {"warnings", warnings}};
@@ -119,104 +70,6 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
   return {{"objects", objects}, {"table", built.scene.table.enabled}, {"camera", camera}};
 }
 
-cv::Mat colorize_mask(const cv::Mat& mask) {
-  cv::Mat bgr(mask.size(), CV_8UC3);
-  for (int r = 0; r < mask.rows; ++r) {
-    for (int c = 0; c < mask.cols; ++c) {
-      const overlays::Rgb color = overlays::id_color(mask.at<std::uint16_t>(r, c));
-      bgr.at<cv::Vec3b>(r, c) = {color.b, color.g, color.r};
-    }
-  }
-  return bgr;
-}
-
-void write_image_npy(const cv::Mat& image, NpyType type, const fs::path& path) {
-  GS_CHECK(image.isContinuous(), "image must be continuous");
-  write_npy(path, type,
-            {static_cast<std::size_t>(image.rows), static_cast<std::size_t>(image.cols)},
-            image.data);
-}
-
-class ViewWriter {
- public:
-  ViewWriter(const RenderJob& job, const fs::path& out, Manifest& manifest)
-      : job_(job), out_(out), manifest_(manifest) {}
-
-  void write(const render::Frame& frame, const render::Scene& scene, const std::string& prefix) {
-    const RenderFormats& f = job_.formats;
-    if (f.depth_npy) {
-      write_image_npy(frame.depth, NpyType::kFloat32, out_ / prefix / "depth.npy");
-      manifest_.add(prefix + "depth.npy", "depth (float32 H x W, metres, 0 = no return)");
-    }
-    if (f.depth_png) {
-      overlays::write_depth_figure(frame.depth, out_ / prefix / "depth.png");
-      manifest_.add(prefix + "depth.png", "depth figure (gray_r, colour bar in metres)");
-    }
-    if (f.color) {
-      overlays::write_png(frame.color, out_ / prefix / "color.png");
-      manifest_.add(prefix + "color.png", "shaded colour image");
-    }
-    if (f.mask) {
-      write_image_npy(frame.mask, NpyType::kUint16, out_ / prefix / "mask.npy");
-      manifest_.add(prefix + "mask.npy",
-                    "segmentation (uint16 H x W object ids, 0 = table/background)");
-      overlays::write_png(colorize_mask(frame.mask), out_ / prefix / "mask.png");
-      manifest_.add(prefix + "mask.png", "segmentation figure");
-    }
-    if (f.camera) {
-      render::write_intrinsics(scene.intrinsics, out_ / prefix / "camera.intr");
-      manifest_.add(prefix + "camera.intr", "camera intrinsics (autolab_core .intr)");
-      render::write_transform(scene.camera_pose, out_ / prefix / "camera.tf");
-      manifest_.add(prefix + "camera.tf", "camera pose T_camera_world (autolab_core .tf)");
-    }
-    if (f.cloud || f.cloud_ply || f.occupancy) {
-      const auto camera_points = render::deproject_depth(frame.depth, scene.intrinsics);
-      const auto world_points = render::transform_points(camera_points, scene.camera_pose);
-      const bool world = job_.cloud_frame == CloudFrame::kWorld;
-      const auto& cloud = world ? world_points : camera_points;
-      const char* kind =
-          world ? "point cloud (world frame, metres)" : "point cloud (camera frame, metres)";
-      if (f.cloud) {
-        render::write_pcd(cloud, out_ / prefix / "cloud.pcd");
-        manifest_.add(prefix + "cloud.pcd", kind);
-      }
-      if (f.cloud_ply) {
-        render::write_ply(cloud, out_ / prefix / "cloud.ply");
-        manifest_.add(prefix + "cloud.ply", kind);
-      }
-      if (f.occupancy) {
-        const render::OccupancyMap map(world_points, scene.camera_pose.translation.cast<float>(),
-                                       job_.octree_resolution);
-        map.write_bt(out_ / prefix / "occupancy.bt");
-        manifest_.add(prefix + "occupancy.bt", "occupancy OcTree (OctoMap .bt, world frame)");
-      }
-    }
-  }
-
- private:
-  const RenderJob& job_;
-  fs::path out_;
-  Manifest& manifest_;
-};
-
-// How far from the world origin anything in the output can lie: the table, the objects and the
-// camera (its own pose, or the farthest a viewsphere view about an object can be).
-double scene_reach(const sessions::BuiltScene& built, const RenderJob& job) {
-  double objects = 0.0;
-  for (const auto& object : built.scene.objects) {
-    const auto box = render::bounding_box(render::transformed(*object.mesh, object.pose));
-    objects = std::max({objects, box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff()});
-  }
-  const auto& v = job.view_ranges;
-  const double camera = job.views > 0
-                            ? objects + v.max_radius +
-                                  std::hypot(std::max(std::abs(v.min_x), std::abs(v.max_x)),
-                                             std::max(std::abs(v.min_y), std::abs(v.max_y)))
-                            : built.scene.camera_pose.translation.cwiseAbs().maxCoeff();
-  const double table = built.scene.table.enabled && job.table ? built.scene.table.half_size : 0.0;
-  return std::max({objects, camera, table});
-}
-
 std::string view_folder(int index) {
   char name[32];
   std::snprintf(name, sizeof name, "views/%05d/", index);
@@ -230,15 +83,8 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   const auto start = std::chrono::steady_clock::now();
   job.view_ranges.validate("views");
   if (job.noise) job.noise->validate("noise");
-  if (job.formats.occupancy) {
-    // OctoMap's 16-bit keys reach 32767 leaves from the origin; check before writing anything.
-    const double reach = scene_reach(built, job);
-    if (!(job.octree_resolution > 0) || reach >= 32767.0 * job.octree_resolution)
-      throw Error("--octree-resolution " + std::to_string(job.octree_resolution) +
-                  " m is too fine for a scene reaching " + std::to_string(reach) +
-                  " m from the origin (OctoMap spans 32767 leaves each way; use at least " +
-                  std::to_string(reach / 32767.0) + " m)");
-  }
+  job.files.validate(
+      scene_reach(built.scene, job.table, job.views > 0 ? &job.view_ranges : nullptr));
   RenderSummary summary;
   for (const auto& o : built.objects) {
     summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
@@ -246,10 +92,11 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   auto renderer = render::make_renderer();
   summary.renderer = renderer->description();
   render::RenderRequest request;
-  request.depth = job.formats.depth_npy || job.formats.depth_png || job.formats.cloud ||
-                  job.formats.cloud_ply || job.formats.occupancy;
-  request.color = job.formats.color;
-  request.mask = job.formats.mask;
+  const RenderFormats& formats = job.files.formats;
+  request.depth = formats.depth_npy || formats.depth_png || formats.cloud || formats.cloud_ply ||
+                  formats.occupancy;
+  request.color = formats.color;
+  request.mask = formats.mask;
   request.table = job.table;
 
   // Views look at the first object's centre of mass (plus the sampled offset).
@@ -259,7 +106,6 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
           : Eigen::Vector2d(
                 (built.scene.objects[0].pose * built.objects[0].mass.center_of_mass).head<2>());
 
-  ViewWriter writer(job, out, manifest);
   const RandomStream root(job.seed);
   render::Scene scene = built.scene;
   const int frames = std::max(job.views, 1);
@@ -288,7 +134,7 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
           render::apply_depth_noise(frame.depth, *job.noise, random);
       record["noise"] = {{"gamma_factor", noise.gamma_factor}, {"gp_applied", noise.gp_applied}};
     }
-    writer.write(frame, scene, prefix);
+    write_frame_files(frame, scene, out, prefix, job.files, manifest);
     record["folder"] = prefix.empty() ? "." : prefix;
     record["pose_camera_to_world"] = matrix_json(scene.camera_pose.isometry().matrix());
     frame_records.push_back(record);
@@ -298,7 +144,7 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
     write_json_file(out / "frames.json", frame_records);
     manifest.add("frames.json", "per frame: camera pose, viewsphere coordinates, noise drawn");
   }
-  if (job.formats.scene) {
+  if (formats.scene) {
     write_json_file(out / "scene.json", scene_json(built));
     manifest.add("scene.json", "scene: objects, mass properties, stable poses");
   }

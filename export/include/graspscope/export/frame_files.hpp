@@ -1,0 +1,55 @@
+// The files of one rendered frame in an output folder (depth.npy, depth.png, color.png, the mask,
+// the camera, the cloud, the occupancy map), each listed in the folder's manifest.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "graspscope/core/manifest.hpp"
+#include "graspscope/render/renderer.hpp"
+#include "graspscope/render/viewsphere.hpp"
+
+// The export room's namespace is `exporting`: `export` is a C++ keyword.
+namespace graspscope::exporting {
+
+// Which files each view writes.
+struct RenderFormats {
+  bool depth_npy = true;   // depth.npy, float32 H x W metres
+  bool depth_png = true;   // depth.png, colour-mapped with a colour bar
+  bool color = true;       // color.png
+  bool mask = true;        // mask.npy (uint16 ids) and mask.png
+  bool camera = true;      // camera.intr and camera.tf
+  bool cloud = true;       // cloud.pcd
+  bool occupancy = true;   // occupancy.bt
+  bool scene = true;       // scene.json: objects, mass properties, stable poses, camera
+  bool cloud_ply = false;  // cloud.ply (the same points as cloud.pcd)
+
+  // "default" (all but ply), "all", or a comma-separated list of npy, png, color, mask, camera,
+  // cloud, ply, occupancy, scene.
+  static RenderFormats parse(const std::string& list);
+  static RenderFormats none();
+  static const char* help();
+};
+
+enum class CloudFrame { kCamera, kWorld };
+
+struct FrameFileOptions {
+  RenderFormats formats;
+  CloudFrame cloud_frame = CloudFrame::kWorld;
+  double octree_resolution = 0.005;  // metres
+  // Error (before anything is written) when the octree cannot reach every point of a scene that
+  // extends `reach` metres from the origin.
+  void validate(double reach) const;
+};
+
+// Writes the chosen files of frame into out / prefix ("" or "views/00003/").
+void write_frame_files(const render::Frame& frame, const render::Scene& scene,
+                       const std::filesystem::path& out, const std::string& prefix,
+                       const FrameFileOptions& options, Manifest& manifest);
+
+// How far from the world origin the table, the objects and the camera (or, with view ranges,
+// any viewsphere camera about the objects) reach, along any axis.
+double scene_reach(const render::Scene& scene, bool table,
+                   const render::ViewsphereRanges* views = nullptr);
+
+}  // namespace graspscope::exporting
