@@ -2,7 +2,10 @@ graspscope_add_library(overlays
   src/colormap.cpp
   src/depth_figure.cpp
   src/cairo_image.cpp
-  src/png_file.cpp)
+  src/png_file.cpp
+  src/grasp_glyph.cpp
+  src/sampling_figure.cpp
+  src/crop_montage.cpp)
 target_link_libraries(graspscope_overlays
-  PUBLIC graspscope::core opencv_core
+  PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO)

@@ -1,11 +1,14 @@
-// Cairo image surfaces: filling pixels from a colour function, and writing a surface as PNG
-// atomically with errors that name the file.
+// Cairo image surfaces: owning handles, filling pixels from a colour function, depth images as
+// surfaces, and writing a surface as PNG atomically with errors that name the file.
 #pragma once
 
 #include <cairo.h>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <utility>
 
 #include "graspscope/overlays/colormap.hpp"
 
@@ -28,5 +31,17 @@ void put_pixels(cairo_surface_t* surface, int rows, int cols, ColorAt color_at) 
 }
 
 void write_surface_png(cairo_surface_t* surface, const std::filesystem::path& path);
+
+using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+Surface make_surface(int width, int height);  // RGB24
+Context make_context(cairo_surface_t* surface);
+
+void set_source(cairo_t* cr, Rgb color);
+
+// The range of the returns (depth > 0), widened to at least 1 mm; (0, 1) without returns.
+std::pair<double, double> depth_range(const cv::Mat& depth);
+// depth: H x W float32 metres, mapped lo -> 0, hi -> 1; no return in kNoReturnColor.
+Surface depth_surface(const cv::Mat& depth, double lo, double hi, const Colormap& map);
 
 }  // namespace graspscope::overlays

@@ -18,10 +18,6 @@ namespace {
 constexpr int kPanelWidth = 130;  // pixels right of the image for the colour bar and its labels
 constexpr double kFontSize = 13.0;
 
-void set_rgb(cairo_t* cr, Rgb c) {
-  cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
-}
-
 // Tick step of 1, 2 or 5 times a power of ten giving about five ticks.
 double tick_step(double span) {
   const double raw = span / 5.0;
@@ -38,26 +34,14 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
                         const DepthFigureOptions& options) {
   GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
   const Colormap map = Colormap::named(options.colormap);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int r = 0; r < depth.rows; ++r) {
-    for (int c = 0; c < depth.cols; ++c) {
-      const float d = depth.at<float>(r, c);
-      if (d > 0) {
-        lo = std::min<double>(lo, d);
-        hi = std::max<double>(hi, d);
-      }
-    }
-  }
+  auto [lo, hi] = depth_range(depth);
   if (options.min_depth) lo = *options.min_depth;
   if (options.max_depth) hi = *options.max_depth;
-  const bool any_return = std::isfinite(lo) && std::isfinite(hi);
-  if (!any_return) lo = 0.0, hi = 1.0;
   if (hi - lo < 1e-6) hi = lo + 1e-3;
 
   const int width = depth.cols + kPanelWidth, height = std::max(depth.rows, 220);
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owner(surface,
-                                                                           cairo_surface_destroy);
+  const Surface owner = make_surface(width, height);
+  cairo_surface_t* surface = owner.get();
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -71,7 +55,7 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
   // Colour bar: near (lo) at the top, far (hi) at the bottom, ticks in metres.
   const double bar_x = depth.cols + 14, bar_w = 18, bar_top = 28, bar_bottom = height - 64;
   for (int y = static_cast<int>(bar_top); y < static_cast<int>(bar_bottom); ++y) {
-    set_rgb(cr, map.at((y - bar_top) / (bar_bottom - bar_top)));
+    set_source(cr, map.at((y - bar_top) / (bar_bottom - bar_top)));
     cairo_rectangle(cr, bar_x, y, bar_w, 1);
     cairo_fill(cr);
   }
@@ -99,7 +83,7 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
 
   // Legend swatch for pixels without a return.
   const double swatch_y = bar_bottom + 22;
-  set_rgb(cr, kNoReturnColor);
+  set_source(cr, kNoReturnColor);
   cairo_rectangle(cr, bar_x, swatch_y, bar_w, 14);
   cairo_fill(cr);
   cairo_set_source_rgb(cr, 0, 0, 0);

@@ -1,0 +1,46 @@
+// The options that `render` and `sample` share: how a mesh becomes a scene (units, stable pose,
+// table), the camera (intrinsics, pose), and which frame files to write.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "graspscope/export/frame_files.hpp"
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/rigid_transform.hpp"
+#include "graspscope/sessions/scene_spec.hpp"
+
+namespace graspscope::app {
+
+struct SceneOptions {
+  double scale = 1.0;
+  double fit_size = 0.0;
+  int stable_pose = 0;
+  double camera_height = 0.7;
+  std::string intrinsics_file, camera_pose_file;
+  std::optional<int> width, height;
+  std::optional<double> fx, fy, cx, cy;
+  bool no_table = false;
+  std::string formats = "default";
+  std::string cloud_frame = "world";
+  double octree_resolution = 0.005;
+  // For commands whose own options exclude a fixed camera (--views).
+  CLI::Option* camera_height_option = nullptr;
+  CLI::Option* camera_pose_option = nullptr;
+
+  render::CameraIntrinsics intrinsics() const;  // the file, then the flags; validated
+  // The pose file, checked to go from the intrinsics' frame to the world.
+  std::optional<render::RigidTransform> camera_pose(const render::CameraIntrinsics& k) const;
+  sessions::SceneSpec scene_spec(const std::string& mesh) const;  // one object on the table
+  exporting::FrameFileOptions frame_files() const;
+};
+
+void add_scene_options(CLI::App& command, SceneOptions& options);
+
+// The options given on the command line, for manifest.json: all but --out (so a run's manifest is
+// the same wherever it goes), --json (stdout only) and --help.
+nlohmann::json recorded_options(const CLI::App& command);
+
+}  // namespace graspscope::app
