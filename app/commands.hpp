@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 
 void add_render_command(CLI::App& app, Action& action);
 void add_demo_command(CLI::App& app, Action& action);
+void add_sample_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

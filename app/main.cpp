@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   graspscope::app::Action action;
   graspscope::app::add_render_command(app, action);
+  graspscope::app::add_sample_command(app, action);
   graspscope::app::add_demo_command(app, action);
   try {
     app.parse(argc, argv);

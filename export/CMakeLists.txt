@@ -1,5 +1,6 @@
 graspscope_add_library(export
   src/frame_files.cpp
-  src/render_job.cpp)
+  src/render_job.cpp
+  src/sample_job.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

@@ -58,6 +58,7 @@ target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
 graspscope_add_test_suite(app
   app/render_command_test.cpp
   app/bad_input_test.cpp
+  app/sample_command_test.cpp
   app/demo_command_test.cpp
   app/install_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render)

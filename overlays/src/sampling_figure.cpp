@@ -18,6 +18,8 @@ constexpr double kMargin = 12;
 constexpr Rgb kEdgeColor{255, 255, 255};
 constexpr Rgb kNormalColor{31, 119, 180};
 constexpr Rgb kGraspColor{230, 85, 13};
+constexpr Rgb kFreeColor{44, 160, 44};
+constexpr Rgb kCollisionColor{214, 39, 40};
 
 // The image region the figure shows: the edges' bounding box with a margin, at least 160 pixels.
 cv::Rect region_of_interest(const cv::Mat& depth, const sessions::AntipodalSample& sample) {
@@ -28,7 +30,7 @@ cv::Rect region_of_interest(const cv::Mat& depth, const sessions::AntipodalSampl
     x1 = std::max(x1, e.pixel.x()), y1 = std::max(y1, e.pixel.y());
   }
   const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
-  const double half = std::max({(x1 - x0) / 2 + 30, (y1 - y0) / 2 + 30, 80.0});
+  const double half = std::max({(x1 - x0) / 2 + 25, (y1 - y0) / 2 + 25, 60.0});
   const int left = std::clamp(static_cast<int>(cx - half), 0, depth.cols - 1);
   const int top = std::clamp(static_cast<int>(cy - half), 0, depth.rows - 1);
   return {left, top, std::min(static_cast<int>(2 * half), depth.cols - left),
@@ -38,8 +40,8 @@ cv::Rect region_of_interest(const cv::Mat& depth, const sessions::AntipodalSampl
 }  // namespace
 
 void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample& sample,
-                           const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
-                           const std::filesystem::path& png) {
+                           const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
+                           const sessions::Gripper& gripper, const std::filesystem::path& png) {
   const cv::Rect roi = region_of_interest(depth, sample);
   const double scale = std::max(1.0, 360.0 / std::max(roi.width, roi.height));  // panels ~360 px
   const double panel_w = roi.width * scale, panel_h = roi.height * scale;
@@ -56,10 +58,16 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 14);
 
+  const std::size_t collisions =
+      static_cast<std::size_t>(std::count(in_collision.begin(), in_collision.end(), true));
+  const std::string grasps_title =
+      in_collision.empty()
+          ? "(C) " + std::to_string(sample.grasps.size()) + " antipodal grasps"
+          : "(C) grasps: " + std::to_string(sample.grasps.size() - collisions) + " free (green), " +
+                std::to_string(collisions) + " in collision (red)";
   const std::string titles[3] = {
       "(A) edges: " + std::to_string(sample.diagnostics.edge_pixels) + " pixels",
-      "(B) edge points and normals",
-      "(C) " + std::to_string(sample.grasps.size()) + " antipodal grasps"};
+      "(B) edge points and normals", grasps_title};
   for (int panel = 0; panel < 3; ++panel) {
     const double x = kMargin + panel * (panel_w + kMargin), y = kMargin + kTitleHeight;
     cairo_set_source_rgb(cr, 0, 0, 0);
@@ -100,8 +108,16 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
       }
     }
     if (panel == 2) {
-      set_source(cr, kGraspColor);
-      for (const auto& g : sample.grasps) draw_grasp(cr, g, k, gripper);
+      // Free grasps drawn last, so that they lie on top.
+      for (const bool colliding : {true, false}) {
+        for (std::size_t i = 0; i < sample.grasps.size(); ++i) {
+          const bool known = i < in_collision.size();
+          if (known && in_collision[i] != colliding) continue;
+          if (!known && colliding) continue;
+          set_source(cr, !known ? kGraspColor : colliding ? kCollisionColor : kFreeColor);
+          draw_grasp(cr, sample.grasps[i], k, gripper);
+        }
+      }
     }
     cairo_restore(cr);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);

@@ -13,8 +13,9 @@
 
 namespace graspscope::overlays {
 
+// in_collision (one flag per grasp, or empty) colours the grasps: free green, in collision red.
 void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample& sample,
-                           const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
-                           const std::filesystem::path& png);
+                           const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
+                           const sessions::Gripper& gripper, const std::filesystem::path& png);
 
 }  // namespace graspscope::overlays

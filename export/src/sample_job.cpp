@@ -1,0 +1,180 @@
+#include "graspscope/export/sample_job.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "graspscope/core/json_file.hpp"
+#include "graspscope/overlays/crop_montage.hpp"
+#include "graspscope/overlays/sampling_figure.hpp"
+#include "graspscope/render/occupancy_map.hpp"
+#include "graspscope/render/point_cloud.hpp"
+#include "graspscope/sessions/grasp_collision.hpp"
+#include "graspscope/sessions/grasp_crop.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
+#include "graspscope/sessions/tensor_dataset.hpp"
+
+namespace graspscope::exporting {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kMontageCrops = 64;
+
+nlohmann::json pose_json(const render::RigidTransform& pose) {
+  const Eigen::Matrix4d m = pose.isometry().matrix();
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
+// The object id under a pixel of the mask (0 off every object).
+std::uint16_t object_at(const cv::Mat& mask, const Eigen::Vector2d& pixel) {
+  if (mask.empty()) return 0;
+  const int r = std::clamp(static_cast<int>(std::lround(pixel.y())), 0, mask.rows - 1);
+  const int c = std::clamp(static_cast<int>(std::lround(pixel.x())), 0, mask.cols - 1);
+  return mask.at<std::uint16_t>(r, c);
+}
+
+// Everything after the frame: sampling, collision, grasps.json, figures, dataset.
+SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scene,
+                           const std::vector<int>& stable_poses, const SampleJob& job,
+                           const fs::path& out, Manifest& manifest) {
+  const render::CameraIntrinsics& k = scene.intrinsics;
+  RandomStream random(job.seed);
+  const cv::Mat sample_mask = job.use_mask && !scene.objects.empty() ? frame.mask : cv::Mat();
+  const sessions::AntipodalSample sample = sessions::sample_antipodal_grasps(
+      frame.depth, k, job.num_grasps, job.sampler, random, sample_mask);
+
+  // Collisions: exactly against the meshes when the scene has them, else against the depth's
+  // occupancy.
+  std::optional<render::OccupancyMap> occupancy;
+  if (scene.objects.empty()) {
+    const auto points =
+        render::transform_points(render::deproject_depth(frame.depth, k), scene.camera_pose);
+    occupancy.emplace(points, scene.camera_pose.translation.cast<float>(),
+                      job.files.octree_resolution);
+  }
+  SampleSummary summary;
+  nlohmann::json grasps = sessions::grasps_to_json(sample.grasps, k);
+  std::vector<bool> collides(sample.grasps.size());
+  for (std::size_t i = 0; i < sample.grasps.size(); ++i) {
+    const sessions::CollisionResult result =
+        occupancy ? sessions::check_collision(sample.grasps[i], k, scene.camera_pose, job.gripper,
+                                              *occupancy)
+                  : sessions::check_collision(sample.grasps[i], scene, job.gripper);
+    collides[i] = result.in_collision;
+    grasps[i]["collision"] = result.in_collision;
+    summary.in_collision += result.in_collision;
+    summary.collision_check = sessions::collision_check_name(result.check);
+  }
+  if (summary.collision_check.empty())
+    summary.collision_check = sessions::collision_check_name(
+        occupancy ? sessions::CollisionCheck::kOccupancy : sessions::CollisionCheck::kMesh);
+  summary.grasps = sample.grasps.size();
+  summary.diagnostics = sample.diagnostics.to_json();
+
+  write_json_file(out / "grasps.json", {{"schema", "graspscope.grasps/1"},
+                                        {"camera",
+                                         {{"intrinsics", render::intrinsics_json(k)},
+                                          {"pose_camera_to_world", pose_json(scene.camera_pose)}}},
+                                        {"gripper",
+                                         {{"max_opening", job.gripper.max_opening},
+                                          {"jaw_width", job.gripper.jaw_width},
+                                          {"jaw_length", job.gripper.jaw_length},
+                                          {"jaw_depth", job.gripper.jaw_depth}}},
+                                        {"collision_check", summary.collision_check},
+                                        {"diagnostics", summary.diagnostics},
+                                        {"grasps", grasps}});
+  manifest.add("grasps.json", "antipodal grasps with the sampler's diagnostics and collisions");
+  overlays::write_sampling_figure(frame.depth, sample, collides, k, job.gripper,
+                                  out / "sampling.png");
+  manifest.add("sampling.png", "sampling stages: edges, edge normals, grasps (Figure 5.1)");
+
+  std::vector<cv::Mat> crops;
+  std::vector<int> ids;
+  std::optional<sessions::TensorDatasetWriter> dataset;
+  if (job.dataset) dataset.emplace(*job.dataset, std::vector<std::string>{});
+  for (std::size_t i = 0; i < sample.grasps.size(); ++i) {
+    const sessions::Grasp2D& g = sample.grasps[i];
+    const sessions::GraspCrop crop = sessions::crop_grasp(frame.depth, g, {}, frame.mask);
+    if (crops.size() < kMontageCrops) {
+      crops.push_back(crop.depth);
+      ids.push_back(static_cast<int>(i));
+    }
+    if (!dataset) continue;
+    sessions::GraspDatapoint d;
+    d.depth_crop = crop.depth;
+    if (!crop.mask.empty()) {
+      cv::Mat binary = crop.mask > 0;  // autolab_core's binary masks: 255 on the object
+      d.mask_crop = binary;
+    }
+    d.hand_pose = g.hand_pose(k);
+    d.collision_free = !collides[i];
+    const std::uint16_t object = object_at(frame.mask, g.center);
+    d.object_label = object;
+    d.pose_label = object > 0 && object <= stable_poses.size()
+                       ? static_cast<std::uint32_t>(stable_poses[object - 1])
+                       : 0;
+    d.intrinsics = k;
+    d.camera_pose = scene.camera_pose;
+    dataset->add(d);
+  }
+  overlays::write_crop_montage(crops, ids, out / "crops.png");
+  manifest.add("crops.png", "aligned 32 x 32 crops of the first grasps (Figure 5.2)");
+  if (dataset) {
+    dataset->finish();
+    summary.warnings.push_back(
+        "the dataset has no metric fields yet: scorers come with the quality issue");
+  }
+  manifest.write(out);
+  return summary;
+}
+
+}  // namespace
+
+nlohmann::json SampleSummary::to_json() const {
+  return {{"grasps", grasps},
+          {"in_collision", in_collision},
+          {"collision_check", collision_check},
+          {"diagnostics", diagnostics},
+          {"warnings", warnings}};
+}
+
+SampleSummary run_sample_job(const sessions::BuiltScene& built, const SampleJob& job,
+                             const fs::path& out, Manifest& manifest) {
+  job.sampler.validate("sampler");
+  job.gripper.validate("gripper");
+  job.files.validate(scene_reach(built.scene, true));
+  auto renderer = render::make_renderer();
+  const render::Frame frame = renderer->render(built.scene);
+  write_frame_files(frame, built.scene, out, "", job.files, manifest);
+  std::vector<int> stable_poses;
+  for (const auto& o : built.objects) stable_poses.push_back(o.stable_pose);
+  SampleSummary summary = sample_frame(frame, built.scene, stable_poses, job, out, manifest);
+  for (const auto& o : built.objects)
+    summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
+  return summary;
+}
+
+SampleSummary run_sample_job(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
+                             const render::RigidTransform& camera_pose, const SampleJob& job,
+                             const fs::path& out, Manifest& manifest) {
+  job.sampler.validate("sampler");
+  job.gripper.validate("gripper");
+  render::Scene scene;
+  scene.intrinsics = intrinsics;
+  scene.camera_pose = camera_pose;
+  scene.table.enabled = false;
+  double deepest = 0.0;
+  cv::minMaxLoc(depth, nullptr, &deepest);
+  job.files.validate(scene_reach(scene, false) + deepest);  // every return lies this close
+  render::Frame frame;
+  frame.depth = depth;
+  FrameFileOptions files = job.files;
+  files.formats.color = files.formats.mask = false;  // a depth image has neither
+  write_frame_files(frame, scene, out, "", files, manifest);
+  return sample_frame(frame, scene, {}, job, out, manifest);
+}
+
+}  // namespace graspscope::exporting

@@ -1,0 +1,103 @@
+// End-to-end: graspscope sample on a mesh and on a depth image, read back with numpy.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_graspscope;
+using testing::ScratchDir;
+using testing::shell_quote;
+
+std::string q(const fs::path& p) { return shell_quote(p.string()); }
+
+TEST(SampleCommand, MeshInputWritesGraspsFiguresAndADataset) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.05, 0.04}), dir / "box.stl");
+  const auto result = run_graspscope("sample " + q(dir / "box.stl") +
+                                     " --stable-pose 4 --grasps 20 --seed 3 --out " +
+                                     q(dir / "out") + " --dataset " + q(dir / "ds") + " --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(result.out);
+  EXPECT_EQ(summary["grasps"], 20);
+  EXPECT_EQ(summary["collision_check"], "mesh");
+  for (const char* name :
+       {"grasps.json", "sampling.png", "crops.png", "depth.npy", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
+  }
+  const auto grasps = nlohmann::json::parse(testing::read_text(dir / "out/grasps.json"));
+  EXPECT_EQ(grasps["schema"], "graspscope.grasps/1");
+  EXPECT_EQ(grasps["diagnostics"]["accepted"], 20);
+  ASSERT_EQ(grasps["grasps"].size(), 20u);
+  const auto& g = grasps["grasps"][0];
+  for (const char* key :
+       {"id", "center", "angle", "depth", "width", "width_px", "contacts", "collision"}) {
+    EXPECT_TRUE(g.contains(key)) << key;
+  }
+  // The dataset's hand poses are the grasps of grasps.json; its collision flags agree too.
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+grasps = json.load(open(sys.argv[1]))["grasps"]
+h = np.load(sys.argv[2] + "/tensors/hand_poses_00000.npz")["arr_0"]
+d = np.load(sys.argv[2] + "/tensors/depth_ims_tf_table_00000.npz")["arr_0"]
+cf = np.load(sys.argv[2] + "/tensors/collision_free_00000.npz")["arr_0"]
+m = np.load(sys.argv[2] + "/tensors/obj_masks_00000.npz")["arr_0"]
+assert h.shape == (20, 7) and d.shape == (20, 32, 32, 1) and m.dtype == np.uint8
+for i, g in enumerate(grasps):
+    assert abs(h[i, 0] - g["center"][1]) < 1e-3 and abs(h[i, 1] - g["center"][0]) < 1e-3
+    assert abs(h[i, 2] - g["depth"]) < 1e-6 and abs(h[i, 6] - g["width_px"]) < 1e-3
+    assert cf[i] == (0 if g["collision"] else 1)
+assert set(np.unique(m)) <= {0, 255} and (m == 255).any()
+assert abs(d[:, 15:17, 15:17, 0].min() - 0.65) < 2e-3  # the crop centres see the top of the box, standing 0.05 m tall
+print("ok")
+)",
+                                         q(dir / "out/grasps.json") + " " + q(dir / "ds"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
+TEST(SampleCommand, DepthImageInputUsesTheOccupancyCheck) {
+  ScratchDir dir;
+  // A 0.03 m wide, 0.04 m tall bar on a table 0.7 m below the camera.
+  const auto make = testing::run_python(R"(
+import sys, numpy as np
+d = np.full((480, 640), 0.7, dtype=np.float32)
+d[200:280, 300:335] = 0.66
+d[0:5, :] = np.nan
+np.save(sys.argv[1], d)
+np.save(sys.argv[2], d.astype(np.float64))
+)",
+                                        q(dir / "depth.npy") + " " + q(dir / "wrong.npy"));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const auto result = run_graspscope("sample " + q(dir / "depth.npy") +
+                                     " --grasps 10 --json --out " + q(dir / "out"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(result.out);
+  EXPECT_EQ(summary["collision_check"], "occupancy");
+  EXPECT_EQ(summary["grasps"], 10);
+  const auto bad = run_graspscope("sample " + q(dir / "wrong.npy") + " --out " + q(dir / "bad"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("expected a float32 H x W depth image"), std::string::npos) << bad.err;
+  const auto size =
+      run_graspscope("sample " + q(dir / "depth.npy") + " --width 320 --out " + q(dir / "bad"));
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_NE(size.err.find("the image is 640 x 480 pixels"), std::string::npos) << size.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
+TEST(SampleCommand, NoGraspsSaysWhy) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.09, 0.09, 0.04}), dir / "wide.stl");
+  const auto result = run_graspscope("sample " + q(dir / "wide.stl") + " --out " + q(dir / "out"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("0 grasps"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("wider than the gripper opening"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace graspscope
