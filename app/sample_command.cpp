@@ -20,6 +20,7 @@ struct SampleOptions {
   std::string dataset;
   SceneOptions scene;
   exporting::SampleJob job;
+  std::string normals = "gradient";
   bool json = false;
 };
 
@@ -130,6 +131,15 @@ void add_sample_command(CLI::App& app, Action& action) {
   cmd->add_option("--gripper-width", job.sampler.gripper_width, "Gripper opening, metres")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--normals", options->normals,
+                  "Contact normals: gradient (gqcnn, first-order depth gradient) or smoothed "
+                  "(dominant gradient direction over a Gaussian neighbourhood, robust to noise)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"gradient", "smoothed"}));
+  cmd->add_option("--normal-sigma", job.sampler.normal_sigma,
+                  "Neighbourhood of the smoothed normals, pixels")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("!--anywhere", job.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
   cmd->add_option("--dataset", options->dataset,
@@ -140,6 +150,9 @@ void add_sample_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", options->json, "Print a machine-readable summary on stdout");
   cmd->callback([options, cmd, &action] {
     options->job.gripper.max_opening = options->job.sampler.gripper_width;
+    options->job.sampler.normals = options->normals == "smoothed"
+                                       ? sessions::NormalEstimate::kSmoothedGradient
+                                       : sessions::NormalEstimate::kImageGradient;
     action = [options, cmd] { return run(*options, *cmd); };
   });
 }

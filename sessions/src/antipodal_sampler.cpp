@@ -29,6 +29,52 @@ void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
   }
 }
 
+// Unit contact normals (x, y) per pixel, pointing towards increasing depth; zero where the depth
+// is flat.
+class NormalField {
+ public:
+  NormalField(const cv::Mat& d_rows, const cv::Mat& d_cols, const AntipodalSamplerOptions& o)
+      : d_rows_(d_rows),
+        d_cols_(d_cols),
+        smoothed_(o.normals == NormalEstimate::kSmoothedGradient) {
+    if (!smoothed_) return;
+    // Structure tensor J = G * (grad grad^T): its principal eigenvector is the dominant gradient
+    // direction around the pixel, and G * grad gives it its sign.
+    const int radius = static_cast<int>(3.0 * o.normal_sigma + 0.5);
+    const cv::Size kernel(2 * radius + 1, 2 * radius + 1);
+    auto blur = [&](const cv::Mat& image) {
+      cv::Mat out;
+      cv::GaussianBlur(image, out, kernel, o.normal_sigma, o.normal_sigma, cv::BORDER_REFLECT);
+      return out;
+    };
+    jxx_ = blur(d_cols.mul(d_cols));
+    jxy_ = blur(d_cols.mul(d_rows));
+    jyy_ = blur(d_rows.mul(d_rows));
+    mean_x_ = blur(d_cols);
+    mean_y_ = blur(d_rows);
+  }
+
+  Eigen::Vector2d at(int r, int c) const {
+    if (!smoothed_) {
+      const Eigen::Vector2d g(d_cols_.at<float>(r, c), d_rows_.at<float>(r, c));
+      return g.norm() > 0 ? Eigen::Vector2d(g.normalized()) : Eigen::Vector2d::Zero();
+    }
+    const double a = jxx_.at<float>(r, c), b = jxy_.at<float>(r, c), d = jyy_.at<float>(r, c);
+    const Eigen::Vector2d mean(mean_x_.at<float>(r, c), mean_y_.at<float>(r, c));
+    if (!(a + d > 0) || !(mean.norm() > 0)) return Eigen::Vector2d::Zero();
+    // The principal direction of [[a, b], [b, d]] lies at half the angle atan2(2b, a - d).
+    const double theta = 0.5 * std::atan2(2 * b, a - d);
+    const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
+    return n.dot(mean) < 0 ? Eigen::Vector2d(-n) : n;
+  }
+
+ private:
+  const cv::Mat& d_rows_;
+  const cv::Mat& d_cols_;
+  bool smoothed_;
+  cv::Mat jxx_, jxy_, jyy_, mean_x_, mean_y_;
+};
+
 // The angle between two grasp axes, ignoring direction (a grasp at a and a + pi is the same).
 double axis_angle(const Grasp2D& a, const Grasp2D& b) {
   return std::acos(std::clamp(std::abs(a.axis().dot(b.axis())), 0.0, 1.0));
@@ -56,6 +102,7 @@ void AntipodalSamplerOptions::validate(const std::string& source) const {
   require(min_grasp_distance >= 0 && angle_distance_weight >= 0,
           "min_grasp_distance and angle_distance_weight must be >= 0");
   require(depth_window >= 1, "depth_window must be >= 1 pixel");
+  require(std::isfinite(normal_sigma) && normal_sigma > 0, "normal_sigma must be positive pixels");
 }
 
 std::string SamplerDiagnostics::summary() const {
@@ -125,6 +172,7 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   gradient(small, g_rows, g_cols);
   cv::Mat full_rows, full_cols;
   gradient(smoothed, full_rows, full_cols);
+  const NormalField normals(full_rows, full_cols, o);
   // A pixel without depth is an edge (as in gqcnn) only where it borders a return: the outline of
   // a hole, not the whole empty background of a render without a table.
   auto borders_a_return = [&](int r, int c) {
@@ -146,12 +194,12 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
         ++diag.edge_pixels_off_mask;
         continue;
       }
-      const Eigen::Vector2d gradient(full_cols.at<float>(fr, fc), full_rows.at<float>(fr, fc));
-      if (!(gradient.norm() > 0)) {
+      const Eigen::Vector2d normal = normals.at(fr, fc);
+      if (!(normal.norm() > 0)) {
         ++diag.edge_pixels_without_normal;
         continue;
       }
-      result.edges.push_back({Eigen::Vector2d(fc, fr), gradient.normalized()});
+      result.edges.push_back({Eigen::Vector2d(fc, fr), normal});
     }
   }
   diag.edge_pixels = result.edges.size();

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <opencv2/core.hpp>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/render/primitives.hpp"
@@ -119,6 +121,53 @@ TEST(AntipodalSampler, BorderDistanceIsEnforced) {
   EXPECT_GT(s.diagnostics.rejected_border, 0u);
   EXPECT_EQ(s.diagnostics.rejected_border + s.diagnostics.rejected_width, s.diagnostics.draws);
   EXPECT_NE(s.diagnostics.summary().find("border"), std::string::npos);
+}
+
+// The mean angle between each edge point's normal and the nearest side's true outward normal, for
+// an axis-aligned box footprint [x0, x1] x [y0, y1] in pixels.
+double mean_normal_error(const AntipodalSample& s, double x0, double x1, double y0, double y1) {
+  double sum = 0;
+  for (const auto& e : s.edges) {
+    const double dx0 = std::abs(e.pixel.x() - x0), dx1 = std::abs(e.pixel.x() - x1);
+    const double dy0 = std::abs(e.pixel.y() - y0), dy1 = std::abs(e.pixel.y() - y1);
+    const double nearest = std::min({dx0, dx1, dy0, dy1});
+    const Eigen::Vector2d truth = nearest == dx0   ? Eigen::Vector2d(-1, 0)
+                                  : nearest == dx1 ? Eigen::Vector2d(1, 0)
+                                  : nearest == dy0 ? Eigen::Vector2d(0, -1)
+                                                   : Eigen::Vector2d(0, 1);
+    sum += std::acos(std::clamp(e.normal.dot(truth), -1.0, 1.0));
+  }
+  return sum / static_cast<double>(s.edges.size());
+}
+
+TEST(AntipodalSampler, SmoothedNormalsAreMoreRobustToDepthNoise) {
+  // A 100 x 60 pixel block 4 cm above the table, with 1.5 mm Gaussian depth noise.
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  depth(cv::Rect(270, 210, 100, 60)).setTo(0.66f);
+  cv::Mat noise(depth.size(), CV_32FC1);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.0015);
+  depth += noise;
+  const auto k = render::primesense_intrinsics();
+  AntipodalSamplerOptions first_order, smoothed;
+  smoothed.normals = NormalEstimate::kSmoothedGradient;
+  RandomStream a(1), b(1);
+  const auto s1 = sample_antipodal_grasps(depth, k, 20, first_order, a);
+  const auto s2 = sample_antipodal_grasps(depth, k, 20, smoothed, b);
+  ASSERT_GT(s1.edges.size(), 100u);
+  ASSERT_EQ(s1.edges.size() + s1.diagnostics.edge_pixels_without_normal,
+            s2.edges.size() + s2.diagnostics.edge_pixels_without_normal);  // the same edge pixels
+  const double e1 = mean_normal_error(s1, 270, 370, 210, 270);
+  const double e2 = mean_normal_error(s2, 270, 370, 210, 270);
+  EXPECT_LT(e2, 0.7 * e1) << "first order " << e1 << " rad, smoothed " << e2 << " rad";
+  std::printf("mean normal error on noisy depth: first order %.3f rad, smoothed %.3f rad\n", e1, e2);
+  // On the noise-free block both agree closely with the truth away from the corners.
+  cv::Mat clean(480, 640, CV_32FC1, cv::Scalar(0.7));
+  clean(cv::Rect(270, 210, 100, 60)).setTo(0.66f);
+  RandomStream c(1);
+  EXPECT_LT(
+      mean_normal_error(sample_antipodal_grasps(clean, k, 1, smoothed, c), 270, 370, 210, 270),
+      0.2);
 }
 
 TEST(AntipodalSampler, BadOptionsAreErrors) {

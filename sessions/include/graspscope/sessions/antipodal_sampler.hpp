@@ -18,6 +18,13 @@
 
 namespace graspscope::sessions {
 
+// How contact normals are estimated at edge pixels.
+enum class NormalEstimate {
+  kImageGradient,     // gqcnn: the direction of the depth gradient at the pixel
+  kSmoothedGradient,  // the thesis's future work (6.1): the dominant gradient direction over a
+                      // Gaussian neighbourhood (structure tensor), robust to depth noise
+};
+
 // Defaults: gqcnn's Dex-Net 2.0 replication configuration.
 struct AntipodalSamplerOptions {
   double friction = 0.8;                     // friction coefficient mu of the cone test
@@ -32,6 +39,8 @@ struct AntipodalSamplerOptions {
   double min_grasp_distance = 2.5;  // pixels + angle_distance_weight * radians between grasps
   double angle_distance_weight = 5.0;
   int depth_window = 1;  // half-size in pixels of the window for the centre depth
+  NormalEstimate normals = NormalEstimate::kImageGradient;
+  double normal_sigma = 3.0;  // pixels, the neighbourhood of kSmoothedGradient
   void validate(const std::string& source) const;
 };
 
