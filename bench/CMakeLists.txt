@@ -13,3 +13,10 @@ if(TARGET graspscope_build_flags)
   target_link_libraries(bench_raw_osmesa PRIVATE graspscope_build_flags)
 endif()
 set_target_properties(bench_raw_osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The sampler and crop benchmark of bench/sample_grasps.sh.
+if(TARGET graspscope::sessions)
+  add_executable(bench_sampler sampler_bench.cpp)
+  target_link_libraries(bench_sampler PRIVATE graspscope::sessions opencv_core graspscope_build_flags)
+  set_target_properties(bench_sampler PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

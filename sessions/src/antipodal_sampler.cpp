@@ -111,17 +111,18 @@ std::string SamplerDiagnostics::summary() const {
   if (edge_pixels_off_mask > 0) out << " (" << edge_pixels_off_mask << " off the mask dropped)";
   if (edge_pixels_without_normal > 0)
     out << " (" << edge_pixels_without_normal << " without a gradient direction dropped)";
-  out << ", " << pairs_opposed << " of " << pairs << " pairs with opposed normals, "
-      << pairs_within_width << " within the opening, " << pairs_antipodal << " antipodal; " << draws
+  out << ", " << pairs_within_width << " of " << pairs << " pairs within the opening, "
+      << pairs_opposed << " with opposed normals, " << pairs_antipodal << " antipodal; " << draws
       << " drawn: " << rejected_width << " too wide in 3-D, " << rejected_border
       << " near the border, " << rejected_depth << " without depth, " << rejected_too_close
       << " too close to another; " << accepted << " grasps";
   if (accepted == 0) {
     const char* why =
-        edge_pixels == 0          ? "no edges: the depth image is flat at this threshold"
-        : pairs_opposed == 0      ? "no pair of edge points faces each other"
-        : pairs_within_width == 0 ? "every opposed pair is wider than the gripper opening"
-        : pairs_antipodal == 0    ? "no pair lies in both friction cones"
+        edge_pixels == 0 ? "no edges: the depth image is flat at this threshold"
+        : pairs_within_width == 0
+            ? "every pair of edge points is wider apart than the gripper opening"
+        : pairs_opposed == 0   ? "no pair of edge points within the opening faces each other"
+        : pairs_antipodal == 0 ? "no pair lies in both friction cones"
         : rejected_border >= rejected_width && rejected_border >= rejected_depth
             ? "the grasp centres lie too close to the image border"
         : rejected_width >= rejected_depth ? "the contacts are wider than the gripper in 3-D"
@@ -216,28 +217,49 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   widest.depth = std::isfinite(nearest) ? nearest : 1.0;
   widest.width = o.gripper_width;
   const double max_width_px = widest.width_px(k);
-  const double cone = std::atan(o.friction);
-  const double opposed = -std::cos(cone);
+  // The friction cone's half-angle atan(mu): a contact normal within it of the axis has
+  // normal . axis > cos(atan(mu)); two normals opposed within it have n1 . n2 < -cos(atan(mu)).
+  const double cos_cone = std::cos(std::atan(o.friction));
   std::vector<std::pair<int, int>> antipodal;
   const int n = static_cast<int>(result.edges.size());
   diag.pairs = n > 1 ? static_cast<std::size_t>(n) * (n - 1) : 0;
+  // Only pairs closer than the opening can grasp: bin the edges in cells of that size and pair
+  // each edge with those of its own and the eight neighbouring cells.
+  const double cell = std::max(max_width_px, 1.0);
+  const int grid_w = static_cast<int>(depth.cols / cell) + 1,
+            grid_h = static_cast<int>(depth.rows / cell) + 1;
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(grid_w) * grid_h);
+  auto cell_of = [&](const Eigen::Vector2d& p) {
+    return std::pair{std::min(static_cast<int>(p.x() / cell), grid_w - 1),
+                     std::min(static_cast<int>(p.y() / cell), grid_h - 1)};
+  };
+  for (int i = 0; i < n; ++i) {
+    const auto [cx, cy] = cell_of(result.edges[i].pixel);
+    cells[static_cast<std::size_t>(cy) * grid_w + cx].push_back(i);
+  }
+  const double max_squared = max_width_px * max_width_px;
   for (int i = 0; i < n; ++i) {
     const EdgePoint& a = result.edges[i];
-    for (int j = 0; j < n; ++j) {
-      if (i == j) continue;
-      const EdgePoint& b = result.edges[j];
-      if (a.normal.dot(b.normal) >= opposed) continue;
-      ++diag.pairs_opposed;
-      const Eigen::Vector2d v = a.pixel - b.pixel;
-      const double distance = v.norm();
-      if (!(distance > 0 && distance < max_width_px)) continue;
-      ++diag.pairs_within_width;
-      const Eigen::Vector2d axis = v / distance;
-      const double beta1 = std::acos(std::clamp(a.normal.dot(axis), -1.0, 1.0));
-      const double beta2 = std::acos(std::clamp(b.normal.dot(-axis), -1.0, 1.0));
-      if (beta1 < cone && beta2 < cone) antipodal.emplace_back(i, j);
+    const auto [cx, cy] = cell_of(a.pixel);
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid_h - 1); ++gy) {
+      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid_w - 1); ++gx) {
+        for (const int j : cells[static_cast<std::size_t>(gy) * grid_w + gx]) {
+          const EdgePoint& b = result.edges[j];
+          const Eigen::Vector2d v = a.pixel - b.pixel;
+          const double squared = v.squaredNorm();
+          if (!(squared > 0 && squared < max_squared)) continue;
+          ++diag.pairs_within_width;
+          if (a.normal.dot(b.normal) >= -cos_cone) continue;
+          ++diag.pairs_opposed;
+          const Eigen::Vector2d axis = v / std::sqrt(squared);
+          if (a.normal.dot(axis) > cos_cone && b.normal.dot(-axis) > cos_cone)
+            antipodal.emplace_back(i, j);
+        }
+      }
     }
   }
+  // Cell order is not index order: sort, so the draws below do not depend on the binning.
+  std::sort(antipodal.begin(), antipodal.end());
   diag.pairs_antipodal = antipodal.size();
   if (antipodal.empty() || num_grasps <= 0) return result;
 

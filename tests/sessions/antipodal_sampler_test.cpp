@@ -84,9 +84,10 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
   const auto wide =
       sample_antipodal_grasps(render_box({0.08, 0.09, 0.04}, 0.0).depth, k, 10, {}, random);
   EXPECT_TRUE(wide.grasps.empty());
-  EXPECT_GT(wide.diagnostics.pairs_opposed, 0u);
-  EXPECT_EQ(wide.diagnostics.pairs_within_width, 0u);
-  EXPECT_NE(wide.diagnostics.summary().find("wider than the gripper opening"), std::string::npos)
+  EXPECT_GT(wide.diagnostics.edge_pixels, 0u);
+  EXPECT_GT(wide.diagnostics.pairs_within_width, 0u);  // neighbours along one side
+  EXPECT_EQ(wide.diagnostics.pairs_antipodal, 0u);     // but no two sides within the opening
+  EXPECT_NE(wide.diagnostics.summary().find("no grasps"), std::string::npos)
       << wide.diagnostics.summary();
   // A flat table: no edges at all.
   cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(0.7));
@@ -102,9 +103,9 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
   // Stage counts never grow down the pipeline.
   const auto s = sample_antipodal_grasps(frame.depth, k, 10, {}, random, frame.mask);
   const auto& d = s.diagnostics;
-  EXPECT_GE(d.pairs, d.pairs_opposed);
-  EXPECT_GE(d.pairs_opposed, d.pairs_within_width);
-  EXPECT_GE(d.pairs_within_width, d.pairs_antipodal);
+  EXPECT_GE(d.pairs, d.pairs_within_width);
+  EXPECT_GE(d.pairs_within_width, d.pairs_opposed);
+  EXPECT_GE(d.pairs_opposed, d.pairs_antipodal);
   EXPECT_EQ(d.draws, d.rejected_width + d.rejected_border + d.rejected_depth +
                          d.rejected_too_close + d.accepted);
   EXPECT_EQ(d.accepted, 10u);
@@ -160,7 +161,8 @@ TEST(AntipodalSampler, SmoothedNormalsAreMoreRobustToDepthNoise) {
   const double e1 = mean_normal_error(s1, 270, 370, 210, 270);
   const double e2 = mean_normal_error(s2, 270, 370, 210, 270);
   EXPECT_LT(e2, 0.7 * e1) << "first order " << e1 << " rad, smoothed " << e2 << " rad";
-  std::printf("mean normal error on noisy depth: first order %.3f rad, smoothed %.3f rad\n", e1, e2);
+  std::printf("mean normal error on noisy depth: first order %.3f rad, smoothed %.3f rad\n", e1,
+              e2);
   // On the noise-free block both agree closely with the truth away from the corners.
   cv::Mat clean(480, 640, CV_32FC1, cv::Scalar(0.7));
   clean(cv::Rect(270, 210, 100, 60)).setTo(0.66f);

@@ -49,8 +49,8 @@ struct SamplerDiagnostics {
   std::size_t edge_pixels_off_mask = 0;        // dropped because outside the object mask
   std::size_t edge_pixels_without_normal = 0;  // dropped: the smoothed depth is flat there
   std::size_t pairs = 0;                       // ordered pairs of distinct edge pixels
-  std::size_t pairs_opposed = 0;               // normals opposed within the friction cone's angle
-  std::size_t pairs_within_width = 0;          // ... and closer than the gripper opening in pixels
+  std::size_t pairs_within_width = 0;          // closer than the gripper opening in pixels
+  std::size_t pairs_opposed = 0;       // ... with normals opposed within the friction cone's angle
   std::size_t pairs_antipodal = 0;     // ... and both normals inside the friction cone of the axis
   std::size_t draws = 0;               // antipodal pairs drawn
   std::size_t rejected_width = 0;      // contacts farther apart in 3-D than the opening
