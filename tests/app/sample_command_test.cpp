@@ -96,7 +96,10 @@ TEST(SampleCommand, NoGraspsSaysWhy) {
   const auto result = run_graspscope("sample " + q(dir / "wide.stl") + " --out " + q(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("0 grasps"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("(no grasps: "), std::string::npos) << result.err;
+  EXPECT_NE(
+      result.err.find("(no grasps: no pair of edge points within the opening faces each other)"),
+      std::string::npos)
+      << result.err;
 }
 
 }  // namespace

@@ -86,8 +86,9 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
   EXPECT_TRUE(wide.grasps.empty());
   EXPECT_GT(wide.diagnostics.edge_pixels, 0u);
   EXPECT_GT(wide.diagnostics.pairs_within_width, 0u);  // neighbours along one side
-  EXPECT_EQ(wide.diagnostics.pairs_antipodal, 0u);     // but no two sides within the opening
-  EXPECT_NE(wide.diagnostics.summary().find("no grasps"), std::string::npos)
+  EXPECT_EQ(wide.diagnostics.pairs_opposed, 0u);       // but no opposite sides within the opening
+  EXPECT_NE(wide.diagnostics.summary().find("within the opening faces each other"),
+            std::string::npos)
       << wide.diagnostics.summary();
   // A flat table: no edges at all.
   cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(0.7));
