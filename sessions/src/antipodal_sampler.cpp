@@ -12,19 +12,25 @@
 namespace graspscope::sessions {
 namespace {
 
-// numpy.gradient: central differences inside, one-sided differences on the border.
+// numpy.gradient at one pixel, as (d/dx, d/dy): central differences inside, one-sided on the
+// border.
+Eigen::Vector2d gradient_at(const cv::Mat& image, int r, int c) {
+  const int r0 = std::max(r - 1, 0), r1 = std::min(r + 1, image.rows - 1);
+  const int c0 = std::max(c - 1, 0), c1 = std::min(c + 1, image.cols - 1);
+  const double dx = c1 > c0 ? (image.at<float>(r, c1) - image.at<float>(r, c0)) / (c1 - c0) : 0.0;
+  const double dy = r1 > r0 ? (image.at<float>(r1, c) - image.at<float>(r0, c)) / (r1 - r0) : 0.0;
+  return {dx, dy};
+}
+
+// numpy.gradient of a whole image: d/drow and d/dcol.
 void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
   d_rows.create(image.size(), CV_32FC1);
   d_cols.create(image.size(), CV_32FC1);
-  const int rows = image.rows, cols = image.cols;
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      const int r0 = std::max(r - 1, 0), r1 = std::min(r + 1, rows - 1);
-      const int c0 = std::max(c - 1, 0), c1 = std::min(c + 1, cols - 1);
-      d_rows.at<float>(r, c) =
-          r1 > r0 ? (image.at<float>(r1, c) - image.at<float>(r0, c)) / (r1 - r0) : 0.f;
-      d_cols.at<float>(r, c) =
-          c1 > c0 ? (image.at<float>(r, c1) - image.at<float>(r, c0)) / (c1 - c0) : 0.f;
+  for (int r = 0; r < image.rows; ++r) {
+    for (int c = 0; c < image.cols; ++c) {
+      const Eigen::Vector2d g = gradient_at(image, r, c);
+      d_cols.at<float>(r, c) = static_cast<float>(g.x());
+      d_rows.at<float>(r, c) = static_cast<float>(g.y());
     }
   }
 }
@@ -33,11 +39,11 @@ void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
 // is flat.
 class NormalField {
  public:
-  NormalField(const cv::Mat& d_rows, const cv::Mat& d_cols, const AntipodalSamplerOptions& o)
-      : d_rows_(d_rows),
-        d_cols_(d_cols),
-        smoothed_(o.normals == NormalEstimate::kSmoothedGradient) {
+  NormalField(const cv::Mat& depth, const AntipodalSamplerOptions& o)
+      : depth_(depth), smoothed_(o.normals == NormalEstimate::kSmoothedGradient) {
     if (!smoothed_) return;
+    cv::Mat d_rows, d_cols;
+    gradient(depth, d_rows, d_cols);
     // Structure tensor J = G * (grad grad^T): its principal eigenvector is the dominant gradient
     // direction around the pixel, and G * grad gives it its sign.
     const int radius = static_cast<int>(3.0 * o.normal_sigma + 0.5);
@@ -56,7 +62,7 @@ class NormalField {
 
   Eigen::Vector2d at(int r, int c) const {
     if (!smoothed_) {
-      const Eigen::Vector2d g(d_cols_.at<float>(r, c), d_rows_.at<float>(r, c));
+      const Eigen::Vector2d g = gradient_at(depth_, r, c);
       return g.norm() > 0 ? Eigen::Vector2d(g.normalized()) : Eigen::Vector2d::Zero();
     }
     const double a = jxx_.at<float>(r, c), b = jxy_.at<float>(r, c), d = jyy_.at<float>(r, c);
@@ -69,8 +75,7 @@ class NormalField {
   }
 
  private:
-  const cv::Mat& d_rows_;
-  const cv::Mat& d_cols_;
+  const cv::Mat& depth_;
   bool smoothed_;
   cv::Mat jxx_, jxy_, jyy_, mean_x_, mean_y_;
 };
@@ -171,9 +176,7 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
              cv::INTER_LINEAR);
   cv::Mat g_rows, g_cols;
   gradient(small, g_rows, g_cols);
-  cv::Mat full_rows, full_cols;
-  gradient(smoothed, full_rows, full_cols);
-  const NormalField normals(full_rows, full_cols, o);
+  const NormalField normals(smoothed, o);
   // A pixel without depth is an edge (as in gqcnn) only where it borders a return: the outline of
   // a hole, not the whole empty background of a render without a table.
   auto borders_a_return = [&](int r, int c) {
