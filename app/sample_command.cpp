@@ -88,8 +88,8 @@ void add_sample_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "sample",
       "Sample antipodal grasps (gqcnn's depth-image sampler, Dex-Net 2.0 settings) on INPUT: a "
-      "mesh, "
-      "rendered as `render` does, or a depth.npy (float32 metres) seen by --intrinsics. Writes "
+      "mesh, rendered as `render` does, or a depth.npy (float32 metres) seen by --intrinsics. "
+      "Writes "
       "grasps.json (grasps, per-stage diagnostics, collisions), the frame files, sampling.png "
       "(edges, normals, grasps), crops.png (aligned crops) and manifest.json into --out.");
   cmd->add_option("input", options->input, "A mesh file, or a depth image as .npy")->required();
