@@ -1,13 +1,46 @@
 #include "graspscope/render/occupancy_map.hpp"
 
+#include <fcntl.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::render {
+
+namespace {
+
+// Points file descriptor 2 at /dev/null while alive.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+    std::fflush(stderr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
+}  // namespace
 
 struct OccupancyMap::Tree {
   explicit Tree(double resolution) : octree(resolution) {}
@@ -82,8 +115,13 @@ bool OccupancyMap::occupied_in_box(const Eigen::Isometry3d& box_pose,
 
 void OccupancyMap::write_bt(const std::filesystem::path& path) const {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
-    if (!tree_->octree.writeBinaryConst(tmp.string()))
+    // Debian's liboctomap reports " done." on stderr (fprintf) after writing; keep it quiet.
+    const QuietStderr quiet;
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out || !tree_->octree.writeBinaryConst(out))
       throw_file_error(path, "cannot write OctoMap");
+    out.close();
+    if (!out) throw_file_error(path, "cannot write OctoMap (disk full?)");
   });
 }
 

@@ -5,7 +5,7 @@
 
 namespace graspscope::sessions {
 
-std::array<JawBox, 2> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
                                  const render::RigidTransform& camera_pose,
                                  const Gripper& gripper) {
   // Grasp frame (gqcnn): x = approach (optical axis), y = jaw axis, z = x cross y.
@@ -14,17 +14,24 @@ std::array<JawBox, 2> swept_jaws(const Grasp2D& grasp, const render::CameraIntri
   const Eigen::Vector3d approach = in_camera.rotation.col(0), axis = in_camera.rotation.col(1);
   // Along the approach, from the camera (camera z = 0) down to the tips at the grasp depth.
   const double reach = centre.z();
-  std::array<JawBox, 2> jaws;
+  std::array<JawBox, 3> jaws;
+  auto place = [&](JawBox& box, const Eigen::Vector3d& box_centre, const Eigen::Vector3d& half) {
+    Eigen::Isometry3d box_in_camera = Eigen::Isometry3d::Identity();
+    box_in_camera.linear() = in_camera.rotation;
+    box_in_camera.translation() = box_centre;
+    box.pose = camera_pose.isometry() * box_in_camera;
+    box.half_extents = half;
+  };
+  const double palm_reach = std::max(reach - gripper.jaw_depth, 0.0);
+  place(
+      jaws[2], centre - (reach - palm_reach / 2) * approach,
+      Eigen::Vector3d(palm_reach / 2, grasp.width / 2 + gripper.jaw_width, gripper.jaw_length / 2));
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d jaw_centre =
         centre + sign * (grasp.width + gripper.jaw_width) / 2 * axis - reach / 2 * approach;
-    Eigen::Isometry3d box_in_camera = Eigen::Isometry3d::Identity();
-    box_in_camera.linear() = in_camera.rotation;
-    box_in_camera.translation() = jaw_centre;
-    jaws[side].pose = camera_pose.isometry() * box_in_camera;
-    jaws[side].half_extents =
-        Eigen::Vector3d(reach / 2, gripper.jaw_width / 2, gripper.jaw_length / 2);
+    place(jaws[side], jaw_centre,
+          Eigen::Vector3d(reach / 2, gripper.jaw_width / 2, gripper.jaw_length / 2));
   }
   return jaws;
 }
@@ -39,7 +46,8 @@ CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrin
   CollisionResult result;
   result.check = CollisionCheck::kOccupancy;
   const auto jaws = swept_jaws(grasp, k, camera_pose, gripper);
-  for (int j = 0; j < 2; ++j) {
+  for (int j = 0; j < 3; ++j) {
+    if (jaws[j].half_extents.x() <= 0) continue;  // no palm sweep above the scene
     if (occupancy.occupied_in_box(jaws[j].pose, jaws[j].half_extents)) {
       result.in_collision = true;
       result.jaw = j;
@@ -80,8 +88,9 @@ CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene
   CollisionResult result;
   result.check = CollisionCheck::kMesh;
   const auto jaws = swept_jaws(grasp, scene.intrinsics, scene.camera_pose, gripper);
-  for (int j = 0; j < 2 && !result.in_collision; ++j) {
+  for (int j = 0; j < 3 && !result.in_collision; ++j) {
     const JawBox& box = jaws[j];
+    if (box.half_extents.x() <= 0) continue;
     // The table: the plane z = 0 under a box whose lowest corner reaches below it.
     double lowest = box.pose.translation().z();
     for (int axis = 0; axis < 3; ++axis)

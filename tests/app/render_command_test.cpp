@@ -23,6 +23,8 @@ TEST(RenderCommand, DefaultsWriteEveryFileAndNumpyReadsThem) {
   render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.obj");
   const auto result = run_graspscope("render " + q(dir / "box.obj") + " --out " + q(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1)
+      << "one summary line: " << result.err;
   for (const char* name :
        {"depth.npy", "depth.png", "color.png", "mask.npy", "mask.png", "camera.intr", "camera.tf",
         "cloud.pcd", "occupancy.bt", "scene.json", "manifest.json"}) {

@@ -62,6 +62,9 @@ TEST(GraspCollision, JawsClearAnObjectNarrowerThanTheOpening) {
   expect_both(s, across_the_box(0.05, 0.68), false, "0.05 m opening over a 0.03 m box");
   expect_both(s, across_the_box(0.02, 0.68), true, "0.02 m opening lands on the box top");
   expect_both(s, across_the_box(0.05, 0.71), true, "tips below the table");
+  // The jaws reach 0.03 m below the palm: tips 0.035 m below the top bring the palm onto it.
+  expect_both(s, across_the_box(0.05, 0.695), true, "palm on the box top");
+  expect_both(s, across_the_box(0.05, 0.685), false, "palm 5 mm above the box top");
   // Along the box's 0.06 m side the 0.05 m jaws land on it.
   Grasp2D along = across_the_box(0.05, 0.68);
   along.angle = M_PI / 2;
@@ -72,12 +75,15 @@ TEST(GraspCollision, SweptJawsSpanCameraToTips) {
   const BoxScene s;
   const auto jaws =
       swept_jaws(across_the_box(0.05, 0.68), s.scene.intrinsics, s.scene.camera_pose, Gripper{});
-  for (const auto& jaw : jaws) {
-    EXPECT_NEAR(jaw.half_extents.x(), 0.34, 1e-12);  // half of 0.68 m along the approach
-    EXPECT_NEAR(jaw.pose.translation().z(), 0.7 - 0.34, 1e-12);
-    EXPECT_NEAR(std::abs(jaw.pose.translation().x()), 0.025 + 0.0025,
-                1e-12);  // inner face at 0.025
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_NEAR(jaws[j].half_extents.x(), 0.34, 1e-12);  // half of 0.68 m along the approach
+    EXPECT_NEAR(jaws[j].pose.translation().z(), 0.7 - 0.34, 1e-12);
+    EXPECT_NEAR(std::abs(jaws[j].pose.translation().x()), 0.025 + 0.0025, 1e-12);  // inner face
   }
+  // The palm: from the camera down to 0.65 m, the jaw tips' depth less the 0.03 m jaws.
+  EXPECT_NEAR(jaws[2].half_extents.x(), 0.325, 1e-12);
+  EXPECT_NEAR(jaws[2].pose.translation().z(), 0.7 - 0.325, 1e-12);
+  EXPECT_NEAR(jaws[2].half_extents.y(), 0.025 + 0.005, 1e-12);
 }
 
 TEST(GraspCollision, TriangleBoxSeparatingAxes) {

@@ -1,6 +1,7 @@
-// Is a grasp in collision? Each jaw sweeps a box as the gripper is lowered along the approach
-// (the optical axis) from the camera down to the grasp depth, open to the grasp's width. The
-// boxes are checked against an OctoMap built from the depth image (works for real images, no
+// Is a grasp in collision? The gripper sweeps three boxes as it is lowered along the approach
+// (the optical axis) from the camera to the grasp depth, open to the grasp's width: each jaw down
+// to the tips, and the palm across both jaws down to jaw_depth above the tips. The boxes are
+// checked against an OctoMap built from the depth image (works for real images, no
 // meshes needed) or exactly against the scene's meshes and the table plane.
 #pragma once
 
@@ -22,9 +23,10 @@ struct JawBox {
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // metres
 };
 
-// The two swept jaw boxes in the world frame: inner faces width / 2 either side of the centre
-// along the jaw axis, jaw_width thick, jaw_length across, from the camera to the grasp depth.
-std::array<JawBox, 2> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+// The swept boxes in the world frame: [0], [1] the jaws (inner faces width / 2 either side of
+// the centre along the jaw axis, jaw_width thick, jaw_length across, from the camera to the grasp
+// depth) and [2] the palm (spanning both jaws, from the camera to jaw_depth above the tips).
+std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
                                  const render::RigidTransform& camera_pose, const Gripper& gripper);
 
 enum class CollisionCheck { kOccupancy, kMesh };
@@ -33,7 +35,7 @@ const char* collision_check_name(CollisionCheck check);  // "occupancy", "mesh"
 struct CollisionResult {
   bool in_collision = false;
   CollisionCheck check = CollisionCheck::kMesh;
-  int jaw = -1;  // the first jaw found in collision, -1 when free
+  int jaw = -1;  // the first box found in collision (0, 1 jaws, 2 palm), -1 when free
 };
 
 CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrinsics& k,
