@@ -42,8 +42,8 @@ cv::Mat read_depth(const std::string& path, const render::CameraIntrinsics& k) {
   cv::Mat depth(k.height, k.width, CV_32FC1);
   std::memcpy(depth.data, array.bytes.data(), array.bytes.size());
   for (const float d : array.values<float>()) {
-    if (!std::isfinite(d) && !std::isnan(d))
-      throw_file_error(path, "depth values must be finite or NaN");
+    if (std::isinf(d) || d < 0)
+      throw_file_error(path, "depth values must be metres >= 0 (0 or NaN = no return)");
   }
   cv::patchNaNs(depth, 0.0);  // NaN = no return, as 0
   return depth;

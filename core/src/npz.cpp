@@ -54,8 +54,8 @@ NpzEntries read_npz(const fs::path& path) {
     if (unzGetCurrentFileInfo64(zip, &info, name, sizeof name, nullptr, 0, nullptr, 0) != UNZ_OK)
       fail("unreadable zip directory");
     std::string member = name;
-    if (info.uncompressed_size > (std::uint64_t{1} << 34))
-      fail(member + " claims more than 16 GiB");
+    if (info.uncompressed_size > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      fail(member + " is larger than 2 GiB, more than one read can hold");
     if (unzOpenCurrentFile(zip) != UNZ_OK) fail("cannot open member " + member);
     std::string bytes(info.uncompressed_size, '\0');
     const int read =

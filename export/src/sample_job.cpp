@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/sampling_figure.hpp"
@@ -123,7 +124,12 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
   overlays::write_crop_montage(crops, ids, out / "crops.png");
   manifest.add("crops.png", "aligned 32 x 32 crops of the first grasps (Figure 5.2)");
   if (dataset) {
-    dataset->finish();
+    const std::size_t points = dataset->finish();
+    Manifest dataset_manifest("sample", manifest.to_json()["made_by"]["options"], job.seed);
+    dataset_manifest.add("config.json",
+                         "Dex-Net tensor dataset: " + std::to_string(points) + " datapoints");
+    dataset_manifest.add("tensors/", "fields as <field>_%05d.npz (key arr_0)");
+    dataset_manifest.write(*job.dataset);
     summary.warnings.push_back(
         "the dataset has no metric fields yet: scorers come with the quality issue");
   }
@@ -141,8 +147,24 @@ nlohmann::json SampleSummary::to_json() const {
           {"warnings", warnings}};
 }
 
+namespace {
+
+// A dataset folder must be new or empty, so that no stale shard outlives a run.
+void check_dataset_folder(const std::optional<fs::path>& dataset) {
+  if (!dataset) return;
+  std::error_code ec;
+  if (fs::exists(*dataset, ec) && !fs::is_directory(*dataset, ec))
+    throw_file_error(*dataset, "--dataset must be a folder, this is a file");
+  if (fs::is_directory(*dataset, ec) && !fs::is_empty(*dataset, ec))
+    throw_file_error(*dataset,
+                     "--dataset folder is not empty (a dataset would mix with what is there)");
+}
+
+}  // namespace
+
 SampleSummary run_sample_job(const sessions::BuiltScene& built, const SampleJob& job,
                              const fs::path& out, Manifest& manifest) {
+  check_dataset_folder(job.dataset);
   job.sampler.validate("sampler");
   job.gripper.validate("gripper");
   job.files.validate(scene_reach(built.scene, true));
@@ -160,15 +182,24 @@ SampleSummary run_sample_job(const sessions::BuiltScene& built, const SampleJob&
 SampleSummary run_sample_job(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
                              const render::RigidTransform& camera_pose, const SampleJob& job,
                              const fs::path& out, Manifest& manifest) {
+  check_dataset_folder(job.dataset);
   job.sampler.validate("sampler");
   job.gripper.validate("gripper");
   render::Scene scene;
   scene.intrinsics = intrinsics;
   scene.camera_pose = camera_pose;
   scene.table.enabled = false;
+  const int least = 2 * job.sampler.downsample;
+  if (depth.cols < least || depth.rows < least)
+    throw Error("the depth image (" + std::to_string(depth.cols) + " x " +
+                std::to_string(depth.rows) + " pixels) is too small for --downsample " +
+                std::to_string(job.sampler.downsample));
   double deepest = 0.0;
   cv::minMaxLoc(depth, nullptr, &deepest);
-  job.files.validate(scene_reach(scene, false) + deepest);  // every return lies this close
+  // The collision check builds an OctoMap of the depth whatever --formats says.
+  FrameFileOptions octree = job.files;
+  octree.formats.occupancy = true;
+  octree.validate(scene_reach(scene, false) + deepest);  // every return lies this close
   render::Frame frame;
   frame.depth = depth;
   FrameFileOptions files = job.files;

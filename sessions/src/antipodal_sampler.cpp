@@ -94,8 +94,8 @@ void AntipodalSamplerOptions::validate(const std::string& source) const {
   require(std::isfinite(friction) && friction > 0, "friction must be positive");
   require(std::isfinite(depth_gradient_threshold) && depth_gradient_threshold > 0,
           "depth_gradient_threshold must be positive metres");
-  require(std::isfinite(gaussian_sigma) && gaussian_sigma >= 0,
-          "gaussian_sigma must be >= 0 pixels");
+  require(std::isfinite(gaussian_sigma) && gaussian_sigma >= 0 && gaussian_sigma <= 100,
+          "gaussian_sigma must be 0..100 pixels");
   require(downsample >= 1 && downsample <= 16, "downsample must be 1..16");
   require(max_rejection_samples >= 1, "max_rejection_samples must be >= 1");
   require(min_distance_from_border >= 0, "min_distance_from_border must be >= 0 pixels");
@@ -107,7 +107,8 @@ void AntipodalSamplerOptions::validate(const std::string& source) const {
   require(min_grasp_distance >= 0 && angle_distance_weight >= 0,
           "min_grasp_distance and angle_distance_weight must be >= 0");
   require(depth_window >= 1, "depth_window must be >= 1 pixel");
-  require(std::isfinite(normal_sigma) && normal_sigma > 0, "normal_sigma must be positive pixels");
+  require(std::isfinite(normal_sigma) && normal_sigma > 0 && normal_sigma <= 100,
+          "normal_sigma must be in (0, 100] pixels");
 }
 
 std::string SamplerDiagnostics::summary() const {
@@ -122,16 +123,20 @@ std::string SamplerDiagnostics::summary() const {
       << " near the border, " << rejected_depth << " without depth, " << rejected_too_close
       << " too close to another; " << accepted << " grasps";
   if (accepted == 0) {
+    // The stage that dropped everything; among the rejections, the commonest.
+    const std::size_t commonest =
+        std::max({rejected_border, rejected_width, rejected_depth, rejected_too_close});
     const char* why =
-        edge_pixels == 0 ? "no edges: the depth image is flat at this threshold"
+        edge_pixels == 0 && edge_pixels_off_mask > 0 ? "every edge lies off the object mask"
+        : edge_pixels == 0 ? "no edges: the depth image is flat at this threshold"
         : pairs_within_width == 0
             ? "every pair of edge points is wider apart than the gripper opening"
         : pairs_opposed == 0   ? "no pair of edge points within the opening faces each other"
         : pairs_antipodal == 0 ? "no pair lies in both friction cones"
-        : rejected_border >= rejected_width && rejected_border >= rejected_depth
-            ? "the grasp centres lie too close to the image border"
-        : rejected_width >= rejected_depth ? "the contacts are wider than the gripper in 3-D"
-                                           : "there is no depth at the grasp centres";
+        : commonest == rejected_border ? "the grasp centres lie too close to the image border"
+        : commonest == rejected_width  ? "the contacts are wider than the gripper in 3-D"
+        : commonest == rejected_depth  ? "there is no depth at the grasp centres"
+                                       : "the candidates lie too close to each other";
     out << " (no grasps: " << why << ")";
   }
   return out.str();
@@ -267,13 +272,15 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   if (antipodal.empty() || num_grasps <= 0) return result;
 
   // 3. Rejection sampling of grasps from the antipodal pairs.
-  std::uniform_int_distribution<std::size_t> pick(0, antipodal.size() - 1);
+  // As gqcnn: up to max_rejection_samples distinct pairs in random order (a partial shuffle).
+  const std::size_t draws = std::min<std::size_t>(antipodal.size(), o.max_rejection_samples);
   const int border = o.min_distance_from_border;
-  for (int draw = 0;
-       draw < o.max_rejection_samples && static_cast<int>(result.grasps.size()) < num_grasps;
+  for (std::size_t draw = 0; draw < draws && static_cast<int>(result.grasps.size()) < num_grasps;
        ++draw) {
+    std::uniform_int_distribution<std::size_t> pick(draw, antipodal.size() - 1);
+    std::swap(antipodal[draw], antipodal[pick(random.engine())]);
     ++diag.draws;
-    const auto [i, j] = antipodal[pick(random.engine())];
+    const auto [i, j] = antipodal[draw];
     const Eigen::Vector2d p1 = result.edges[i].pixel, p2 = result.edges[j].pixel;
     const Eigen::Vector3d x1 =
         k.deproject(p1, depth.at<float>(static_cast<int>(p1.y()), static_cast<int>(p1.x())));

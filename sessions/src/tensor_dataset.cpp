@@ -37,12 +37,12 @@ TensorDatasetWriter::TensorDatasetWriter(fs::path dir, std::vector<std::string> 
         name == "camera_intrs" || name == "camera_poses" ||
         std::find(std::begin(kLabelFields), std::end(kLabelFields), name) != std::end(kLabelFields);
     if (taken || name.empty() || name.find_first_of("/\\. ") != std::string::npos)
-      throw Error("dataset: '" + name + "' cannot be a metric field name");
+      throw Error(dir_.string() + ": '" + name + "' cannot be a metric field name");
   }
 }
 
 void TensorDatasetWriter::add(const GraspDatapoint& d) {
-  const std::string where = "dataset datapoint " + std::to_string(count_);
+  const std::string where = dir_.string() + ": datapoint " + std::to_string(count_);
   if (d.depth_crop.type() != CV_32FC1 || d.depth_crop.rows != crop_size_ ||
       d.depth_crop.cols != crop_size_)
     throw Error(where + ": the depth crop must be float32 " + std::to_string(crop_size_) + " x " +

@@ -27,6 +27,7 @@ UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOp
                                     RandomStream& random, const cv::Mat& mask) {
   o.validate("uniform sampler");
   GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
+  GS_CHECK(mask.empty() || mask.size() == depth.size(), "mask must match the depth image");
   UniformSample result;
   const int b = o.min_distance_from_border;
   auto add = [&](const Eigen::Vector2d& centre, double angle) {

@@ -71,8 +71,11 @@ d[200:280, 300:335] = 0.66
 d[0:5, :] = np.nan
 np.save(sys.argv[1], d)
 np.save(sys.argv[2], d.astype(np.float64))
+np.save(sys.argv[3], -d)
+np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
 )",
-                                        q(dir / "depth.npy") + " " + q(dir / "wrong.npy"));
+                                        q(dir / "depth.npy") + " " + q(dir / "wrong.npy") + " " +
+                                            q(dir / "negative.npy") + " " + q(dir / "tiny.npy"));
   ASSERT_EQ(make.exit_code, 0) << make.err;
   const auto result = run_graspscope("sample " + q(dir / "depth.npy") +
                                      " --grasps 10 --json --out " + q(dir / "out"));
@@ -87,7 +90,23 @@ np.save(sys.argv[2], d.astype(np.float64))
       run_graspscope("sample " + q(dir / "depth.npy") + " --width 320 --out " + q(dir / "bad"));
   EXPECT_EQ(size.exit_code, 2);
   EXPECT_NE(size.err.find("the image is 640 x 480 pixels"), std::string::npos) << size.err;
-  EXPECT_FALSE(fs::exists(dir / "bad"));
+  const auto negative =
+      run_graspscope("sample " + q(dir / "negative.npy") + " --out " + q(dir / "bad"));
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("depth values must be metres >= 0"), std::string::npos)
+      << negative.err;
+  const auto tiny =
+      run_graspscope("sample " + q(dir / "tiny.npy") +
+                     " --width 2 --height 2 --cx 0.5 --cy 0.5 --out " + q(dir / "bad"));
+  EXPECT_EQ(tiny.exit_code, 2);
+  EXPECT_NE(tiny.err.find("too small for --downsample"), std::string::npos) << tiny.err;
+  fs::create_directories(dir / "busy");
+  testing::write_text(dir / "busy/old.txt", "");
+  const auto busy = run_graspscope("sample " + q(dir / "depth.npy") + " --dataset " +
+                                   q(dir / "busy") + " --out " + q(dir / "bad"));
+  EXPECT_EQ(busy.exit_code, 2);
+  EXPECT_NE(busy.err.find("folder is not empty"), std::string::npos) << busy.err;
+  EXPECT_FALSE(fs::exists(dir / "bad")) << "nothing may be written for bad input";
 }
 
 TEST(SampleCommand, NoGraspsSaysWhy) {

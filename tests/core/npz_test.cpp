@@ -23,7 +23,9 @@ a = z["arr_0"]
 assert a.dtype == np.float32 and a.shape == (2, 3, 3, 1)
 assert np.array_equal(a.ravel(), (0.5 + 0.01 * np.arange(18, dtype=np.float32)).astype(np.float32))
 assert z["labels"].dtype == np.uint32 and list(z["labels"]) == [7, 4000000000]
-assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in zipfile.ZipFile(sys.argv[1]).infolist())
+members = zipfile.ZipFile(sys.argv[1]).infolist()
+assert all(i.compress_type == zipfile.ZIP_DEFLATED for i in members)
+assert all(i.date_time == (1980, 1, 1, 0, 0, 0) for i in members), [i.date_time for i in members]
 np.savez_compressed(sys.argv[2], arr_0=np.arange(6, dtype=np.uint8).reshape(2, 3))
 print("ok")
 )",

@@ -79,6 +79,10 @@ TEST(GraspCrop, TransformMapsCropPixelsBackToTheImage) {
             ? Eigen::Vector2d(3.0 * g.axis())
             : Eigen::Vector2d(640.0 / 213 * g.axis().x(), 3.0 * g.axis().y());
     EXPECT_LT((step - expected_step).norm(), 1e-9);
+    // Crop +y is the jaw axis turned a quarter towards image +y (no mirror).
+    const Eigen::Vector2d down = crop.transform.to_image({15.5, 16.5}) - centre;
+    const Eigen::Vector2d across(-g.axis().y(), g.axis().x());
+    EXPECT_GT(down.normalized().dot(across), 1 - 1e-4);  // the policy scales x and y a little apart
     EXPECT_LT(
         (crop.transform.to_crop(crop.transform.to_image({3.0, 29.0})) - Eigen::Vector2d(3, 29))
             .norm(),

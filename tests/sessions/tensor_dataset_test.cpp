@@ -56,7 +56,10 @@ for name, expected in [("obj_labels", np.arange(2500) // 100), ("pose_labels", n
     v = np.concatenate(field(name)); assert v.dtype == np.uint32 and np.array_equal(v, expected), name
 k = np.concatenate(field("camera_intrs")); assert k.shape == (2500, 4) and np.array_equal(k[0], np.float32([525, 525, 319.5, 239.5]))
 p = np.concatenate(field("camera_poses")); assert p.shape == (2500, 7)
-assert np.allclose(p[0][:3], [0, 0, 0.7]) and np.isclose(np.linalg.norm(p[0][3:]), 1)
+# A camera looking straight down: the rotation diag(1, -1, -1) is a half turn about x, whose
+# quaternion (w, x, y, z) is (0, +-1, 0, 0).
+assert np.allclose(p[:, :3], [0, 0, 0.7]) and np.allclose(np.abs(p[:, 3:]), [0, 1, 0, 0], atol=1e-6), p[0]
+assert np.array_equal(k, np.tile(np.float32([525, 525, 319.5, 239.5]), (2500, 1)))
 q = np.concatenate(field("robust_ferrari_canny"))
 assert q.dtype == np.float32 and np.array_equal(q, np.where(np.arange(2500) % 3 != 0, 0.001 * np.arange(2500), 0).astype(np.float32))
 cfg = json.load(open(root + "/config.json"))

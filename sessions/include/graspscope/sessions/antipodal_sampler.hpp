@@ -31,7 +31,7 @@ struct AntipodalSamplerOptions {
   double depth_gradient_threshold = 0.0025;  // metres per (downsampled) pixel
   double gaussian_sigma = 1.0;               // pixels, smoothing before the gradient
   int downsample = 2;                        // edge detection on an image this many times smaller
-  int max_rejection_samples = 4000;          // antipodal pairs drawn (with replacement)
+  int max_rejection_samples = 4000;          // distinct antipodal pairs drawn at most
   int min_distance_from_border = 45;         // pixels between the grasp centre and the image border
   double min_depth_offset = 0.005;           // metres below the nearest depth at the centre
   double max_depth_offset = 0.04;
