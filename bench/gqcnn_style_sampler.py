@@ -56,7 +56,7 @@ def sample(depth, num_grasps, rng):
         return [], edges.shape[0]
 
     grasps = []
-    for i in rng.choice(antipodal, size=REJECTION, replace=True):
+    for i in rng.choice(antipodal, size=min(REJECTION, antipodal.shape[0]), replace=False):
         if len(grasps) >= num_grasps:
             break
         a, b = p1[i], p2[i]
