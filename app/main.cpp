@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "graspscope: render objects and grasps off-screen, score and label grasps, make figures.\n"
+      "graspscope: render objects off-screen into metric depth, sample and check parallel-jaw "
+      "grasps, write Dex-Net datasets and figures.\n"
       "Units: metres, radians (degrees where an option says so), pixels. Exit codes: 0 done, 1 "
       "the run failed, 2 bad input or usage."};
   app.set_version_flag("--version", graspscope::version());
