@@ -131,11 +131,13 @@ void add_sample_command(CLI::App& app, Action& action) {
   cmd->add_option("--gripper-width", job.sampler.gripper_width, "Gripper opening, metres")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--normals", options->normals,
-                  "Contact normals: gradient (gqcnn, first-order depth gradient) or smoothed "
-                  "(dominant gradient direction over a Gaussian neighbourhood, robust to noise)")
+  cmd->add_option(
+         "--normals", options->normals,
+         "Contact normals: gradient (gqcnn, first-order depth gradient), smoothed "
+         "(dominant gradient direction over a Gaussian neighbourhood) or curvature "
+         "(principal curvature direction of the Gaussian-smoothed depth, the thesis's 6.1)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"gradient", "smoothed"}));
+      ->check(CLI::IsMember({"gradient", "smoothed", "curvature"}));
   cmd->add_option("--normal-sigma", job.sampler.normal_sigma,
                   "Neighbourhood of the smoothed normals, pixels")
       ->capture_default_str()
@@ -150,9 +152,11 @@ void add_sample_command(CLI::App& app, Action& action) {
   cmd->add_flag("--json", options->json, "Print a machine-readable summary on stdout");
   cmd->callback([options, cmd, &action] {
     options->job.gripper.max_opening = options->job.sampler.gripper_width;
-    options->job.sampler.normals = options->normals == "smoothed"
-                                       ? sessions::NormalEstimate::kSmoothedGradient
-                                       : sessions::NormalEstimate::kImageGradient;
+    const std::string& normals = options->normals;
+    options->job.sampler.normals =
+        normals == "smoothed"    ? sessions::NormalEstimate::kSmoothedGradient
+        : normals == "curvature" ? sessions::NormalEstimate::kCurvature
+                                 : sessions::NormalEstimate::kImageGradient;
     action = [options, cmd] { return run(*options, *cmd); };
   });
 }

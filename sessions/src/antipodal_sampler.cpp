@@ -40,12 +40,8 @@ void gradient(const cv::Mat& image, cv::Mat& d_rows, cv::Mat& d_cols) {
 class NormalField {
  public:
   NormalField(const cv::Mat& depth, const AntipodalSamplerOptions& o)
-      : depth_(depth), smoothed_(o.normals == NormalEstimate::kSmoothedGradient) {
-    if (!smoothed_) return;
-    cv::Mat d_rows, d_cols;
-    gradient(depth, d_rows, d_cols);
-    // Structure tensor J = G * (grad grad^T): its principal eigenvector is the dominant gradient
-    // direction around the pixel, and G * grad gives it its sign.
+      : depth_(depth), method_(o.normals) {
+    if (method_ == NormalEstimate::kImageGradient) return;
     const int radius = static_cast<int>(3.0 * o.normal_sigma + 0.5);
     const cv::Size kernel(2 * radius + 1, 2 * radius + 1);
     auto blur = [&](const cv::Mat& image) {
@@ -53,31 +49,53 @@ class NormalField {
       cv::GaussianBlur(image, out, kernel, o.normal_sigma, o.normal_sigma, cv::BORDER_REFLECT);
       return out;
     };
-    jxx_ = blur(d_cols.mul(d_cols));
-    jxy_ = blur(d_cols.mul(d_rows));
-    jyy_ = blur(d_rows.mul(d_rows));
-    mean_x_ = blur(d_cols);
-    mean_y_ = blur(d_rows);
+    cv::Mat d_rows, d_cols;
+    if (method_ == NormalEstimate::kSmoothedGradient) {
+      // Structure tensor J = G * (grad grad^T): its principal eigenvector is the dominant
+      // gradient direction around the pixel.
+      gradient(depth, d_rows, d_cols);
+      xx_ = blur(d_cols.mul(d_cols));
+      xy_ = blur(d_cols.mul(d_rows));
+      yy_ = blur(d_rows.mul(d_rows));
+      mean_x_ = blur(d_cols);
+      mean_y_ = blur(d_rows);
+      return;
+    }
+    // Curvature: the Hessian of the depth smoothed by G; across an edge its eigenvalue of the
+    // largest magnitude belongs to the direction across the edge.
+    gradient(blur(depth), d_rows, d_cols);
+    cv::Mat d_xy_again;
+    gradient(d_cols, xy_, xx_);
+    gradient(d_rows, yy_, d_xy_again);
+    mean_x_ = d_cols;
+    mean_y_ = d_rows;
   }
 
   Eigen::Vector2d at(int r, int c) const {
-    if (!smoothed_) {
+    if (method_ == NormalEstimate::kImageGradient) {
       const Eigen::Vector2d g = gradient_at(depth_, r, c);
       return g.norm() > 0 ? Eigen::Vector2d(g.normalized()) : Eigen::Vector2d::Zero();
     }
-    const double a = jxx_.at<float>(r, c), b = jxy_.at<float>(r, c), d = jyy_.at<float>(r, c);
+    const double a = xx_.at<float>(r, c), b = xy_.at<float>(r, c), d = yy_.at<float>(r, c);
     const Eigen::Vector2d mean(mean_x_.at<float>(r, c), mean_y_.at<float>(r, c));
-    if (!(a + d > 0) || !(mean.norm() > 0)) return Eigen::Vector2d::Zero();
-    // The principal direction of [[a, b], [b, d]] lies at half the angle atan2(2b, a - d).
+    if (!(mean.norm() > 0) || (a == 0 && b == 0 && d == 0)) return Eigen::Vector2d::Zero();
+    // [[a, b], [b, d]]: the eigenvector of the larger eigenvalue lies at atan2(2b, a - d) / 2,
+    // the other at right angles to it.
     const double theta = 0.5 * std::atan2(2 * b, a - d);
-    const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
+    Eigen::Vector2d n(std::cos(theta), std::sin(theta));
+    if (method_ == NormalEstimate::kCurvature) {
+      const double half_sum = (a + d) / 2, spread = std::hypot((a - d) / 2, b);
+      if (std::abs(half_sum - spread) > std::abs(half_sum + spread))
+        n = Eigen::Vector2d(-n.y(), n.x());
+    }
+    // Point the normal the way the depth increases (off the object).
     return n.dot(mean) < 0 ? Eigen::Vector2d(-n) : n;
   }
 
  private:
   const cv::Mat& depth_;
-  bool smoothed_;
-  cv::Mat jxx_, jxy_, jyy_, mean_x_, mean_y_;
+  NormalEstimate method_;
+  cv::Mat xx_, xy_, yy_, mean_x_, mean_y_;
 };
 
 // The angle between two grasp axes, ignoring direction (a grasp at a and a + pi is the same).

@@ -151,26 +151,33 @@ TEST(AntipodalSampler, SmoothedNormalsAreMoreRobustToDepthNoise) {
   rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.0015);
   depth += noise;
   const auto k = render::primesense_intrinsics();
-  AntipodalSamplerOptions first_order, smoothed;
+  AntipodalSamplerOptions first_order, smoothed, curvature;
   smoothed.normals = NormalEstimate::kSmoothedGradient;
-  RandomStream a(1), b(1);
+  curvature.normals = NormalEstimate::kCurvature;
+  RandomStream a(1), b(1), c2(1);
   const auto s1 = sample_antipodal_grasps(depth, k, 20, first_order, a);
   const auto s2 = sample_antipodal_grasps(depth, k, 20, smoothed, b);
+  const auto s3 = sample_antipodal_grasps(depth, k, 20, curvature, c2);
   ASSERT_GT(s1.edges.size(), 100u);
   ASSERT_EQ(s1.edges.size() + s1.diagnostics.edge_pixels_without_normal,
             s2.edges.size() + s2.diagnostics.edge_pixels_without_normal);  // the same edge pixels
   const double e1 = mean_normal_error(s1, 270, 370, 210, 270);
   const double e2 = mean_normal_error(s2, 270, 370, 210, 270);
+  const double e3 = mean_normal_error(s3, 270, 370, 210, 270);
   EXPECT_LT(e2, 0.7 * e1) << "first order " << e1 << " rad, smoothed " << e2 << " rad";
-  std::printf("mean normal error on noisy depth: first order %.3f rad, smoothed %.3f rad\n", e1,
-              e2);
+  EXPECT_LT(e3, 0.7 * e1) << "first order " << e1 << " rad, curvature " << e3 << " rad";
+  std::printf(
+      "mean normal error on noisy depth: first order %.3f, smoothed %.3f, curvature %.3f rad\n", e1,
+      e2, e3);
   // On the noise-free block both agree closely with the truth away from the corners.
   cv::Mat clean(480, 640, CV_32FC1, cv::Scalar(0.7));
   clean(cv::Rect(270, 210, 100, 60)).setTo(0.66f);
-  RandomStream c(1);
-  EXPECT_LT(
-      mean_normal_error(sample_antipodal_grasps(clean, k, 1, smoothed, c), 270, 370, 210, 270),
-      0.2);
+  for (const auto& options : {smoothed, curvature}) {
+    RandomStream c(1);
+    EXPECT_LT(
+        mean_normal_error(sample_antipodal_grasps(clean, k, 1, options, c), 270, 370, 210, 270),
+        0.2);
+  }
 }
 
 TEST(AntipodalSampler, BadOptionsAreErrors) {

@@ -21,8 +21,10 @@ namespace graspscope::sessions {
 // How contact normals are estimated at edge pixels.
 enum class NormalEstimate {
   kImageGradient,     // gqcnn: the direction of the depth gradient at the pixel
-  kSmoothedGradient,  // the thesis's future work (6.1): the dominant gradient direction over a
-                      // Gaussian neighbourhood (structure tensor), robust to depth noise
+  kSmoothedGradient,  // the dominant gradient direction over a Gaussian neighbourhood
+                      // (structure tensor), robust to depth noise
+  kCurvature,         // the thesis's future work (6.1): second-order edge information, the
+                      // principal curvature direction of the depth smoothed by a Gaussian
 };
 
 // Defaults: gqcnn's Dex-Net 2.0 replication configuration.
@@ -40,7 +42,7 @@ struct AntipodalSamplerOptions {
   double angle_distance_weight = 5.0;
   int depth_window = 1;  // half-size in pixels of the window for the centre depth
   NormalEstimate normals = NormalEstimate::kImageGradient;
-  double normal_sigma = 3.0;  // pixels, the neighbourhood of kSmoothedGradient
+  double normal_sigma = 3.0;  // pixels, the Gaussian of kSmoothedGradient and kCurvature
   void validate(const std::string& source) const;
 };
 
