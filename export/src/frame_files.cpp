@@ -67,6 +67,12 @@ void FrameFileOptions::validate(double reach) const {
   }
 }
 
+nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  return rows;
+}
+
 double scene_reach(const render::Scene& scene, bool table, const render::ViewsphereRanges* views) {
   double objects = 0.0;
   for (const auto& object : scene.objects) {

@@ -19,12 +19,6 @@ nlohmann::json RenderSummary::to_json() const {
 
 namespace {
 
-nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 nlohmann::json scene_json(const sessions::BuiltScene& built) {

@@ -22,13 +22,6 @@ namespace {
 
 constexpr std::size_t kMontageCrops = 64;
 
-nlohmann::json pose_json(const render::RigidTransform& pose) {
-  const Eigen::Matrix4d m = pose.isometry().matrix();
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
 // The object id under a pixel of the mask (0 off every object).
 std::uint16_t object_at(const cv::Mat& mask, const Eigen::Vector2d& pixel) {
   if (mask.empty()) return 0;
@@ -57,6 +50,8 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
                       job.files.octree_resolution);
   }
   SampleSummary summary;
+  summary.collision_check = sessions::collision_check_name(
+      occupancy ? sessions::CollisionCheck::kOccupancy : sessions::CollisionCheck::kMesh);
   nlohmann::json grasps = sessions::grasps_to_json(sample.grasps, k);
   std::vector<bool> collides(sample.grasps.size());
   for (std::size_t i = 0; i < sample.grasps.size(); ++i) {
@@ -67,26 +62,23 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
     collides[i] = result.in_collision;
     grasps[i]["collision"] = result.in_collision;
     summary.in_collision += result.in_collision;
-    summary.collision_check = sessions::collision_check_name(result.check);
   }
-  if (summary.collision_check.empty())
-    summary.collision_check = sessions::collision_check_name(
-        occupancy ? sessions::CollisionCheck::kOccupancy : sessions::CollisionCheck::kMesh);
   summary.grasps = sample.grasps.size();
   summary.diagnostics = sample.diagnostics.to_json();
 
-  write_json_file(out / "grasps.json", {{"schema", "graspscope.grasps/1"},
-                                        {"camera",
-                                         {{"intrinsics", render::intrinsics_json(k)},
-                                          {"pose_camera_to_world", pose_json(scene.camera_pose)}}},
-                                        {"gripper",
-                                         {{"max_opening", job.gripper.max_opening},
-                                          {"jaw_width", job.gripper.jaw_width},
-                                          {"jaw_length", job.gripper.jaw_length},
-                                          {"jaw_depth", job.gripper.jaw_depth}}},
-                                        {"collision_check", summary.collision_check},
-                                        {"diagnostics", summary.diagnostics},
-                                        {"grasps", grasps}});
+  write_json_file(out / "grasps.json",
+                  {{"schema", "graspscope.grasps/1"},
+                   {"camera",
+                    {{"intrinsics", render::intrinsics_json(k)},
+                     {"pose_camera_to_world", matrix_json(scene.camera_pose.isometry().matrix())}}},
+                   {"gripper",
+                    {{"max_opening", job.gripper.max_opening},
+                     {"jaw_width", job.gripper.jaw_width},
+                     {"jaw_length", job.gripper.jaw_length},
+                     {"jaw_depth", job.gripper.jaw_depth}}},
+                   {"collision_check", summary.collision_check},
+                   {"diagnostics", summary.diagnostics},
+                   {"grasps", grasps}});
   manifest.add("grasps.json", "antipodal grasps with the sampler's diagnostics and collisions");
   overlays::write_sampling_figure(frame.depth, sample, collides, k, job.gripper,
                                   out / "sampling.png");
