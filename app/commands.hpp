@@ -13,5 +13,7 @@ using Action = std::function<int()>;
 void add_render_command(CLI::App& app, Action& action);
 void add_demo_command(CLI::App& app, Action& action);
 void add_sample_command(CLI::App& app, Action& action);
+void add_epsilon_command(CLI::App& app, Action& action);
+void add_score_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

@@ -16,8 +16,9 @@ graspscope_add_library(render
   src/osmesa_renderer.cpp
   src/depth_noise.cpp
   src/point_cloud.cpp
-  src/occupancy_map.cpp)
+  src/occupancy_map.cpp
+  src/mesh_ray_caster.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r PkgConfig::OSMESA ${OCTOMAP_LIBRARIES})
+  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree PkgConfig::OSMESA ${OCTOMAP_LIBRARIES})
 target_include_directories(graspscope_render SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -8,7 +8,15 @@ graspscope_add_library(sessions
   src/uniform_sampler.cpp
   src/grasp_crop.cpp
   src/tensor_dataset.cpp
-  src/grasp_collision.cpp)
+  src/grasp_collision.cpp
+  src/grasp_quality.cpp
+  src/wrench_hull.cpp
+  src/ferrari_canny.cpp
+  src/robust_epsilon.cpp
+  src/analytic_scorer.cpp
+  src/predictions_file.cpp
+  src/onnx_graph_inputs.cpp
+  src/network_scorer.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
-  PRIVATE yaml-cpp opencv_imgproc)
+  PRIVATE yaml-cpp opencv_imgproc opencv_dnn)

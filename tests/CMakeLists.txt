@@ -40,7 +40,8 @@ graspscope_add_test_suite(render
   render/renderer_test.cpp
   render/depth_noise_test.cpp
   render/point_cloud_test.cpp
-  render/occupancy_map_test.cpp)
+  render/occupancy_map_test.cpp
+  render/mesh_ray_caster_test.cpp)
 # PCL's readers are the tests' reference for the cloud files.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -52,8 +53,15 @@ graspscope_add_test_suite(sessions
   sessions/uniform_sampler_test.cpp
   sessions/grasp_crop_test.cpp
   sessions/tensor_dataset_test.cpp
-  sessions/grasp_collision_test.cpp)
-target_link_libraries(tests_sessions PRIVATE graspscope::sessions)
+  sessions/grasp_collision_test.cpp
+  sessions/grasp_quality_test.cpp
+  sessions/wrench_hull_test.cpp
+  sessions/ferrari_canny_test.cpp
+  sessions/robust_epsilon_test.cpp
+  sessions/predictions_file_test.cpp
+  sessions/network_scorer_test.cpp)
+# Qhull is the wrench hull's independent reference.
+target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 
 graspscope_add_test_suite(app
   app/render_command_test.cpp

@@ -40,17 +40,15 @@ void CameraIntrinsics::validate(const std::string& source) const {
 
 CameraIntrinsics primesense_intrinsics() { return CameraIntrinsics{}; }
 
-CameraIntrinsics read_intrinsics(const std::filesystem::path& path) {
-  const nlohmann::json j = read_json_file(path);
-  if (!j.is_object())
-    throw_file_error(path, "expected a JSON object with _fx, _fy, _cx, _cy, _width, _height");
+CameraIntrinsics intrinsics_from_json(const nlohmann::json& j, const std::string& source) {
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+  if (!j.is_object()) fail("expected a JSON object with _fx, _fy, _cx, _cy, _width, _height");
   auto number = [&](const char* key, bool required) -> double {
     if (!j.contains(key)) {
-      if (required) throw_file_error(path, std::string("missing key '") + key + "'");
+      if (required) fail(std::string("missing key '") + key + "'");
       return 0.0;
     }
-    if (!j[key].is_number())
-      throw_file_error(path, std::string("key '") + key + "' must be a number");
+    if (!j[key].is_number()) fail(std::string("key '") + key + "' must be a number");
     return j[key].get<double>();
   };
   CameraIntrinsics intr;
@@ -62,15 +60,19 @@ CameraIntrinsics read_intrinsics(const std::filesystem::path& path) {
   const double width = number("_width", true), height = number("_height", true);
   if (width != std::floor(width) || height != std::floor(height) || width < 1 || height < 1 ||
       width > 16384 || height > 16384)
-    throw_file_error(path, "_width and _height must be whole numbers of pixels in 1..16384");
+    fail("_width and _height must be whole numbers of pixels in 1..16384");
   intr.width = static_cast<int>(width);
   intr.height = static_cast<int>(height);
   if (j.contains("_frame")) {
-    if (!j["_frame"].is_string()) throw_file_error(path, "key '_frame' must be a string");
+    if (!j["_frame"].is_string()) fail("key '_frame' must be a string");
     intr.frame = j["_frame"].get<std::string>();
   }
-  intr.validate(path.string());
+  intr.validate(source);
   return intr;
+}
+
+CameraIntrinsics read_intrinsics(const std::filesystem::path& path) {
+  return intrinsics_from_json(read_json_file(path), path.string());
 }
 
 nlohmann::json intrinsics_json(const CameraIntrinsics& intr) {

@@ -5,35 +5,38 @@
 
 namespace graspscope::sessions {
 
-std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
-                                 const render::RigidTransform& camera_pose,
-                                 const Gripper& gripper) {
-  // Grasp frame (gqcnn): x = approach (optical axis), y = jaw axis, z = x cross y.
-  const render::RigidTransform in_camera = grasp.pose_in_camera(k);
-  const Eigen::Vector3d centre = in_camera.translation;
-  const Eigen::Vector3d approach = in_camera.rotation.col(0), axis = in_camera.rotation.col(1);
-  // Along the approach, from the camera (camera z = 0) down to the tips at the grasp depth.
-  const double reach = centre.z();
+std::array<JawBox, 3> swept_jaws(const Eigen::Isometry3d& grasp_in_world, double reach,
+                                 double width, const Gripper& gripper) {
+  const Eigen::Vector3d centre = grasp_in_world.translation();
+  const Eigen::Vector3d approach = grasp_in_world.linear().col(0);
+  const Eigen::Vector3d axis = grasp_in_world.linear().col(1);
   std::array<JawBox, 3> jaws;
   auto place = [&](JawBox& box, const Eigen::Vector3d& box_centre, const Eigen::Vector3d& half) {
-    Eigen::Isometry3d box_in_camera = Eigen::Isometry3d::Identity();
-    box_in_camera.linear() = in_camera.rotation;
-    box_in_camera.translation() = box_centre;
-    box.pose = camera_pose.isometry() * box_in_camera;
+    box.pose = grasp_in_world;
+    box.pose.translation() = box_centre;
     box.half_extents = half;
   };
   const double palm_reach = std::max(reach - gripper.jaw_depth, 0.0);
-  place(
-      jaws[2], centre - (reach - palm_reach / 2) * approach,
-      Eigen::Vector3d(palm_reach / 2, grasp.width / 2 + gripper.jaw_width, gripper.jaw_length / 2));
+  place(jaws[2], centre - (reach - palm_reach / 2) * approach,
+        Eigen::Vector3d(palm_reach / 2, width / 2 + gripper.jaw_width, gripper.jaw_length / 2));
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d jaw_centre =
-        centre + sign * (grasp.width + gripper.jaw_width) / 2 * axis - reach / 2 * approach;
+        centre + sign * (width + gripper.jaw_width) / 2 * axis - reach / 2 * approach;
     place(jaws[side], jaw_centre,
           Eigen::Vector3d(reach / 2, gripper.jaw_width / 2, gripper.jaw_length / 2));
   }
   return jaws;
+}
+
+std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
+                                 const render::RigidTransform& camera_pose,
+                                 const Gripper& gripper) {
+  // Grasp frame (gqcnn): x = approach (optical axis), y = jaw axis, z = x cross y. The sweep
+  // runs from the camera (camera z = 0) down to the tips at the grasp depth.
+  const render::RigidTransform in_camera = grasp.pose_in_camera(k);
+  const double reach = in_camera.translation.z();
+  return swept_jaws(camera_pose.isometry() * in_camera.isometry(), reach, grasp.width, gripper);
 }
 
 const char* collision_check_name(CollisionCheck check) {
@@ -85,20 +88,36 @@ bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
                                 const Gripper& gripper) {
+  return check_collision(swept_jaws(grasp, scene.intrinsics, scene.camera_pose, gripper), scene);
+}
+
+namespace {
+
+Eigen::AlignedBox3d world_box(const JawBox& box) {
+  Eigen::Vector3d half;
+  for (int axis = 0; axis < 3; ++axis)
+    half[axis] = box.pose.linear().row(axis).cwiseAbs().dot(box.half_extents);
+  return {box.pose.translation() - half, box.pose.translation() + half};
+}
+
+}  // namespace
+
+CollisionResult check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene) {
   CollisionResult result;
   result.check = CollisionCheck::kMesh;
-  const auto jaws = swept_jaws(grasp, scene.intrinsics, scene.camera_pose, gripper);
   for (int j = 0; j < 3 && !result.in_collision; ++j) {
     const JawBox& box = jaws[j];
     if (box.half_extents.x() <= 0) continue;
+    const Eigen::AlignedBox3d bounds = world_box(box);
     // The table: the plane z = 0 under a box whose lowest corner reaches below it.
-    double lowest = box.pose.translation().z();
-    for (int axis = 0; axis < 3; ++axis)
-      lowest -= box.half_extents[axis] * std::abs(box.pose.linear()(2, axis));
-    if (scene.table.enabled && lowest < 0.0) result.in_collision = true;
+    if (scene.table.enabled && bounds.min().z() < 0.0) result.in_collision = true;
     for (const auto& object : scene.objects) {
       if (result.in_collision) break;
       const auto& mesh = *object.mesh;
+      // Objects whose bounds miss the box's are skipped before any triangle.
+      Eigen::AlignedBox3d object_bounds;
+      for (const auto& v : mesh.vertices) object_bounds.extend(object.pose * v);
+      if (!object_bounds.intersects(bounds)) continue;
       for (const auto& t : mesh.triangles) {
         if (triangle_intersects_box(object.pose * mesh.vertices[t[0]],
                                     object.pose * mesh.vertices[t[1]],

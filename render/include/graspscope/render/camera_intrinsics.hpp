@@ -35,6 +35,8 @@ CameraIntrinsics primesense_intrinsics();
 // autolab_core .intr JSON: {"_fx", "_fy", "_cx", "_cy", "_skew", "_height", "_width", "_frame",
 // "_K"}.
 CameraIntrinsics read_intrinsics(const std::filesystem::path& path);
+// The same object inside another file; source names where it is in errors.
+CameraIntrinsics intrinsics_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::json intrinsics_json(const CameraIntrinsics& intrinsics);
 void write_intrinsics(const CameraIntrinsics& intrinsics, const std::filesystem::path& path);
 

@@ -28,6 +28,10 @@ struct JawBox {
 // depth) and [2] the palm (spanning both jaws, from the camera to jaw_depth above the tips).
 std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
                                  const render::RigidTransform& camera_pose, const Gripper& gripper);
+// The same for a gripper pose in the world (grasp frame: x approach, y jaw axis, origin at the
+// centre), swept over reach metres along the approach up to the centre.
+std::array<JawBox, 3> swept_jaws(const Eigen::Isometry3d& grasp_in_world, double reach,
+                                 double width, const Gripper& gripper);
 
 enum class CollisionCheck { kOccupancy, kMesh };
 const char* collision_check_name(CollisionCheck check);  // "occupancy", "mesh"
@@ -44,6 +48,7 @@ CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrin
 // Exact: every object's triangles (separating-axis test) and the table plane z = 0.
 CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
                                 const Gripper& gripper);
+CollisionResult check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene);
 
 // Separating-axis test of a triangle (world frame) against a box.
 bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -1,0 +1,56 @@
+// The toolkit's default scorer, needing no network: each image grasp becomes a 3-D parallel-jaw
+// grasp on the scene object it is nearest, and its quality distribution over the classes is the
+// share of its Monte-Carlo perturbations in each metric bin (thesis 5.2): a perturbed gripper in
+// collision with the scene (meshes and table), or one without force closure, counts in class 0.
+// The metric is the grasped object's own, as in Dex-Net; collisions are checked against the
+// scene as it stands.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graspscope/core/random_stream.hpp"
+#include "graspscope/render/scene.hpp"
+#include "graspscope/sessions/ferrari_canny.hpp"
+#include "graspscope/sessions/grasp2d.hpp"
+#include "graspscope/sessions/grasp_quality.hpp"
+#include "graspscope/sessions/gripper.hpp"
+#include "graspscope/sessions/robust_epsilon.hpp"
+
+namespace graspscope::sessions {
+
+struct AnalyticScorerOptions {
+  FerrariCannyParams metric;
+  PoseUncertainty uncertainty;
+  MetricBins bins = default_epsilon_bins();
+  Gripper gripper;
+  void validate(const std::string& source) const;
+};
+
+struct AnalyticScore {
+  Quality quality;
+  double epsilon = 0.0;         // the nominal grasp's
+  double robust_epsilon = 0.0;  // the mean over the perturbations
+  bool force_closure = false;
+  bool in_collision = false;  // the nominal grasp
+  int object = -1;            // index into the scene's objects, -1 when it has none
+  ContactFailure contact_failure = ContactFailure::kNone;
+  std::vector<double> sample_epsilons;
+  std::vector<bool> sample_collisions;
+};
+
+class AnalyticScorer {
+ public:
+  // Error when the scene has no objects or the options are out of range.
+  AnalyticScorer(const render::Scene& scene, const AnalyticScorerOptions& options);
+  AnalyticScore score(const Grasp2D& grasp, RandomStream& random) const;
+  const AnalyticScorerOptions& options() const { return options_; }
+
+ private:
+  const render::Scene& scene_;
+  AnalyticScorerOptions options_;
+  std::vector<GraspableObject> objects_;
+  std::vector<Eigen::AlignedBox3d> bounds_;  // world frame
+};
+
+}  // namespace graspscope::sessions
