@@ -49,6 +49,22 @@ cv::Mat read_depth(const std::string& path, const render::CameraIntrinsics& k) {
   return depth;
 }
 
+// A scene file as it is (its camera set by any camera flags given), or one mesh placed by the
+// scene flags.
+sessions::SceneSpec scene_spec(const SampleOptions& o, const CLI::App& command) {
+  const std::string ext = std::filesystem::path(o.input).extension().string();
+  if (ext != ".yaml" && ext != ".yml") return o.scene.scene_spec(o.input);
+  for (const char* flag : {"--scale", "--fit-size", "--stable-pose", "--no-table"})
+    if (command.count(flag) > 0)
+      throw Error(std::string(flag) + " places a mesh; " + o.input +
+                  " is a scene file, which places its objects itself");
+  sessions::SceneSpec spec = sessions::read_scene_file(o.input);
+  spec.camera.intrinsics = o.scene.intrinsics();
+  spec.camera.pose = o.scene.camera_pose(spec.camera.intrinsics);
+  if (command.count("--camera-height") > 0) spec.camera.height = o.scene.camera_height;
+  return spec;
+}
+
 int run(SampleOptions& o, const CLI::App& command) {
   if (!o.dataset.empty()) o.job.dataset = o.dataset;
   o.job.files = o.scene.frame_files();
@@ -64,8 +80,7 @@ int run(SampleOptions& o, const CLI::App& command) {
     camera.from_frame = k.frame;
     summary = exporting::run_sample_job(depth, k, camera, o.job, o.out, manifest);
   } else {
-    const sessions::BuiltScene built = sessions::build_scene(o.scene.scene_spec(o.input));
-    summary = exporting::run_sample_job(built, o.job, o.out, manifest);
+    summary = exporting::run_sample_job(scene_spec(o, command), o.job, o.out, manifest);
   }
   if (o.json) {
     nlohmann::json report = summary.to_json();
@@ -88,11 +103,14 @@ void add_sample_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "sample",
       "Sample antipodal grasps (gqcnn's depth-image sampler, Dex-Net 2.0 settings) on INPUT: a "
-      "mesh, rendered as `render` does, or a depth.npy (float32 metres) seen by --intrinsics. "
+      "mesh, rendered as `render` does, a scene .yaml (as `demo` uses), or a depth.npy (float32 "
+      "metres) seen by --intrinsics. "
       "Writes "
-      "grasps.json (grasps, per-stage diagnostics, collisions), the frame files, sampling.png "
+      "grasps.json (grasps, per-stage diagnostics, collisions), scene.yaml (mesh or scene input), "
+      "the frame files, sampling.png "
       "(edges, normals, grasps), crops.png (aligned crops) and manifest.json into --out.");
-  cmd->add_option("input", options->input, "A mesh file, or a depth image as .npy")->required();
+  cmd->add_option("input", options->input, "A mesh file, a scene .yaml, or a depth image as .npy")
+      ->required();
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   add_scene_options(*cmd, options->scene);
   auto& job = options->job;

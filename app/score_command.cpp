@@ -193,7 +193,7 @@ void add_score_command(CLI::App& app, Action& action) {
                           "Analytic: perturbations per grasp (default 25)");
   cmd->add_option("--bins", options->bins,
                   "Analytic: ascending epsilon edges of classes 1..K-1 (K - 2 values; default "
-                  "0.001,0.002,0.004,0.008 for six classes)")
+                  "0.0005,0.001,0.0015,0.002 for six classes: the top one is Dex-Net's positive)")
       ->delimiter(',');
   cmd->add_option("--seed", options->seed, "Analytic: seed of the perturbations")
       ->capture_default_str()

@@ -20,3 +20,10 @@ if(TARGET graspscope::sessions)
   target_link_libraries(bench_sampler PRIVATE graspscope::sessions opencv_core graspscope_build_flags)
   set_target_properties(bench_sampler PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
+
+# The Ferrari-Canny benchmark of bench/epsilon.sh.
+if(TARGET graspscope::sessions)
+  add_executable(bench_epsilon epsilon_bench.cpp)
+  target_link_libraries(bench_epsilon PRIVATE graspscope::sessions graspscope_build_flags)
+  set_target_properties(bench_epsilon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -68,6 +68,8 @@ graspscope_add_test_suite(app
   app/bad_input_test.cpp
   app/sample_command_test.cpp
   app/demo_command_test.cpp
+  app/epsilon_command_test.cpp
+  app/score_command_test.cpp
   app/install_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render)
 add_dependencies(tests_app graspscope)

@@ -11,6 +11,7 @@
 #include "graspscope/overlays/sampling_figure.hpp"
 #include "graspscope/render/occupancy_map.hpp"
 #include "graspscope/render/point_cloud.hpp"
+#include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/grasp_collision.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
@@ -86,8 +87,19 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
 
   std::vector<cv::Mat> crops;
   std::vector<int> ids;
+  // With meshes known, dataset points carry Dex-Net's metrics from the analytic scorer.
   std::optional<sessions::TensorDatasetWriter> dataset;
-  if (job.dataset) dataset.emplace(*job.dataset, std::vector<std::string>{});
+  std::optional<sessions::AnalyticScorer> scorer;
+  if (job.dataset && !scene.objects.empty()) {
+    sessions::AnalyticScorerOptions metric = job.metric;
+    metric.gripper = job.gripper;
+    scorer.emplace(scene, metric);
+  }
+  if (job.dataset)
+    dataset.emplace(*job.dataset,
+                    scorer ? std::vector<std::string>{"ferrari_canny", "robust_ferrari_canny"}
+                           : std::vector<std::string>{});
+  const RandomStream metric_random(job.seed);  // as `score --seed` draws them, grasp by grasp
   for (std::size_t i = 0; i < sample.grasps.size(); ++i) {
     const sessions::Grasp2D& g = sample.grasps[i];
     const sessions::GraspCrop crop = sessions::crop_grasp(frame.depth, g, {}, frame.mask);
@@ -111,6 +123,12 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
                        : 0;
     d.intrinsics = k;
     d.camera_pose = scene.camera_pose;
+    if (scorer) {
+      RandomStream stream = metric_random.substream(i);
+      const sessions::AnalyticScore score = scorer->score(g, stream);
+      d.metrics = {{"ferrari_canny", score.epsilon},
+                   {"robust_ferrari_canny", score.robust_epsilon}};
+    }
     dataset->add(d);
   }
   overlays::write_crop_montage(crops, ids, out / "crops.png");
@@ -122,8 +140,9 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
                          "Dex-Net tensor dataset: " + std::to_string(points) + " datapoints");
     dataset_manifest.add("tensors/", "fields as <field>_%05d.npz (key arr_0)");
     dataset_manifest.write(*job.dataset);
-    summary.warnings.push_back(
-        "the dataset has no metric fields yet: scorers come with the quality issue");
+    if (!scorer)
+      summary.warnings.push_back(
+          "the dataset has no metric fields: a depth image alone has no meshes to score on");
   }
   manifest.write(out);
   return summary;
@@ -154,15 +173,18 @@ void check_dataset_folder(const std::optional<fs::path>& dataset) {
 
 }  // namespace
 
-SampleSummary run_sample_job(const sessions::BuiltScene& built, const SampleJob& job,
+SampleSummary run_sample_job(const sessions::SceneSpec& spec, const SampleJob& job,
                              const fs::path& out, Manifest& manifest) {
   check_dataset_folder(job.dataset);
+  const sessions::BuiltScene built = sessions::build_scene(spec);
   job.sampler.validate("sampler");
   job.gripper.validate("gripper");
   job.files.validate(scene_reach(built.scene, true));
   auto renderer = render::make_renderer();
   const render::Frame frame = renderer->render(built.scene);
   write_frame_files(frame, built.scene, out, "", job.files, manifest);
+  sessions::write_scene_file(spec, out / "scene.yaml");
+  manifest.add("scene.yaml", "the scene sampled, for `score --scene`");
   std::vector<int> stable_poses;
   for (const auto& o : built.objects) stable_poses.push_back(o.stable_pose);
   SampleSummary summary = sample_frame(frame, built.scene, stable_poses, job, out, manifest);

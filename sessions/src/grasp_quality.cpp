@@ -82,6 +82,6 @@ void MetricBins::validate(const std::string& source) const {
   }
 }
 
-MetricBins default_epsilon_bins() { return {{0.001, 0.002, 0.004, 0.008}}; }
+MetricBins default_epsilon_bins() { return {{0.0005, 0.001, 0.0015, 0.002}}; }
 
 }  // namespace graspscope::sessions

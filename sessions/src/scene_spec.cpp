@@ -200,4 +200,30 @@ SceneSpec read_scene_file(const fs::path& path) {
   return spec;
 }
 
+void write_scene_file(const SceneSpec& spec, const fs::path& path) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(10);
+  out << YAML::Comment(
+      "The scene graspscope built (read back with `score --scene`); lengths in "
+      "metres, angles in degrees.");
+  out << YAML::BeginMap << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "camera_height" << YAML::Value << spec.camera.height;
+  out << YAML::Key << "table" << YAML::Value << spec.table;
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const ObjectSpec& o : spec.objects) {
+    out << YAML::BeginMap;
+    if (!o.name.empty()) out << YAML::Key << "name" << YAML::Value << o.name;
+    out << YAML::Key << "mesh" << YAML::Value << fs::absolute(o.mesh).lexically_normal().string();
+    out << YAML::Key << "scale" << YAML::Value << o.load.scale;
+    if (o.load.fit_size) out << YAML::Key << "fit_size" << YAML::Value << *o.load.fit_size;
+    out << YAML::Key << "stable_pose" << YAML::Value << o.stable_pose;
+    out << YAML::Key << "rotation_deg" << YAML::Value << o.rotation * 180 / std::numbers::pi;
+    out << YAML::Key << "offset" << YAML::Value << YAML::Flow << YAML::BeginSeq << o.offset.x()
+        << o.offset.y() << YAML::EndSeq;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  write_file_atomically(path, std::string(out.c_str()) + "\n");
+}
+
 }  // namespace graspscope::sessions

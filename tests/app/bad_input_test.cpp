@@ -120,6 +120,43 @@ TEST(BadInput, CameraFilesAndValues) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(BadInput, EpsilonAndScoreInputs) {
+  ScratchDir dir;
+  write_text(dir / "box.obj",
+             "v 0 0 0\nv 0.05 0 0\nv 0 0.05 0\nv 0 0 0.05\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const fs::path out = dir / "out";
+  const std::string box = shell_quote((dir / "box.obj").string());
+  expect_clean_failure(
+      "epsilon " + shell_quote((dir / "none.obj").string()) + " --center 0,0,0 --axis 1,0,0",
+      dir / "none.obj", "", out);
+  expect_clean_failure("epsilon " + box + " --center 0,0,0 --axis 0,0,0", "--axis", "non-zero",
+                       out);
+  const std::string to = " --out " + shell_quote(out.string());
+  write_text(dir / "grasps.json", "{\"schema\": \"something/1\"}");
+  expect_clean_failure(
+      "score " + shell_quote((dir / "grasps.json").string()) + " --scene " + box + to,
+      dir / "grasps.json", "not a grasps file", out);
+  write_text(
+      dir / "grasps.json",
+      R"({"schema": "graspscope.grasps/1", "camera": {"intrinsics": {"_fx": 525, "_cx": 319.5,
+ "_cy": 239.5, "_width": 640, "_height": 480}, "pose_camera_to_world": [[1, 0, 0, 0],
+ [0, -1, 0, 0], [0, 0, -1, 0.7], [0, 0, 0, 1]]}, "grasps": [{"id": 4, "center": [320, 240],
+ "angle": 0, "depth": 0.68, "width": 0.05}]})");
+  const std::string grasps = shell_quote((dir / "grasps.json").string());
+  write_text(dir / "p.csv", "id,p\n3,0.5\n");
+  expect_clean_failure(
+      "score " + grasps + " --predictions " + shell_quote((dir / "p.csv").string()) + to,
+      dir / "p.csv", "no prediction for grasp id 4", out);
+  expect_clean_failure("score " + grasps + " --model " + shell_quote((dir / "box.obj").string()) +
+                           " --depth " + grasps + to,
+                       dir / "grasps.json", "", out);
+  expect_clean_failure("score " + grasps + to, "--scene", "exactly one", out);
+  const auto both =
+      testing::run_graspscope("score " + grasps + " --scene " + box + " --model m" + to);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+}
+
 TEST(BadInput, UsageErrorsExitTwo) {
   EXPECT_EQ(testing::run_graspscope("").exit_code, 2);
   EXPECT_EQ(testing::run_graspscope("render").exit_code, 2);

@@ -57,9 +57,10 @@ TEST(GraspQuality, MetricBinsPutZeroAndCollisionsInClassZero) {
   EXPECT_EQ(bins.classes(), 6);
   EXPECT_EQ(bins.class_of(0.0, false), 0);
   EXPECT_EQ(bins.class_of(0.01, true), 0);
-  EXPECT_EQ(bins.class_of(0.0005, false), 1);
-  EXPECT_EQ(bins.class_of(0.001, false), 2);  // an edge belongs to the class above it
-  EXPECT_EQ(bins.class_of(0.003, false), 3);
+  EXPECT_EQ(bins.class_of(0.0001, false), 1);
+  EXPECT_EQ(bins.class_of(0.001, false), 3);  // an edge belongs to the class above it
+  EXPECT_EQ(bins.class_of(0.0012, false), 3);
+  EXPECT_EQ(bins.class_of(0.002, false), 5);  // Dex-Net's positive
   EXPECT_EQ(bins.class_of(0.02, false), 5);
   EXPECT_NO_THROW(bins.validate("test"));
   EXPECT_THROW((MetricBins{{0.002, 0.001}}.validate("test")), Error);

@@ -13,6 +13,7 @@
 
 #include "graspscope/core/manifest.hpp"
 #include "graspscope/export/frame_files.hpp"
+#include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
@@ -26,6 +27,9 @@ struct SampleJob {
   sessions::Gripper gripper;
   std::uint64_t seed = 0;
   std::optional<std::filesystem::path> dataset;  // a Dex-Net tensor dataset of the grasps
+  // The dataset's metrics (meshes known): epsilon parameters and perturbations; the gripper is
+  // the job's.
+  sessions::AnalyticScorerOptions metric;
   bool use_mask = true;                          // with meshes: sample only on the objects' mask
 };
 
@@ -38,8 +42,8 @@ struct SampleSummary {
   nlohmann::json to_json() const;
 };
 
-// Renders the scene from its camera and samples it.
-SampleSummary run_sample_job(const sessions::BuiltScene& built, const SampleJob& job,
+// Builds the scene, renders it from its camera and samples it; writes the scene as scene.yaml.
+SampleSummary run_sample_job(const sessions::SceneSpec& spec, const SampleJob& job,
                              const std::filesystem::path& out, Manifest& manifest);
 
 // Samples a given depth image (H x W float32 metres) seen by a camera with no meshes known.

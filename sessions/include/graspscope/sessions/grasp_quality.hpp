@@ -46,8 +46,9 @@ struct MetricBins {
   void validate(const std::string& source) const;
 };
 
-// The defaults for the robust Ferrari-Canny epsilon with six classes: doubling edges about
-// Dex-Net's success threshold 0.002 (docs/formats.md).
+// The defaults for the Ferrari-Canny epsilon with six classes: the top class is Dex-Net's
+// positive (epsilon >= 0.002), the four below split (0, 0.002) evenly; with soft fingers and
+// the default torque scale a parallel-jaw epsilon rarely exceeds ~0.002 (docs/formats.md).
 MetricBins default_epsilon_bins();
 
 }  // namespace graspscope::sessions

@@ -67,5 +67,8 @@ BuiltScene build_scene(const SceneSpec& spec);
 // Reads the `scene:` section of a YAML file; paths are relative to the file's folder. Errors name
 // the file, line and key.
 SceneSpec read_scene_file(const std::filesystem::path& path);
+// Writes spec as such a file, mesh paths made absolute (the camera pose, if any, is left out:
+// the files beside it carry it).
+void write_scene_file(const SceneSpec& spec, const std::filesystem::path& path);
 
 }  // namespace graspscope::sessions
