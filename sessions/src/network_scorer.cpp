@@ -268,7 +268,6 @@ std::vector<Quality> NetworkScorer::score(const std::vector<cv::Mat>& crops,
   const NetworkOptions& o = impl.options;
   const bool with_pose = !o.pose_input.empty();
   GS_CHECK(!with_pose || grasp_depths.size() == crops.size(), "one grasp depth per crop");
-  const std::string source = impl.path.string();
   const int pixels = kNetworkCropSize * kNetworkCropSize;
   for (std::size_t i = 0; i < crops.size(); ++i) {
     const cv::Mat& crop = crops[i];
@@ -311,7 +310,8 @@ std::vector<Quality> NetworkScorer::score(const std::vector<cv::Mat>& crops,
       const std::vector<double> values(row, row + out.cols);
       qualities.push_back(quality_from_outputs(
           values, o.output,
-          impl.path.string() + ": the output for grasp " + std::to_string(grasp)));
+          impl.path.string() + ": the output for grasp " + std::to_string(grasp) +
+              (o.output == ModelOutputs::kProbabilities ? " (does the model give logits?)" : "")));
     }
   }
   return qualities;
