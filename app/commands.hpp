@@ -15,5 +15,6 @@ void add_demo_command(CLI::App& app, Action& action);
 void add_sample_command(CLI::App& app, Action& action);
 void add_epsilon_command(CLI::App& app, Action& action);
 void add_score_command(CLI::App& app, Action& action);
+void add_bins_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

@@ -4,6 +4,7 @@ graspscope_add_library(core
   src/atomic_file.cpp
   src/npy.cpp
   src/npz.cpp
+  src/numeric_file.cpp
   src/json_file.cpp
   src/random_stream.cpp
   src/progress.cpp

@@ -2,6 +2,7 @@ graspscope_add_library(export
   src/frame_files.cpp
   src/render_job.cpp
   src/sample_job.cpp
-  src/qualities_file.cpp)
+  src/qualities_file.cpp
+  src/binning_json.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

@@ -10,6 +10,8 @@ graspscope_add_library(sessions
   src/tensor_dataset.cpp
   src/grasp_collision.cpp
   src/grasp_quality.cpp
+  src/jenks.cpp
+  src/quality_bins.cpp
   src/wrench_hull.cpp
   src/ferrari_canny.cpp
   src/robust_epsilon.cpp

@@ -27,7 +27,8 @@ graspscope_add_test_suite(core
   core/random_stream_test.cpp
   core/manifest_test.cpp
   core/progress_test.cpp
-  core/npz_test.cpp)
+  core/npz_test.cpp
+  core/numeric_file_test.cpp)
 
 graspscope_add_test_suite(render
   render/primitives_test.cpp
@@ -55,6 +56,8 @@ graspscope_add_test_suite(sessions
   sessions/tensor_dataset_test.cpp
   sessions/grasp_collision_test.cpp
   sessions/grasp_quality_test.cpp
+  sessions/jenks_test.cpp
+  sessions/quality_bins_test.cpp
   sessions/wrench_hull_test.cpp
   sessions/ferrari_canny_test.cpp
   sessions/robust_epsilon_test.cpp
@@ -63,6 +66,10 @@ graspscope_add_test_suite(sessions
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 
+graspscope_add_test_suite(overlays
+  overlays/colormap_test.cpp)
+target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
+
 graspscope_add_test_suite(app
   app/render_command_test.cpp
   app/bad_input_test.cpp
@@ -70,6 +77,7 @@ graspscope_add_test_suite(app
   app/demo_command_test.cpp
   app/epsilon_command_test.cpp
   app/score_command_test.cpp
+  app/bins_command_test.cpp
   app/install_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render)
 add_dependencies(tests_app graspscope)

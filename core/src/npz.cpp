@@ -39,21 +39,48 @@ void write_npz(const fs::path& path, const NpzEntries& entries, bool compressed)
   });
 }
 
+namespace {
+
+// np.savez with no arrays writes a zip that is only its end record, which minizip cannot open
+// (it finds the record at offset 0 and takes that for "not found").
+bool is_empty_zip(const fs::path& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size < 22 || size > 22 + 0xffff) return false;
+  const std::string bytes = read_file(path);
+  auto u16 = [&](std::size_t at) {
+    return static_cast<std::size_t>(static_cast<unsigned char>(bytes[at]) |
+                                    static_cast<unsigned char>(bytes[at + 1]) << 8);
+  };
+  return bytes.compare(0, 4, "PK\x05\x06") == 0 && u16(8) == 0 && u16(10) == 0 &&
+         bytes.size() == 22 + u16(20);
+}
+
+}  // namespace
+
 NpzEntries read_npz(const fs::path& path) {
   require_readable_file(path);
+  // unzOpen64 fails when it finds no end-of-central-directory record: not a zip, or a zip cut
+  // short.
   unzFile zip = unzOpen64(path.string().c_str());
-  if (zip == nullptr) throw_file_error(path, "not an NPZ file (not a zip archive)");
+  if (zip == nullptr) {
+    if (is_empty_zip(path)) return {};
+    throw_file_error(path, "not an NPZ file (not a zip archive, or truncated)");
+  }
   NpzEntries entries;
   auto fail = [&](const std::string& what) {
     unzClose(zip);
     throw_file_error(path, what);
   };
-  for (int status = unzGoToFirstFile(zip); status == UNZ_OK; status = unzGoToNextFile(zip)) {
+  int status = unzGoToFirstFile(zip);
+  for (; status == UNZ_OK; status = unzGoToNextFile(zip)) {
     unz_file_info64 info;
-    char name[512];
-    if (unzGetCurrentFileInfo64(zip, &info, name, sizeof name, nullptr, 0, nullptr, 0) != UNZ_OK)
-      fail("unreadable zip directory");
-    std::string member = name;
+    if (unzGetCurrentFileInfo64(zip, &info, nullptr, 0, nullptr, 0, nullptr, 0) != UNZ_OK)
+      fail("unreadable zip directory (damaged or truncated)");
+    std::string member(info.size_filename, '\0');
+    if (unzGetCurrentFileInfo64(zip, &info, member.data(), info.size_filename + 1, nullptr, 0,
+                                nullptr, 0) != UNZ_OK)
+      fail("unreadable zip directory (damaged or truncated)");
     if (info.uncompressed_size > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
       fail(member + " is larger than 2 GiB, more than one read can hold");
     if (unzOpenCurrentFile(zip) != UNZ_OK) fail("cannot open member " + member);
@@ -73,6 +100,7 @@ NpzEntries read_npz(const fs::path& path) {
       throw;
     }
   }
+  if (status != UNZ_END_OF_LIST_OF_FILE) fail("unreadable zip directory (damaged or truncated)");
   unzClose(zip);
   return entries;
 }

@@ -2,27 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::overlays {
 
+namespace {
+
+struct NamedTable {
+  std::string_view name;
+  const std::array<Rgb, 256>* table;
+};
+
+// The tables, generated from matplotlib by scripts/gen-colormap-tables.
+#include "colormap_tables.inc"
+
+}  // namespace
+
 Colormap Colormap::named(const std::string& name) {
-  Colormap map;
-  map.name_ = name;
-  if (name == "gray" || name == "gray_r") {
-    for (int i = 0; i < 256; ++i) {
-      const auto v = static_cast<std::uint8_t>(name == "gray" ? i : 255 - i);
-      map.table_[i] = {v, v, v};
+  for (const NamedTable& entry : kNamedTables) {
+    if (entry.name == name) {
+      Colormap map;
+      map.name_ = name;
+      map.table_ = *entry.table;
+      return map;
     }
-    return map;
   }
-  throw Error("unknown colour map '" + name + "' (expected gray or gray_r)");
+  std::string expected;
+  for (const std::string& known : names()) expected += (expected.empty() ? "" : ", ") + known;
+  throw Error("unknown colour map '" + name + "' (expected one of " + expected + ")");
+}
+
+std::vector<std::string> Colormap::names() {
+  std::vector<std::string> all;
+  for (const NamedTable& entry : kNamedTables) all.emplace_back(entry.name);
+  return all;
 }
 
 Rgb Colormap::at(double t) const {
-  if (!std::isfinite(t)) t = 0.0;
-  const int index = static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * 255.0));
+  if (std::isnan(t)) t = 0.0;
+  // matplotlib: int(t * N) for N = 256 entries, t == 1 mapped to the last entry.
+  const int index = std::min(static_cast<int>(std::clamp(t, 0.0, 1.0) * 256.0), 255);
   return table_[index];
 }
 

@@ -37,8 +37,9 @@ TEST(FerrariCanny, BoxGraspThroughTheCentreHasForceClosure) {
   EXPECT_NEAR((c[1].normal - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
   EXPECT_TRUE(r.force_closure);
   EXPECT_GT(r.epsilon, 0.0);
-  // Only the soft contacts resist torsion about the jaw axis, and every wrench's torque along
-  // it is at most the torsion columns' s pi r^2 mu: the ball cannot be larger.
+  // Forces applied on the line through both contacts have no torque about that line, so along
+  // the direction of that torque only the torsion columns reach out, by s pi r^2 mu at most:
+  // the ball cannot be larger.
   EXPECT_LE(r.epsilon, 50.0 * M_PI * 0.005 * 0.005 * 0.5 + 1e-12);
 }
 

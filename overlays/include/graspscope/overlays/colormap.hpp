@@ -1,9 +1,11 @@
-// Colour maps as lookup tables from [0, 1] to RGB, and the categorical palette of object ids.
+// Colour maps as lookup tables from [0, 1] to RGB, byte for byte matplotlib's maps of the same
+// names, and the categorical palette of object ids.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace graspscope::overlays {
 
@@ -13,9 +15,17 @@ struct Rgb {
 
 class Colormap {
  public:
-  // "gray" (black -> white) or "gray_r" (white -> black, the default for depth: near is light).
+  // One of names(): gray, viridis, magma, turbo, RdYlBu, RdYlGn and each reversed with the suffix
+  // _r. viridis is the default for grasp qualities; gray_r for depth (near is light). Any other
+  // name throws graspscope::Error listing names().
   static Colormap named(const std::string& name);
-  Rgb at(double t) const;  // t clamped to [0, 1]
+  // Every name named() accepts, each map followed by its reversed form.
+  static std::vector<std::string> names();
+
+  // The entry matplotlib's cmap(t, bytes=True) gives: index floor(t * 256), with t = 1 taking the
+  // last of the 256 entries. t outside [0, 1] (infinities included) is clamped, as matplotlib's
+  // default under/over colours are the end entries; NaN is taken as 0.
+  Rgb at(double t) const;
   const std::string& name() const { return name_; }
 
  private:

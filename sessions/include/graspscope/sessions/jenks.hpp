@@ -1,0 +1,33 @@
+// Exact Jenks natural breaks: the optimal 1-D k-means partition of values into k contiguous
+// classes with the least within-class sum of squares. Ckmeans.1d.dp's dynamic programme over the
+// sorted values, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), with its divide-and-conquer step (the
+// best j never moves left as i grows) for O(k m log m) time, m the number of distinct values:
+// ties are collapsed into weights first, so the many equal labels of a dataset cost nothing.
+// Exact: no restarts, no sampling.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace graspscope::sessions {
+
+// Sorted distinct values with their multiplicities.
+struct WeightedValues {
+  std::vector<double> values;
+  std::vector<double> weights;
+};
+// values must be sorted ascending and finite.
+WeightedValues collapse_sorted(std::span<const double> sorted);
+
+struct JenksPartition {
+  // Index into the distinct values where each class starts; min(k, distinct values) classes,
+  // starts[0] = 0, strictly ascending.
+  std::vector<std::size_t> starts;
+  double within_ss = 0.0;  // the optimal weighted within-class sum of squares
+};
+
+// k >= 1 (GS_CHECK); no values gives no classes.
+JenksPartition exact_jenks(const WeightedValues& values, int k);
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,246 @@
+#include "graspscope/sessions/quality_bins.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/sessions/jenks.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+constexpr BinMethod kMethods[] = {BinMethod::kPercentile, BinMethod::kLog, BinMethod::kJenks,
+                                  BinMethod::kJenksNormalised, BinMethod::kThreshold};
+
+// The finite values that are not collisions, sorted: what classes 1 .. K-1 are made of.
+std::vector<double> sorted_binnable(const MetricColumn& column) {
+  std::vector<double> x;
+  x.reserve(column.values.size());
+  for (std::size_t i = 0; i < column.values.size(); ++i)
+    if (std::isfinite(column.values[i]) && !column.is_collision(i)) x.push_back(column.values[i]);
+  std::sort(x.begin(), x.end());
+  return x;
+}
+
+std::vector<double> percentile_edges(const std::vector<double>& x, int bins) {
+  std::vector<double> edges;
+  const std::size_t n = x.size();
+  for (int k = 1; k < bins; ++k) {
+    const std::size_t at = (static_cast<std::size_t>(k) * n + bins - 1) / bins;  // ceil(k n / b)
+    if (at < n) edges.push_back(x[at]);
+  }
+  return edges;
+}
+
+std::vector<double> log_edges(const std::vector<double>& x, int bins) {
+  const auto first_positive = std::upper_bound(x.begin(), x.end(), 0.0);
+  if (first_positive == x.end()) return {};  // nothing to put on a log scale: all in class 1
+  const double lo = std::log(*first_positive), hi = std::log(x.back());
+  std::vector<double> edges;
+  for (int k = 1; k < bins; ++k) edges.push_back(std::exp(lo + (hi - lo) * k / bins));
+  return edges;
+}
+
+// Jenks over f(x) for a non-decreasing f (x sorted). Each edge lies midway between the largest
+// raw value of one class and the smallest of the next, so that labels from the edges equal the
+// partition's exactly.
+template <typename Transform>
+std::vector<double> jenks_edges(const std::vector<double>& x, int bins, Transform f) {
+  WeightedValues v;
+  std::vector<std::size_t> first;  // index into x of each distinct transformed value
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = f(x[i]);
+    if (!v.values.empty() && t == v.values.back()) {
+      v.weights.back() += 1.0;
+    } else {
+      v.values.push_back(t);
+      v.weights.push_back(1.0);
+      first.push_back(i);
+    }
+  }
+  const JenksPartition p = exact_jenks(v, bins);
+  std::vector<double> edges;
+  for (std::size_t c = 1; c < p.starts.size(); ++c) {
+    const std::size_t at = first[p.starts[c]];
+    const double below = x[at - 1], above = x[at];
+    const double mid = below + (above - below) / 2;
+    edges.push_back(mid > below ? mid : above);
+  }
+  return edges;
+}
+
+}  // namespace
+
+const char* bin_method_name(BinMethod method) {
+  switch (method) {
+    case BinMethod::kPercentile:
+      return "percentile";
+    case BinMethod::kLog:
+      return "log";
+    case BinMethod::kJenks:
+      return "jenks";
+    case BinMethod::kJenksNormalised:
+      return "jenks-normalised";
+    case BinMethod::kThreshold:
+      return "threshold";
+  }
+  return "jenks-normalised";
+}
+
+BinMethod parse_bin_method(const std::string& text, const std::string& source) {
+  for (BinMethod m : kMethods)
+    if (text == bin_method_name(m)) return m;
+  throw Error(source + ": '" + text +
+              "' is not a binning method (percentile, log, jenks, jenks-normalised, threshold)");
+}
+
+std::vector<BinMethod> all_bin_methods() { return {std::begin(kMethods), std::end(kMethods)}; }
+
+void BinOptions::validate(const std::string& source) const {
+  if (classes < 2 || classes > 64)
+    throw Error(source + ": classes must be between 2 and 64 (class 0 is the collisions)");
+  if (!std::isfinite(threshold)) throw Error(source + ": the threshold must be a finite number");
+  if (!std::isfinite(clip_sigma) || clip_sigma <= 0)
+    throw Error(source + ": the clip must be a positive number of standard deviations");
+}
+
+int Binning::label_of(double value, bool collided) const {
+  if (!std::isfinite(value)) return -1;
+  if (method == BinMethod::kThreshold) return !collided && value > edges[0] ? 1 : 0;
+  if (collided) return 0;
+  return 1 + static_cast<int>(std::upper_bound(edges.begin(), edges.end(), value) - edges.begin());
+}
+
+Binning bin_metric(const MetricColumn& column, const BinOptions& options,
+                   const std::string& source) {
+  options.validate(source);
+  Binning b;
+  b.method = options.method;
+  b.classes = options.method == BinMethod::kThreshold ? 2 : options.classes;
+  const std::vector<double> x = sorted_binnable(column);
+  const int bins = b.classes - 1;  // classes 1 .. K-1
+  switch (options.method) {
+    case BinMethod::kPercentile:
+      b.edges = percentile_edges(x, bins);
+      break;
+    case BinMethod::kLog:
+      b.edges = log_edges(x, bins);
+      break;
+    case BinMethod::kJenks:
+      b.edges = jenks_edges(x, bins, [](double v) { return v; });
+      break;
+    case BinMethod::kJenksNormalised: {
+      double mean = 0.0, var = 0.0;
+      for (double v : x) mean += v;
+      mean /= std::max<std::size_t>(x.size(), 1);
+      for (double v : x) var += (v - mean) * (v - mean);
+      const double sigma = std::sqrt(var / std::max<std::size_t>(x.size(), 1));
+      const double clip = options.clip_sigma;
+      b.edges = jenks_edges(x, bins, [&](double v) {
+        return sigma > 0 ? std::clamp((v - mean) / sigma, -clip, clip) : 0.0;
+      });
+      break;
+    }
+    case BinMethod::kThreshold:
+      b.edges = {options.threshold};
+      break;
+  }
+
+  // Per-class counts, means and sums of squares over the finite values.
+  const std::size_t k = static_cast<std::size_t>(b.classes);
+  std::vector<double> sum(k, 0.0);
+  b.counts.assign(k, 0);
+  std::vector<int> labels(column.values.size());
+  for (std::size_t i = 0; i < column.values.size(); ++i) {
+    labels[i] = b.label_of(column.values[i], column.is_collision(i));
+    if (labels[i] < 0) {
+      ++b.nonfinite;
+      continue;
+    }
+    ++b.counts[labels[i]];
+    sum[labels[i]] += column.values[i];
+  }
+  if (b.nonfinite == column.values.size()) throw Error(source + ": no finite metric values to bin");
+  b.means.assign(k, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t c = 0; c < k; ++c)
+    if (b.counts[c] > 0) b.means[c] = sum[c] / static_cast<double>(b.counts[c]);
+  b.within_ss.assign(k, 0.0);
+  for (std::size_t i = 0; i < column.values.size(); ++i) {
+    if (labels[i] < 0) continue;
+    const double d = column.values[i] - b.means[labels[i]];
+    b.within_ss[labels[i]] += d * d;
+  }
+  // GVF = 1 - SDCM / SDAM over the values the method split: classes >= 1, or every finite
+  // value for the threshold.
+  const std::size_t first = options.method == BinMethod::kThreshold ? 0 : 1;
+  double total = 0.0, n = 0.0, within = 0.0;
+  for (std::size_t c = first; c < k; ++c) {
+    total += sum[c];
+    n += static_cast<double>(b.counts[c]);
+    within += b.within_ss[c];
+  }
+  double sdam = 0.0;
+  const double grand = n > 0 ? total / n : 0.0;
+  for (std::size_t i = 0; i < column.values.size(); ++i)
+    if (labels[i] >= static_cast<int>(first)) {
+      const double d = column.values[i] - grand;
+      sdam += d * d;
+    }
+  b.gvf = sdam > 0 ? 1.0 - within / sdam : 1.0;
+  b.class_values = class_values(b.classes);
+  return b;
+}
+
+std::vector<std::int32_t> label_values(const Binning& binning, const MetricColumn& column) {
+  std::vector<std::int32_t> labels(column.values.size());
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    labels[i] = binning.label_of(column.values[i], column.is_collision(i));
+  return labels;
+}
+
+EdgeStability edge_stability(const MetricColumn& column, const BinOptions& options,
+                             const Binning& binning, RandomStream& random, int bootstraps,
+                             std::size_t sample_size, double tolerance) {
+  EdgeStability s;
+  s.tolerance = tolerance;
+  s.bootstraps = bootstraps;
+  const std::vector<double> x = sorted_binnable(column);
+  if (!x.empty() && !binning.edges.empty()) {
+    const double reach = tolerance * (x.back() - x.front());
+    std::size_t near = 0;
+    for (double v : x) {
+      const auto e = std::lower_bound(binning.edges.begin(), binning.edges.end(), v - reach);
+      near += e != binning.edges.end() && *e <= v + reach;
+    }
+    s.share_near_edges = static_cast<double>(near) / static_cast<double>(x.size());
+  }
+  std::vector<std::size_t> finite;
+  for (std::size_t i = 0; i < column.values.size(); ++i)
+    if (std::isfinite(column.values[i])) finite.push_back(i);
+  if (finite.empty() || bootstraps <= 0) return s;
+  s.sample_size = std::min(sample_size, finite.size());
+  const std::vector<std::int32_t> labels = label_values(binning, column);
+  std::uniform_int_distribution<std::size_t> pick(0, finite.size() - 1);
+  std::vector<double> values(s.sample_size);
+  std::vector<std::uint8_t> collided(s.sample_size);
+  double total = 0.0;
+  for (int b = 0; b < bootstraps; ++b) {
+    for (std::size_t j = 0; j < s.sample_size; ++j) {
+      const std::size_t i = finite[pick(random.engine())];
+      values[j] = column.values[i];
+      collided[j] = column.is_collision(i);
+    }
+    const Binning resampled = bin_metric({values, collided}, options, "bootstrap resample");
+    std::size_t changed = 0;
+    for (std::size_t i : finite)
+      changed += resampled.label_of(column.values[i], column.is_collision(i)) != labels[i];
+    const double share = static_cast<double>(changed) / static_cast<double>(finite.size());
+    total += share;
+    s.label_change_max = std::max(s.label_change_max, share);
+  }
+  s.label_change = total / bootstraps;
+  return s;
+}
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,113 @@
+// graspscope bins end to end: metrics written by numpy in .npy and .csv, labels read back and
+// checked against numpy.digitize on the printed edges, collision flags, and bad files.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_graspscope;
+using testing::shell_quote;
+
+std::string q(const fs::path& p) { return shell_quote(p.string()); }
+
+class BinsCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto r = testing::run_python(R"(
+import sys, numpy as np
+rng = np.random.default_rng(4)
+x = rng.gamma(1.5, 0.001, 3000)
+x[rng.random(3000) < 0.4] = 0
+x[[5, 17]] = np.nan
+np.save(sys.argv[1] + "/metric.npy", x.astype(np.float32))
+np.savetxt(sys.argv[1] + "/metric.csv", np.c_[np.arange(3000), x], delimiter=",",
+           header="id,robust_ferrari_canny", comments="")
+np.save(sys.argv[1] + "/free.npy", (rng.random(3000) < 0.9).astype(np.uint32))
+)",
+                                       q(dir_.path()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  nlohmann::json bins(const std::string& arguments) {
+    const auto r = run_graspscope("bins " + arguments + " --json");
+    EXPECT_EQ(r.exit_code, 0) << arguments << "\n" << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  }
+  testing::ScratchDir dir_;
+};
+
+TEST_F(BinsCommand, LabelsFollowTheEdgesForEveryMethod) {
+  for (const char* method : {"percentile", "log", "jenks", "jenks-normalised", "threshold"}) {
+    const fs::path labels = dir_ / (std::string(method) + ".npy");
+    const auto report =
+        bins(q(dir_ / "metric.npy") + " --method " + method + " --labels-out " + q(labels));
+    ASSERT_FALSE(report.is_null());
+    EXPECT_EQ(report["method"], method);
+    EXPECT_EQ(report["nonfinite"], 2);
+    testing::write_text(dir_ / "report.json", report.dump());
+    const auto check = testing::run_python(
+        R"(
+import sys, json, numpy as np
+x = np.load(sys.argv[1]).astype(np.float64)
+labels = np.load(sys.argv[2])
+r = json.load(open(sys.argv[3]))
+edges = np.array(r["edges"])
+assert labels.dtype == np.int32 and labels.shape == x.shape
+ok = np.isfinite(x)
+assert (labels[~ok] == -1).all()
+if r["method"] == "threshold":
+    expected = (x[ok] > edges[0]).astype(int)
+else:
+    expected = np.where(x[ok] == 0, 0, 1 + np.digitize(x[ok], edges))
+assert (labels[ok] == expected).all()
+assert np.array_equal(np.bincount(labels[ok], minlength=r["classes"]), r["counts"])
+for c in range(r["classes"]):
+    if r["counts"][c]:
+        assert abs(x[ok][labels[ok] == c].mean() - r["means"][c]) < 1e-9
+print("ok")
+)",
+        q(dir_ / "metric.npy") + " " + q(labels) + " " + q(dir_ / "report.json"));
+    EXPECT_EQ(check.out, "ok\n") << method << ": " << check.err;
+  }
+}
+
+TEST_F(BinsCommand, CsvColumnsAndCollisionFlags) {
+  const auto npy = bins(q(dir_ / "metric.npy") + " --method jenks");
+  const auto csv = bins(q(dir_ / "metric.csv") + " --key robust_ferrari_canny --method jenks");
+  ASSERT_EQ(npy["counts"], csv["counts"]);  // float32 against text: the same classes
+  const auto flagged = bins(q(dir_ / "metric.npy") + " --method percentile --collision-free " +
+                            q(dir_ / "free.npy"));
+  const auto r = testing::run_python(R"(
+import sys, numpy as np
+free = np.load(sys.argv[1]); x = np.load(sys.argv[2])
+print(int(((free == 0) & np.isfinite(x)).sum()))
+)",
+                                     q(dir_ / "free.npy") + " " + q(dir_ / "metric.npy"));
+  EXPECT_EQ(flagged["counts"][0].get<int>(), std::stoi(r.out));  // the flags decide class 0
+  const auto stability = bins(q(dir_ / "metric.npy") + " --stability --bootstraps 3");
+  EXPECT_EQ(stability["stability"]["bootstraps"], 3);
+  EXPECT_GE(stability["stability"]["label_change"].get<double>(), 0.0);
+}
+
+TEST_F(BinsCommand, BadFilesAreOneLineErrors) {
+  testing::write_text(dir_ / "bad.csv", "robust_ferrari_canny\n0.001\nabc\n");
+  const auto bad = run_graspscope("bins " + q(dir_ / "bad.csv"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find((dir_ / "bad.csv").string()), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("abc"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  testing::write_text(dir_ / "short.csv", "f\n1\n0\n");
+  const auto mismatch = run_graspscope("bins " + q(dir_ / "metric.npy") + " --collision-free " +
+                                       q(dir_ / "short.csv"));
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_NE(mismatch.err.find("has 2 values"), std::string::npos) << mismatch.err;
+  EXPECT_EQ(run_graspscope("bins " + q(dir_ / "none.npy")).exit_code, 2);
+  EXPECT_EQ(run_graspscope("bins " + q(dir_ / "metric.npy") + " --method kmeans").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace graspscope

@@ -1,0 +1,92 @@
+// Exact Jenks against a plain O(k n^2) dynamic programme over the raw values (no collapsing of
+// ties, no divide and conquer) on many random small cases, with ties, constant arrays and more
+// classes than distinct values.
+#include "graspscope/sessions/jenks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+
+namespace graspscope::sessions {
+namespace {
+
+double ssq(const std::vector<double>& x, std::size_t j, std::size_t i) {
+  double mean = 0.0;
+  for (std::size_t t = j; t <= i; ++t) mean += x[t];
+  mean /= static_cast<double>(i - j + 1);
+  double s = 0.0;
+  for (std::size_t t = j; t <= i; ++t) s += (x[t] - mean) * (x[t] - mean);
+  return s;
+}
+
+// The least within-class sum of squares of k non-empty contiguous classes of sorted x.
+double brute_force(const std::vector<double>& x, int k) {
+  const std::size_t n = x.size();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> d(k, std::vector<double>(n, inf));
+  for (std::size_t i = 0; i < n; ++i) d[0][i] = ssq(x, 0, i);
+  for (int q = 1; q < k; ++q)
+    for (std::size_t i = q; i < n; ++i)
+      for (std::size_t j = q; j <= i; ++j)
+        d[q][i] = std::min(d[q][i], d[q - 1][j - 1] + ssq(x, j, i));
+  return d[k - 1][n - 1];
+}
+
+// The within-class sum of squares of a partition, recomputed from the raw values.
+double partition_ss(const std::vector<double>& x, const WeightedValues& v,
+                    const JenksPartition& p) {
+  double total = 0.0;
+  for (std::size_t c = 0; c < p.starts.size(); ++c) {
+    const double lo = v.values[p.starts[c]];
+    const double hi = c + 1 < p.starts.size() ? v.values[p.starts[c + 1]] : INFINITY;
+    const auto first = std::lower_bound(x.begin(), x.end(), lo) - x.begin();
+    const auto last = std::lower_bound(x.begin(), x.end(), hi) - x.begin();
+    total += ssq(x, first, last - 1);
+  }
+  return total;
+}
+
+TEST(Jenks, MatchesBruteForceOnRandomCases) {
+  std::mt19937_64 random(21);
+  for (int trial = 0; trial < 600; ++trial) {
+    const std::size_t n = 1 + trial % 40;
+    std::vector<double> x(n);
+    const int mode = trial % 3;  // continuous, heavy ties, skewed like epsilon
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double& v : x)
+      v = mode == 0 ? u(random) : mode == 1 ? std::round(u(random) * 4) : std::pow(u(random), 4);
+    std::sort(x.begin(), x.end());
+    const WeightedValues v = collapse_sorted(x);
+    for (int k = 1; k <= 7; ++k) {
+      const JenksPartition p = exact_jenks(v, k);
+      const int classes = std::min<int>(k, static_cast<int>(v.values.size()));
+      ASSERT_EQ(static_cast<int>(p.starts.size()), classes);
+      EXPECT_EQ(p.starts[0], 0u);
+      for (std::size_t c = 1; c < p.starts.size(); ++c) EXPECT_GT(p.starts[c], p.starts[c - 1]);
+      // With no more classes than distinct values, the raw-value programme is the reference.
+      const double expected = brute_force(x, std::min<int>(classes, static_cast<int>(n)));
+      EXPECT_NEAR(p.within_ss, expected, 1e-9 * (1 + expected)) << "trial " << trial << " k " << k;
+      EXPECT_NEAR(partition_ss(x, v, p), p.within_ss, 1e-9 * (1 + expected));
+    }
+  }
+}
+
+TEST(Jenks, ConstantAndTinyInputs) {
+  const std::vector<double> constant(50, 0.25);
+  const WeightedValues v = collapse_sorted(constant);
+  ASSERT_EQ(v.values.size(), 1u);
+  EXPECT_EQ(v.weights[0], 50.0);
+  const JenksPartition p = exact_jenks(v, 5);
+  EXPECT_EQ(p.starts.size(), 1u);  // one distinct value, one class
+  EXPECT_EQ(p.within_ss, 0.0);
+  EXPECT_TRUE(exact_jenks(collapse_sorted({}), 3).starts.empty());
+  // Three well-separated groups are found exactly.
+  const std::vector<double> groups{1, 1.1, 1.2, 5, 5.1, 9, 9.2, 9.3};
+  const WeightedValues g = collapse_sorted(groups);
+  EXPECT_EQ(exact_jenks(g, 3).starts, (std::vector<std::size_t>{0, 3, 5}));
+}
+
+}  // namespace
+}  // namespace graspscope::sessions
