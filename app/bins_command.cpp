@@ -75,7 +75,8 @@ int run(BinsOptions& o) {
               o.values.c_str(), values.size(), sessions::bin_method_name(binning.method),
               binning.classes, binning.gvf);
   if (binning.nonfinite > 0) std::printf("  %zu non-finite values (label -1)\n", binning.nonfinite);
-  std::printf("  class  value  range                              count         mean          wss\n");
+  std::printf(
+      "  class  value  range                              count         mean          wss\n");
   for (int c = 0; c < binning.classes; ++c) {
     std::printf("  %5d  %5.2f  %-30s %9zu %12.6g %12.6g\n", c, binning.class_values[c],
                 class_range(binning, c).c_str(), binning.counts[c], binning.means[c],

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "graspscope: render objects off-screen into metric depth, sample and check parallel-jaw "
       "grasps, score them (analytic robust Ferrari-Canny, ONNX networks, predictions files), "
-      "bin grasp metrics into quality classes, write Dex-Net datasets and figures.\n"
+      "bin grasp metrics into quality classes, audit Dex-Net datasets, write datasets and "
+      "figures.\n"
       "Units: metres, radians (degrees where an option says so), pixels. Exit codes: 0 done, 1 "
       "the run failed, 2 bad input or usage."};
   app.set_version_flag("--version", graspscope::version());
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   graspscope::app::add_epsilon_command(app, action);
   graspscope::app::add_score_command(app, action);
   graspscope::app::add_bins_command(app, action);
+  graspscope::app::add_audit_command(app, action);
   graspscope::app::add_demo_command(app, action);
   try {
     app.parse(argc, argv);

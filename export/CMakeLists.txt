@@ -3,6 +3,7 @@ graspscope_add_library(export
   src/render_job.cpp
   src/sample_job.cpp
   src/qualities_file.cpp
-  src/binning_json.cpp)
+  src/binning_json.cpp
+  src/audit_report.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

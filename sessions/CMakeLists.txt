@@ -8,6 +8,8 @@ graspscope_add_library(sessions
   src/uniform_sampler.cpp
   src/grasp_crop.cpp
   src/tensor_dataset.cpp
+  src/tensor_dataset_reader.cpp
+  src/dataset_audit.cpp
   src/grasp_collision.cpp
   src/grasp_quality.cpp
   src/jenks.cpp

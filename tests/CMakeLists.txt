@@ -58,6 +58,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_quality_test.cpp
   sessions/jenks_test.cpp
   sessions/quality_bins_test.cpp
+  sessions/dataset_audit_test.cpp
   sessions/wrench_hull_test.cpp
   sessions/ferrari_canny_test.cpp
   sessions/robust_epsilon_test.cpp
@@ -78,6 +79,7 @@ graspscope_add_test_suite(app
   app/epsilon_command_test.cpp
   app/score_command_test.cpp
   app/bins_command_test.cpp
+  app/audit_command_test.cpp
   app/install_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render)
 add_dependencies(tests_app graspscope)

@@ -86,7 +86,7 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
   manifest.add("sampling.png", "sampling stages: edges, edge normals, grasps (Figure 5.1)");
 
   std::vector<cv::Mat> crops;
-  std::vector<int> ids;
+  std::vector<std::string> captions;
   // With meshes known, dataset points carry Dex-Net's metrics from the analytic scorer.
   std::optional<sessions::TensorDatasetWriter> dataset;
   std::optional<sessions::AnalyticScorer> scorer;
@@ -105,7 +105,7 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
     const sessions::GraspCrop crop = sessions::crop_grasp(frame.depth, g, {}, frame.mask);
     if (crops.size() < kMontageCrops) {
       crops.push_back(crop.depth);
-      ids.push_back(static_cast<int>(i));
+      captions.push_back("grasp " + std::to_string(i));
     }
     if (!dataset) continue;
     sessions::GraspDatapoint d;
@@ -131,7 +131,11 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
     }
     dataset->add(d);
   }
-  overlays::write_crop_montage(crops, ids, out / "crops.png");
+  overlays::write_crop_montage(crops, captions,
+                               crops.empty()
+                                   ? "no grasps, no crops"
+                                   : "aligned crops: 32 x 32, jaw axis along x, gray_r per crop",
+                               out / "crops.png");
   manifest.add("crops.png", "aligned 32 x 32 crops of the first grasps (Figure 5.2)");
   if (dataset) {
     const std::size_t points = dataset->finish();

@@ -1,0 +1,86 @@
+// Auditing a Dex-Net tensor dataset before training on it (thesis 3.3.2, 4.2, 4.4): read every
+// shard of every field once, shard by shard; report the fields, the damage, the collisions,
+// positives and non-finite metric values; bin the metric with every method side by side (edges,
+// counts, GVF, edge stability); check the shuffle (consecutive images within a shard against
+// random pairs: hierarchical, unshuffled data has consecutive images far more alike); and pick
+// random samples of each class for a montage.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "graspscope/sessions/quality_bins.hpp"
+#include "graspscope/sessions/tensor_dataset_reader.hpp"
+
+namespace graspscope::sessions {
+
+struct AuditOptions {
+  std::string metric = "robust_ferrari_canny";
+  std::string collision_field = "collision_free";  // used when the dataset has it
+  std::string image_field = "depth_ims_tf_table";  // for the shuffle check and the montage
+  BinOptions bins;  // bins.method: the method of the labels and the montage
+  int bootstraps = 10;
+  std::size_t bootstrap_sample = 200000;
+  int samples_per_class = 8;
+  std::size_t shuffle_pairs_per_shard = 256;
+  std::uint64_t seed = 0;
+  bool strict = false;  // damage is an Error instead of a skipped, counted shard
+};
+
+struct FieldReport {
+  NpyType type = NpyType::kFloat32;
+  std::vector<std::size_t> datapoint_shape;
+  std::size_t shards = 0;
+  std::size_t count = 0;
+};
+
+struct DamagedShard {
+  int shard = 0;
+  std::filesystem::path file;
+  std::string reason;
+};
+
+struct MethodReport {
+  Binning binning;
+  EdgeStability stability;
+};
+
+struct ShuffleCheck {
+  bool measured = false;     // the dataset has the image field with at least two rows a shard
+  double consecutive = 0.0;  // mean absolute difference of consecutive images, metres
+  double random = 0.0;       // the same for random pairs within a shard
+  double ratio = 0.0;        // consecutive / random: about 1 when shuffled
+  bool flagged = false;      // ratio < kUnshuffledRatio
+};
+inline constexpr double kUnshuffledRatio = 0.8;
+
+struct ClassSamples {
+  int label = 0;
+  std::vector<cv::Mat> images;    // float32 H x W
+  std::vector<std::size_t> rows;  // datapoint index in the audited order
+};
+
+struct AuditResult {
+  std::size_t count = 0;                            // datapoints in good shards
+  std::vector<std::pair<int, std::size_t>> shards;  // good shards: number, rows
+  std::size_t collisions = 0, positives = 0, nonfinite = 0;
+  bool collision_flags = false;  // from collision_field, not metric == 0
+  std::map<std::string, FieldReport> fields;
+  std::vector<DamagedShard> damaged;
+  std::vector<MethodReport> methods;  // every method, in all_bin_methods() order
+  std::vector<double> metric;         // the metric of every good datapoint
+  std::vector<std::uint8_t> collided;
+  ShuffleCheck shuffle;
+  std::vector<ClassSamples> samples;  // of options.bins.method
+  const MethodReport& method(BinMethod m) const;
+};
+
+// Error naming the dataset when the metric field is missing (listing the fields), no shard is
+// left, or (strict) at the first damaged shard.
+AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& options);
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,53 @@
+// Reading Dex-Net tensor datasets (DIR/tensors/<field>_NNNNN.npz, key arr_0) shard by shard, so
+// that memory does not grow with the number of shards. Field names are matched exactly (a
+// search for ferrari_canny does not pick up robust_ferrari_canny, as Dex-Net's substring readers
+// do); shards are ordered by number. Damage is reported, never hidden: a shard file that is not
+// a zip, is truncated, lacks arr_0, has another row count than the other fields of its shard,
+// or is missing for one field but present for others makes its shard damaged, with the file and
+// the reason. (Whether a shard's dtype or row shape disagrees with the field's other shards is
+// for the caller to judge once it has seen them all: see dataset_audit.hpp.)
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspscope/core/npy.hpp"
+
+namespace graspscope::sessions {
+
+struct DatasetShard {
+  int number = 0;
+  std::map<std::string, std::filesystem::path> files;  // field -> file
+};
+
+class TensorDatasetReader {
+ public:
+  // Error naming dir when it has no tensors/ folder or no shard files.
+  explicit TensorDatasetReader(std::filesystem::path dir);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  const std::vector<std::string>& fields() const { return fields_; }   // sorted
+  const std::vector<DatasetShard>& shards() const { return shards_; }  // by number
+  bool has_field(const std::string& field) const;
+
+  // One shard's arrays for the given fields (all when empty); a damaged shard gives no arrays and
+  // its damage: file and reason.
+  struct Loaded {
+    std::map<std::string, NpyArray> arrays;
+    std::size_t rows = 0;
+    std::optional<std::filesystem::path> damaged_file;
+    std::string damage;
+  };
+  Loaded load(const DatasetShard& shard, const std::vector<std::string>& fields = {});
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::string> fields_;
+  std::vector<DatasetShard> shards_;
+};
+
+}  // namespace graspscope::sessions

@@ -1,0 +1,153 @@
+// Dataset audits on datasets written shard by shard in the test: exact field matching, counts
+// against numpy, every kind of damage named and skipped (or an error with strict), non-finite
+// values and the shuffle check.
+#include "graspscope/sessions/dataset_audit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/npz.hpp"
+#include "test_support.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shard_file(const std::string& field, int shard) {
+  char name[96];
+  std::snprintf(name, sizeof name, "%s_%05d.npz", field.c_str(), shard);
+  return name;
+}
+
+// A dataset of `shards` x `rows`: robust_ferrari_canny (30 % collisions), ferrari_canny (other
+// values, to catch substring matching), collision_free, and 8 x 8 images that are either
+// shuffled (independent) or hierarchical (a slow drift from one row to the next).
+void write_dataset(const fs::path& dir, int shards, std::size_t rows, bool shuffled,
+                   unsigned seed = 1) {
+  fs::create_directories(dir / "tensors");
+  std::mt19937_64 random(seed);
+  std::gamma_distribution<double> gamma(1.5, 0.001);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int s = 0; s < shards; ++s) {
+    std::vector<float> robust(rows), plain(rows), images(rows * 64);
+    std::vector<std::uint32_t> free(rows);
+    float level = static_cast<float>(u(random));
+    for (std::size_t i = 0; i < rows; ++i) {
+      free[i] = u(random) < 0.7;
+      robust[i] = free[i] ? static_cast<float>(gamma(random)) : 0.0f;
+      plain[i] = 0.5f;
+      level = shuffled ? static_cast<float>(u(random)) : level + 0.001f;
+      for (int p = 0; p < 64; ++p)
+        images[i * 64 + p] = level + 0.01f * static_cast<float>(u(random));
+    }
+    const fs::path t = dir / "tensors";
+    write_npz(t / shard_file("robust_ferrari_canny", s),
+              {{"arr_0", make_npy(NpyType::kFloat32, {rows}, robust.data())}});
+    write_npz(t / shard_file("ferrari_canny", s),
+              {{"arr_0", make_npy(NpyType::kFloat32, {rows}, plain.data())}});
+    write_npz(t / shard_file("collision_free", s),
+              {{"arr_0", make_npy(NpyType::kUint32, {rows}, free.data())}});
+    write_npz(t / shard_file("depth_ims_tf_table", s),
+              {{"arr_0", make_npy(NpyType::kFloat32, {rows, 8, 8, 1}, images.data())}});
+  }
+}
+
+AuditResult audit(const fs::path& dir, AuditOptions o = {}) {
+  o.bootstraps = 2;
+  TensorDatasetReader reader(dir);
+  return audit_dataset(reader, o);
+}
+
+TEST(DatasetAudit, CountsMatchNumpyAndFieldsMatchExactly) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 3, 400, true);
+  const AuditResult a = audit(dir.path());
+  EXPECT_EQ(a.count, 1200u);
+  EXPECT_EQ(a.shards.size(), 3u);
+  EXPECT_TRUE(a.damaged.empty());
+  EXPECT_TRUE(a.collision_flags);
+  EXPECT_EQ(a.fields.size(), 4u);
+  EXPECT_EQ(a.fields.at("depth_ims_tf_table").datapoint_shape, (std::vector<std::size_t>{8, 8, 1}));
+  EXPECT_NE(a.metric[0], 0.5);  // robust_ferrari_canny, not ferrari_canny
+  const auto r = testing::run_python(R"(
+import sys, glob, numpy as np
+d = sys.argv[1] + "/tensors/"
+m = np.concatenate([np.load(f)["arr_0"] for f in sorted(glob.glob(d + "robust_ferrari_canny_*.npz"))])
+c = np.concatenate([np.load(f)["arr_0"] for f in sorted(glob.glob(d + "collision_free_*.npz"))])
+print(int((c == 0).sum()), int(((c != 0) & (m > 0.002)).sum()))
+)",
+                                     testing::shell_quote(dir.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, std::to_string(a.collisions) + " " + std::to_string(a.positives) + "\n");
+  EXPECT_EQ(a.methods.size(), all_bin_methods().size());
+  EXPECT_FALSE(a.shuffle.flagged);
+  EXPECT_NEAR(a.shuffle.ratio, 1.0, 0.1);
+  ASSERT_EQ(a.samples.size(), 6u);
+  EXPECT_EQ(a.samples[0].images.size(), 8u);
+  EXPECT_EQ(a.samples[0].images[0].rows, 8);
+}
+
+TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 6, 100, true);
+  const fs::path t = dir / "tensors";
+  // 1: truncated; 2: not a zip; 3: a field missing; 4: another dtype.
+  const std::string bytes = read_file(t / shard_file("depth_ims_tf_table", 1));
+  write_file_atomically(t / shard_file("depth_ims_tf_table", 1), bytes.substr(0, bytes.size() / 2));
+  testing::write_text(t / shard_file("robust_ferrari_canny", 2), "not a zip");
+  fs::remove(t / shard_file("collision_free", 3));
+  const std::vector<double> wide(100, 0.001);
+  write_npz(t / shard_file("ferrari_canny", 4),
+            {{"arr_0", make_npy(NpyType::kFloat64, {100}, wide.data())}});
+  const AuditResult a = audit(dir.path());
+  EXPECT_EQ(a.count, 200u);
+  ASSERT_EQ(a.damaged.size(), 4u);
+  std::map<int, std::string> reasons;
+  for (const auto& d : a.damaged) reasons[d.shard] = d.file.filename().string() + ": " + d.reason;
+  EXPECT_NE(reasons[1].find("depth_ims_tf_table_00001.npz"), std::string::npos) << reasons[1];
+  EXPECT_NE(reasons[2].find("robust_ferrari_canny_00002.npz"), std::string::npos) << reasons[2];
+  EXPECT_NE(reasons[2].find("not"), std::string::npos) << reasons[2];
+  EXPECT_NE(reasons[3].find("missing, while other fields have shard 3"), std::string::npos)
+      << reasons[3];
+  EXPECT_NE(reasons[4].find("<f8"), std::string::npos) << reasons[4];
+  EXPECT_NE(reasons[4].find("<f4"), std::string::npos) << reasons[4];
+  AuditOptions strict;
+  strict.strict = true;
+  EXPECT_THROW(audit(dir.path(), strict), Error);
+}
+
+TEST(DatasetAudit, NonFiniteMetricsAreCountedAndMissingMetricIsAnError) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 2, 50, true);
+  std::vector<float> m(50, 0.001f);
+  m[3] = NAN;
+  m[9] = INFINITY;
+  write_npz(dir / "tensors" / shard_file("robust_ferrari_canny", 1),
+            {{"arr_0", make_npy(NpyType::kFloat32, {50}, m.data())}});
+  EXPECT_EQ(audit(dir.path()).nonfinite, 2u);
+  AuditOptions other;
+  other.metric = "ferrari";  // a substring of two fields, the name of none
+  try {
+    audit(dir.path(), other);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has no field 'ferrari'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(TensorDatasetReader(dir / "tensors"), Error);  // no tensors/ inside
+}
+
+TEST(DatasetAudit, UnshuffledDataIsFlagged) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 2, 300, false);
+  const AuditResult a = audit(dir.path());
+  EXPECT_TRUE(a.shuffle.flagged);
+  EXPECT_LT(a.shuffle.ratio, 0.5);
+}
+
+}  // namespace
+}  // namespace graspscope::sessions
