@@ -5,6 +5,7 @@ graspscope_add_library(core
   src/npy.cpp
   src/npz.cpp
   src/numeric_file.cpp
+  src/heap_policy.cpp
   src/json_file.cpp
   src/random_stream.cpp
   src/progress.cpp

@@ -2,12 +2,12 @@
 // (llvmpipe); drawing is GlSceneDrawer's.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
-#include <malloc.h>
 
 #include <stdexcept>
 #include <vector>
 
 #include "gl_scene_drawer.hpp"
+#include "graspscope/core/heap_policy.hpp"
 #include "graspscope/render/renderer.hpp"
 
 namespace graspscope::render {
@@ -16,11 +16,9 @@ namespace {
 class OsMesaRenderer final : public Renderer {
  public:
   OsMesaRenderer() {
-    // llvmpipe allocates and frees large per-frame buffers; with glibc's default thresholds they
-    // go back to the kernel every frame and are faulted in again, which made 10k-triangle frames
-    // over 2x slower (bench/render_views.sh). Keep them in the heap instead.
-    mallopt(M_MMAP_THRESHOLD, 64 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // llvmpipe's per-frame buffers, faulted in again every frame otherwise, made 10k-triangle
+    // frames over 2x slower (bench/render_views.sh).
+    keep_large_buffers_in_heap();
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <span>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/heap_policy.hpp"
 #include "graspscope/core/random_stream.hpp"
 
 namespace graspscope::sessions {
@@ -33,17 +35,16 @@ struct ShardPass {
   std::size_t consecutive_pairs = 0, random_pairs = 0;
 };
 
-double mean_abs_difference(const double* a, const double* b, std::size_t n) {
+template <typename T>
+double mean_abs_difference(const T* a, const T* b, std::size_t n) {
   double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s += std::abs(a[i] - b[i]);
+  for (std::size_t i = 0; i < n; ++i) s += std::abs(static_cast<double>(a[i]) - b[i]);
   return s / static_cast<double>(n);
 }
 
-void measure_shuffle(const NpyArray& images, std::size_t pairs, RandomStream& random,
-                     ShardPass& pass) {
-  const std::size_t rows = images.shape[0];
-  if (rows < 2) return;
-  const std::vector<double> v = npy_as_doubles(images);
+template <typename T>
+void measure_shuffle(std::span<const T> v, std::size_t rows, std::size_t pairs,
+                     RandomStream& random, ShardPass& pass) {
   const std::size_t size = v.size() / rows;
   if (size == 0) return;
   for (std::size_t i = 0; i + 1 < rows; ++i) {
@@ -59,6 +60,19 @@ void measure_shuffle(const NpyArray& images, std::size_t pairs, RandomStream& ra
   }
 }
 
+// Depth images are float32 in Dex-Net datasets: read in place; other types are converted.
+void measure_shuffle(const NpyArray& images, std::size_t pairs, RandomStream& random,
+                     ShardPass& pass) {
+  const std::size_t rows = images.shape[0];
+  if (rows < 2) return;
+  if (images.type == NpyType::kFloat32) {
+    measure_shuffle(images.values<float>(), rows, pairs, random, pass);
+  } else {
+    const std::vector<double> v = npy_as_doubles(images);
+    measure_shuffle(std::span<const double>(v), rows, pairs, random, pass);
+  }
+}
+
 }  // namespace
 
 const MethodReport& AuditResult::method(BinMethod m) const {
@@ -69,6 +83,7 @@ const MethodReport& AuditResult::method(BinMethod m) const {
 
 AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& o) {
   o.bins.validate("audit");
+  keep_large_buffers_in_heap();  // one shard's arrays after another
   const std::string where = reader.dir().string();
   if (!reader.has_field(o.metric)) {
     std::string list;
