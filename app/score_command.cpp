@@ -9,6 +9,7 @@
 #include "graspscope/core/manifest.hpp"
 #include "graspscope/core/npy.hpp"
 #include "graspscope/core/progress.hpp"
+#include "graspscope/export/binning_json.hpp"
 #include "graspscope/export/qualities_file.hpp"
 #include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
@@ -28,6 +29,7 @@ struct ScoreOptions {
   std::string scene, model, predictions, depth;
   sessions::AnalyticScorerOptions analytic;
   std::vector<double> bins;
+  std::string bins_file;
   sessions::NetworkOptions network;
   std::string layout = "nchw";
   std::string outputs = "logits";
@@ -81,6 +83,7 @@ int run(ScoreOptions& o, const CLI::App& command) {
 
   if (!o.scene.empty()) {
     if (!o.bins.empty()) o.analytic.bins.edges = o.bins;
+    if (!o.bins_file.empty()) o.analytic.bins = exporting::read_metric_bins(o.bins_file);
     o.analytic.gripper = grasps.gripper;
     const sessions::BuiltScene built = scene_for(o, grasps);
     const sessions::AnalyticScorer analytic(built.scene, o.analytic);
@@ -195,6 +198,9 @@ void add_score_command(CLI::App& app, Action& action) {
                   "Analytic: ascending epsilon edges of classes 1..K-1 (K - 2 values; default "
                   "0.0005,0.001,0.0015,0.002 for six classes: the top one is Dex-Net's positive)")
       ->delimiter(',');
+  cmd->add_option("--bins-file", options->bins_file,
+                  "Analytic: the edges of a saved binning: `bins --json` output or an audit.json")
+      ->excludes("--bins");
   cmd->add_option("--seed", options->seed, "Analytic: seed of the perturbations")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

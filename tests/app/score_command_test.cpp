@@ -77,6 +77,33 @@ print("ok")
   EXPECT_TRUE(fs::exists(path("analytic/manifest.json")));
 }
 
+TEST_F(ScoreCommand, BinsFromALabelsRunOrAnAudit) {
+  // Edges binned from the dataset's own metric, then used to score the same grasps.
+  const auto bins = run_graspscope("bins " + q(path("ds/tensors/robust_ferrari_canny_00000.npz")) +
+                                   " --method jenks --json");
+  ASSERT_EQ(bins.exit_code, 0) << bins.err;
+  testing::write_text(path("bins.json"), bins.out);
+  const auto edges = nlohmann::json::parse(bins.out)["edges"];
+  const auto r = run_graspscope("score " + q(path("sampled/grasps.json")) + " --scene " +
+                                q(path("sampled/scene.yaml")) + " --bins-file " +
+                                q(path("bins.json")) + " --out " + q(path("rebinned")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto q_json = nlohmann::json::parse(testing::read_text(path("rebinned/qualities.json")));
+  EXPECT_EQ(q_json["scorer"]["bin_edges"], edges);
+  const auto audit =
+      run_graspscope("audit " + q(path("ds")) + " --method percentile --out " + q(path("audit")));
+  ASSERT_EQ(audit.exit_code, 0) << audit.err;
+  const auto from_audit = run_graspscope(
+      "score " + q(path("sampled/grasps.json")) + " --scene " + q(path("sampled/scene.yaml")) +
+      " --bins-file " + q(path("audit/audit.json")) + " --out " + q(path("audited")));
+  EXPECT_EQ(from_audit.exit_code, 0) << from_audit.err;
+  const auto bad = run_graspscope("score " + q(path("sampled/grasps.json")) + " --scene " +
+                                  q(path("sampled/scene.yaml")) + " --bins-file " +
+                                  q(path("sampled/grasps.json")) + " --out " + q(path("bad")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("holds no bin edges"), std::string::npos) << bad.err;
+}
+
 TEST_F(ScoreCommand, PredictionsFileGoesThroughTheSoftmax) {
   const auto make = testing::run_python(
       R"(
