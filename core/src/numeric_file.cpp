@@ -153,12 +153,23 @@ bool is_comment(std::string_view line) {
   return !text.empty() && text[0] == '#';
 }
 
-std::vector<double> read_csv(const fs::path& path, const std::string& key) {
-  const std::string text = read_file(path);
+// The cells of a CSV file, checked to be rectangular, with its header when it has one.
+struct CsvCells {
   std::vector<std::string> names;  // empty: no header
   std::size_t header_line = 0;
-  std::optional<Line> last_comment;
   std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;  // line number, cells
+  std::size_t columns() const {
+    return !names.empty() ? names.size() : rows.empty() ? 0 : rows[0].second.size();
+  }
+};
+
+CsvCells parse_csv(const fs::path& path) {
+  const std::string text = read_file(path);
+  CsvCells csv;
+  std::vector<std::string>& names = csv.names;
+  std::size_t& header_line = csv.header_line;
+  std::optional<Line> last_comment;
+  auto& rows = csv.rows;
   for (const Line& line : split_lines(text)) {
     if (trim(line.text).empty()) continue;
     if (is_comment(line.text)) {
@@ -196,10 +207,14 @@ std::vector<double> read_csv(const fs::path& path, const std::string& key) {
     }
     rows.emplace_back(line.number, std::move(cells));
   }
+  return csv;
+}
 
-  const std::size_t columns = !names.empty() ? names.size()
-                              : rows.empty() ? 0
-                                             : rows[0].second.size();
+std::vector<double> read_csv(const fs::path& path, const std::string& key) {
+  const CsvCells csv = parse_csv(path);
+  const std::vector<std::string>& names = csv.names;
+  const auto& rows = csv.rows;
+  const std::size_t columns = csv.columns();
   std::size_t column = 0;
   if (!names.empty()) {
     if (key.empty()) {
@@ -244,9 +259,11 @@ std::vector<double> read_csv(const fs::path& path, const std::string& key) {
   return values;
 }
 
-std::vector<double> read_text_columns(const fs::path& path, const std::string& key) {
-  const std::string text = read_file(path);
-  std::vector<std::pair<std::size_t, std::vector<std::string_view>>> rows;  // line number, cells
+using TextCells = std::vector<std::pair<std::size_t, std::vector<std::string_view>>>;
+
+// The whitespace-separated cells of a text file (views into text), checked to be rectangular.
+TextCells parse_text(const fs::path& path, const std::string& text) {
+  TextCells rows;  // line number, cells
   for (const Line& line : split_lines(text)) {
     std::string_view content = line.text.substr(0, line.text.find('#'));
     std::vector<std::string_view> cells;
@@ -267,6 +284,12 @@ std::vector<double> read_text_columns(const fs::path& path, const std::string& k
     }
     rows.emplace_back(line.number, std::move(cells));
   }
+  return rows;
+}
+
+std::vector<double> read_text_columns(const fs::path& path, const std::string& key) {
+  const std::string text = read_file(path);
+  const TextCells rows = parse_text(path, text);
   const std::size_t columns = rows.empty() ? 0 : rows[0].second.size();
   std::size_t column = 0;
   if (key.empty()) {
@@ -291,7 +314,7 @@ std::vector<double> read_text_columns(const fs::path& path, const std::string& k
   return values;
 }
 
-std::vector<double> read_npz_member(const fs::path& path, const std::string& key) {
+NpyArray read_npz_array(const fs::path& path, const std::string& key) {
   NpzEntries entries = read_npz(path);
   if (entries.empty()) throw_file_error(path, "holds no arrays");
   std::vector<std::string> names;
@@ -300,30 +323,87 @@ std::vector<double> read_npz_member(const fs::path& path, const std::string& key
     if (entries.size() != 1)
       throw_file_error(path, "holds " + std::to_string(entries.size()) + " arrays (" +
                                  name_list(names) + "); choose one with a key");
-    return npy_as_doubles(entries[0].second);
+    return std::move(entries[0].second);
   }
   std::string name = key;
   if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0)
     name.resize(name.size() - 4);
-  for (const auto& [member, array] : entries) {
-    if (member == name) return npy_as_doubles(array);
+  for (auto& [member, array] : entries) {
+    if (member == name) return std::move(array);
   }
   throw_file_error(path, "has no array '" + key + "' (arrays: " + name_list(names) + ")");
 }
 
-}  // namespace
-
-std::vector<double> read_numeric_values(const fs::path& path, const std::string& key) {
+std::string lower_extension(const fs::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+// An array as a table: a vector is one column, N x K is K columns, more dimensions are an error.
+NumericTable table_of(const NpyArray& array, const fs::path& path) {
+  if (array.shape.size() > 2)
+    throw_file_error(path, "holds a " + std::to_string(array.shape.size()) +
+                               "-D array; expected one value or one row of values per sample");
+  NumericTable t;
+  t.rows = array.shape.empty() ? 1 : array.shape[0];
+  t.columns = array.shape.size() == 2 ? array.shape[1] : 1;
+  t.values = npy_as_doubles(array);
+  return t;
+}
+
+}  // namespace
+
+NumericTable read_numeric_table(const fs::path& path, const std::string& key) {
+  const std::string extension = lower_extension(path);
+  if (extension == ".npy") {
+    if (!key.empty())
+      throw_file_error(path, "a .npy file holds one array, so key '" + key + "' does not apply");
+    return table_of(read_npy(path), path);
+  }
+  if (extension == ".npz") return table_of(read_npz_array(path, key), path);
+  if (!key.empty())
+    throw_file_error(path, "key '" + key + "' applies to .npz members only for tables");
+  NumericTable t;
+  if (extension == ".csv") {
+    const CsvCells csv = parse_csv(path);
+    t.names = csv.names;
+    t.columns = csv.columns();
+    t.rows = csv.rows.size();
+    for (const auto& [number, cells] : csv.rows)
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        t.values.push_back(
+            number_or_throw(path, cells[c],
+                            "line " + std::to_string(number) + ", " +
+                                (csv.names.empty() ? "column " + std::to_string(c)
+                                                   : "column '" + csv.names[c] + "'")));
+    return t;
+  }
+  if (extension == ".txt" || extension.empty()) {
+    const std::string text = read_file(path);
+    const TextCells rows = parse_text(path, text);
+    t.columns = rows.empty() ? 0 : rows[0].second.size();
+    t.rows = rows.size();
+    for (const auto& [number, cells] : rows)
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        t.values.push_back(number_or_throw(
+            path, cells[c], "line " + std::to_string(number) + ", column " + std::to_string(c)));
+    return t;
+  }
+  throw_file_error(path, "unsupported file type '" + path.extension().string() + "' (expected " +
+                             kFormats + ")");
+}
+
+std::vector<double> read_numeric_values(const fs::path& path, const std::string& key) {
+  const std::string extension = lower_extension(path);
   if (extension == ".npy") {
     if (!key.empty())
       throw_file_error(path, "a .npy file holds one array, so key '" + key +
                                  "' does not apply (keys choose in .npz, .csv and .txt files)");
     return npy_as_doubles(read_npy(path));
   }
-  if (extension == ".npz") return read_npz_member(path, key);
+  if (extension == ".npz") return npy_as_doubles(read_npz_array(path, key));
   if (extension == ".csv") return read_csv(path, key);
   if (extension == ".txt" || extension.empty()) return read_text_columns(path, key);
   throw_file_error(path, "unsupported file type '" + path.extension().string() + "' (expected " +

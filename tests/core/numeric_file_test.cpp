@@ -213,5 +213,31 @@ np.save(d + "/q.npy", np.zeros(3))
   expect_error("missing.txt", "", "no such file");
 }
 
+TEST(NumericFile, TablesKeepRowsAndColumns) {
+  testing::ScratchDir dir;
+  const auto r = testing::run_python(R"(
+import sys, numpy as np
+p = np.arange(12, dtype=np.float32).reshape(4, 3) / 10
+np.save(sys.argv[1] + "/p.npy", p)
+np.savez(sys.argv[1] + "/p.npz", probs=p, ids=np.arange(4))
+np.savetxt(sys.argv[1] + "/p.csv", p, delimiter=",", header="a,b,c", comments="")
+np.savetxt(sys.argv[1] + "/p.txt", p)
+np.save(sys.argv[1] + "/cube.npy", np.zeros((2, 2, 2)))
+)",
+                                     testing::shell_quote(dir.path().string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& [file, key] : std::vector<std::pair<std::string, std::string>>{
+           {"p.npy", ""}, {"p.npz", "probs"}, {"p.csv", ""}, {"p.txt", ""}}) {
+    const NumericTable t = read_numeric_table(dir / file, key);
+    ASSERT_EQ(t.rows, 4u) << file;
+    ASSERT_EQ(t.columns, 3u) << file;
+    EXPECT_NEAR(t.at(2, 1), 0.7, 1e-6) << file;
+  }
+  EXPECT_EQ(read_numeric_table(dir / "p.csv").names, (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_EQ(read_numeric_table(dir / "p.npz", "ids").columns, 1u);
+  testing::expect_file_error([&] { read_numeric_table(dir / "cube.npy"); }, dir / "cube.npy",
+                             "3-D array");
+}
+
 }  // namespace
 }  // namespace graspscope

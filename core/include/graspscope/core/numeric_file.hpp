@@ -27,4 +27,16 @@ namespace graspscope {
 std::vector<double> read_numeric_values(const std::filesystem::path& path,
                                         const std::string& key = "");
 
+// Every column at once, for per-sample rows (class probabilities, logits): a .npy or .npz member
+// (key) vector is one column, N x K is K columns; a .csv or .txt file's columns (names from its
+// header, if any). Values row-major. The same errors as above, and for arrays of more than two
+// dimensions.
+struct NumericTable {
+  std::size_t rows = 0, columns = 0;
+  std::vector<double> values;      // rows x columns, row-major
+  std::vector<std::string> names;  // a CSV header's, else empty
+  double at(std::size_t row, std::size_t column) const { return values[row * columns + column]; }
+};
+NumericTable read_numeric_table(const std::filesystem::path& path, const std::string& key = "");
+
 }  // namespace graspscope
