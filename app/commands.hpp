@@ -17,5 +17,6 @@ void add_epsilon_command(CLI::App& app, Action& action);
 void add_score_command(CLI::App& app, Action& action);
 void add_bins_command(CLI::App& app, Action& action);
 void add_audit_command(CLI::App& app, Action& action);
+void add_confusion_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   graspscope::app::add_score_command(app, action);
   graspscope::app::add_bins_command(app, action);
   graspscope::app::add_audit_command(app, action);
+  graspscope::app::add_confusion_command(app, action);
   graspscope::app::add_demo_command(app, action);
   try {
     app.parse(argc, argv);

@@ -4,6 +4,9 @@ graspscope_add_library(export
   src/sample_job.cpp
   src/qualities_file.cpp
   src/binning_json.cpp
-  src/audit_report.cpp)
+  src/audit_report.cpp
+  src/confusion_metrics.cpp
+  src/class_predictions_file.cpp
+  src/confusion_json.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

@@ -80,6 +80,7 @@ graspscope_add_test_suite(app
   app/score_command_test.cpp
   app/bins_command_test.cpp
   app/audit_command_test.cpp
+  app/confusion_command_test.cpp
   app/install_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render)
 add_dependencies(tests_app graspscope)

@@ -30,7 +30,7 @@ struct SampleJob {
   // The dataset's metrics (meshes known): epsilon parameters and perturbations; the gripper is
   // the job's.
   sessions::AnalyticScorerOptions metric;
-  bool use_mask = true;                          // with meshes: sample only on the objects' mask
+  bool use_mask = true;  // with meshes: sample only on the objects' mask
 };
 
 struct SampleSummary {

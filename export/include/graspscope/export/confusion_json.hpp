@@ -1,0 +1,17 @@
+// Confusion metrics as JSON (metrics.json, `confusion --json`): {"samples", "classes",
+// "names" (the class values 0.0 .. 1.0), "matrix", "row_normalised", "column_normalised",
+// "accuracy", "mae", "off_by_one", "qwk", "kappa_linear", "per_class": [{"precision", "recall",
+// "f1", "support"}], "difference_counts" (predicted - true from -(K-1)), and with probabilities
+// "calibration": {"bins": [{"lo", "hi", "count", "mean_expected", "mean_true_value"}],
+// "error"}}.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "graspscope/export/confusion_metrics.hpp"
+
+namespace graspscope::exporting {
+
+nlohmann::json confusion_json(const ConfusionMetrics& metrics);
+
+}  // namespace graspscope::exporting

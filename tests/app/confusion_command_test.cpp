@@ -1,0 +1,133 @@
+// graspscope confusion against scikit-learn (Debian's python3-sklearn) on the same data: the
+// matrix and its normalisations, accuracy, per-class precision/recall/F1/support, both weighted
+// kappas, MAE, off-by-one, and the calibration table recomputed in numpy; inputs as ids,
+// probabilities and logits; bad inputs.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_graspscope;
+using testing::shell_quote;
+
+std::string q(const fs::path& p) { return shell_quote(p.string()); }
+
+class ConfusionCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto r = testing::run_python(R"(
+import sys, numpy as np
+d = sys.argv[1]
+rng = np.random.default_rng(11)
+n, k = 1500, 6
+truth = rng.choice(k, size=n, p=[0.4, 0.2, 0.15, 0.12, 0.13, 0.0])  # class 5 never true
+logits = rng.normal(size=(n, k)); logits[np.arange(n), truth] += 1.5
+p = np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True)
+np.save(d + "/truth.npy", truth.astype(np.int64))
+np.save(d + "/logits.npy", logits.astype(np.float32))
+np.save(d + "/probs.npy", p)
+np.savetxt(d + "/pred.csv", logits.argmax(axis=1), fmt="%d", header="class", comments="")
+)",
+                                       q(dir_.path()));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  nlohmann::json confusion(const std::string& arguments) {
+    const auto r = run_graspscope("confusion " + arguments + " --json");
+    EXPECT_EQ(r.exit_code, 0) << arguments << "\n" << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  }
+  testing::ScratchDir dir_;
+};
+
+TEST_F(ConfusionCommand, EveryNumberEqualsScikitLearn) {
+  const auto j =
+      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy"));
+  ASSERT_FALSE(j.is_null());
+  testing::write_text(dir_ / "metrics.json", j.dump());
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+from sklearn.metrics import (confusion_matrix, accuracy_score, precision_recall_fscore_support,
+                             cohen_kappa_score)
+d = sys.argv[1]
+m = json.load(open(d + "/metrics.json"))
+t = np.load(d + "/truth.npy"); logits = np.load(d + "/logits.npy").astype(np.float64)
+p = logits.argmax(axis=1); labels = list(range(6))
+assert m["matrix"] == confusion_matrix(t, p, labels=labels).tolist()
+with np.errstate(all="ignore"):
+    for key, norm in (("row_normalised", "true"), ("column_normalised", "pred")):
+        assert np.allclose(m[key], confusion_matrix(t, p, labels=labels, normalize=norm), atol=1e-12), key
+assert abs(m["accuracy"] - accuracy_score(t, p)) < 1e-12
+pr, rc, f1, sup = precision_recall_fscore_support(t, p, labels=labels, zero_division=0)
+for c in labels:
+    s = m["per_class"][c]
+    assert abs(s["precision"] - pr[c]) < 1e-12 and abs(s["recall"] - rc[c]) < 1e-12
+    assert abs(s["f1"] - f1[c]) < 1e-12 and s["support"] == sup[c]
+assert abs(m["qwk"] - cohen_kappa_score(t, p, labels=labels, weights="quadratic")) < 1e-12
+assert abs(m["kappa_linear"] - cohen_kappa_score(t, p, labels=labels, weights="linear")) < 1e-12
+assert abs(m["mae"] - np.abs(t - p).mean()) < 1e-12
+assert abs(m["off_by_one"] - (np.abs(t - p) <= 1).mean()) < 1e-12
+assert m["difference_counts"] == np.bincount(p - t + 5, minlength=11).tolist()
+prob = np.exp(logits - logits.max(axis=1, keepdims=True)); prob /= prob.sum(axis=1, keepdims=True)
+e = prob @ np.linspace(0, 1, 6); b = np.minimum((e * 10).astype(int), 9)
+z = np.linspace(0, 1, 6)[t]
+err = 0
+for i, row in enumerate(m["calibration"]["bins"]):
+    sel = b == i
+    assert row["count"] == sel.sum()
+    if sel.any():
+        assert abs(row["mean_expected"] - e[sel].mean()) < 1e-6
+        assert abs(row["mean_true_value"] - z[sel].mean()) < 1e-12
+        err += sel.sum() * abs(e[sel].mean() - z[sel].mean()) / len(t)
+assert abs(m["calibration"]["error"] - err) < 1e-6
+print("ok")
+)",
+                                         q(dir_.path()));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
+TEST_F(ConfusionCommand, IdsProbabilitiesAndLogitsAgree) {
+  const auto logits =
+      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy"));
+  const auto probs =
+      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "probs.npy"));
+  const auto ids =
+      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "pred.csv"));
+  EXPECT_EQ(logits["matrix"], probs["matrix"]);
+  EXPECT_EQ(logits["matrix"], ids["matrix"]);
+  EXPECT_FALSE(ids.contains("calibration"));
+  EXPECT_NEAR(logits["calibration"]["error"].get<double>(),
+              probs["calibration"]["error"].get<double>(), 1e-6);
+  const auto r = run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
+                                q(dir_ / "logits.npy") + " --out " + q(dir_ / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out/metrics.json"));
+  EXPECT_NE(r.out.find("QWK"), std::string::npos) << r.out;
+}
+
+TEST_F(ConfusionCommand, BadInputsNameTheFile) {
+  testing::write_text(dir_ / "bad.csv", "class\n0\n7\n");
+  testing::write_text(dir_ / "two.csv", "class\n0\n1\n");
+  const auto range =
+      run_graspscope("confusion --truth " + q(dir_ / "bad.csv") + " --pred " + q(dir_ / "two.csv"));
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_NE(range.err.find((dir_ / "bad.csv").string()), std::string::npos) << range.err;
+  EXPECT_NE(range.err.find("not a class id in 0..5"), std::string::npos) << range.err;
+  const auto length = run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
+                                     q(dir_ / "two.csv"));
+  EXPECT_EQ(length.exit_code, 2);
+  EXPECT_NE(length.err.find("has 2 samples"), std::string::npos) << length.err;
+  testing::write_text(dir_ / "nan.csv", "a,b\n0.1,nan\n0.2,0.3\n");
+  testing::write_text(dir_ / "t2.csv", "t\n0\n1\n");
+  const auto nan =
+      run_graspscope("confusion --truth " + q(dir_ / "t2.csv") + " --pred " + q(dir_ / "nan.csv"));
+  EXPECT_EQ(nan.exit_code, 2);
+  EXPECT_NE(nan.err.find("nan.csv"), std::string::npos) << nan.err;
+}
+
+}  // namespace
+}  // namespace graspscope
