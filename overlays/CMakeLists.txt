@@ -5,7 +5,10 @@ graspscope_add_library(overlays
   src/png_file.cpp
   src/grasp_glyph.cpp
   src/sampling_figure.cpp
-  src/crop_montage.cpp)
+  src/crop_montage.cpp
+  src/canvas.cpp
+  src/chart.cpp
+  src/label_figures.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO)

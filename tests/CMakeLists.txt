@@ -68,7 +68,9 @@ graspscope_add_test_suite(sessions
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 
 graspscope_add_test_suite(overlays
-  overlays/colormap_test.cpp)
+  overlays/colormap_test.cpp
+  overlays/canvas_test.cpp
+  overlays/chart_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(app

@@ -1,6 +1,7 @@
 #include "graspscope/export/audit_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
+#include "graspscope/overlays/label_figures.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -197,6 +199,35 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
   write_json_file(out / "audit.json", j);
   manifest.add("audit.json", "counts, fields, damage, every binning method, shuffle check");
   std::vector<std::string> figures;
+  // The metric of the grasps not in collision, with the threshold (thesis Figure 3.3) and with
+  // every method's edges (Figure 3.8), and the grasps per class of every method.
+  overlays::MetricHistogram histogram;
+  histogram.metric = o.metric;
+  for (std::size_t i = 0; i < a.metric.size(); ++i)
+    if (std::isfinite(a.metric[i]) && !a.collided[i]) histogram.values.push_back(a.metric[i]);
+  histogram.collisions = a.collisions;
+  histogram.threshold = o.bins.threshold;
+  overlays::ClassCounts counts;
+  counts.classes = overlays::class_value_labels(o.bins.classes);
+  for (const auto& m : a.methods) {
+    if (m.binning.method == sessions::BinMethod::kThreshold) continue;
+    const std::string name = sessions::bin_method_name(m.binning.method);
+    counts.methods.push_back({name, {m.binning.counts.begin(), m.binning.counts.end()}});
+    histogram.edge_sets.push_back({name, m.binning.edges});
+  }
+  if (!histogram.values.empty()) {
+    overlays::MetricHistogram plain = histogram;
+    plain.edge_sets.clear();
+    overlays::write_metric_histogram(plain, out / "metric_histogram.png");
+    overlays::write_metric_histogram(histogram, out / "method_edges.png");
+    manifest.add("metric_histogram.png", "the metric of the grasps not in collision, threshold");
+    manifest.add("method_edges.png", "the same with each binning method's edges");
+    figures.insert(figures.end(), {"metric_histogram.png", "method_edges.png"});
+  }
+  counts.log_y = true;  // collisions dwarf the other classes
+  overlays::write_class_counts(counts, out / "class_counts.png");
+  manifest.add("class_counts.png", "grasps per class of each binning method");
+  figures.push_back("class_counts.png");
   if (!a.samples.empty()) {
     write_class_samples(a, o, out / "class_samples.png");
     manifest.add("class_samples.png", "random samples of each class (labels method)");

@@ -1,0 +1,96 @@
+// The figure canvas every figure of the toolkit draws on: a page of W x H inches drawn in points
+// (1/72 in) and written, by the file's extension, as PNG at the canvas's DPI, SVG or PDF; text in
+// DejaVu Sans; and PNG files read back as pixels.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+#include <vector>
+
+#include "graspscope/overlays/colormap.hpp"
+
+// cairo's own declarations, so that this header does not need cairo's include path.
+typedef struct _cairo cairo_t;
+typedef struct _cairo_surface cairo_surface_t;
+
+namespace graspscope::overlays {
+
+inline constexpr double kPointsPerInch = 72.0;
+inline constexpr char kFontFamily[] = "DejaVu Sans";
+
+struct Rect {  // points on the canvas, y down
+  double x = 0, y = 0, width = 0, height = 0;
+};
+
+enum class LineStyle { kSolid, kDashed, kDotted };  // dashes as matplotlib's, scaled by width
+
+enum class HAlign { kLeft, kCenter, kRight };
+// kTop and kBottom are the font's ascent and descent (not the ink), so labels of one size line
+// up whatever their letters; kCenter is halfway between them, about the middle of a digit.
+enum class VAlign { kTop, kCenter, kBaseline, kBottom };
+
+struct TextStyle {
+  double size_pt = 10.0;
+  bool bold = false;
+  Rgb color{0, 0, 0};
+  HAlign h_align = HAlign::kLeft;
+  VAlign v_align = VAlign::kBaseline;
+  double angle_deg = 0.0;  // counter-clockwise on the page, about the anchor point
+};
+
+// Unrotated, in points: width is the advance, ascent and descent the font's (both >= 0).
+struct TextSize {
+  double width = 0.0, ascent = 0.0, descent = 0.0;
+  double height() const { return ascent + descent; }
+};
+
+class Canvas {
+ public:
+  // matplotlib's default figure: 6.4 x 4.8 in at 100 dpi (640 x 480 px). Error when a size or the
+  // DPI is not positive and finite, or the raster would exceed 32767 px a side.
+  explicit Canvas(double width_in = 6.4, double height_in = 4.8, double dpi = 100.0);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  // The drawing context: user units are points, origin top-left, y down; the page starts white.
+  // Its font is DejaVu Sans without hinting, so text measures the same on every output.
+  cairo_t* cr() { return cr_; }
+  double width_pt() const { return width_in_ * kPointsPerInch; }
+  double height_pt() const { return height_in_ * kPointsPerInch; }
+  double dpi() const { return dpi_; }
+  int width_px() const;  // of the PNG: round(width_in * dpi)
+  int height_px() const;
+
+  // Writes the drawing so far by path's extension (case-insensitive): .png (raster at dpi(), the
+  // DPI in its pHYs chunk), .svg or .pdf (vector, fonts embedded). The same drawing gives the
+  // same bytes. One atomic write; Error naming the file for another extension or a failure.
+  // May be called again after more drawing, or for another format.
+  void write(const std::filesystem::path& path) const;
+
+  // Shapes for the common cases; anything else through cr(). Both leave cr()'s state as it was.
+  void fill_rect(const Rect& rect, Rgb color);
+  void stroke_line(double x0_pt, double y0_pt, double x1_pt, double y1_pt, Rgb color,
+                   double width_pt = 1.0, LineStyle style = LineStyle::kSolid);
+
+  // Text in DejaVu Sans; measure_text ignores alignment and angle.
+  TextSize measure_text(std::string_view utf8, const TextStyle& style) const;
+  void draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style);
+
+ private:
+  double width_in_, height_in_, dpi_;
+  cairo_surface_t* recording_ = nullptr;
+  cairo_t* cr_ = nullptr;
+};
+
+// A PNG read back (through cairo) as opaque pixels, row-major.
+struct PngImage {
+  int width = 0, height = 0;
+  std::vector<Rgb> pixels;  // height x width
+  Rgb at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+};
+// Error naming the file when it is missing or not a PNG. Transparent pixels read as on white.
+PngImage read_png_image(const std::filesystem::path& path);
+
+}  // namespace graspscope::overlays

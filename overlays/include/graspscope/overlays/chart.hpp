@@ -1,0 +1,158 @@
+// Two-dimensional charts on a Canvas: axes with 1-2-5 ticks on linear or log10 scales, histogram
+// bars, vertical lines, grouped bars of categories, a legend and panel letters. Content goes in
+// as plain data; draw() lays the axes out so that no label is clipped and draws everything.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/colormap.hpp"
+
+namespace graspscope::overlays {
+
+// matplotlib's tab10 colours (C0 blue, C1 orange, C2 green, ...); the index wraps around.
+Rgb tab10(std::size_t index);
+
+struct Margins {  // points between a frame and the plot area inside it
+  double left = 0, right = 0, top = 0, bottom = 0;
+};
+
+enum class Scale { kLinear, kLog10 };
+// Inside the plot area, in a corner. kBest takes the first of upper right, upper left, lower left
+// and lower right that crosses the fewest lines and line labels and needs the least headroom
+// above the bars (the y range grows by it unless fixed) to cover none; failing that, the corner
+// covering the least. A fixed corner gets the same headroom.
+enum class LegendPlace { kBest, kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, kNone };
+
+// Histogram bins as filled rectangles: bin i spans edges[i] .. edges[i + 1], from the axis
+// baseline (0, or the bottom of a log axis) to heights[i].
+struct Bars {
+  std::vector<double> edges;    // n + 1, ascending
+  std::vector<double> heights;  // n, >= 0
+  Rgb color{31, 119, 180};      // tab10 C0
+  std::string legend;           // its legend entry; none when empty
+};
+
+struct VLine {
+  double x = 0;  // data units
+  Rgb color{0, 0, 0};
+  LineStyle style = LineStyle::kSolid;
+  double width_pt = 1.0;
+  std::string label;   // small text at the top of the line, inside the plot; none when empty
+  std::string legend;  // its legend entry; none when empty
+};
+
+// One bar per category, side by side with the other series' bars; one legend entry.
+struct BarSeries {
+  std::string name;
+  Rgb color;
+  std::vector<double> values;  // one per category, >= 0
+};
+
+struct Tick {
+  double value = 0;
+  std::string label;  // empty for a minor tick
+};
+
+// Ticks at 1, 2 or 5 times a power of ten inside [lo, hi], at most max_ticks of them (at least
+// two where the range allows), labelled compactly: "0.002", "−3", "12,000", "2e-05"; no step
+// below min_step (a 1-2-5 step itself: 1 for counts).
+std::vector<Tick> linear_ticks(double lo, double hi, int max_ticks, double min_step = 0);
+// Labelled ticks at powers of ten (every n-th decade over wide ranges, 2 and 5 times them over
+// narrow ones) labelled like %g ("1e-05", "0.001", "100"), and unlabelled minor ticks; 0 < lo.
+std::vector<Tick> log_ticks(double lo, double hi, int max_ticks);
+// "1,234,567".
+std::string format_count(std::int64_t count);
+
+// numpy.histogram's bins: value v is in bin i when edges[i] <= v < edges[i + 1], the last bin
+// closed; values outside the edges (and NaN) are in none.
+std::vector<double> histogram_counts(std::span<const double> values, std::span<const double> edges);
+std::vector<double> linear_edges(double lo, double hi, int bins);  // bins + 1 edges
+std::vector<double> log_edges(double lo, double hi, int bins);     // geometric; 0 < lo
+
+class Axes {
+ public:
+  // The axes may use frame, its labels included (default: the whole canvas). The canvas must
+  // outlive the axes.
+  explicit Axes(Canvas& canvas);
+  Axes(Canvas& canvas, Rect frame);
+  void set_frame(Rect frame) { frame_ = frame; }
+
+  void set_title(std::string title) { title_ = std::move(title); }
+  void set_x_label(std::string label) { x_label_ = std::move(label); }
+  void set_y_label(std::string label) { y_label_ = std::move(label); }
+  void set_panel_letter(std::string letter) { letter_ = std::move(letter); }  // drawn "(A)"
+  void set_x_scale(Scale scale) { x_scale_ = scale; }
+  void set_y_scale(Scale scale) { y_scale_ = scale; }
+  // Fixed limits instead of the content's range (padded); lo < hi, both > 0 on a log axis.
+  void set_x_limits(double lo, double hi);
+  void set_y_limits(double lo, double hi);
+  void set_x_tick_labels(bool shown) { x_tick_labels_ = shown; }  // off: panels sharing x
+  void set_y_grid(bool shown) { y_grid_ = shown; }                // light lines; on by default
+  void set_y_integer(bool integer) { y_integer_ = integer; }  // counts: no ticks between integers
+  void set_legend(LegendPlace place) { legend_place_ = place; }
+
+  void add_bars(Bars bars);
+  void add_vline(VLine line);
+  // Categories at x = 0, 1, ... named by their tick labels (slanted when they do not fit); each
+  // series gets one bar per category, the series side by side within 0.8 of a category.
+  void add_grouped_bars(std::vector<std::string> categories, std::vector<BarSeries> series);
+  void add_legend_text(std::string text);  // a legend line without a swatch, e.g. a count
+
+  // The layout for the content added so far, in canvas points: the room around the plot area
+  // that tick labels, axis labels, title and letter need, and the plot area within the frame.
+  Margins required_margins() const;
+  void set_min_margins(Margins margins) { min_margins_ = margins; }  // for aligning panels
+  Rect plot_area() const;
+  std::pair<double, double> x_limits() const;
+  std::pair<double, double> y_limits() const;
+  std::vector<Tick> x_ticks() const;
+  std::vector<Tick> y_ticks() const;
+  double x_to_pt(double x) const;  // data -> canvas points
+  double y_to_pt(double y) const;
+
+  void draw() const;
+
+ private:
+  struct Layout;
+  struct LegendEntry {
+    enum Kind { kSwatch, kLine, kText } kind = kText;
+    std::string text;
+    Rgb color;
+    LineStyle style = LineStyle::kSolid;
+    double width_pt = 1.0;
+  };
+  Layout layout() const;
+  std::pair<double, double> content_x() const;
+  std::pair<double, double> content_y() const;
+  std::vector<Rect> data_rects(const Layout& l) const;  // bars and lines, in points
+  std::vector<std::pair<std::size_t, Rect>> line_label_boxes(const Layout& l) const;
+  void place_legend(Layout& l) const;
+
+  Canvas* canvas_;
+  Rect frame_;
+  std::string title_, x_label_, y_label_, letter_;
+  Scale x_scale_ = Scale::kLinear, y_scale_ = Scale::kLinear;
+  bool x_fixed_ = false, y_fixed_ = false;
+  std::pair<double, double> x_limits_{0, 1}, y_limits_{0, 1};
+  bool x_tick_labels_ = true, y_grid_ = true, y_integer_ = false;
+  LegendPlace legend_place_ = LegendPlace::kBest;
+  Margins min_margins_;
+  std::vector<Bars> bars_;
+  std::vector<VLine> vlines_;
+  std::vector<std::string> categories_;
+  std::vector<BarSeries> series_;
+  std::vector<LegendEntry> legend_;  // in the order added
+};
+
+// Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
+// areas share one left and right edge and have heights in proportion to weights (empty: equal).
+// Call after adding the panels' content.
+void stack_vertically(std::span<Axes* const> panels, Rect area, double gap_pt = 0,
+                      std::span<const double> weights = {});
+
+}  // namespace graspscope::overlays

@@ -1,0 +1,68 @@
+// The dataset audit's label figures: the histogram of a grasp metric with the success threshold
+// and each binning method's class edges (thesis Figures 3.3 and 3.8), and the grasps per quality
+// class of each method as grouped bars. Written as PNG, SVG or PDF by the file's extension.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace graspscope::overlays {
+
+// Colours: the histogram is tab10 C0 (blue); method i of either figure is tab10 C(i + 1), so a
+// method keeps its colour across the audit's figures when both list the methods in one order.
+
+struct EdgeSet {
+  std::string method;         // "percentile", "log", "jenks", ... : the panel's legend
+  std::vector<double> edges;  // class boundaries in metric units, ascending
+};
+
+struct MetricHistogram {
+  std::string metric = "robust epsilon";    // named in the title and the x axis label
+  std::string units;                        // the x label's "(units)" when not empty
+  std::vector<double> values;               // the metric of each grasp not in collision; finite
+  std::uint64_t collisions = 0;             // grasps in collision (metric 0), not in values
+  std::optional<double> threshold = 0.002;  // Dex-Net's success threshold: a dashed line
+  // One panel per method below the histogram, sharing its x axis: each panel shows the same
+  // histogram in grey with the method's edges in its colour. Stacked panels keep 4-5 methods
+  // apart where edges of one colour each in a single panel would interleave and hide each other.
+  std::vector<EdgeSet> edge_sets;
+  int bins = 100;      // over the values' range, linearly or (log_x) geometrically spaced
+  bool log_x = false;  // values <= 0 cannot be placed: they are counted in the legend
+  bool log_y = false;  // for long-tailed counts
+  std::string title;   // empty: "<metric> of N grasps" with N counting the collisions
+  double width_in = 6.4;
+  double height_in = 0;  // 0: 4.8 in alone, plus 1.3 in for each edge set panel
+  double dpi = 100;
+};
+
+// Error naming out when values is empty or holds a non-finite value, bins < 1, an edge set has a
+// non-finite or descending edge, or the extension is not .png, .svg or .pdf.
+void write_metric_histogram(const MetricHistogram& histogram, const std::filesystem::path& out);
+
+struct MethodCounts {
+  std::string method;                 // the legend entry
+  std::vector<std::uint64_t> counts;  // grasps in each class, class 0 first
+};
+
+struct ClassCounts {
+  // Tick label of each class; empty: "0 (collision)", "1", "2", ... Thesis-style class values
+  // come from class_value_labels().
+  std::vector<std::string> classes;
+  std::vector<MethodCounts> methods;  // one bar colour each, side by side within a class
+  std::string title = "grasps per quality class";
+  std::string x_label = "class";
+  bool log_y = false;  // when collisions dwarf the other classes
+  double width_in = 6.4, height_in = 4.8, dpi = 100;
+};
+
+// "0.0 (collision)", "0.2", ..., "1.0": class k of K as its value k / (K - 1).
+std::vector<std::string> class_value_labels(int classes);
+
+// Error naming out when there are no methods, a method's counts do not have one entry per class,
+// or the extension is not .png, .svg or .pdf.
+void write_class_counts(const ClassCounts& counts, const std::filesystem::path& out);
+
+}  // namespace graspscope::overlays

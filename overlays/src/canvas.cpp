@@ -1,0 +1,332 @@
+#include "graspscope/overlays/canvas.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "cairo_image.hpp"
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+
+namespace graspscope::overlays {
+namespace {
+
+constexpr int kMaxRasterSide = 32767;  // cairo's image surface limit
+constexpr double kMetresPerInch = 0.0254;
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// PNG's CRC-32 (ISO 3309, the one zlib computes), for the one chunk cairo does not write; zlib is
+// not among this library's link dependencies.
+std::uint32_t png_crc(std::string_view bytes) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char byte : bytes) crc = table[(crc ^ byte) & 0xFF] ^ (crc >> 8);
+  return crc ^ 0xFFFFFFFFu;
+}
+
+void append_be32(std::string& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((value >> shift) & 0xFF);
+}
+
+// Inserts a pHYs chunk (pixels per metre, both axes) right after IHDR, where PNG wants it: before
+// IDAT. cairo's PNG always starts with the 8-byte signature and the 25-byte IHDR chunk.
+std::string with_phys_chunk(const std::string& png, double dpi) {
+  constexpr std::size_t kAfterIhdr = 8 + 4 + 4 + 13 + 4;
+  GS_CHECK(png.size() > kAfterIhdr && png.compare(12, 4, "IHDR") == 0,
+           "cairo's PNG does not start with IHDR");
+  const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / kMetresPerInch));
+  std::string body = "pHYs";
+  append_be32(body, per_metre);
+  append_be32(body, per_metre);
+  body += '\x01';  // unit: metre
+  std::string chunk;
+  append_be32(chunk, 9);
+  chunk += body;
+  append_be32(chunk, png_crc(body));
+  std::string out = png.substr(0, kAfterIhdr);
+  out += chunk;
+  out.append(png, kAfterIhdr);
+  return out;
+}
+
+// cairo names the SVG groups of source surfaces and images by a process-wide counter, so the same
+// drawing gets other ids after other figures; number them by first appearance instead.
+std::string renumber_svg_ids(const std::string& svg) {
+  std::string out;
+  out.reserve(svg.size());
+  std::map<std::string, std::map<std::string, int>> ids;  // prefix -> old number -> new
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    bool replaced = false;
+    if (svg[i] == '"' || svg[i] == '#') {
+      for (const std::string prefix : {"surface", "image"}) {
+        const std::size_t start = i + 1;
+        if (svg.compare(start, prefix.size(), prefix) != 0) continue;
+        std::size_t end = start + prefix.size();
+        while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
+        if (end == start + prefix.size() || end >= svg.size()) continue;
+        if (svg[end] != '"' && svg[end] != ')') continue;
+        auto& numbers = ids[prefix];
+        const std::string old = svg.substr(start + prefix.size(), end - start - prefix.size());
+        const int number = numbers.emplace(old, static_cast<int>(numbers.size()) + 1).first->second;
+        out += svg[i];
+        out += prefix;
+        out += std::to_string(number);
+        i = end;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += svg[i++];
+  }
+  return out;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void paint_recording(cairo_surface_t* target, cairo_surface_t* recording, double scale) {
+  cairo_t* cr = cairo_create(target);
+  cairo_scale(cr, scale, scale);
+  cairo_set_source_surface(cr, recording, 0, 0);
+  cairo_paint(cr);
+  cairo_destroy(cr);
+}
+
+void check_status(cairo_status_t status, const std::filesystem::path& path, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw_file_error(path,
+                     std::string("cannot render ") + what + ": " + cairo_status_to_string(status));
+}
+
+void set_line_style(cairo_t* cr, LineStyle style, double width) {
+  // matplotlib's patterns, scaled by the line width as it does.
+  const double w = std::max(width, 1.0);
+  if (style == LineStyle::kDashed) {
+    const std::array<double, 2> dashes{3.7 * w, 1.6 * w};
+    cairo_set_dash(cr, dashes.data(), 2, 0);
+  } else if (style == LineStyle::kDotted) {
+    const std::array<double, 2> dashes{1 * w, 1.65 * w};
+    cairo_set_dash(cr, dashes.data(), 2, 0);
+  } else {
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+}
+
+void select_font(cairo_t* cr, const TextStyle& style) {
+  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
+                         style.bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, style.size_pt);
+}
+
+void require_positive(double value, const char* what) {
+  if (!(std::isfinite(value) && value > 0)) {
+    std::ostringstream text;
+    text << "figure " << what << " must be positive, got " << value;
+    throw Error(text.str());
+  }
+}
+
+}  // namespace
+
+Canvas::Canvas(double width_in, double height_in, double dpi)
+    : width_in_(width_in), height_in_(height_in), dpi_(dpi) {
+  require_positive(width_in, "width (in)");
+  require_positive(height_in, "height (in)");
+  require_positive(dpi, "DPI");
+  if (width_in * dpi > kMaxRasterSide || height_in * dpi > kMaxRasterSide) {
+    std::ostringstream text;
+    text << "figure of " << width_in << " x " << height_in << " in at " << dpi << " dpi exceeds "
+         << kMaxRasterSide << " px a side";
+    throw Error(text.str());
+  }
+  const cairo_rectangle_t extents{0, 0, width_pt(), height_pt()};
+  recording_ = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &extents);
+  cr_ = cairo_create(recording_);
+  // Unhinted outlines and metrics: text is laid out in points and must keep its size at any scale.
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_set_font_options(cr_, options);
+  cairo_font_options_destroy(options);
+  select_font(cr_, TextStyle{});
+  cairo_set_source_rgb(cr_, 1, 1, 1);
+  cairo_paint(cr_);
+  cairo_set_source_rgb(cr_, 0, 0, 0);
+}
+
+Canvas::~Canvas() {
+  cairo_destroy(cr_);
+  cairo_surface_destroy(recording_);
+}
+
+int Canvas::width_px() const { return static_cast<int>(std::lround(width_in_ * dpi_)); }
+int Canvas::height_px() const { return static_cast<int>(std::lround(height_in_ * dpi_)); }
+
+void Canvas::write(const std::filesystem::path& path) const {
+  const std::string ext = lower_extension(path);
+  std::string bytes;
+  if (ext == ".png") {
+    const Surface image = make_surface(width_px(), height_px());
+    paint_recording(image.get(), recording_, dpi_ / kPointsPerInch);
+    cairo_surface_flush(image.get());
+    std::string png;
+    check_status(cairo_surface_write_to_png_stream(image.get(), append_to_string, &png), path,
+                 "PNG");
+    bytes = with_phys_chunk(png, dpi_);
+  } else if (ext == ".svg" || ext == ".pdf") {
+    cairo_surface_t* vector =
+        ext == ".svg"
+            ? cairo_svg_surface_create_for_stream(append_to_string, &bytes, width_pt(), height_pt())
+            : cairo_pdf_surface_create_for_stream(append_to_string, &bytes, width_pt(),
+                                                  height_pt());
+    // cairo stamps a PDF with the time it was made unless the date is set; empty leaves it out.
+    if (ext == ".pdf") cairo_pdf_surface_set_metadata(vector, CAIRO_PDF_METADATA_CREATE_DATE, "");
+    paint_recording(vector, recording_, 1.0);
+    cairo_surface_finish(vector);
+    const cairo_status_t status = cairo_surface_status(vector);
+    cairo_surface_destroy(vector);
+    check_status(status, path, ext == ".svg" ? "SVG" : "PDF");
+    if (ext == ".svg") bytes = renumber_svg_ids(bytes);
+  } else {
+    throw_file_error(path, (ext.empty() ? std::string("no file extension")
+                                        : "unknown figure format \"" + ext + "\"") +
+                               "; expected .png, .svg or .pdf");
+  }
+  write_file_atomically(path, bytes);
+}
+
+void Canvas::fill_rect(const Rect& rect, Rgb color) {
+  cairo_save(cr_);
+  set_source(cr_, color);
+  cairo_rectangle(cr_, rect.x, rect.y, rect.width, rect.height);
+  cairo_fill(cr_);
+  cairo_restore(cr_);
+}
+
+void Canvas::stroke_line(double x0_pt, double y0_pt, double x1_pt, double y1_pt, Rgb color,
+                         double width_pt, LineStyle style) {
+  cairo_save(cr_);
+  set_source(cr_, color);
+  cairo_set_line_width(cr_, width_pt);
+  set_line_style(cr_, style, width_pt);
+  cairo_new_path(cr_);
+  cairo_move_to(cr_, x0_pt, y0_pt);
+  cairo_line_to(cr_, x1_pt, y1_pt);
+  cairo_stroke(cr_);
+  cairo_restore(cr_);
+}
+
+TextSize Canvas::measure_text(std::string_view utf8, const TextStyle& style) const {
+  cairo_save(cr_);
+  select_font(cr_, style);
+  const std::string text(utf8);
+  cairo_text_extents_t text_extents;
+  cairo_text_extents(cr_, text.c_str(), &text_extents);
+  cairo_font_extents_t font_extents;
+  cairo_font_extents(cr_, &font_extents);
+  cairo_restore(cr_);
+  return {text_extents.x_advance, font_extents.ascent, font_extents.descent};
+}
+
+void Canvas::draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style) {
+  const TextSize size = measure_text(utf8, style);
+  double dx = 0, dy = 0;
+  switch (style.h_align) {
+    case HAlign::kLeft:
+      break;
+    case HAlign::kCenter:
+      dx = -size.width / 2;
+      break;
+    case HAlign::kRight:
+      dx = -size.width;
+      break;
+  }
+  switch (style.v_align) {
+    case VAlign::kTop:
+      dy = size.ascent;
+      break;
+    case VAlign::kCenter:
+      dy = (size.ascent - size.descent) / 2;
+      break;
+    case VAlign::kBaseline:
+      break;
+    case VAlign::kBottom:
+      dy = -size.descent;
+      break;
+  }
+  const std::string text(utf8);
+  cairo_save(cr_);
+  cairo_translate(cr_, x_pt, y_pt);
+  cairo_rotate(cr_, -style.angle_deg * std::numbers::pi / 180.0);
+  select_font(cr_, style);
+  set_source(cr_, style.color);
+  cairo_move_to(cr_, dx, dy);
+  cairo_show_text(cr_, text.c_str());
+  cairo_new_path(cr_);
+  cairo_restore(cr_);
+}
+
+PngImage read_png_image(const std::filesystem::path& path) {
+  require_readable_file(path);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.string().c_str());
+  const cairo_status_t status = cairo_surface_status(png);
+  if (status != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(png);
+    throw_file_error(path, std::string("cannot read PNG: ") + cairo_status_to_string(status));
+  }
+  PngImage image;
+  image.width = cairo_image_surface_get_width(png);
+  image.height = cairo_image_surface_get_height(png);
+  // Composite onto white so that every format (RGB, RGBA, grey) reads as opaque RGB.
+  const Surface rgb = make_surface(image.width, image.height);
+  cairo_t* cr = cairo_create(rgb.get());
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_surface(cr, png, 0, 0);
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  cairo_surface_destroy(png);
+  cairo_surface_flush(rgb.get());
+  const unsigned char* data = cairo_image_surface_get_data(rgb.get());
+  const int stride = cairo_image_surface_get_stride(rgb.get());
+  image.pixels.resize(static_cast<std::size_t>(image.width) * image.height);
+  for (int y = 0; y < image.height; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t p = row[x];
+      image.pixels[static_cast<std::size_t>(y) * image.width + x] =
+          Rgb{static_cast<std::uint8_t>(p >> 16), static_cast<std::uint8_t>(p >> 8),
+              static_cast<std::uint8_t>(p)};
+    }
+  }
+  return image;
+}
+
+}  // namespace graspscope::overlays
