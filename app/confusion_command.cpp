@@ -6,54 +6,82 @@
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/core/json_file.hpp"
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/core/numeric_file.hpp"
 #include "graspscope/export/class_predictions_file.hpp"
-#include "graspscope/export/confusion_json.hpp"
+#include "graspscope/export/confusion_report.hpp"
 #include "scene_options.hpp"
 
 namespace graspscope::app {
 namespace {
 
 struct ConfusionOptions {
-  std::string truth, pred, out;
+  std::string truth, pred, pred2, out, ids, dataset;
+  std::vector<std::string> names;
   std::optional<int> classes;
+  std::string format = "png";
+  double dpi = 100;
   bool json = false;
 };
 
 int run(ConfusionOptions& o, const CLI::App& command) {
-  const exporting::ClassPredictions p =
-      exporting::read_class_predictions(o.truth, o.pred, o.classes);
-  const exporting::ConfusionMetrics m = exporting::confusion_metrics(p);
-  const nlohmann::json j = exporting::confusion_json(m);
+  std::vector<std::string> preds = {o.pred};
+  if (!o.pred2.empty()) preds.push_back(o.pred2);
+  if (!o.names.empty() && o.names.size() != preds.size())
+    throw Error("--names needs one name per model (" + std::to_string(preds.size()) + ")");
+  if (!o.dataset.empty() && o.ids.empty()) throw Error("--dataset needs --ids");
+  std::vector<exporting::EvaluatedModel> models;
+  for (std::size_t i = 0; i < preds.size(); ++i) {
+    exporting::EvaluatedModel m;
+    m.name = o.names.empty() ? (preds.size() > 1 ? std::filesystem::path(preds[i]).stem().string()
+                                                 : std::string())
+                             : o.names[i];
+    m.predictions = exporting::read_class_predictions(o.truth, preds[i], o.classes);
+    if (i > 0 && m.predictions.classes != models.front().predictions.classes)
+      throw_file_error(preds[i], "has " + std::to_string(m.predictions.classes) +
+                                     " classes, the first model " +
+                                     std::to_string(models.front().predictions.classes));
+    m.metrics = exporting::confusion_metrics(m.predictions);
+    models.push_back(std::move(m));
+  }
+  const nlohmann::json j = exporting::confusion_report_json(models);
   if (!o.out.empty()) {
+    exporting::ConfusionReportOptions report;
+    report.figure_extension = "." + o.format;
+    report.dpi = o.dpi;
+    if (!o.ids.empty()) report.ids = read_numeric_values(o.ids);
+    if (!o.dataset.empty()) report.dataset = o.dataset;
     Manifest manifest("confusion", recorded_options(command), std::nullopt);
-    write_json_file(std::filesystem::path(o.out) / "metrics.json", j);
-    manifest.add("metrics.json", "confusion matrix and ordinal metrics");
+    exporting::write_confusion_folder(models, report, o.out, manifest);
     manifest.write(o.out);
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::printf(
-      "%zu samples, %d classes: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, "
-      "QWK %.4f, linear kappa %.4f\n",
-      m.samples, m.classes, m.accuracy, m.mae, m.off_by_one, m.qwk, m.kappa_linear);
-  std::printf("  true \\ predicted");
-  for (int c = 0; c < m.classes; ++c) std::printf(" %7d", c);
-  std::printf("   recall\n");
-  for (int t = 0; t < m.classes; ++t) {
-    std::printf("  %16d", t);
-    for (int c = 0; c < m.classes; ++c) std::printf(" %7zu", m.counts[t][c]);
-    std::printf("   %.4f\n", m.per_class[t].recall);
+  for (const exporting::EvaluatedModel& model : models) {
+    const exporting::ConfusionMetrics& m = model.metrics;
+    if (!model.name.empty()) std::printf("%s:\n", model.name.c_str());
+    std::printf(
+        "%zu samples, %d classes: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, "
+        "QWK %.4f, linear kappa %.4f\n",
+        m.samples, m.classes, m.accuracy, m.mae, m.off_by_one, m.qwk, m.kappa_linear);
+    std::printf("  true \\ predicted");
+    for (int c = 0; c < m.classes; ++c) std::printf(" %7d", c);
+    std::printf("   recall\n");
+    for (int t = 0; t < m.classes; ++t) {
+      std::printf("  %16d", t);
+      for (int c = 0; c < m.classes; ++c) std::printf(" %7zu", m.counts[t][c]);
+      std::printf("   %.4f\n", m.per_class[t].recall);
+    }
+    std::printf("  %16s", "precision");
+    for (int c = 0; c < m.classes; ++c) std::printf(" %7.4f", m.per_class[c].precision);
+    std::printf("\n");
+    if (!m.calibration.empty())
+      std::printf("  calibration: mean |E - true value| over 10 bins of E: %.4f\n",
+                  m.calibration_error);
   }
-  std::printf("  %16s", "precision");
-  for (int c = 0; c < m.classes; ++c) std::printf(" %7.4f", m.per_class[c].precision);
-  std::printf("\n");
-  if (!m.calibration.empty())
-    std::printf("  calibration: mean |E - true value| over 10 bins of E: %.4f\n",
-                m.calibration_error);
+  if (!o.out.empty()) std::printf("report: %s/report.html\n", o.out.c_str());
   return 0;
 }
 
@@ -75,7 +103,22 @@ void add_confusion_command(CLI::App& app, Action& action) {
       ->required();
   cmd->add_option("--classes", options->classes, "K (default: the predictions' row width, else 6)")
       ->check(CLI::Range(2, 64));
-  cmd->add_option("--out", options->out, "Write metrics.json here");
+  cmd->add_option("--pred2", options->pred2,
+                  "A second model's predictions, drawn beside the first");
+  cmd->add_option("--names", options->names, "The models' names, e.g. GUDNT,GUANT")->delimiter(',');
+  cmd->add_option("--ids", options->ids,
+                  "Per sample, its datapoint index in --dataset (for the cell montages)");
+  cmd->add_option("--dataset", options->dataset,
+                  "The Dex-Net tensor dataset the samples come from: --out shows each cell's "
+                  "samples");
+  cmd->add_option("--out", options->out,
+                  "Write metrics.json, confusion and differences figures and report.html here");
+  cmd->add_option("--format", options->format, "Figure format")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  cmd->add_option("--dpi", options->dpi, "Resolution of PNG figures")
+      ->capture_default_str()
+      ->check(CLI::Range(10.0, 1200.0));
   cmd->add_flag("--json", options->json, "Print the metrics as JSON");
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run(*options, *cmd); }; });

@@ -7,6 +7,7 @@ graspscope_add_library(export
   src/audit_report.cpp
   src/confusion_metrics.cpp
   src/class_predictions_file.cpp
-  src/confusion_json.cpp)
+  src/confusion_json.cpp
+  src/confusion_report.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

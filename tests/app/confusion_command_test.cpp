@@ -109,6 +109,57 @@ TEST_F(ConfusionCommand, IdsProbabilitiesAndLogitsAgree) {
   EXPECT_NE(r.out.find("QWK"), std::string::npos) << r.out;
 }
 
+TEST_F(ConfusionCommand, TwoModelsFiguresAndCellMontages) {
+  // A dataset of 1500 datapoints in two shards whose images encode their index.
+  const auto made = testing::run_python(R"(
+import sys, os, numpy as np
+d = sys.argv[1]
+os.makedirs(d + "/ds/tensors")
+for s, rows in enumerate((1000, 500)):
+    ids = np.arange(rows) + 1000 * s
+    images = np.broadcast_to((ids / 1500.0).reshape(-1, 1, 1, 1), (rows, 32, 32, 1))
+    np.savez_compressed(d + "/ds/tensors/depth_ims_tf_table_%05d.npz" % s, images.astype(np.float32))
+np.save(d + "/ids.npy", np.arange(1500)[::-1].copy())
+)",
+                                        q(dir_.path()));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  for (const char* format : {"png", "svg", "pdf"}) {
+    const fs::path out = dir_ / (std::string("out_") + format);
+    const auto r = run_graspscope(
+        "confusion --truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy") +
+        " --pred2 " + q(dir_ / "pred.csv") + " --names GUDNT,GUANT --ids " + q(dir_ / "ids.npy") +
+        " --dataset " + q(dir_ / "ds") + " --format " + format + " --out " + q(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const std::string f : {"metrics.json", "report.html", "manifest.json"})
+      EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_TRUE(fs::exists(out / (std::string("confusion.") + format)));
+    EXPECT_TRUE(fs::exists(out / (std::string("differences.") + format)));
+    EXPECT_TRUE(fs::exists(out / "cells/true_0_pred_0.png"));
+  }
+  const auto j = nlohmann::json::parse(testing::read_text(dir_ / "out_png/metrics.json"));
+  ASSERT_EQ(j["models"].size(), 2u);
+  EXPECT_EQ(j["models"][1]["name"], "GUANT");
+  EXPECT_EQ(j["models"][0]["matrix"], j["models"][1]["matrix"]);  // the same argmax
+  const std::string report = testing::read_text(dir_ / "out_png/report.html");
+  EXPECT_NE(report.find("href=\"cells/true_0_pred_0.png\""), std::string::npos);
+  // The vector outputs render back.
+  EXPECT_EQ(testing::run_command("rsvg-convert -o " + q(dir_ / "back.png") + " " +
+                                 q(dir_ / "out_svg/confusion.svg"))
+                .exit_code,
+            0);
+  EXPECT_EQ(testing::run_command("pdftoppm -png -r 30 " + q(dir_ / "out_pdf/confusion.pdf") + " " +
+                                 q(dir_ / "back"))
+                .exit_code,
+            0);
+  // A missing dataset is an error before anything is written.
+  const auto far =
+      run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
+                     q(dir_ / "logits.npy") + " --ids " + q(dir_ / "ids.npy") + " --dataset " +
+                     q(dir_ / "nothing") + " --out " + q(dir_ / "never"));
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+}
+
 TEST_F(ConfusionCommand, BadInputsNameTheFile) {
   testing::write_text(dir_ / "bad.csv", "class\n0\n7\n");
   testing::write_text(dir_ / "two.csv", "class\n0\n1\n");

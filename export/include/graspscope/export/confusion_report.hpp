@@ -1,0 +1,41 @@
+// The output folder of `confusion`: metrics.json, the annotated confusion heatmap (one panel per
+// model on one colour scale), the spread of predicted - true, and with sample ids and a Dex-Net
+// tensor dataset a montage of the samples in every cell (cells/true_T_pred_P.png), linked from
+// each cell of report.html.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspscope/core/manifest.hpp"
+#include "graspscope/export/confusion_metrics.hpp"
+
+namespace graspscope::exporting {
+
+struct EvaluatedModel {
+  std::string name;  // may be empty for a single model
+  ClassPredictions predictions;
+  ConfusionMetrics metrics;
+};
+
+struct ConfusionReportOptions {
+  std::string figure_extension = ".png";  // .png, .svg or .pdf
+  double dpi = 100;
+  std::vector<double> ids;                       // per sample: its datapoint index in the dataset
+  std::optional<std::filesystem::path> dataset;  // with ids: cell montages of its images
+  std::string image_field = "depth_ims_tf_table";
+  int samples_per_cell = 16;
+};
+
+// One model: its metrics; two or more: {"models": [{"name", ...}]}.
+nlohmann::json confusion_report_json(const std::vector<EvaluatedModel>& models);
+
+// Errors name the dataset when ids point past it or it lacks the image field.
+void write_confusion_folder(const std::vector<EvaluatedModel>& models,
+                            const ConfusionReportOptions& options, const std::filesystem::path& out,
+                            Manifest& manifest);
+
+}  // namespace graspscope::exporting

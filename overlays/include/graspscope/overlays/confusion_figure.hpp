@@ -1,0 +1,41 @@
+// Confusion-matrix figures for binned grasp-quality models (thesis Figure 4.11): an annotated
+// heatmap per model (count and row percentage in each cell, coloured by the share of the true
+// bin), one colour scale and colour bar shared by models drawn side by side, a title with
+// accuracy, MAE and QWK; and the spread of predicted - true as bars. PNG, SVG or PDF by the
+// file's extension.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace graspscope::overlays {
+
+struct ConfusionPanel {
+  std::string name;                              // the model's name; may be empty
+  std::vector<std::vector<std::size_t>> counts;  // [true][predicted], K x K
+  double accuracy = 0.0, mae = 0.0, qwk = 0.0;
+};
+
+struct ConfusionFigureOptions {
+  std::vector<std::string> class_names;  // K tick labels; empty: 0.0, 0.2, ..., 1.0
+  std::string colormap = "viridis";
+  double panel_width_in = 5.0;  // per model; the height follows
+  double dpi = 100;
+};
+
+// Error naming out for an unknown extension, panels of other sizes, or no panel.
+void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
+                            const ConfusionFigureOptions& options,
+                            const std::filesystem::path& out);
+
+struct DifferenceSeries {
+  std::string name;
+  std::vector<double> counts;  // samples by predicted - true, from -(K-1) to K-1
+};
+
+void write_difference_figure(const std::vector<DifferenceSeries>& series,
+                             const std::filesystem::path& out, double dpi = 100);
+
+}  // namespace graspscope::overlays
