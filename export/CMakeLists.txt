@@ -11,3 +11,5 @@ graspscope_add_library(export
   src/confusion_report.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
+# Rendering jobs load the OSMesa module at run time; build it with them.
+add_dependencies(graspscope_export graspscope_osmesa)

@@ -11,14 +11,23 @@ graspscope_add_library(render
   src/rigid_transform.cpp
   src/viewsphere.cpp
   src/scene.cpp
-  src/gl_projection.cpp
-  src/gl_scene_drawer.cpp
-  src/osmesa_renderer.cpp
+  src/renderer_loader.cpp
   src/depth_noise.cpp
   src/point_cloud.cpp
   src/occupancy_map.cpp
   src/mesh_ray_caster.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree PkgConfig::OSMESA ${OCTOMAP_LIBRARIES})
+  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS})
 target_include_directories(graspscope_render SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+
+# The OSMesa back end as a module beside the library, loaded by make_renderer() on first use:
+# Mesa and LLVM add 85 ms to the start of every process that links them.
+add_library(graspscope_osmesa MODULE
+  src/osmesa_renderer.cpp
+  src/gl_scene_drawer.cpp
+  src/gl_projection.cpp)
+target_link_libraries(graspscope_osmesa PRIVATE graspscope::render PkgConfig::OSMESA opencv_core
+                      graspscope_build_flags)
+set_target_properties(graspscope_osmesa PROPERTIES PREFIX "lib" OUTPUT_NAME graspscope_osmesa)
+install(TARGETS graspscope_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

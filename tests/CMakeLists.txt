@@ -45,6 +45,7 @@ graspscope_add_test_suite(render
   render/mesh_ray_caster_test.cpp)
 # PCL's readers are the tests' reference for the cloud files.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
+add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 
 graspscope_add_test_suite(sessions

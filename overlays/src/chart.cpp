@@ -106,19 +106,6 @@ std::pair<double, double> pad_range(double lo, double hi, Scale scale, double sh
 
 }  // namespace
 
-Rgb tab10(std::size_t index) {
-  static constexpr std::array<Rgb, 10> kColors{{{31, 119, 180},
-                                                {255, 127, 14},
-                                                {44, 160, 44},
-                                                {214, 39, 40},
-                                                {148, 103, 189},
-                                                {140, 86, 75},
-                                                {227, 119, 194},
-                                                {127, 127, 127},
-                                                {188, 189, 34},
-                                                {23, 190, 207}}};
-  return kColors[index % kColors.size()];
-}
 
 std::vector<Tick> linear_ticks(double lo, double hi, int max_ticks, double min_step) {
   GS_CHECK(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "linear_ticks needs lo < hi");

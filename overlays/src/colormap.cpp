@@ -47,20 +47,23 @@ Rgb Colormap::at(double t) const {
   return table_[index];
 }
 
+Rgb tab10(std::size_t index) {
+  static constexpr std::array<Rgb, 10> kColors{{{31, 119, 180},
+                                                {255, 127, 14},
+                                                {44, 160, 44},
+                                                {214, 39, 40},
+                                                {148, 103, 189},
+                                                {140, 86, 75},
+                                                {227, 119, 194},
+                                                {127, 127, 127},
+                                                {188, 189, 34},
+                                                {23, 190, 207}}};
+  return kColors[index % kColors.size()];
+}
+
 Rgb id_color(std::uint16_t id) {
   if (id == 0) return {0, 0, 0};
-  // Tableau-like qualitative palette, repeated for ids beyond its length.
-  static constexpr std::array<Rgb, 10> palette = {{{31, 119, 180},
-                                                   {255, 127, 14},
-                                                   {44, 160, 44},
-                                                   {214, 39, 40},
-                                                   {148, 103, 189},
-                                                   {140, 86, 75},
-                                                   {227, 119, 194},
-                                                   {127, 127, 127},
-                                                   {188, 189, 34},
-                                                   {23, 190, 207}}};
-  return palette[(id - 1u) % palette.size()];
+  return tab10(id - 1u);
 }
 
 }  // namespace graspscope::overlays

@@ -1,5 +1,6 @@
 // The OSMesa back end: a core-profile OpenGL 3.3 context on Mesa's software rasteriser
-// (llvmpipe); drawing is GlSceneDrawer's.
+// (llvmpipe); drawing is GlSceneDrawer's. Built as the module libgraspscope_osmesa.so, loaded
+// only by processes that render: Mesa and LLVM cost every process 85 ms of start-up otherwise.
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 
@@ -69,13 +70,10 @@ class OsMesaRenderer final : public Renderer {
 };
 
 }  // namespace
-
-std::unique_ptr<Renderer> make_renderer(RenderBackend backend) {
-  switch (backend) {
-    case RenderBackend::kOsMesa:
-      return std::make_unique<OsMesaRenderer>();
-  }
-  throw std::runtime_error("renderer: unknown back end");
-}
-
 }  // namespace graspscope::render
+
+// The entry point make_renderer() looks up after loading this module (renderer_loader.cpp).
+extern "C" __attribute__((visibility("default"))) graspscope::render::Renderer*
+graspscope_make_osmesa_renderer() {
+  return new graspscope::render::OsMesaRenderer();
+}

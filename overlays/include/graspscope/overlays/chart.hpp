@@ -14,8 +14,6 @@
 
 namespace graspscope::overlays {
 
-// matplotlib's tab10 colours (C0 blue, C1 orange, C2 green, ...); the index wraps around.
-Rgb tab10(std::size_t index);
 
 struct Margins {  // points between a frame and the plot area inside it
   double left = 0, right = 0, top = 0, bottom = 0;

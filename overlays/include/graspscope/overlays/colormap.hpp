@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,7 +37,11 @@ class Colormap {
 // The colour drawn where depth has no return (0 or NaN), named in every depth legend.
 constexpr Rgb kNoReturnColor{214, 96, 77};
 
-// Distinguishable colours for segmentation ids; id 0 (table, background) is black.
+// matplotlib's tab10 colours (C0 blue, C1 orange, C2 green, ...); the index wraps around.
+Rgb tab10(std::size_t index);
+
+// Distinguishable colours for segmentation ids: tab10 from id 1; id 0 (table, background) is
+// black.
 Rgb id_color(std::uint16_t id);
 
 }  // namespace graspscope::overlays
