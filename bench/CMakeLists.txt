@@ -27,3 +27,10 @@ if(TARGET graspscope::sessions)
   target_link_libraries(bench_epsilon PRIVATE graspscope::sessions graspscope_build_flags)
   set_target_properties(bench_epsilon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
+
+# The in-process exact Jenks timing of bench/jenks.sh.
+if(TARGET graspscope::sessions)
+  add_executable(bench_jenks jenks_bench.cpp)
+  target_link_libraries(bench_jenks PRIVATE graspscope::sessions graspscope_build_flags)
+  set_target_properties(bench_jenks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

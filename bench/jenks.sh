@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Exact Jenks on a Dex-Net-sized metric (6.7 million robust-epsilon-like values, Gamma
 # distributed, none zero: the hardest case, every value binned) into 5 non-collision classes:
-# the whole `graspscope bins --method jenks` process (reading the .npy, sorting, the exact
-# programme, labelling) against scikit-learn's KMeans(n_clusters=5, n_init=20) fitted on the same
-# values in-process (bench/jenks_vs_kmeans.py), with both within-class sums of squares. One core
-# each (OMP_NUM_THREADS=1 for scikit-learn). Prints medians as a markdown table.
+# in-process (bench_jenks: sort, collapse ties, the exact programme) and the whole
+# `graspscope bins --method jenks` process (reading the .npy, binning, labelling, statistics),
+# against scikit-learn's KMeans(n_clusters=5, n_init=20) fitted on the same values in-process
+# (bench/jenks_vs_kmeans.py), with both within-class sums of squares. One core each
+# (taskset; OMP_NUM_THREADS=1 for scikit-learn). Prints medians as a markdown table.
 #   bench/jenks.sh [BUILD_DIR=build] [REPEATS=3] [VALUES=6700000]
 set -euo pipefail
 build_dir=${1:-build}
@@ -26,26 +27,29 @@ np.save('$work/metric.npy', rng.gamma(1.5, 0.001, $values).astype(np.float32))"
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 field() { sed -n "s/.*$1=\([0-9.e+-]*\).*/\1/p"; }
 
-ours=() theirs=()
+ours=() theirs=() inprocess=()
 for ((r = 1; r <= repeats; r++)); do
+  timing=$(taskset -c 0 "$build_dir/bin/bench_jenks" "$work/metric.npy" 5)
+  inprocess+=("$(field total_s <<<"$timing")")
   start=$(date +%s.%N)
   taskset -c 0 "$build_dir/bin/graspscope" bins "$work/metric.npy" --method jenks --json >"$work/bins.json"
   end=$(date +%s.%N)
   ours+=("$(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')")
   py=$(taskset -c 0 /usr/bin/python3 "$repo/bench/jenks_vs_kmeans.py" "$work/metric.npy")
-  echo "repeat $r: graspscope ${ours[-1]} s | scikit-learn $py" >&2
+  echo "repeat $r: graspscope $timing, bins ${ours[-1]} s | scikit-learn $py" >&2
   theirs+=("$(field seconds <<<"$py")")
   kmeans_wss=$(field wss <<<"$py")
 done
 jenks_wss=$(/usr/bin/python3 -c "
 import json; r = json.load(open('$work/bins.json')); print('%.10g' % sum(r['wss'][1:]))")
-o=$(median "${ours[@]}") t=$(median "${theirs[@]}")
+o=$(median "${ours[@]}") t=$(median "${theirs[@]}") i=$(median "${inprocess[@]}")
 echo "### Exact Jenks into 5 classes, $values values, median of $repeats"
 echo
 echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -n 1), one core each (taskset); $(date -u +%Y-%m-%d)."
 echo
 echo "| method | seconds | within-class sum of squares |"
 echo "|---|---:|---:|"
+echo "| graspscope exact Jenks, in-process (sort + programme) | $i | $jenks_wss |"
 echo "| graspscope bins --method jenks (whole process) | $o | $jenks_wss |"
 echo "| scikit-learn KMeans(5, n_init=20), fit only | $t | $kmeans_wss |"
-awk -v a="$o" -v b="$t" 'BEGIN {printf "\nscikit-learn / graspscope time: %.1fx\n", b / a}'
+awk -v a="$o" -v b="$t" -v c="$i" 'BEGIN {printf "\nscikit-learn / graspscope time: %.1fx in-process, %.1fx whole process\n", b / c, b / a}'
