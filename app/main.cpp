@@ -11,8 +11,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "graspscope: render objects off-screen into metric depth, sample and check parallel-jaw "
       "grasps, score them (analytic robust Ferrari-Canny, ONNX networks, predictions files), "
-      "bin grasp metrics into quality classes, audit Dex-Net datasets, write datasets and "
-      "figures.\n"
+      "bin grasp metrics into quality classes, audit Dex-Net datasets, evaluate binned models "
+      "with confusion matrices, write datasets and figures.\n"
       "Units: metres, radians (degrees where an option says so), pixels. Exit codes: 0 done, 1 "
       "the run failed, 2 bad input or usage."};
   app.set_version_flag("--version", graspscope::version());

@@ -219,10 +219,12 @@ void add_score_command(CLI::App& app, Action& action) {
       ->check(CLI::IsMember({"nchw", "nhwc"}));
   cmd->add_option("--image-mean", n.image_mean, "Network: crops enter as (x - mean) / std")
       ->capture_default_str();
-  cmd->add_option("--image-std", n.image_std, "...")->capture_default_str();
+  cmd->add_option("--image-std", n.image_std, "Network: the crops' normalising deviation")
+      ->capture_default_str();
   cmd->add_option("--pose-mean", n.pose_mean, "Network: depths enter as (x - mean) / std")
       ->capture_default_str();
-  cmd->add_option("--pose-std", n.pose_std, "...")->capture_default_str();
+  cmd->add_option("--pose-std", n.pose_std, "Network: the depths' normalising deviation")
+      ->capture_default_str();
   cmd->add_option("--batch", n.batch_size, "Network: grasps per forward pass")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));

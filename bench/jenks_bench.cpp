@@ -1,5 +1,6 @@
 // Exact Jenks in-process on one core, for bench/jenks.sh: a metric .npy (float32 or float64)
-// sorted, its ties collapsed and partitioned into K classes, timed apart from reading the file.
+// sorted (sort_values), its ties collapsed and partitioned into K classes, timed apart from reading
+// the file.
 //   bench_jenks METRIC.npy CLASSES
 // prints "sort_s=... collapse_s=... jenks_s=... total_s=... wss=... values=...".
 #include <algorithm>
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(b - a).count();
   };
   const auto t0 = Clock::now();
-  std::sort(x.begin(), x.end());
+  graspscope::sessions::sort_values(x);
   const auto t1 = Clock::now();
   const graspscope::sessions::WeightedValues v = graspscope::sessions::collapse_sorted(x);
   const auto t2 = Clock::now();

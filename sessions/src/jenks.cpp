@@ -3,11 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::sessions {
+
+void sort_values(std::vector<double>& values) {
+  constexpr std::size_t kSmall = 4096;  // below this std::sort wins
+  if (values.size() < kSmall) {
+    std::sort(values.begin(), values.end());
+    return;
+  }
+  // Order-preserving keys: negative values have all bits flipped, others the sign bit set.
+  std::vector<std::uint64_t> keys(values.size()), scratch(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &values[i], sizeof bits);
+    keys[i] = (bits >> 63) ? ~bits : bits | (std::uint64_t{1} << 63);
+  }
+  constexpr int kBits = 11, kBuckets = 1 << kBits;
+  for (int shift = 0; shift < 64; shift += kBits) {
+    std::size_t count[kBuckets] = {};
+    for (std::uint64_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
+    std::size_t offset = 0;
+    for (std::size_t& c : count) {
+      const std::size_t n = c;
+      c = offset;
+      offset += n;
+    }
+    for (std::uint64_t k : keys) scratch[count[(k >> shift) & (kBuckets - 1)]++] = k;
+    keys.swap(scratch);
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::uint64_t k = keys[i];
+    const std::uint64_t bits = (k >> 63) ? k & ~(std::uint64_t{1} << 63) : ~k;
+    std::memcpy(&values[i], &bits, sizeof bits);
+  }
+}
 
 WeightedValues collapse_sorted(std::span<const double> sorted) {
   WeightedValues out;

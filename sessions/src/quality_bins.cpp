@@ -19,7 +19,7 @@ std::vector<double> sorted_binnable(const MetricColumn& column) {
   x.reserve(column.values.size());
   for (std::size_t i = 0; i < column.values.size(); ++i)
     if (std::isfinite(column.values[i]) && !column.is_collision(i)) x.push_back(column.values[i]);
-  std::sort(x.begin(), x.end());
+  sort_values(x);
   return x;
 }
 

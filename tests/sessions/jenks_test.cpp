@@ -73,6 +73,20 @@ TEST(Jenks, MatchesBruteForceOnRandomCases) {
   }
 }
 
+TEST(Jenks, SortValuesEqualsStdSort) {
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t n : {0, 10, 5000, 100000}) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i)
+      x[i] = i % 7 == 0 ? 0.0 : i % 11 == 0 ? -0.0 : normal(random) * std::pow(10, i % 9 - 4.0);
+    std::vector<double> expected = x;
+    std::sort(expected.begin(), expected.end());
+    sort_values(x);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(x[i], expected[i]) << "n " << n << " at " << i;
+  }
+}
+
 TEST(Jenks, ConstantAndTinyInputs) {
   const std::vector<double> constant(50, 0.25);
   const WeightedValues v = collapse_sorted(constant);
