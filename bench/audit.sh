@@ -6,15 +6,8 @@
 # time). Peak memory must not grow with the number of shards. Prints medians as markdown.
 #   bench/audit.sh [BUILD_DIR=build] [REPEATS=3]
 set -euo pipefail
-build_dir=${1:-build}
-repeats=${2:-3}
-build_dir=${build_dir#BUILD_DIR=}
-repeats=${repeats#REPEATS=}
-repo=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/graspscope_audit_bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh" audit 3 "$@"
 
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 # Runs a command under GNU time; prints "seconds peak_kib".
 measure() {
   /usr/bin/time -f "%e %M" -o "$work/time.txt" "$@" >/dev/null

@@ -6,13 +6,7 @@
 # Prints medians as markdown.
 #   bench/confusion_figure.sh [BUILD_DIR=build] [REPEATS=5]
 set -euo pipefail
-build_dir=${1:-build}
-repeats=${2:-5}
-build_dir=${build_dir#BUILD_DIR=}
-repeats=${repeats#REPEATS=}
-repo=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/graspscope_confusion_bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh" confusion 5 "$@"
 
 /usr/bin/python3 -c "
 import numpy as np
@@ -21,7 +15,6 @@ t = rng.choice(6, 1500, p=[0.4, 0.2, 0.15, 0.1, 0.1, 0.05])
 p = np.clip(t + rng.choice([-1, 0, 0, 0, 1], 1500), 0, 5)
 np.save('$work/truth.npy', t); np.save('$work/pred.npy', p)"
 
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
 seconds() { local s e; s=$(date +%s.%N); "$@" >/dev/null; e=$(date +%s.%N); awk -v a="$s" -v b="$e" 'BEGIN {print b - a}'; }
 
 ours=() theirs=()

@@ -7,18 +7,8 @@
 # ratios as a markdown table.
 #   bench/epsilon.sh [BUILD_DIR=build] [REPEATS=3]
 set -euo pipefail
-build_dir=${1:-build}
-repeats=${2:-3}
-build_dir=${build_dir#BUILD_DIR=}
-repeats=${repeats#REPEATS=}
-repo=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/graspscope_epsilon_bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh" epsilon 3 "$@"
 grasps=1000
-
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
-field() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p"; }
-json_field() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p"; }
 
 echo "### Ferrari-Canny epsilon, $grasps random grasps per demo object, median of $repeats"
 echo

@@ -8,24 +8,15 @@
 # (taskset; OMP_NUM_THREADS=1 for scikit-learn). Prints medians as a markdown table.
 #   bench/jenks.sh [BUILD_DIR=build] [REPEATS=3] [VALUES=6700000]
 set -euo pipefail
-build_dir=${1:-build}
-repeats=${2:-3}
-values=${3:-6700000}
-build_dir=${build_dir#BUILD_DIR=}
-repeats=${repeats#REPEATS=}
+source "$(dirname "$0")/common.sh" jenks 3 "$@"
+values=${bench_args[0]:-6700000}
 values=${values#VALUES=}
-repo=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/graspscope_jenks_bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 
 /usr/bin/python3 -c "
 import numpy as np
 rng = np.random.default_rng(7)
 np.save('$work/metric.npy', rng.gamma(1.5, 0.001, $values).astype(np.float32))"
-
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
-field() { sed -n "s/.*$1=\([0-9.e+-]*\).*/\1/p"; }
 
 ours=() theirs=() inprocess=()
 for ((r = 1; r <= repeats; r++)); do

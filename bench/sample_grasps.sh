@@ -5,21 +5,12 @@
 # by side in one run. Prints medians and ratios as a markdown table.
 #   bench/sample_grasps.sh [BUILD_DIR=build] [REPEATS=5]
 set -euo pipefail
-build_dir=${1:-build}
-repeats=${2:-5}
-build_dir=${build_dir#BUILD_DIR=}
-repeats=${repeats#REPEATS=}
-repo=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/graspscope_sample_bench.XXXXXX")
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/common.sh" sample 5 "$@"
 
 "$build_dir/bin/graspscope" demo --out "$work/demo" >/dev/null 2>&1
 depth="$work/demo/depth.npy"
 grasps=200
 calls=5  # sampler calls per repeat
-
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2) ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2}'; }
-field() { sed -n "s/.*$1=\([0-9.]*\).*/\1/p"; }
 
 cpp_grasps=() cpp_crops=() py_grasps=() py_crops=()
 for ((r = 1; r <= repeats; r++)); do
