@@ -13,20 +13,19 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 TEST(AuditCommand, AuditsASampledDatasetAndWritesLabels) {
   testing::ScratchDir dir;
   render::write_mesh(render::make_box({0.03, 0.05, 0.04}), dir / "box.stl");
-  const auto sampled =
-      run_graspscope("sample " + q(dir / "box.stl") + " --grasps 60 --gripper-width 0.08 --out " +
-                     q(dir / "sampled") + " --dataset " + q(dir / "ds"));
+  const auto sampled = run_graspscope("sample " + quoted(dir / "box.stl") +
+                                      " --grasps 60 --gripper-width 0.08 --out " +
+                                      quoted(dir / "sampled") + " --dataset " + quoted(dir / "ds"));
   ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
-  const auto r = run_graspscope("audit " + q(dir / "ds") + " --method jenks --write-labels --out " +
-                                q(dir / "audit") + " --json");
+  const auto r =
+      run_graspscope("audit " + quoted(dir / "ds") + " --method jenks --write-labels --out " +
+                     quoted(dir / "audit") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["schema"], "graspscope.audit/1");
@@ -49,7 +48,7 @@ assert labels.dtype == np.int32 and labels.shape == m.shape
 assert (labels == np.where(c == 0, 0, 1 + np.digitize(m, edges))).all()
 print("ok")
 )",
-                                         q(dir / "ds") + " " + q(dir / "edges.json"));
+                                         quoted(dir / "ds") + " " + quoted(dir / "edges.json"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
   const std::string report = testing::read_text(dir / "audit/report.html");
   EXPECT_NE(report.find("class_samples.png"), std::string::npos);
@@ -57,15 +56,15 @@ print("ok")
 
 TEST(AuditCommand, BadDatasetsExitTwo) {
   testing::ScratchDir dir;
-  const auto none = run_graspscope("audit " + q(dir / "nothing"));
+  const auto none = run_graspscope("audit " + quoted(dir / "nothing"));
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("no tensors/ folder"), std::string::npos) << none.err;
   fs::create_directories(dir / "ds/tensors");
   testing::write_text(dir / "ds/tensors/robust_ferrari_canny_00000.npz", "junk");
-  const auto strict = run_graspscope("audit " + q(dir / "ds") + " --strict");
+  const auto strict = run_graspscope("audit " + quoted(dir / "ds") + " --strict");
   EXPECT_EQ(strict.exit_code, 2);
   EXPECT_NE(strict.err.find("robust_ferrari_canny_00000.npz"), std::string::npos) << strict.err;
-  const auto lenient = run_graspscope("audit " + q(dir / "ds"));
+  const auto lenient = run_graspscope("audit " + quoted(dir / "ds"));
   EXPECT_EQ(lenient.exit_code, 2);  // the only shard is damaged: nothing left to audit
   EXPECT_NE(lenient.err.find("no readable shard left (1 damaged)"), std::string::npos)
       << lenient.err;

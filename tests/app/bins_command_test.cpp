@@ -10,10 +10,8 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 class BinsCommand : public ::testing::Test {
  protected:
@@ -29,7 +27,7 @@ np.savetxt(sys.argv[1] + "/metric.csv", np.c_[np.arange(3000), x], delimiter=","
            header="id,robust_ferrari_canny", comments="")
 np.save(sys.argv[1] + "/free.npy", (rng.random(3000) < 0.9).astype(np.uint32))
 )",
-                                       q(dir_.path()));
+                                       quoted(dir_.path()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   nlohmann::json bins(const std::string& arguments) {
@@ -43,8 +41,8 @@ np.save(sys.argv[1] + "/free.npy", (rng.random(3000) < 0.9).astype(np.uint32))
 TEST_F(BinsCommand, LabelsFollowTheEdgesForEveryMethod) {
   for (const char* method : {"percentile", "log", "jenks", "jenks-normalised", "threshold"}) {
     const fs::path labels = dir_ / (std::string(method) + ".npy");
-    const auto report =
-        bins(q(dir_ / "metric.npy") + " --method " + method + " --labels-out " + q(labels));
+    const auto report = bins(quoted(dir_ / "metric.npy") + " --method " + method +
+                             " --labels-out " + quoted(labels));
     ASSERT_FALSE(report.is_null());
     EXPECT_EQ(report["method"], method);
     EXPECT_EQ(report["nonfinite"], 2);
@@ -70,43 +68,44 @@ for c in range(r["classes"]):
         assert abs(x[ok][labels[ok] == c].mean() - r["means"][c]) < 1e-9
 print("ok")
 )",
-        q(dir_ / "metric.npy") + " " + q(labels) + " " + q(dir_ / "report.json"));
+        quoted(dir_ / "metric.npy") + " " + quoted(labels) + " " + quoted(dir_ / "report.json"));
     EXPECT_EQ(check.out, "ok\n") << method << ": " << check.err;
   }
 }
 
 TEST_F(BinsCommand, CsvColumnsAndCollisionFlags) {
-  const auto npy = bins(q(dir_ / "metric.npy") + " --method jenks");
-  const auto csv = bins(q(dir_ / "metric.csv") + " --key robust_ferrari_canny --method jenks");
+  const auto npy = bins(quoted(dir_ / "metric.npy") + " --method jenks");
+  const auto csv = bins(quoted(dir_ / "metric.csv") + " --key robust_ferrari_canny --method jenks");
   ASSERT_EQ(npy["counts"], csv["counts"]);  // float32 against text: the same classes
-  const auto flagged = bins(q(dir_ / "metric.npy") + " --method percentile --collision-free " +
-                            q(dir_ / "free.npy"));
+  const auto flagged = bins(quoted(dir_ / "metric.npy") + " --method percentile --collision-free " +
+                            quoted(dir_ / "free.npy"));
   const auto r = testing::run_python(R"(
 import sys, numpy as np
 free = np.load(sys.argv[1]); x = np.load(sys.argv[2])
 print(int(((free == 0) & np.isfinite(x)).sum()))
 )",
-                                     q(dir_ / "free.npy") + " " + q(dir_ / "metric.npy"));
+                                     quoted(dir_ / "free.npy") + " " + quoted(dir_ / "metric.npy"));
   EXPECT_EQ(flagged["counts"][0].get<int>(), std::stoi(r.out));  // the flags decide class 0
-  const auto stability = bins(q(dir_ / "metric.npy") + " --stability --bootstraps 3");
+  const auto stability = bins(quoted(dir_ / "metric.npy") + " --stability --bootstraps 3");
   EXPECT_EQ(stability["stability"]["bootstraps"], 3);
   EXPECT_GE(stability["stability"]["label_change"].get<double>(), 0.0);
 }
 
 TEST_F(BinsCommand, BadFilesAreOneLineErrors) {
   testing::write_text(dir_ / "bad.csv", "robust_ferrari_canny\n0.001\nabc\n");
-  const auto bad = run_graspscope("bins " + q(dir_ / "bad.csv"));
+  const auto bad = run_graspscope("bins " + quoted(dir_ / "bad.csv"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find((dir_ / "bad.csv").string()), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("abc"), std::string::npos) << bad.err;
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
   testing::write_text(dir_ / "short.csv", "f\n1\n0\n");
-  const auto mismatch = run_graspscope("bins " + q(dir_ / "metric.npy") + " --collision-free " +
-                                       q(dir_ / "short.csv"));
+  const auto mismatch = run_graspscope("bins " + quoted(dir_ / "metric.npy") +
+                                       " --collision-free " + quoted(dir_ / "short.csv"));
   EXPECT_EQ(mismatch.exit_code, 2);
   EXPECT_NE(mismatch.err.find("has 2 values"), std::string::npos) << mismatch.err;
-  EXPECT_EQ(run_graspscope("bins " + q(dir_ / "none.npy")).exit_code, 2);
-  EXPECT_EQ(run_graspscope("bins " + q(dir_ / "metric.npy") + " --method kmeans").exit_code, 2);
+  EXPECT_EQ(run_graspscope("bins " + quoted(dir_ / "none.npy")).exit_code, 2);
+  EXPECT_EQ(run_graspscope("bins " + quoted(dir_ / "metric.npy") + " --method kmeans").exit_code,
+            2);
 }
 
 }  // namespace

@@ -12,10 +12,8 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 class ConfusionCommand : public ::testing::Test {
  protected:
@@ -33,7 +31,7 @@ np.save(d + "/logits.npy", logits.astype(np.float32))
 np.save(d + "/probs.npy", p)
 np.savetxt(d + "/pred.csv", logits.argmax(axis=1), fmt="%d", header="class", comments="")
 )",
-                                       q(dir_.path()));
+                                       quoted(dir_.path()));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   nlohmann::json confusion(const std::string& arguments) {
@@ -46,7 +44,7 @@ np.savetxt(d + "/pred.csv", logits.argmax(axis=1), fmt="%d", header="class", com
 
 TEST_F(ConfusionCommand, EveryNumberEqualsScikitLearn) {
   const auto j =
-      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy"));
+      confusion("--truth " + quoted(dir_ / "truth.npy") + " --pred " + quoted(dir_ / "logits.npy"));
   ASSERT_FALSE(j.is_null());
   testing::write_text(dir_ / "metrics.json", j.dump());
   const auto check = testing::run_python(R"(
@@ -86,24 +84,24 @@ for i, row in enumerate(m["calibration"]["bins"]):
 assert abs(m["calibration"]["error"] - err) < 1e-6
 print("ok")
 )",
-                                         q(dir_.path()));
+                                         quoted(dir_.path()));
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
 TEST_F(ConfusionCommand, IdsProbabilitiesAndLogitsAgree) {
   const auto logits =
-      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy"));
+      confusion("--truth " + quoted(dir_ / "truth.npy") + " --pred " + quoted(dir_ / "logits.npy"));
   const auto probs =
-      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "probs.npy"));
+      confusion("--truth " + quoted(dir_ / "truth.npy") + " --pred " + quoted(dir_ / "probs.npy"));
   const auto ids =
-      confusion("--truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "pred.csv"));
+      confusion("--truth " + quoted(dir_ / "truth.npy") + " --pred " + quoted(dir_ / "pred.csv"));
   EXPECT_EQ(logits["matrix"], probs["matrix"]);
   EXPECT_EQ(logits["matrix"], ids["matrix"]);
   EXPECT_FALSE(ids.contains("calibration"));
   EXPECT_NEAR(logits["calibration"]["error"].get<double>(),
               probs["calibration"]["error"].get<double>(), 1e-6);
-  const auto r = run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
-                                q(dir_ / "logits.npy") + " --out " + q(dir_ / "out"));
+  const auto r = run_graspscope("confusion --truth " + quoted(dir_ / "truth.npy") + " --pred " +
+                                quoted(dir_ / "logits.npy") + " --out " + quoted(dir_ / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "out/metrics.json"));
   EXPECT_NE(r.out.find("QWK"), std::string::npos) << r.out;
@@ -121,14 +119,15 @@ for s, rows in enumerate((1000, 500)):
     np.savez_compressed(d + "/ds/tensors/depth_ims_tf_table_%05d.npz" % s, images.astype(np.float32))
 np.save(d + "/ids.npy", np.arange(1500)[::-1].copy())
 )",
-                                        q(dir_.path()));
+                                        quoted(dir_.path()));
   ASSERT_EQ(made.exit_code, 0) << made.err;
   for (const char* format : {"png", "svg", "pdf"}) {
     const fs::path out = dir_ / (std::string("out_") + format);
-    const auto r = run_graspscope(
-        "confusion --truth " + q(dir_ / "truth.npy") + " --pred " + q(dir_ / "logits.npy") +
-        " --pred2 " + q(dir_ / "pred.csv") + " --names GUDNT,GUANT --ids " + q(dir_ / "ids.npy") +
-        " --dataset " + q(dir_ / "ds") + " --format " + format + " --out " + q(out));
+    const auto r =
+        run_graspscope("confusion --truth " + quoted(dir_ / "truth.npy") + " --pred " +
+                       quoted(dir_ / "logits.npy") + " --pred2 " + quoted(dir_ / "pred.csv") +
+                       " --names GUDNT,GUANT --ids " + quoted(dir_ / "ids.npy") + " --dataset " +
+                       quoted(dir_ / "ds") + " --format " + format + " --out " + quoted(out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const std::string f : {"metrics.json", "report.html", "manifest.json"})
       EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -143,19 +142,19 @@ np.save(d + "/ids.npy", np.arange(1500)[::-1].copy())
   const std::string report = testing::read_text(dir_ / "out_png/report.html");
   EXPECT_NE(report.find("href=\"cells/true_0_pred_0.png\""), std::string::npos);
   // The vector outputs render back.
-  EXPECT_EQ(testing::run_command("rsvg-convert -o " + q(dir_ / "back.png") + " " +
-                                 q(dir_ / "out_svg/confusion.svg"))
+  EXPECT_EQ(testing::run_command("rsvg-convert -o " + quoted(dir_ / "back.png") + " " +
+                                 quoted(dir_ / "out_svg/confusion.svg"))
                 .exit_code,
             0);
-  EXPECT_EQ(testing::run_command("pdftoppm -png -r 30 " + q(dir_ / "out_pdf/confusion.pdf") + " " +
-                                 q(dir_ / "back"))
+  EXPECT_EQ(testing::run_command("pdftoppm -png -r 30 " + quoted(dir_ / "out_pdf/confusion.pdf") +
+                                 " " + quoted(dir_ / "back"))
                 .exit_code,
             0);
   // A missing dataset is an error before anything is written.
   const auto far =
-      run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
-                     q(dir_ / "logits.npy") + " --ids " + q(dir_ / "ids.npy") + " --dataset " +
-                     q(dir_ / "nothing") + " --out " + q(dir_ / "never"));
+      run_graspscope("confusion --truth " + quoted(dir_ / "truth.npy") + " --pred " +
+                     quoted(dir_ / "logits.npy") + " --ids " + quoted(dir_ / "ids.npy") +
+                     " --dataset " + quoted(dir_ / "nothing") + " --out " + quoted(dir_ / "never"));
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "never"));
 }
@@ -163,19 +162,19 @@ np.save(d + "/ids.npy", np.arange(1500)[::-1].copy())
 TEST_F(ConfusionCommand, BadInputsNameTheFile) {
   testing::write_text(dir_ / "bad.csv", "class\n0\n7\n");
   testing::write_text(dir_ / "two.csv", "class\n0\n1\n");
-  const auto range =
-      run_graspscope("confusion --truth " + q(dir_ / "bad.csv") + " --pred " + q(dir_ / "two.csv"));
+  const auto range = run_graspscope("confusion --truth " + quoted(dir_ / "bad.csv") + " --pred " +
+                                    quoted(dir_ / "two.csv"));
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_NE(range.err.find((dir_ / "bad.csv").string()), std::string::npos) << range.err;
   EXPECT_NE(range.err.find("not a class id in 0..5"), std::string::npos) << range.err;
-  const auto length = run_graspscope("confusion --truth " + q(dir_ / "truth.npy") + " --pred " +
-                                     q(dir_ / "two.csv"));
+  const auto length = run_graspscope("confusion --truth " + quoted(dir_ / "truth.npy") +
+                                     " --pred " + quoted(dir_ / "two.csv"));
   EXPECT_EQ(length.exit_code, 2);
   EXPECT_NE(length.err.find("has 2 samples"), std::string::npos) << length.err;
   testing::write_text(dir_ / "nan.csv", "a,b\n0.1,nan\n0.2,0.3\n");
   testing::write_text(dir_ / "t2.csv", "t\n0\n1\n");
-  const auto nan =
-      run_graspscope("confusion --truth " + q(dir_ / "t2.csv") + " --pred " + q(dir_ / "nan.csv"));
+  const auto nan = run_graspscope("confusion --truth " + quoted(dir_ / "t2.csv") + " --pred " +
+                                  quoted(dir_ / "nan.csv"));
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_NE(nan.err.find("nan.csv"), std::string::npos) << nan.err;
 }

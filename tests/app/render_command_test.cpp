@@ -11,17 +11,16 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
 using testing::run_python;
 using testing::ScratchDir;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 TEST(RenderCommand, DefaultsWriteEveryFileAndNumpyReadsThem) {
   ScratchDir dir;
   render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.obj");
-  const auto result = run_graspscope("render " + q(dir / "box.obj") + " --out " + q(dir / "out"));
+  const auto result =
+      run_graspscope("render " + quoted(dir / "box.obj") + " --out " + quoted(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1)
       << "one summary line: " << result.err;
@@ -64,22 +63,22 @@ paths = {a["path"] for a in man["artifacts"]}
 assert {"depth.npy", "cloud.pcd", "occupancy.bt", "scene.json"} <= paths, paths
 print("ok")
 )",
-                                q(dir / "out"));
+                                quoted(dir / "out"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
 TEST(RenderCommand, FormatsChooseTheFiles) {
   ScratchDir dir;
   render::write_mesh(render::make_cylinder(0.02, 0.08), dir / "c.stl");
-  const auto result =
-      run_graspscope("render " + q(dir / "c.stl") + " --out " + q(dir / "out") + " --formats npy");
+  const auto result = run_graspscope("render " + quoted(dir / "c.stl") + " --out " +
+                                     quoted(dir / "out") + " --formats npy");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(dir / "out"))
     names.insert(e.path().filename().string());
   EXPECT_EQ(names, (std::set<std::string>{"depth.npy", "manifest.json", "timings.json"}));
-  const auto bad = run_graspscope("render " + q(dir / "c.stl") + " --out " + q(dir / "o2") +
-                                  " --formats npy,jpeg");
+  const auto bad = run_graspscope("render " + quoted(dir / "c.stl") + " --out " +
+                                  quoted(dir / "o2") + " --formats npy,jpeg");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("unknown format 'jpeg'"), std::string::npos) << bad.err;
 }
@@ -87,15 +86,15 @@ TEST(RenderCommand, FormatsChooseTheFiles) {
 TEST(RenderCommand, ViewsAreSeededAndReproducible) {
   ScratchDir dir;
   render::write_mesh(render::make_mug(0.035, 0.09, 0.005, 24), dir / "mug.ply");
-  const std::string args =
-      "render " + q(dir / "mug.ply") + " --views 3 --noise --seed 4 --formats npy,camera --out ";
-  const auto first = run_graspscope(args + q(dir / "a"));
+  const std::string args = "render " + quoted(dir / "mug.ply") +
+                           " --views 3 --noise --seed 4 --formats npy,camera --out ";
+  const auto first = run_graspscope(args + quoted(dir / "a"));
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_EQ(first.err.find("render views"), std::string::npos) << "no progress off a terminal";
-  ASSERT_EQ(run_graspscope(args + q(dir / "b")).exit_code, 0);
+  ASSERT_EQ(run_graspscope(args + quoted(dir / "b")).exit_code, 0);
   const auto other =
-      run_graspscope("render " + q(dir / "mug.ply") +
-                     " --views 3 --noise --seed 5 --formats npy,camera --out " + q(dir / "c"));
+      run_graspscope("render " + quoted(dir / "mug.ply") +
+                     " --views 3 --noise --seed 5 --formats npy,camera --out " + quoted(dir / "c"));
   ASSERT_EQ(other.exit_code, 0) << other.err;
   for (const char* view : {"00000", "00001", "00002"}) {
     for (const char* file : {"depth.npy", "camera.tf"}) {
@@ -126,10 +125,10 @@ TEST(RenderCommand, CameraOptionsAndFiles) {
   testing::write_text(dir / "k.intr",
                       R"({"_fx": 300, "_fy": 300, "_cx": 99.5, "_cy": 79.5, "_skew": 0,
     "_width": 200, "_height": 160, "_frame": "camera", "_K": 0})");
-  auto result =
-      run_graspscope("render " + q(dir / "cube.off") + " --intrinsics " + q(dir / "k.intr") +
-                     " --fx 310 --camera-height 0.5 --no-table --formats npy,camera --json --out " +
-                     q(dir / "out"));
+  auto result = run_graspscope(
+      "render " + quoted(dir / "cube.off") + " --intrinsics " + quoted(dir / "k.intr") +
+      " --fx 310 --camera-height 0.5 --no-table --formats npy,camera --json --out " +
+      quoted(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["frames"], 1);
@@ -141,12 +140,12 @@ assert d.shape == (160, 200) and d[0, 0] == 0.0 and abs(d[80, 100] - 0.46) < 5e-
 assert json.load(open(sys.argv[1] + "/camera.intr"))["_fx"] == 310
 print("ok")
 )",
-                                q(dir / "out"));
+                                quoted(dir / "out"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
   // A camera pose file replaces the top-down camera.
   testing::write_text(dir / "pose.tf", "camera\nworld\n0 0 0.9\n1 0 0\n0 -1 0\n0 0 -1\n");
-  result = run_graspscope("render " + q(dir / "cube.off") + " --camera-pose " + q(dir / "pose.tf") +
-                          " --formats npy --out " + q(dir / "p"));
+  result = run_graspscope("render " + quoted(dir / "cube.off") + " --camera-pose " +
+                          quoted(dir / "pose.tf") + " --formats npy --out " + quoted(dir / "p"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto pose_check = run_python(R"(
 import sys, numpy as np
@@ -154,7 +153,7 @@ d = np.load(sys.argv[1] + "/depth.npy")
 assert abs(d[240, 320] - 0.86) < 5e-4 and abs(d[0, 0] - 0.9) < 5e-4, (d[240, 320], d[0, 0])
 print("ok")
 )",
-                                     q(dir / "p"));
+                                     quoted(dir / "p"));
   EXPECT_EQ(pose_check.out, "ok\n") << pose_check.err;
 }
 

@@ -11,18 +11,16 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
 using testing::ScratchDir;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 TEST(SampleCommand, MeshInputWritesGraspsFiguresAndADataset) {
   ScratchDir dir;
   render::write_mesh(render::make_box({0.03, 0.05, 0.04}), dir / "box.stl");
-  const auto result = run_graspscope("sample " + q(dir / "box.stl") +
-                                     " --stable-pose 4 --grasps 20 --seed 3 --out " +
-                                     q(dir / "out") + " --dataset " + q(dir / "ds") + " --json");
+  const auto result = run_graspscope(
+      "sample " + quoted(dir / "box.stl") + " --stable-pose 4 --grasps 20 --seed 3 --out " +
+      quoted(dir / "out") + " --dataset " + quoted(dir / "ds") + " --json");
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["grasps"], 20);
@@ -41,7 +39,8 @@ TEST(SampleCommand, MeshInputWritesGraspsFiguresAndADataset) {
     EXPECT_TRUE(g.contains(key)) << key;
   }
   // The dataset's hand poses are the grasps of grasps.json; its collision flags agree too.
-  const auto check = testing::run_python(R"(
+  const auto check =
+      testing::run_python(R"(
 import sys, json, numpy as np
 grasps = json.load(open(sys.argv[1]))["grasps"]
 h = np.load(sys.argv[2] + "/tensors/hand_poses_00000.npz")["arr_0"]
@@ -57,14 +56,15 @@ assert set(np.unique(m)) <= {0, 255} and (m == 255).any()
 assert abs(d[:, 15:17, 15:17, 0].min() - 0.65) < 2e-3  # the crop centres see the top of the box, standing 0.05 m tall
 print("ok")
 )",
-                                         q(dir / "out/grasps.json") + " " + q(dir / "ds"));
+                          quoted(dir / "out/grasps.json") + " " + quoted(dir / "ds"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
 TEST(SampleCommand, DepthImageInputUsesTheOccupancyCheck) {
   ScratchDir dir;
   // A 0.03 m wide, 0.04 m tall bar on a table 0.7 m below the camera.
-  const auto make = testing::run_python(R"(
+  const auto make =
+      testing::run_python(R"(
 import sys, numpy as np
 d = np.full((480, 640), 0.7, dtype=np.float32)
 d[200:280, 300:335] = 0.66
@@ -74,36 +74,37 @@ np.save(sys.argv[2], d.astype(np.float64))
 np.save(sys.argv[3], -d)
 np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
 )",
-                                        q(dir / "depth.npy") + " " + q(dir / "wrong.npy") + " " +
-                                            q(dir / "negative.npy") + " " + q(dir / "tiny.npy"));
+                          quoted(dir / "depth.npy") + " " + quoted(dir / "wrong.npy") + " " +
+                              quoted(dir / "negative.npy") + " " + quoted(dir / "tiny.npy"));
   ASSERT_EQ(make.exit_code, 0) << make.err;
-  const auto result = run_graspscope("sample " + q(dir / "depth.npy") +
-                                     " --grasps 10 --json --out " + q(dir / "out"));
+  const auto result = run_graspscope("sample " + quoted(dir / "depth.npy") +
+                                     " --grasps 10 --json --out " + quoted(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["collision_check"], "occupancy");
   EXPECT_EQ(summary["grasps"], 10);
-  const auto bad = run_graspscope("sample " + q(dir / "wrong.npy") + " --out " + q(dir / "bad"));
+  const auto bad =
+      run_graspscope("sample " + quoted(dir / "wrong.npy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("expected a float32 H x W depth image"), std::string::npos) << bad.err;
-  const auto size =
-      run_graspscope("sample " + q(dir / "depth.npy") + " --width 320 --out " + q(dir / "bad"));
+  const auto size = run_graspscope("sample " + quoted(dir / "depth.npy") + " --width 320 --out " +
+                                   quoted(dir / "bad"));
   EXPECT_EQ(size.exit_code, 2);
   EXPECT_NE(size.err.find("the image is 640 x 480 pixels"), std::string::npos) << size.err;
   const auto negative =
-      run_graspscope("sample " + q(dir / "negative.npy") + " --out " + q(dir / "bad"));
+      run_graspscope("sample " + quoted(dir / "negative.npy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(negative.exit_code, 2);
   EXPECT_NE(negative.err.find("depth values must be metres >= 0"), std::string::npos)
       << negative.err;
   const auto tiny =
-      run_graspscope("sample " + q(dir / "tiny.npy") +
-                     " --width 2 --height 2 --cx 0.5 --cy 0.5 --out " + q(dir / "bad"));
+      run_graspscope("sample " + quoted(dir / "tiny.npy") +
+                     " --width 2 --height 2 --cx 0.5 --cy 0.5 --out " + quoted(dir / "bad"));
   EXPECT_EQ(tiny.exit_code, 2);
   EXPECT_NE(tiny.err.find("too small for --downsample"), std::string::npos) << tiny.err;
   fs::create_directories(dir / "busy");
   testing::write_text(dir / "busy/old.txt", "");
-  const auto busy = run_graspscope("sample " + q(dir / "depth.npy") + " --dataset " +
-                                   q(dir / "busy") + " --out " + q(dir / "bad"));
+  const auto busy = run_graspscope("sample " + quoted(dir / "depth.npy") + " --dataset " +
+                                   quoted(dir / "busy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(busy.exit_code, 2);
   EXPECT_NE(busy.err.find("folder is not empty"), std::string::npos) << busy.err;
   EXPECT_FALSE(fs::exists(dir / "bad")) << "nothing may be written for bad input";
@@ -112,7 +113,8 @@ np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
 TEST(SampleCommand, NoGraspsSaysWhy) {
   ScratchDir dir;
   render::write_mesh(render::make_box({0.09, 0.09, 0.04}), dir / "wide.stl");
-  const auto result = run_graspscope("sample " + q(dir / "wide.stl") + " --out " + q(dir / "out"));
+  const auto result =
+      run_graspscope("sample " + quoted(dir / "wide.stl") + " --out " + quoted(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.err.find("0 grasps"), std::string::npos) << result.err;
   EXPECT_NE(

@@ -13,10 +13,8 @@ namespace graspscope {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::quoted;
 using testing::run_graspscope;
-using testing::shell_quote;
-
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
 
 // A box sampled with a wide gripper, so that many grasps hold.
 class ScoreCommand : public ::testing::Test {
@@ -24,10 +22,10 @@ class ScoreCommand : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new testing::ScratchDir;
     render::write_mesh(render::make_box({0.03, 0.05, 0.04}), *dir_ / "box.stl");
-    const auto r = run_graspscope("sample " + q(*dir_ / "box.stl") +
+    const auto r = run_graspscope("sample " + quoted(*dir_ / "box.stl") +
                                   " --grasps 30 --gripper-width 0.08 --max-depth-offset 0.02 "
                                   "--seed 5 --out " +
-                                  q(*dir_ / "sampled") + " --dataset " + q(*dir_ / "ds"));
+                                  quoted(*dir_ / "sampled") + " --dataset " + quoted(*dir_ / "ds"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static void TearDownTestSuite() { delete dir_; }
@@ -37,15 +35,16 @@ class ScoreCommand : public ::testing::Test {
 testing::ScratchDir* ScoreCommand::dir_ = nullptr;
 
 TEST_F(ScoreCommand, AnalyticDistributionsAreTheSamplesBinned) {
-  const auto r = run_graspscope("score " + q(path("sampled/grasps.json")) + " --scene " +
-                                q(path("sampled/scene.yaml")) + " --seed 5 --out " +
-                                q(path("analytic")) + " --json");
+  const auto r = run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --scene " +
+                                quoted(path("sampled/scene.yaml")) + " --seed 5 --out " +
+                                quoted(path("analytic")) + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["grasps"], 30);
   // Independently: bin each perturbation's epsilon (collisions and zeros in class 0), share
   // per class, E = p . z; the robust epsilon is the samples' mean; the dataset's metric is it
   // times collision_free.
-  const auto check = testing::run_python(R"(
+  const auto check =
+      testing::run_python(R"(
 import sys, json, numpy as np
 q = json.load(open(sys.argv[1]))
 assert q["schema"] == "graspscope.qualities/1" and q["scorer"]["kind"] == "analytic"
@@ -72,34 +71,37 @@ for i, g in enumerate(q["grasps"]):
 assert held >= 10, held
 print("ok")
 )",
-                                         q(path("analytic/qualities.json")) + " " + q(path("ds")));
+                          quoted(path("analytic/qualities.json")) + " " + quoted(path("ds")));
   EXPECT_EQ(check.out, "ok\n") << check.err;
   EXPECT_TRUE(fs::exists(path("analytic/manifest.json")));
 }
 
 TEST_F(ScoreCommand, BinsFromALabelsRunOrAnAudit) {
   // Edges binned from the dataset's own metric, then used to score the same grasps.
-  const auto bins = run_graspscope("bins " + q(path("ds/tensors/robust_ferrari_canny_00000.npz")) +
-                                   " --method jenks --json");
+  const auto bins =
+      run_graspscope("bins " + quoted(path("ds/tensors/robust_ferrari_canny_00000.npz")) +
+                     " --method jenks --json");
   ASSERT_EQ(bins.exit_code, 0) << bins.err;
   testing::write_text(path("bins.json"), bins.out);
   const auto edges = nlohmann::json::parse(bins.out)["edges"];
-  const auto r = run_graspscope("score " + q(path("sampled/grasps.json")) + " --scene " +
-                                q(path("sampled/scene.yaml")) + " --bins-file " +
-                                q(path("bins.json")) + " --out " + q(path("rebinned")));
+  const auto r = run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --scene " +
+                                quoted(path("sampled/scene.yaml")) + " --bins-file " +
+                                quoted(path("bins.json")) + " --out " + quoted(path("rebinned")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto q_json = nlohmann::json::parse(testing::read_text(path("rebinned/qualities.json")));
   EXPECT_EQ(q_json["scorer"]["bin_edges"], edges);
-  const auto audit =
-      run_graspscope("audit " + q(path("ds")) + " --method percentile --out " + q(path("audit")));
+  const auto audit = run_graspscope("audit " + quoted(path("ds")) + " --method percentile --out " +
+                                    quoted(path("audit")));
   ASSERT_EQ(audit.exit_code, 0) << audit.err;
-  const auto from_audit = run_graspscope(
-      "score " + q(path("sampled/grasps.json")) + " --scene " + q(path("sampled/scene.yaml")) +
-      " --bins-file " + q(path("audit/audit.json")) + " --out " + q(path("audited")));
+  const auto from_audit =
+      run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --scene " +
+                     quoted(path("sampled/scene.yaml")) + " --bins-file " +
+                     quoted(path("audit/audit.json")) + " --out " + quoted(path("audited")));
   EXPECT_EQ(from_audit.exit_code, 0) << from_audit.err;
-  const auto bad = run_graspscope("score " + q(path("sampled/grasps.json")) + " --scene " +
-                                  q(path("sampled/scene.yaml")) + " --bins-file " +
-                                  q(path("sampled/grasps.json")) + " --out " + q(path("bad")));
+  const auto bad =
+      run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --scene " +
+                     quoted(path("sampled/scene.yaml")) + " --bins-file " +
+                     quoted(path("sampled/grasps.json")) + " --out " + quoted(path("bad")));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("holds no bin edges"), std::string::npos) << bad.err;
 }
@@ -118,30 +120,32 @@ with open(sys.argv[2], "w") as f:
 p = np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True)
 np.save(sys.argv[3], p @ np.linspace(0, 1, 6))
 )",
-      q(path("sampled/grasps.json")) + " " + q(path("logits.csv")) + " " + q(path("expected.npy")));
+      quoted(path("sampled/grasps.json")) + " " + quoted(path("logits.csv")) + " " +
+          quoted(path("expected.npy")));
   ASSERT_EQ(make.exit_code, 0) << make.err;
-  const auto r = run_graspscope("score " + q(path("sampled/grasps.json")) + " --predictions " +
-                                q(path("logits.csv")) + " --out " + q(path("predicted")));
+  const auto r = run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --predictions " +
+                                quoted(path("logits.csv")) + " --out " + quoted(path("predicted")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto check =
-      testing::run_python(R"(
+  const auto check = testing::run_python(
+      R"(
 import sys, json, numpy as np
 q = json.load(open(sys.argv[1]))
 e = np.array([g["expected_quality"] for g in q["grasps"]])
 assert np.allclose(e, np.load(sys.argv[2]), atol=1e-12), (e, np.load(sys.argv[2]))
 print("ok")
 )",
-                          q(path("predicted/qualities.json")) + " " + q(path("expected.npy")));
+      quoted(path("predicted/qualities.json")) + " " + quoted(path("expected.npy")));
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
 TEST_F(ScoreCommand, NetworkScoresTheDepthCrops) {
   const auto models = testing::run_command(
-      "/usr/bin/python3 " + q(testing::source_dir() / "tests/sessions/make_quality_model.py") +
-      " models " + q(path("")));
+      "/usr/bin/python3 " + quoted(testing::source_dir() / "tests/sessions/make_quality_model.py") +
+      " models " + quoted(path("")));
   ASSERT_EQ(models.exit_code, 0) << models.err;
-  const auto r = run_graspscope("score " + q(path("sampled/grasps.json")) + " --model " +
-                                q(path("six.onnx")) + " --batch 7 --out " + q(path("network")));
+  const auto r =
+      run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --model " +
+                     quoted(path("six.onnx")) + " --batch 7 --out " + quoted(path("network")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto check = testing::run_python(R"(
 import sys, json, numpy as np
@@ -153,11 +157,11 @@ assert np.allclose([g["expected_quality"] for g in q["grasps"]], p @ np.linspace
 assert p.std(axis=0).max() > 1e-4  # the crops differ, so do their scores
 print("ok")
 )",
-                                         q(path("network/qualities.json")));
+                                         quoted(path("network/qualities.json")));
   EXPECT_EQ(check.out, "ok\n") << check.err;
   // A model whose input is named otherwise: one line naming the model and the name.
-  const auto bad = run_graspscope("score " + q(path("sampled/grasps.json")) + " --model " +
-                                  q(path("renamed.onnx")) + " --out " + q(path("bad")));
+  const auto bad = run_graspscope("score " + quoted(path("sampled/grasps.json")) + " --model " +
+                                  quoted(path("renamed.onnx")) + " --out " + quoted(path("bad")));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("renamed.onnx"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("depth_image"), std::string::npos) << bad.err;

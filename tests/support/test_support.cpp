@@ -74,6 +74,8 @@ CommandResult run_python(const std::string& program, const std::string& argument
   return run_command("/usr/bin/python3 -c " + shell_quote(program) + " " + arguments);
 }
 
+std::string quoted(const fs::path& path) { return shell_quote(path.string()); }
+
 fs::path source_dir() { return GRASPSCOPE_SOURCE_DIR; }
 
 void expect_file_error(const std::function<void()>& action, const fs::path& path,

@@ -39,6 +39,8 @@ void expect_file_error(const std::function<void()>& action, const std::filesyste
                        const std::string& reason);
 
 std::string shell_quote(const std::string& text);
+// A path quoted for a shell command line.
+std::string quoted(const std::filesystem::path& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 std::string read_text(const std::filesystem::path& path);
 std::filesystem::path source_dir();
