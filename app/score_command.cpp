@@ -11,6 +11,7 @@
 #include "graspscope/core/progress.hpp"
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/export/qualities_file.hpp"
+#include "graspscope/overlays/quality_figure.hpp"
 #include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
@@ -78,6 +79,13 @@ int run(ScoreOptions& o, const CLI::App& command) {
   Manifest manifest("score", recorded_options(command), o.seed);
   std::vector<exporting::ScoredGrasp> scored(grasps.grasps.size());
   for (std::size_t i = 0; i < scored.size(); ++i) scored[i].id = grasps.ids[i];
+  // The depth image: the network's input; for the other scorers the figure's background, when
+  // there is one.
+  const fs::path depth_path =
+      o.depth.empty() ? fs::path(o.grasps).parent_path() / "depth.npy" : fs::path(o.depth);
+  cv::Mat depth;
+  if (!o.model.empty() || !o.depth.empty() || fs::exists(depth_path))
+    depth = read_depth_image(depth_path, grasps.intrinsics);
   nlohmann::json scorer;
   std::vector<std::string> object_names;
 
@@ -119,9 +127,6 @@ int run(ScoreOptions& o, const CLI::App& command) {
     o.network.layout =
         o.layout == "nhwc" ? sessions::ImageLayout::kNhwc : sessions::ImageLayout::kNchw;
     o.network.output = sessions::parse_model_outputs(o.outputs, "--outputs");
-    const fs::path depth_path =
-        o.depth.empty() ? fs::path(o.grasps).parent_path() / "depth.npy" : fs::path(o.depth);
-    const cv::Mat depth = read_depth_image(depth_path, grasps.intrinsics);
     const sessions::NetworkScorer network(o.model, o.network);
     std::vector<cv::Mat> crops;
     std::vector<double> depths;
@@ -153,6 +158,13 @@ int run(ScoreOptions& o, const CLI::App& command) {
 
   const exporting::QualitySummary summary =
       exporting::write_qualities_file(scored, scorer, object_names, o.out, manifest);
+  if (!depth.empty()) {
+    std::vector<double> expected;
+    for (const auto& s : scored) expected.push_back(s.quality.expected);
+    overlays::write_quality_figure(depth, grasps.grasps, expected, grasps.intrinsics,
+                                   grasps.gripper, {}, fs::path(o.out) / "qualities.png");
+    manifest.add("qualities.png", "grasps on the depth image coloured by expected quality");
+  }
   manifest.write(o.out);
   if (o.json) {
     nlohmann::json report = summary.to_json();
@@ -174,7 +186,8 @@ void add_score_command(CLI::App& app, Action& action) {
       "score",
       "Score the grasps of GRASPS.json (as `sample` writes it) and write qualities.json into "
       "--out: each grasp's distribution p over the quality classes, its expected quality "
-      "E = sum p_k z_k and its most likely class. One scorer: --scene (analytic robust "
+      "E = sum p_k z_k and its most likely class; and qualities.png, the grasps on the depth "
+      "image coloured by E, when the depth image is there. One scorer: --scene (analytic robust "
       "Ferrari-Canny on the scene's meshes, no network needed), --model (an ONNX network on the "
       "aligned depth crops) or --predictions (any model's outputs, matched by grasp id).");
   cmd->add_option("grasps", options->grasps, "grasps.json from `sample`")->required();

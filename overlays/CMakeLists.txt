@@ -9,7 +9,8 @@ graspscope_add_library(overlays
   src/canvas.cpp
   src/chart.cpp
   src/label_figures.cpp
-  src/confusion_figure.cpp)
+  src/confusion_figure.cpp
+  src/quality_figure.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO)

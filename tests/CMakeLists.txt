@@ -71,7 +71,8 @@ target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
   overlays/canvas_test.cpp
-  overlays/chart_test.cpp)
+  overlays/chart_test.cpp
+  overlays/quality_figure_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(app

@@ -25,33 +25,6 @@ Rgb text_on(Rgb background) {
 
 constexpr double kTitle = 11, kLabel = 10, kTick = 9, kCell = 8.5;
 
-// A vertical colour bar over [0, 1] in rect with ticks every 0.2 and a label along its right.
-void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, const std::string& label) {
-  const int steps = 256;
-  for (int i = 0; i < steps; ++i) {
-    const double t = (i + 0.5) / steps;
-    const double y0 = bar.y + bar.height * (1.0 - static_cast<double>(i + 1) / steps);
-    canvas.fill_rect({bar.x, y0, bar.width, bar.height / steps + 0.25}, map.at(t));
-  }
-  const Rgb black{0, 0, 0};
-  canvas.stroke_line(bar.x, bar.y, bar.x + bar.width, bar.y, black, 0.6);
-  canvas.stroke_line(bar.x, bar.y + bar.height, bar.x + bar.width, bar.y + bar.height, black, 0.6);
-  canvas.stroke_line(bar.x, bar.y, bar.x, bar.y + bar.height, black, 0.6);
-  canvas.stroke_line(bar.x + bar.width, bar.y, bar.x + bar.width, bar.y + bar.height, black, 0.6);
-  TextStyle tick{kTick};
-  tick.v_align = VAlign::kCenter;
-  for (int k = 0; k <= 5; ++k) {
-    const double y = bar.y + bar.height * (1.0 - k / 5.0);
-    canvas.stroke_line(bar.x + bar.width, y, bar.x + bar.width + 3, y, black, 0.6);
-    canvas.draw_text(bar.x + bar.width + 5, y, format("%.0f%%", 20.0 * k), tick);
-  }
-  TextStyle side{kLabel};
-  side.h_align = HAlign::kCenter;
-  side.v_align = VAlign::kTop;
-  side.angle_deg = 90;
-  canvas.draw_text(bar.x + bar.width + 34, bar.y + bar.height / 2, label, side);
-}
-
 }  // namespace
 
 void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
@@ -140,7 +113,7 @@ void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
     canvas.draw_text(x0 - left + 4, y0 + grid / 2, "true bin", axis);
   }
   const double bar_x = panels.size() * panel_pt + (panels.size() - 1) * gap + 4;
-  draw_colorbar(canvas, {bar_x, top, 14, grid}, map, "share of the true bin");
+  draw_colorbar(canvas, {bar_x, top, 14, grid}, map, 0.0, 100.0, "share of the true bin (%)");
   canvas.write(out);
 }
 

@@ -74,6 +74,7 @@ print("ok")
                           quoted(path("analytic/qualities.json")) + " " + quoted(path("ds")));
   EXPECT_EQ(check.out, "ok\n") << check.err;
   EXPECT_TRUE(fs::exists(path("analytic/manifest.json")));
+  EXPECT_TRUE(fs::exists(path("analytic/qualities.png")));  // depth.npy lies beside grasps.json
 }
 
 TEST_F(ScoreCommand, BinsFromALabelsRunOrAnAudit) {

@@ -14,7 +14,6 @@
 
 namespace graspscope::overlays {
 
-
 struct Margins {  // points between a frame and the plot area inside it
   double left = 0, right = 0, top = 0, bottom = 0;
 };
@@ -146,6 +145,12 @@ class Axes {
   std::vector<BarSeries> series_;
   std::vector<LegendEntry> legend_;  // in the order added
 };
+
+// A vertical colour bar in bar (points): the map from lo (bottom) to hi (top), 1-2-5 ticks on
+// its right labelled in 9 pt, and label along its right side, reading upwards. Needs about 45 pt
+// right of the bar.
+void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
+                   const std::string& label);
 
 // Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
 // areas share one left and right edge and have heights in proportion to weights (empty: equal).

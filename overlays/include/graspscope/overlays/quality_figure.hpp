@@ -1,0 +1,33 @@
+// Grasps on the depth image coloured by their expected quality (thesis Figures 3.4, 5.3): the
+// depth in gray_r, faded, each grasp drawn as gqcnn draws it in the colour map's colour of its E, in
+// ascending E so that the best lie on top, a colour bar "expected quality", and the best grasp
+// highlighted and captioned with its depth and E (Figure 5.6). PNG, SVG or PDF by extension.
+#pragma once
+
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/grasp2d.hpp"
+#include "graspscope/sessions/gripper.hpp"
+
+namespace graspscope::overlays {
+
+struct QualityFigureOptions {
+  std::string colormap = "viridis";
+  std::string title;  // empty: "<N> grasps coloured by expected quality"
+  bool highlight_best = true;
+  double width_in = 6.4;  // the image panel and its colour bar
+  double dpi = 100;
+};
+
+// depth: H x W float32 metres (0 or NaN: no return); one E in [0, 1] per grasp. Error naming out
+// for an unknown extension or a count mismatch.
+void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
+                          const std::vector<double>& expected, const render::CameraIntrinsics& k,
+                          const sessions::Gripper& gripper, const QualityFigureOptions& options,
+                          const std::filesystem::path& out);
+
+}  // namespace graspscope::overlays

@@ -1,0 +1,112 @@
+#include "graspscope/overlays/quality_figure.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+#include "cairo_image.hpp"
+#include "grasp_glyph.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/chart.hpp"
+
+namespace graspscope::overlays {
+namespace {
+
+constexpr double kPadPixels = 40;  // image pixels shown around the grasps
+constexpr Rgb kBestColor{228, 26, 28};
+
+// The part of the image the grasps cover, padded, within the image.
+cv::Rect grasp_region(const std::vector<sessions::Grasp2D>& grasps,
+                      const render::CameraIntrinsics& k, const cv::Size& size) {
+  if (grasps.empty()) return {0, 0, size.width, size.height};
+  double x0 = size.width, y0 = size.height, x1 = 0, y1 = 0;
+  for (const auto& g : grasps)
+    for (const Eigen::Vector2d& p : g.endpoints(k)) {
+      x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+    }
+  const int left = std::clamp(static_cast<int>(x0 - kPadPixels), 0, size.width - 1);
+  const int top = std::clamp(static_cast<int>(y0 - kPadPixels), 0, size.height - 1);
+  const int right = std::clamp(static_cast<int>(x1 + kPadPixels), left + 1, size.width);
+  const int bottom = std::clamp(static_cast<int>(y1 + kPadPixels), top + 1, size.height);
+  return {left, top, right - left, bottom - top};
+}
+
+}  // namespace
+
+void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
+                          const std::vector<double>& expected, const render::CameraIntrinsics& k,
+                          const sessions::Gripper& gripper, const QualityFigureOptions& o,
+                          const std::filesystem::path& out) {
+  if (expected.size() != grasps.size())
+    throw_file_error(out, "one expected quality per grasp is needed");
+  const Colormap map = Colormap::named(o.colormap);
+  const cv::Rect roi = grasp_region(grasps, k, depth.size());
+  const double top = 30, bottom = 30, left = 10, bar_room = 70;
+  const double panel_w = o.width_in * kPointsPerInch - left - bar_room;
+  const double scale = panel_w / roi.width;
+  const double panel_h = roi.height * scale;
+  Canvas canvas(o.width_in, (top + panel_h + bottom) / kPointsPerInch, o.dpi);
+  cairo_t* cr = canvas.cr();
+
+  // The depth image, then the grasps in image pixels.
+  const auto [lo, hi] = depth_range(depth);
+  const Surface background = depth_surface(depth, lo, hi, Colormap::named("gray_r"));
+  cairo_save(cr);
+  cairo_rectangle(cr, left, top, panel_w, panel_h);
+  cairo_clip(cr);
+  cairo_translate(cr, left, top);
+  cairo_scale(cr, scale, scale);
+  cairo_translate(cr, -roi.x, -roi.y);
+  cairo_set_source_surface(cr, background.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  // Faded, so that the dark end of the colour map stands out on far depths too.
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.45);
+  cairo_paint(cr);
+  std::vector<std::size_t> order(grasps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_width(cr, 1.6 / scale);
+  for (std::size_t i : order) {
+    set_source(cr, map.at(expected[i]));
+    draw_grasp(cr, grasps[i], k, gripper);
+  }
+  const bool best = o.highlight_best && !grasps.empty();
+  if (best) {
+    cairo_set_line_width(cr, 3.2 / scale);
+    set_source(cr, kBestColor);
+    draw_grasp(cr, grasps[order.back()], k, gripper);
+  }
+  cairo_restore(cr);
+  canvas.stroke_line(left, top, left + panel_w, top, {80, 80, 80}, 0.6);
+  canvas.stroke_line(left, top + panel_h, left + panel_w, top + panel_h, {80, 80, 80}, 0.6);
+  canvas.stroke_line(left, top, left, top + panel_h, {80, 80, 80}, 0.6);
+  canvas.stroke_line(left + panel_w, top, left + panel_w, top + panel_h, {80, 80, 80}, 0.6);
+
+  TextStyle title{11};
+  title.v_align = VAlign::kBottom;
+  canvas.draw_text(left, top - 8,
+                   o.title.empty()
+                       ? std::to_string(grasps.size()) + " grasps coloured by expected quality"
+                       : o.title,
+                   title);
+  if (best) {
+    const sessions::Grasp2D& g = grasps[order.back()];
+    char caption[96];
+    std::snprintf(caption, sizeof caption, "best grasp (red): depth %.3f m, E = %.3f", g.depth,
+                  expected[order.back()]);
+    TextStyle text{10};
+    text.v_align = VAlign::kTop;
+    canvas.draw_text(left, top + panel_h + 8, caption, text);
+  }
+  draw_colorbar(canvas, {left + panel_w + 12, top, 12, panel_h}, map, 0.0, 1.0, "expected quality");
+  canvas.write(out);
+}
+
+}  // namespace graspscope::overlays
