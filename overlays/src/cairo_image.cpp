@@ -19,6 +19,16 @@ Context make_context(cairo_surface_t* surface) {
   return Context(cairo_create(surface), cairo_destroy);
 }
 
+void enter_image_panel(cairo_t* cr, double x, double y, double width, double height, double scale,
+                       const cv::Rect& roi) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x, y, width, height);
+  cairo_clip(cr);
+  cairo_translate(cr, x, y);
+  cairo_scale(cr, scale, scale);
+  cairo_translate(cr, -roi.x, -roi.y);
+}
+
 void set_source(cairo_t* cr, Rgb c) {
   cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
 }

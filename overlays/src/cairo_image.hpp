@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 #include <utility>
 
 #include "graspscope/overlays/colormap.hpp"
@@ -38,6 +39,11 @@ Surface make_surface(int width, int height);  // RGB24
 Context make_context(cairo_surface_t* surface);
 
 void set_source(cairo_t* cr, Rgb color);
+
+// Saves cr's state, clips to the panel at (x, y) of width x height and maps the image pixels of
+// roi onto it at scale; cairo_restore(cr) leaves the panel.
+void enter_image_panel(cairo_t* cr, double x, double y, double width, double height, double scale,
+                       const cv::Rect& roi);
 
 // The range of the returns (depth > 0), widened to at least 1 mm; (0, 1) without returns.
 std::pair<double, double> depth_range(const cv::Mat& depth);

@@ -55,12 +55,7 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   // The depth image, then the grasps in image pixels.
   const auto [lo, hi] = depth_range(depth);
   const Surface background = depth_surface(depth, lo, hi, Colormap::named("gray_r"));
-  cairo_save(cr);
-  cairo_rectangle(cr, left, top, panel_w, panel_h);
-  cairo_clip(cr);
-  cairo_translate(cr, left, top);
-  cairo_scale(cr, scale, scale);
-  cairo_translate(cr, -roi.x, -roi.y);
+  enter_image_panel(cr, left, top, panel_w, panel_h, scale, roi);
   cairo_set_source_surface(cr, background.get(), 0, 0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_paint(cr);

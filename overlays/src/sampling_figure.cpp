@@ -74,13 +74,7 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
     cairo_move_to(cr, x, kMargin + 16);
     cairo_show_text(cr, titles[panel].c_str());
 
-    cairo_save(cr);
-    cairo_rectangle(cr, x, y, panel_w, panel_h);
-    cairo_clip(cr);
-    // Panel coordinates: image pixels of the region, scaled.
-    cairo_translate(cr, x, y);
-    cairo_scale(cr, scale, scale);
-    cairo_translate(cr, -roi.x, -roi.y);
+    enter_image_panel(cr, x, y, panel_w, panel_h, scale, roi);  // image pixels of the region
     if (panel == 0) {
       cairo_set_source_rgb(cr, 0, 0, 0);
       cairo_paint(cr);
