@@ -20,7 +20,8 @@ graspscope_add_library(sessions
   src/analytic_scorer.cpp
   src/predictions_file.cpp
   src/onnx_graph_inputs.cpp
-  src/network_scorer.cpp)
+  src/network_scorer.cpp
+  src/gaussian_mixture.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
   PRIVATE yaml-cpp opencv_imgproc opencv_dnn)

@@ -64,7 +64,8 @@ graspscope_add_test_suite(sessions
   sessions/ferrari_canny_test.cpp
   sessions/robust_epsilon_test.cpp
   sessions/predictions_file_test.cpp
-  sessions/network_scorer_test.cpp)
+  sessions/network_scorer_test.cpp
+  sessions/gaussian_mixture_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 
