@@ -21,7 +21,13 @@ graspscope_add_library(sessions
   src/predictions_file.cpp
   src/onnx_graph_inputs.cpp
   src/network_scorer.cpp
-  src/gaussian_mixture.cpp)
+  src/gaussian_mixture.cpp
+  src/session_fields.cpp
+  src/session_reader.cpp
+  src/session_writer.cpp
+  src/cem.cpp
+  src/grasp_function.cpp
+  src/session_engine.cpp)
 target_link_libraries(graspscope_sessions
   PUBLIC graspscope::render
   PRIVATE yaml-cpp opencv_imgproc opencv_dnn)

@@ -65,7 +65,10 @@ graspscope_add_test_suite(sessions
   sessions/robust_epsilon_test.cpp
   sessions/predictions_file_test.cpp
   sessions/network_scorer_test.cpp
-  sessions/gaussian_mixture_test.cpp)
+  sessions/gaussian_mixture_test.cpp
+  sessions/session_spec_test.cpp
+  sessions/cem_test.cpp
+  sessions/grasp_function_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 

@@ -3,7 +3,7 @@
 # stable_pose indexes each mesh's resting poses by probability (graspscope render writes them
 # to scene.json); the mug's pose 2 stands it upright.
 scene:
-  camera_height: 0.7
+  camera: {height: 0.7}
   table: true
   objects:
     - {name: box, mesh: ../meshes/box.obj, stable_pose: 0, rotation_deg: 20, offset: [-0.14, 0.07]}

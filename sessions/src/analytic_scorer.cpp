@@ -24,37 +24,60 @@ AnalyticScorer::AnalyticScorer(const render::Scene& scene, const AnalyticScorerO
   }
 }
 
-AnalyticScore AnalyticScorer::score(const Grasp2D& grasp, RandomStream& random) const {
-  AnalyticScore result;
+AnalyticScorer::Placed AnalyticScorer::place(const Grasp2D& grasp, AnalyticScore& result) const {
+  Placed placed;
   const render::RigidTransform in_camera = grasp.pose_in_camera(scene_.intrinsics);
-  const Eigen::Isometry3d in_world = scene_.camera_pose.isometry() * in_camera.isometry();
-  const double reach = in_camera.translation.z();
-  const Eigen::Vector3d center = in_world.translation();
+  placed.in_world = scene_.camera_pose.isometry() * in_camera.isometry();
+  placed.reach = in_camera.translation.z();
+  const Eigen::Vector3d center = placed.in_world.translation();
 
   // The grasped object: the one whose bounds lie nearest the grasp centre.
   int chosen = 0;
   for (int i = 1; i < static_cast<int>(bounds_.size()); ++i)
     if (bounds_[i].exteriorDistance(center) < bounds_[chosen].exteriorDistance(center)) chosen = i;
   result.object = chosen;
-  const GraspableObject& object = objects_[chosen];
-  const Eigen::Isometry3d to_object = scene_.objects[chosen].pose.inverse();
-  const Eigen::Vector3d& com = object.center_of_mass();
-
-  auto object_grasp = [&](const Eigen::Isometry3d& gripper_in_world) {
-    JawGrasp g;
-    g.center = to_object * gripper_in_world.translation();
-    g.axis = to_object.linear() * gripper_in_world.linear().col(1);
-    g.width = grasp.width;
-    return g;
-  };
-  const JawGrasp nominal = object_grasp(in_world);
-  const EpsilonResult nominal_eps = ferrari_canny(object, nominal, options_.metric);
+  placed.to_object = scene_.objects[chosen].pose.inverse();
+  const EpsilonResult nominal_eps = ferrari_canny(
+      objects_[chosen], placed.object_grasp(placed.in_world, grasp.width), options_.metric);
   result.epsilon = nominal_eps.epsilon;
   result.force_closure = nominal_eps.force_closure;
   result.contact_failure = nominal_eps.contacts.failure;
   result.in_collision =
-      check_collision(swept_jaws(in_world, reach, grasp.width, options_.gripper), scene_)
+      check_collision(swept_jaws(placed.in_world, placed.reach, grasp.width, options_.gripper),
+                      scene_)
           .in_collision;
+  return placed;
+}
+
+JawGrasp AnalyticScorer::Placed::object_grasp(const Eigen::Isometry3d& gripper_in_world,
+                                              double width) const {
+  JawGrasp g;
+  g.center = to_object * gripper_in_world.translation();
+  g.axis = to_object.linear() * gripper_in_world.linear().col(1);
+  g.width = width;
+  return g;
+}
+
+AnalyticScore AnalyticScorer::nominal(const Grasp2D& grasp) const {
+  AnalyticScore result;
+  place(grasp, result);
+  result.robust_epsilon = result.epsilon;
+  std::vector<double> counts(static_cast<std::size_t>(options_.bins.classes()), 0.0);
+  counts[options_.bins.class_of(result.epsilon, result.in_collision)] = 1.0;
+  result.quality = quality_from_distribution(std::move(counts), "analytic scorer");
+  return result;
+}
+
+AnalyticScore AnalyticScorer::score(const Grasp2D& grasp, RandomStream& random) const {
+  AnalyticScore result;
+  const Placed placed = place(grasp, result);
+  const Eigen::Isometry3d& in_world = placed.in_world;
+  const double reach = placed.reach;
+  const GraspableObject& object = objects_[result.object];
+  const Eigen::Vector3d& com = object.center_of_mass();
+  auto object_grasp = [&](const Eigen::Isometry3d& gripper) {
+    return placed.object_grasp(gripper, grasp.width);
+  };
 
   const std::vector<Perturbation> draws =
       sample_perturbations(options_.uncertainty, options_.metric.friction, random);

@@ -18,7 +18,7 @@ TEST(SceneSpec, PlacesObjectsOnTheTableInTheirStablePose) {
   ScratchDir dir;
   render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.stl");
   write_text(dir / "scene.yaml",
-             "scene:\n  camera_height: 0.6\n  objects:\n"
+             "scene:\n  camera: {height: 0.6}\n  objects:\n"
              "    - {mesh: box.stl, stable_pose: 4, rotation_deg: 90, offset: [0.1, -0.05]}\n"
              "    - {name: second, mesh: box.stl}\n");
   const SceneSpec spec = read_scene_file(dir / "scene.yaml");
@@ -65,19 +65,20 @@ TEST(SceneSpec, BadFilesNameTheFileLineAndKey) {
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, colour: red}\n",
                   "scene.yaml:3: scene.objects[0].colour: unknown key");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, scale: big}\n",
-                  "scene.objects[0].scale: expected a number, found 'big'");
+                  "scene.objects[0].scale: expected a number > 0, found 'big'");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, offset: [1]}\n",
-                  "expected [x, y] in metres");
+                  "scene.objects[0].offset: expected a list of 2 numbers");
   expect_bad_yaml("scene:\n  objects: []\n",
                   "scene.objects: expected a list of at least one object");
-  expect_bad_yaml("scene:\n  camera_height: -1\n  objects:\n    - {mesh: box.stl}\n",
-                  "must be positive");
+  expect_bad_yaml(
+      "scene:\n  camera: {height: -1}\n  objects:\n    - {mesh: box.stl}\n",
+      "scene.camera.height: '-1' is out of range: expected a number of metres in (0, 100]");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: missing.stl}\n", "missing.stl: no such file");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, stable_pose: 6}\n",
                   "scene.yaml:3: scene.objects[0].stable_pose: stable pose 6 does not exist");
   expect_bad_yaml(
       "scene:\n  objects:\n    - mesh: box.stl\n      scale:\n        a: 1\n        b: 2\n",
-      "scene.objects[0].scale: expected a number, found a mapping");
+      "scene.objects[0].scale: expected a number > 0, found a mapping");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl}\n  [1, 2]: 3\n",
                   "keys must be plain names");
 }

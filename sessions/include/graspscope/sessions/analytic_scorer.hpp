@@ -44,9 +44,22 @@ class AnalyticScorer {
   // Error when the scene has no objects or the options are out of range.
   AnalyticScorer(const render::Scene& scene, const AnalyticScorerOptions& options);
   AnalyticScore score(const Grasp2D& grasp, RandomStream& random) const;
+  // The nominal grasp alone, no perturbations: its quality is one-hot at its own class (the raw
+  // grasp function of thesis Figure 3.5).
+  AnalyticScore nominal(const Grasp2D& grasp) const;
   const AnalyticScorerOptions& options() const { return options_; }
 
  private:
+  // The grasp in the world and against the object it is nearest, with the nominal epsilon and
+  // collision filled into result.
+  struct Placed {
+    Eigen::Isometry3d in_world;
+    Eigen::Isometry3d to_object;  // world -> the grasped object's mesh frame
+    double reach = 0.0;           // camera to grasp centre along the approach, metres
+    JawGrasp object_grasp(const Eigen::Isometry3d& gripper_in_world, double width) const;
+  };
+  Placed place(const Grasp2D& grasp, AnalyticScore& result) const;
+
   const render::Scene& scene_;
   AnalyticScorerOptions options_;
   std::vector<GraspableObject> objects_;

@@ -64,8 +64,8 @@ struct BuiltScene {
 // stable-pose index does not exist.
 BuiltScene build_scene(const SceneSpec& spec);
 
-// Reads the `scene:` section of a YAML file; paths are relative to the file's folder. Errors name
-// the file, line and key.
+// Reads the `scene:` section of a session file (session_spec.hpp); paths are relative to the
+// file's folder. Errors name the file, line and key.
 SceneSpec read_scene_file(const std::filesystem::path& path);
 // Writes spec as such a file, mesh paths made absolute (the camera pose, if any, is left out:
 // the files beside it carry it).

@@ -1,0 +1,200 @@
+#include "graspscope/sessions/session_engine.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/sessions/analytic_scorer.hpp"
+#include "graspscope/sessions/depth_window.hpp"
+#include "graspscope/sessions/grasp_crop.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
+#include "graspscope/sessions/network_scorer.hpp"
+#include "graspscope/sessions/predictions_file.hpp"
+#include "session_fields.hpp"
+
+namespace graspscope::sessions {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Independent streams of the session's seed, one per use.
+enum Stream : std::uint64_t { kNoiseStream = 1, kSamplerStream, kScorerStream, kCemStream };
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The session's scorer behind one call: qualities of grasps by id, and E of grid grasps.
+class SessionScorer {
+ public:
+  SessionScorer(const SessionSpec& spec, const render::Scene& scene, const cv::Mat& depth)
+      : spec_(spec), depth_(depth), random_(RandomStream(spec.seed).substream(kScorerStream)) {
+    switch (spec.scorer.kind) {
+      case ScorerKind::kAnalytic:
+        analytic_.emplace(scene, spec.scorer.analytic);
+        classes_ = spec.scorer.analytic.bins.classes();
+        break;
+      case ScorerKind::kOnnx:
+        network_.emplace(spec.scorer.model, spec.scorer.network);
+        classes_ = network_->classes();
+        break;
+      case ScorerKind::kPredictions:
+        break;
+    }
+  }
+
+  int classes() const { return classes_; }
+  double seconds() const { return seconds_; }
+
+  std::vector<Quality> score(const std::vector<Grasp2D>& grasps,
+                             const std::vector<std::uint64_t>& ids) {
+    const Clock::time_point start = Clock::now();
+    std::vector<Quality> q;
+    if (analytic_) {
+      for (std::size_t i = 0; i < grasps.size(); ++i) {
+        RandomStream stream = random_.substream(ids[i]);
+        q.push_back(analytic_->score(grasps[i], stream).quality);
+      }
+    } else if (network_) {
+      q = network_->score(crops(grasps), depths(grasps));
+    } else {
+      const std::vector<std::int64_t> int_ids(ids.begin(), ids.end());
+      q = read_predictions(spec_.scorer.predictions, int_ids, spec_.scorer.prediction_outputs);
+      classes_ = q.empty() ? 0 : static_cast<int>(q.front().p.size());
+    }
+    seconds_ += seconds_since(start);
+    return q;
+  }
+
+  // The raw grasp function's values: the nominal grasp's class value (analytic) or the
+  // network's E. Predictions know only their own grasps.
+  std::vector<double> expected(const std::vector<Grasp2D>& grasps) const {
+    GS_CHECK(analytic_ || network_, "a scorer of any grasp");
+    std::vector<double> e;
+    if (analytic_) {
+      for (const Grasp2D& g : grasps) e.push_back(analytic_->nominal(g).quality.expected);
+    } else {
+      for (const Quality& q : network_->score(crops(grasps), depths(grasps)))
+        e.push_back(q.expected);
+    }
+    return e;
+  }
+
+ private:
+  std::vector<cv::Mat> crops(const std::vector<Grasp2D>& grasps) const {
+    std::vector<cv::Mat> out;
+    for (const Grasp2D& g : grasps) out.push_back(crop_grasp(depth_, g).depth);
+    return out;
+  }
+  static std::vector<double> depths(const std::vector<Grasp2D>& grasps) {
+    std::vector<double> out;
+    for (const Grasp2D& g : grasps) out.push_back(g.depth);
+    return out;
+  }
+
+  const SessionSpec& spec_;
+  const cv::Mat& depth_;
+  RandomStream random_;
+  std::optional<AnalyticScorer> analytic_;
+  std::optional<NetworkScorer> network_;
+  int classes_ = 0;
+  double seconds_ = 0.0;
+};
+
+bool same_camera(const render::CameraIntrinsics& a, const render::CameraIntrinsics& b) {
+  return a.width == b.width && a.height == b.height && std::abs(a.fx - b.fx) < 1e-9 &&
+         std::abs(a.fy - b.fy) < 1e-9 && std::abs(a.cx - b.cx) < 1e-9 &&
+         std::abs(a.cy - b.cy) < 1e-9;
+}
+
+}  // namespace
+
+SessionResults run_session(const SessionSpec& spec) {
+  SessionResults r;
+  r.spec = spec;
+  check_session(spec);
+  spec.cem.validate(spec.file.string());
+  const render::CameraIntrinsics& k = spec.scene.camera.intrinsics;
+  auto stage = [&r](const char* name, Clock::time_point start) {
+    r.timings.push_back({name, seconds_since(start)});
+  };
+
+  Clock::time_point start = Clock::now();
+  r.built = build_scene(spec.scene);
+  for (const auto& o : r.built.objects)
+    r.warnings.insert(r.warnings.end(), o.warnings.begin(), o.warnings.end());
+  stage("scene", start);
+
+  start = Clock::now();
+  r.frame = render::make_renderer()->render(r.built.scene);
+  if (spec.noise) {
+    RandomStream noise = RandomStream(spec.seed).substream(kNoiseStream);
+    r.noise = render::apply_depth_noise(r.frame.depth, spec.depth_noise, noise);
+  }
+  stage("render", start);
+
+  start = Clock::now();
+  std::vector<Grasp2D> seeds;
+  std::vector<std::uint64_t> seed_ids;
+  if (!spec.sampler.grasps.empty()) {
+    const GraspFile file = read_grasps_file(spec.sampler.grasps);
+    if (!same_camera(file.intrinsics, k))
+      throw_file_error(spec.sampler.grasps,
+                       "its camera differs from the session's scene.camera (the grasps were "
+                       "sampled on another image)");
+    seeds = file.grasps;
+    seed_ids.assign(file.ids.begin(), file.ids.end());
+  } else {
+    RandomStream sampler = RandomStream(spec.seed).substream(kSamplerStream);
+    const cv::Mat mask = spec.sampler.on_mask ? r.frame.mask : cv::Mat();
+    r.sample = sample_antipodal_grasps(r.frame.depth, k, spec.cem.seeds, spec.sampler.antipodal,
+                                       sampler, mask);
+    seeds = r.sample.grasps;
+    for (std::size_t i = 0; i < seeds.size(); ++i) seed_ids.push_back(i);
+  }
+  if (seeds.empty())
+    throw SessionFailure("sample", "no antipodal grasps: " + r.sample.diagnostics.summary());
+  stage("sample", start);
+
+  start = Clock::now();
+  SessionScorer scorer(spec, r.built.scene, r.frame.depth);
+  const cv::Mat& mask = r.frame.mask;
+  const bool use_mask = spec.sampler.on_mask && !mask.empty();
+  auto accept = [&](const Grasp2D& g) {
+    const long x = std::lround(g.center.x()), y = std::lround(g.center.y());
+    if (x < 0 || y < 0 || x >= k.width || y >= k.height) return false;
+    return !use_mask || on_mask(mask, static_cast<int>(y), static_cast<int>(x));
+  };
+  RandomStream cem_random = RandomStream(spec.seed).substream(kCemStream);
+  try {
+    r.cem = run_cem(
+        seeds, seed_ids, spec.cem, k, spec.gripper.max_opening,
+        [&](const std::vector<Grasp2D>& g, const std::vector<std::uint64_t>& ids) {
+          return scorer.score(g, ids);
+        },
+        accept, cem_random);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw SessionFailure("cem", e.what());
+  }
+  r.classes = scorer.classes();
+  r.timings.push_back({"score", scorer.seconds()});
+  r.timings.push_back({"cem", seconds_since(start) - scorer.seconds()});
+
+  if (spec.grasp_function.enabled && spec.scorer.kind == ScorerKind::kPredictions) {
+    r.warnings.push_back(
+        "grasp_function: skipped, a predictions file scores only the grasps it lists");
+  } else if (spec.grasp_function.enabled) {
+    start = Clock::now();
+    r.grasp_function = compute_grasp_function(
+        r.frame.depth, use_mask ? mask : cv::Mat(), k, spec.grasp_function,
+        spec.gripper.max_opening, spec.sampler.antipodal.min_distance_from_border,
+        [&](const std::vector<Grasp2D>& g) { return scorer.expected(g); });
+    stage("grasp_function", start);
+  }
+  return r;
+}
+
+}  // namespace graspscope::sessions
