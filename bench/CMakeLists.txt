@@ -34,3 +34,10 @@ if(TARGET graspscope::sessions)
   target_link_libraries(bench_jenks PRIVATE graspscope::sessions graspscope_build_flags)
   set_target_properties(bench_jenks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
+
+# The in-process CEM snapshot grid of bench/cem_figure.sh.
+if(TARGET graspscope::overlays)
+  add_executable(bench_cem_figure cem_figure_bench.cpp)
+  target_link_libraries(bench_cem_figure PRIVATE graspscope::overlays graspscope_build_flags)
+  set_target_properties(bench_cem_figure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -10,7 +10,9 @@ graspscope_add_library(overlays
   src/chart.cpp
   src/label_figures.cpp
   src/confusion_figure.cpp
-  src/quality_figure.cpp)
+  src/quality_figure.cpp
+  src/cem_figure.cpp
+  src/grasp_function_figure.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO)

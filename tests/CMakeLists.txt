@@ -76,7 +76,9 @@ graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
   overlays/canvas_test.cpp
   overlays/chart_test.cpp
-  overlays/quality_figure_test.cpp)
+  overlays/quality_figure_test.cpp
+  overlays/cem_figure_test.cpp
+  overlays/grasp_function_figure_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(app

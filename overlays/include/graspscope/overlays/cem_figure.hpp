@@ -1,0 +1,77 @@
+// CEM snapshot figures (thesis Figures 5.4-5.8): every candidate of every iteration as a grasp
+// glyph over the faded depth, coloured by its E on one shared scale, elites and the outliers the
+// guard dropped marked, the final grasp highlighted; one run as a grid, or runs side by side.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <filesystem>
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+#include <string>
+#include <vector>
+
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/cem.hpp"
+#include "graspscope/sessions/gripper.hpp"
+
+namespace graspscope::overlays {
+
+struct CemFigureOptions {
+  std::string colormap = "viridis";  // E in [0, 1]
+  double panel_width_in = 3.0;       // each snapshot panel
+  double dpi = 150;                  // of a PNG
+  // Empty: "CEM: the seeds and N iterations, coloured by expected quality" (the grid) or
+  // "NAME vs NAME through the CEM, coloured by expected quality" (the comparison).
+  std::string title;
+};
+
+// Where a CEM figure draws. Every panel shows the same crop of the image at the same scale.
+struct CemFigureLayout {
+  // Image pixels: where the glyphs of all iterations (and runs) lie, padded by 20 px and widened
+  // to an aspect of at least 0.6, within the image.
+  cv::Rect crop;
+  double scale = 0;                    // points per image pixel
+  double width_pt = 0, height_pt = 0;  // the canvas
+  int columns = 0;
+  // Canvas points. The grid: one per iteration. The comparison: row-major, one row per run of
+  // columns panels (iterations, then the final grasp); a run with fewer iterations leaves the
+  // cells between its last iteration and its final grasp empty.
+  std::vector<Rect> panels;
+  // The canvas point (points) of image pixel (x, y) in panel `panel`.
+  Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
+};
+
+// The layouts the writers below use, for callers that place things on them (and for tests).
+CemFigureLayout cem_figure_layout(const cv::Mat& depth, const sessions::CemResult& cem,
+                                  const render::CameraIntrinsics& k,
+                                  const sessions::Gripper& gripper,
+                                  const CemFigureOptions& options);
+CemFigureLayout cem_comparison_layout(const cv::Mat& depth,
+                                      const std::vector<const sessions::CemResult*>& runs,
+                                      const render::CameraIntrinsics& k,
+                                      const sessions::Gripper& gripper,
+                                      const CemFigureOptions& options);
+
+// The snapshot grid of one run: a panel per iteration (index 0 the seeds), at most four in a row,
+// titled "(A) seeds: 200 candidates, best E 0.43"; candidates in ascending E (the best on top),
+// elites thicker with a black outline, outliers with a red cross; cem.best() in red in the last
+// panel, captioned with its depth and E; one colour bar "expected quality" [0, 1]; a legend line.
+// depth: H x W float32 metres (0 or NaN: no return). PNG, SVG or PDF by out's extension. Error
+// naming out for an unknown extension, a depth that is not float32, or a run without iterations.
+void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
+                      const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
+                      const CemFigureOptions& options, const std::filesystem::path& out);
+
+// Runs of the CEM on one scene (e.g. two scorers) side by side: a row per run labelled by its
+// name, a column per iteration and a last column with the run's final grasp in red; one crop and
+// one colour scale for all. Error naming out as above, and when names and runs differ in number,
+// are empty, or a run is null.
+void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::string>& names,
+                                 const std::vector<const sessions::CemResult*>& runs,
+                                 const render::CameraIntrinsics& k,
+                                 const sessions::Gripper& gripper, const CemFigureOptions& options,
+                                 const std::filesystem::path& out);
+
+}  // namespace graspscope::overlays
