@@ -12,7 +12,8 @@ graspscope_add_library(overlays
   src/confusion_figure.cpp
   src/quality_figure.cpp
   src/cem_figure.cpp
-  src/grasp_function_figure.cpp)
+  src/grasp_function_figure.cpp
+  src/png_encoder.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
-  PRIVATE PkgConfig::CAIRO)
+  PRIVATE PkgConfig::CAIRO PkgConfig::LIBDEFLATE)

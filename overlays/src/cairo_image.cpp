@@ -1,12 +1,14 @@
 #include "cairo_image.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "png_encoder.hpp"
 
 namespace graspscope::overlays {
 
@@ -58,11 +60,39 @@ Surface depth_surface(const cv::Mat& depth, double lo, double hi, const Colormap
 }
 
 void write_surface_png(cairo_surface_t* surface, const std::filesystem::path& path) {
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.string().c_str());
-    if (status != CAIRO_STATUS_SUCCESS)
-      throw_file_error(path, std::string("cannot write PNG: ") + cairo_status_to_string(status));
+  write_file_atomically(path, encode_png(surface, 0));
+}
+
+Rgb faded(Rgb c) {
+  auto f = [](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::lround((1 - kDepthFade) * v + kDepthFade * 255));
+  };
+  return {f(c.r), f(c.g), f(c.b)};
+}
+
+Surface faded_depth_surface(const cv::Mat& depth) {
+  const auto [lo, hi] = depth_range(depth);
+  // gray_r's 256 entries faded once, indexed as Colormap::at indexes them: per pixel, the lookup
+  // and the rounding would cost more than the rest of the figure's pixels.
+  const Colormap gray = Colormap::named("gray_r");
+  std::array<Rgb, 256> lut;
+  for (int i = 0; i < 256; ++i) lut[i] = faded(gray.at((i + 0.5) / 256));
+  const Rgb none = faded(kNoReturnColor);
+  Surface surface = make_surface(depth.cols, depth.rows);
+  put_pixels(surface.get(), depth.rows, depth.cols, [&](int r, int c) {
+    const float d = depth.at<float>(r, c);
+    if (!(d > 0)) return none;
+    const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
+    return lut[std::min(static_cast<int>(t * 256.0), 255)];
   });
+  return surface;
+}
+
+bool has_no_return(const cv::Mat& depth, const cv::Rect& crop) {
+  for (int r = crop.y; r < crop.y + crop.height; ++r)
+    for (int c = crop.x; c < crop.x + crop.width; ++c)
+      if (!(depth.at<float>(r, c) > 0)) return true;
+  return false;
 }
 
 }  // namespace graspscope::overlays

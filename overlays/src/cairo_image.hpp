@@ -50,4 +50,13 @@ std::pair<double, double> depth_range(const cv::Mat& depth);
 // depth: H x W float32 metres, mapped lo -> 0, hi -> 1; no return in kNoReturnColor.
 Surface depth_surface(const cv::Mat& depth, double lo, double hi, const Colormap& map);
 
+// Figures that draw over the depth fade it towards white by this share, so that the grasps stand
+// out (quality_figure paints white over it; the others fade the pixels once, as faded() does).
+constexpr double kDepthFade = 0.45;
+Rgb faded(Rgb c);
+// The depth in gray_r over its depth_range, no return in kNoReturnColor, faded.
+Surface faded_depth_surface(const cv::Mat& depth);
+// Whether the crop of depth holds a pixel without a return (0 or NaN).
+bool has_no_return(const cv::Mat& depth, const cv::Rect& crop);
+
 }  // namespace graspscope::overlays

@@ -16,58 +16,17 @@
 #include "cairo_image.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/heap_policy.hpp"
+#include "png_encoder.hpp"
 
 namespace graspscope::overlays {
 namespace {
 
 constexpr int kMaxRasterSide = 32767;  // cairo's image surface limit
-constexpr double kMetresPerInch = 0.0254;
 
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-// PNG's CRC-32 (ISO 3309, the one zlib computes), for the one chunk cairo does not write; zlib is
-// not among this library's link dependencies.
-std::uint32_t png_crc(std::string_view bytes) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::uint32_t crc = 0xFFFFFFFFu;
-  for (unsigned char byte : bytes) crc = table[(crc ^ byte) & 0xFF] ^ (crc >> 8);
-  return crc ^ 0xFFFFFFFFu;
-}
-
-void append_be32(std::string& out, std::uint32_t value) {
-  for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((value >> shift) & 0xFF);
-}
-
-// Inserts a pHYs chunk (pixels per metre, both axes) right after IHDR, where PNG wants it: before
-// IDAT. cairo's PNG always starts with the 8-byte signature and the 25-byte IHDR chunk.
-std::string with_phys_chunk(const std::string& png, double dpi) {
-  constexpr std::size_t kAfterIhdr = 8 + 4 + 4 + 13 + 4;
-  GS_CHECK(png.size() > kAfterIhdr && png.compare(12, 4, "IHDR") == 0,
-           "cairo's PNG does not start with IHDR");
-  const auto per_metre = static_cast<std::uint32_t>(std::lround(dpi / kMetresPerInch));
-  std::string body = "pHYs";
-  append_be32(body, per_metre);
-  append_be32(body, per_metre);
-  body += '\x01';  // unit: metre
-  std::string chunk;
-  append_be32(chunk, 9);
-  chunk += body;
-  append_be32(chunk, png_crc(body));
-  std::string out = png.substr(0, kAfterIhdr);
-  out += chunk;
-  out.append(png, kAfterIhdr);
-  return out;
 }
 
 // cairo names the SVG groups of source surfaces and images by a process-wide counter, so the same
@@ -156,6 +115,10 @@ void require_positive(double value, const char* what) {
 
 Canvas::Canvas(double width_in, double height_in, double dpi)
     : width_in_(width_in), height_in_(height_in), dpi_(dpi) {
+  // A figure's raster and PNG buffers are megabytes each: from the heap, reused by the next
+  // figure, they cost nothing; as fresh pages mapped for each, their faults cost more than the
+  // PNG encoding.
+  keep_large_buffers_in_heap();
   require_positive(width_in, "width (in)");
   require_positive(height_in, "height (in)");
   require_positive(dpi, "DPI");
@@ -196,10 +159,7 @@ void Canvas::write(const std::filesystem::path& path) const {
     const Surface image = make_surface(width_px(), height_px());
     paint_recording(image.get(), recording_, dpi_ / kPointsPerInch);
     cairo_surface_flush(image.get());
-    std::string png;
-    check_status(cairo_surface_write_to_png_stream(image.get(), append_to_string, &png), path,
-                 "PNG");
-    bytes = with_phys_chunk(png, dpi_);
+    bytes = encode_png(image.get(), dpi_);
   } else if (ext == ".svg" || ext == ".pdf") {
     cairo_surface_t* vector =
         ext == ".svg"

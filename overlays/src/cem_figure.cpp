@@ -29,7 +29,6 @@ using sessions::CemResult;
 constexpr double kPadPixels = 20;   // image pixels shown around the candidates
 constexpr double kMinAspect = 0.6;  // the crop's short side at least this share of its long side
 constexpr int kMaxColumns = 4;      // snapshot panels in a row of the grid
-constexpr double kFade = 0.45;      // white over the depth, as quality_figure fades it
 constexpr Rgb kBestColor{228, 26, 28};
 constexpr Rgb kOutlierColor{228, 26, 28};
 constexpr Rgb kFrameColor{80, 80, 80};
@@ -118,21 +117,6 @@ cv::Rect crop_of(const Extent& e, const cv::Size& size) {
   const int right = std::clamp(static_cast<int>(std::ceil(x1)), left + 1, size.width);
   const int bottom = std::clamp(static_cast<int>(std::ceil(y1)), top + 1, size.height);
   return {left, top, right - left, bottom - top};
-}
-
-bool has_no_return(const cv::Mat& depth, const cv::Rect& crop) {
-  for (int r = crop.y; r < crop.y + crop.height; ++r)
-    for (int c = crop.x; c < crop.x + crop.width; ++c)
-      if (!(depth.at<float>(r, c) > 0)) return true;
-  return false;
-}
-
-// The colour that lies over a pixel of colour c once the panel is faded.
-Rgb faded(Rgb c) {
-  auto f = [](std::uint8_t v) {
-    return static_cast<std::uint8_t>(std::lround((1 - kFade) * v + kFade * 255));
-  };
-  return {f(c.r), f(c.g), f(c.b)};
 }
 
 enum class Marker { kCandidate, kElite, kOutlier, kBest, kNoReturn };
@@ -303,26 +287,6 @@ void draw_frame(Canvas& canvas, const Rect& p) {
   canvas.stroke_line(p.x + p.width, p.y, p.x + p.width, p.y + p.height, kFrameColor, 0.6);
 }
 
-// The depth in gray_r (no return in kNoReturnColor), faded towards white, as quality_figure
-// draws it: faded here once rather than by painting white over every panel.
-Surface faded_depth_surface(const cv::Mat& depth) {
-  const auto [lo, hi] = depth_range(depth);
-  // gray_r's 256 entries faded once, indexed as Colormap::at indexes them: per pixel, the lookup
-  // and the rounding would cost more than the rest of the figure's pixels.
-  const Colormap gray = Colormap::named("gray_r");
-  std::array<Rgb, 256> lut;
-  for (int i = 0; i < 256; ++i) lut[i] = faded(gray.at((i + 0.5) / 256));
-  const Rgb none = faded(kNoReturnColor);
-  Surface surface = make_surface(depth.cols, depth.rows);
-  put_pixels(surface.get(), depth.rows, depth.cols, [&](int r, int c) {
-    const float d = depth.at<float>(r, c);
-    if (!(d > 0)) return none;
-    const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
-    return lut[std::min(static_cast<int>(t * 256.0), 255)];
-  });
-  return surface;
-}
-
 // Enters the panel in image pixel coordinates (pixel centres at integers) over the faded depth;
 // cairo_restore leaves it.
 void enter_depth_panel(cairo_t* cr, const CemFigureLayout& l, const Rect& p,
@@ -332,8 +296,8 @@ void enter_depth_panel(cairo_t* cr, const CemFigureLayout& l, const Rect& p,
   cairo_set_source_surface(cr, background, -0.5, -0.5);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_paint(cr);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
   // Hundreds of glyphs: cairo's 4 x 4 supersampled coverage looks the same on lines of 1-3 pt as
   // its default (a 256 x 15 grid) and rasterises them in about 60% of the time (PNG only).
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_FAST);

@@ -23,7 +23,6 @@ namespace {
 
 constexpr double kGridAlpha = 0.7;  // the E cells over the depth
 constexpr int kMaxPixelsPerCell = 16;
-constexpr double kFade = 0.45;  // white over the depth, as quality_figure fades it
 constexpr Rgb kPeakColor{228, 26, 28};
 constexpr Rgb kFrameColor{80, 80, 80};
 constexpr Rgb kChipColor{175, 175, 175};
@@ -63,40 +62,6 @@ cv::Rect crop_of(const sessions::GraspFunction& f, const cv::Size& size) {
   const int right = std::clamp(static_cast<int>(std::ceil(x1 + pad + 0.5)), left + 1, size.width);
   const int bottom = std::clamp(static_cast<int>(std::ceil(y1 + pad + 0.5)), top + 1, size.height);
   return {left, top, right - left, bottom - top};
-}
-
-bool has_no_return(const cv::Mat& depth, const cv::Rect& crop) {
-  for (int r = crop.y; r < crop.y + crop.height; ++r)
-    for (int c = crop.x; c < crop.x + crop.width; ++c)
-      if (!(depth.at<float>(r, c) > 0)) return true;
-  return false;
-}
-
-Rgb faded(Rgb c) {
-  auto f = [](std::uint8_t v) {
-    return static_cast<std::uint8_t>(std::lround((1 - kFade) * v + kFade * 255));
-  };
-  return {f(c.r), f(c.g), f(c.b)};
-}
-
-// The depth in gray_r (no return in kNoReturnColor), faded towards white as quality_figure fades
-// it, once rather than by painting white over each panel.
-Surface faded_depth_surface(const cv::Mat& depth) {
-  const auto [lo, hi] = depth_range(depth);
-  // gray_r's 256 entries faded once, indexed as Colormap::at indexes them: per pixel, the lookup
-  // and the rounding would cost more than the rest of the figure's pixels.
-  const Colormap gray = Colormap::named("gray_r");
-  std::array<Rgb, 256> lut;
-  for (int i = 0; i < 256; ++i) lut[i] = faded(gray.at((i + 0.5) / 256));
-  const Rgb none = faded(kNoReturnColor);
-  Surface surface = make_surface(depth.cols, depth.rows);
-  put_pixels(surface.get(), depth.rows, depth.cols, [&](int r, int c) {
-    const float d = depth.at<float>(r, c);
-    if (!(d > 0)) return none;
-    const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
-    return lut[std::min(static_cast<int>(t * 256.0), 255)];
-  });
-  return surface;
 }
 
 struct Layout {

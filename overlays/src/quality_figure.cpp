@@ -60,7 +60,7 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_paint(cr);
   // Faded, so that the dark end of the colour map stands out on far depths too.
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.45);
+  cairo_set_source_rgba(cr, 1, 1, 1, kDepthFade);
   cairo_paint(cr);
   std::vector<std::size_t> order(grasps.size());
   std::iota(order.begin(), order.end(), 0);
