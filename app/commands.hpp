@@ -18,5 +18,8 @@ void add_score_command(CLI::App& app, Action& action);
 void add_bins_command(CLI::App& app, Action& action);
 void add_audit_command(CLI::App& app, Action& action);
 void add_confusion_command(CLI::App& app, Action& action);
+void add_run_command(CLI::App& app, Action& action);
+void add_session_command(CLI::App& app, Action& action);
+void add_figure_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "graspscope: render objects off-screen into metric depth, sample and check parallel-jaw "
       "grasps, score them (analytic robust Ferrari-Canny, ONNX networks, predictions files), "
+      "run sessions through the cross-entropy method with iteration snapshots, "
       "bin grasp metrics into quality classes, audit Dex-Net datasets, evaluate binned models "
       "with confusion matrices, write datasets and figures.\n"
       "Units: metres, radians (degrees where an option says so), pixels. Exit codes: 0 done, 1 "
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   graspscope::app::add_bins_command(app, action);
   graspscope::app::add_audit_command(app, action);
   graspscope::app::add_confusion_command(app, action);
+  graspscope::app::add_run_command(app, action);
+  graspscope::app::add_session_command(app, action);
+  graspscope::app::add_figure_command(app, action);
   graspscope::app::add_demo_command(app, action);
   try {
     app.parse(argc, argv);

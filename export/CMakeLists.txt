@@ -8,7 +8,13 @@ graspscope_add_library(export
   src/confusion_metrics.cpp
   src/class_predictions_file.cpp
   src/confusion_json.cpp
-  src/confusion_report.cpp)
+  src/confusion_report.cpp
+  src/html_page.cpp
+  src/session_results_json.cpp
+  src/session_folder.cpp
+  src/session_report.cpp
+  src/saved_session.cpp
+  src/session_figures.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
 # Rendering jobs load the OSMesa module at run time; build it with them.

@@ -91,6 +91,8 @@ graspscope_add_test_suite(app
   app/bins_command_test.cpp
   app/audit_command_test.cpp
   app/confusion_command_test.cpp
+  app/run_command_test.cpp
+  app/figure_command_test.cpp
   app/install_test.cpp)
-target_link_libraries(tests_app PRIVATE graspscope::render)
+target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope)

@@ -9,6 +9,7 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
+#include "graspscope/export/html_page.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/label_figures.hpp"
 
@@ -105,21 +106,6 @@ void write_class_samples(const sessions::AuditResult& a, const sessions::AuditOp
                                std::string("random samples per class, ") +
                                    sessions::bin_method_name(o.bins.method) + ", one row a class",
                                png, columns);
-}
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 std::string report_html(const nlohmann::json& j, const std::vector<std::string>& figures) {

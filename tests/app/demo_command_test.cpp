@@ -7,25 +7,37 @@
 namespace graspscope {
 namespace {
 
-TEST(DemoCommand, RendersTheDemoSceneAndListsItsFiles) {
+using testing::quoted;
+
+TEST(DemoCommand, RunsTheDemoSessionAndPrintsItsReport) {
   testing::ScratchDir dir;
-  const auto result =
-      testing::run_graspscope("demo --out " + testing::shell_quote((dir / "demo").string()));
+  const auto result = testing::run_graspscope("demo --out " + quoted(dir / "demo"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.out.find("rendered 6 objects"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find((dir / "demo" / "depth.png").string()), std::string::npos)
-      << result.out;
+  EXPECT_EQ(result.out, (dir / "demo" / "report.html").string() + "\n");
+  for (const char* file : {"results.json", "report.html", "grasps.png", "cem.png", "heatmap.png",
+                           "sampling.png", "crops.png", "depth.npy", "mask.npy", "session.yaml",
+                           "timings.json", "manifest.json", "grasp_function_raw.npy"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "demo" / file)) << file;
   const auto check = testing::run_python(R"(
 import sys, json, numpy as np
-m = np.load(sys.argv[1] + "/mask.npy")
+d = sys.argv[1]
+m = np.load(d + "/mask.npy")
 assert sorted(set(np.unique(m)) - {0}) == [1, 2, 3, 4, 5, 6], np.unique(m)
-scene = json.load(open(sys.argv[1] + "/scene.json"))
-assert [o["name"] for o in scene["objects"]] == ["box", "cylinder", "mug", "l_shape", "sphere", "plate"]
-assert all(o["closed"] for o in scene["objects"])
-print("ok")
+r = json.load(open(d + "/results.json"))
+assert [o["name"] for o in r["objects"]] == ["box", "cylinder", "mug", "l_shape", "sphere", "plate"]
+assert [len(i["candidates"]) for i in r["iterations"]] == [200, 50, 50, 50], [len(i["candidates"]) for i in r["iterations"]]
+assert r["session"]["scorer"]["analytic"]["samples"] == 25
+# The candidates lie on the objects: the mask is non-zero under every centre.
+for it in r["iterations"]:
+    for c in it["candidates"]:
+        x, y = c["grasp"]["center"]
+        assert m[int(round(y)), int(round(x))] > 0, (it["index"], c["id"])
+# Several objects get candidates: one grasp function over all of them.
+last = r["iterations"][-1]["candidates"]
+print(len({int(m[int(round(c["grasp"]["center"][1])), int(round(c["grasp"]["center"][0]))]) for c in r["iterations"][0]["candidates"]}) >= 4)
 )",
-                                         testing::shell_quote((dir / "demo").string()));
-  EXPECT_EQ(check.out, "ok\n") << check.err;
+                                         quoted(dir / "demo"));
+  EXPECT_EQ(check.out, "True\n") << check.err;
 }
 
 }  // namespace

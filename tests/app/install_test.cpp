@@ -16,7 +16,7 @@ TEST(Install, ConsumerProjectBuildsAndRuns) {
   ASSERT_EQ(install.exit_code, 0) << install.err;
   EXPECT_TRUE(std::filesystem::exists(prefix / "bin" / "graspscope"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/scene_spec.hpp"));
-  EXPECT_TRUE(std::filesystem::exists(prefix / "share/graspscope/assets/demo/scene.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(prefix / "share/graspscope/assets/sessions/demo.yaml"));
 
   std::filesystem::create_directories(dir / "consumer");
   testing::write_text(dir / "consumer/CMakeLists.txt", R"(cmake_minimum_required(VERSION 3.25)

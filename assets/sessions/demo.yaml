@@ -1,7 +1,10 @@
-# The demo scene: six objects of assets/meshes on a table, seen straight down from 0.7 m by
-# gqcnn's Primesense camera (640 x 480, fx = fy = 525). Lengths in metres, angles in degrees.
-# stable_pose indexes each mesh's resting poses by probability (graspscope render writes them
-# to scene.json); the mug's pose 2 stands it upright.
+# The demo session: six objects of assets/meshes on a table, seen straight down from 0.7 m by
+# gqcnn's Primesense camera (640 x 480, fx = fy = 525), 200 antipodal seeds scored by the robust
+# analytic Ferrari-Canny metric (25 perturbations), three CEM iterations of 50 candidates and the
+# grasp function. Lengths in metres, angles in degrees; every key not given has its default
+# (`graspscope session --defaults` lists them all). stable_pose indexes each mesh's resting
+# poses by probability; the mug's pose 2 stands it upright.
+seed: 0
 scene:
   camera: {height: 0.7}
   table: true
@@ -12,3 +15,9 @@ scene:
     - {name: l_shape, mesh: ../meshes/l_shape.off, stable_pose: 0, rotation_deg: 45, offset: [-0.12, -0.09]}
     - {name: sphere, mesh: ../meshes/sphere.ply, stable_pose: 0, rotation_deg: 0, offset: [0.02, -0.06]}
     - {name: plate, mesh: ../meshes/plate.stl, stable_pose: 0, rotation_deg: -10, offset: [0.15, -0.1]}
+scorer:
+  kind: analytic
+cem:
+  seeds: 200
+  samples: 50
+  iterations: 3

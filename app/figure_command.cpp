@@ -1,0 +1,91 @@
+// graspscope figure KIND --in results.json --out FILE: redraws one figure of a session's output
+// folder from its saved results, without recomputing anything.
+#include <iostream>
+
+#include "commands.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/export/saved_session.hpp"
+#include "graspscope/export/session_figures.hpp"
+#include "graspscope/overlays/colormap.hpp"
+
+namespace graspscope::app {
+namespace {
+
+struct FigureOptions {
+  std::string kind;
+  std::vector<std::string> inputs;
+  std::vector<std::string> names;
+  std::string out;
+  exporting::FigureStyle style;
+};
+
+int run(const FigureOptions& o) {
+  const bool compare = o.kind == "compare";
+  if (!compare && o.inputs.size() != 1)
+    throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
+  if (compare && o.inputs.size() < 2)
+    throw Error("--in: compare draws two sessions or more (give --in twice)");
+  overlays::Colormap::named(o.style.colormap);  // an Error listing the names
+  std::vector<exporting::SavedSession> saved;
+  for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
+  const exporting::SavedSession& s = saved.front();
+  exporting::SessionFigureData data;
+  data.depth = s.depth;
+  data.intrinsics = s.intrinsics;
+  data.gripper = s.gripper;
+  data.cem = &s.cem;
+  data.sample = s.sample.edges.empty() ? nullptr : &s.sample;
+  data.grasp_function = s.grasp_function ? &*s.grasp_function : nullptr;
+  const nlohmann::json& gf = s.results["session"]["grasp_function"];
+  data.kernel_sigma = gf.value("sigma", data.kernel_sigma);
+  data.include_off_object = gf.value("include_off_object", true);
+  if (compare) {
+    std::vector<const sessions::CemResult*> runs;
+    std::vector<std::string> names = o.names;
+    for (const auto& one : saved) runs.push_back(&one.cem);
+    if (names.empty())
+      for (const auto& one : saved) names.push_back(one.scorer);
+    if (names.size() != runs.size())
+      throw Error("--names: give one name per --in (" + std::to_string(runs.size()) + ")");
+    exporting::write_comparison_figure(data, names, runs, o.style, o.out);
+  } else {
+    exporting::write_session_figure(exporting::parse_session_figure(o.kind), data, o.style, o.out);
+  }
+  std::cout << o.out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_figure_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<FigureOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "figure",
+      "Redraw one figure of a session from its saved results.json (as `run` and `demo` write "
+      "it), without recomputing: grasps (the final candidates coloured by E), sampling (edges, "
+      "normals, seeds; PNG), cem (the CEM snapshot grid), compare (two or more sessions of one "
+      "scene through the CEM side by side), heatmap (the grasp function, raw and smoothed) or "
+      "crops (the best candidates' aligned crops; PNG). The output's extension picks PNG, SVG "
+      "or PDF.");
+  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap or crops")
+      ->required()
+      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops"}));
+  cmd->add_option("--in", o->inputs, "A session's results.json (compare: give it twice or more)")
+      ->required();
+  cmd->add_option("--out", o->out, "The figure file: .png, .svg or .pdf")->required();
+  cmd->add_option("--names", o->names, "compare: a name per --in (default: the scorers' kinds)")
+      ->delimiter(',');
+  cmd->add_option("--size", o->style.size,
+                  "W or W,H in inches: the figure as wide as W, narrower when it would be "
+                  "taller than H (default: the figure's own size)")
+      ->delimiter(',')
+      ->expected(1, 2);
+  cmd->add_option("--dpi", o->style.dpi, "Dots per inch of a PNG")
+      ->capture_default_str()
+      ->check(CLI::Range(30.0, 1200.0));
+  cmd->add_option("--cmap", o->style.colormap, "Colour map of expected quality")
+      ->capture_default_str();
+  cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+}
+
+}  // namespace graspscope::app

@@ -1,0 +1,42 @@
+// graspscope run SESSION.yaml --out DIR: render -> sample -> score -> CEM -> grasp function ->
+// figures -> report, into DIR.
+#include <optional>
+
+#include "commands.hpp"
+#include "scene_options.hpp"
+#include "session_run.hpp"
+
+namespace graspscope::app {
+namespace {
+
+struct RunOptions {
+  std::string session, out;
+  std::optional<std::uint64_t> seed;
+  bool json = false;
+};
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Run a session file (docs/session.md; `graspscope session --defaults` prints every key): "
+      "render the scene, sample antipodal seeds, score them, run the cross-entropy method and "
+      "compute the grasp function. Writes results.json, session.yaml, the frame files, the "
+      "figures (grasps, cem, heatmap, sampling, crops), report.html, timings.json and "
+      "manifest.json into --out, and prints the report's path.");
+  cmd->add_option("session", o->session, "The session .yaml")->required();
+  cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--seed", o->seed, "Seed of every random draw (default: the file's `seed`)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", o->json, "Print a machine-readable summary on stdout");
+  cmd->callback([o, cmd, &action] {
+    action = [o, cmd] {
+      return run_session_folder(sessions::read_session_file(o->session), o->seed, o->out, o->json,
+                                "run", recorded_options(*cmd));
+    };
+  });
+}
+
+}  // namespace graspscope::app

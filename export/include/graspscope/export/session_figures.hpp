@@ -1,0 +1,52 @@
+// The figures of a session, drawn from its results (in memory after a run, or read back from its
+// folder): one place that knows each kind, for `run`, `demo` and `graspscope figure`.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspscope/sessions/antipodal_sampler.hpp"
+#include "graspscope/sessions/cem.hpp"
+#include "graspscope/sessions/grasp_function.hpp"
+#include "graspscope/sessions/gripper.hpp"
+
+namespace graspscope::exporting {
+
+enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops };
+// "grasps", "sampling", "cem", "heatmap", "crops"; parse: Error listing them.
+const char* session_figure_name(SessionFigure figure);
+SessionFigure parse_session_figure(const std::string& name);
+
+struct SessionFigureData {
+  cv::Mat depth;  // H x W float32 metres
+  render::CameraIntrinsics intrinsics;
+  sessions::Gripper gripper;
+  const sessions::CemResult* cem = nullptr;
+  const sessions::AntipodalSample* sample = nullptr;  // the seeds and the sampler's edges
+  const sessions::GraspFunction* grasp_function = nullptr;
+  double kernel_sigma = 0.005;  // metres, as the grasp function was smoothed
+  bool include_off_object = true;
+};
+
+struct FigureStyle {
+  std::string colormap = "viridis";
+  double dpi = 150;
+  // W or W,H inches: as wide as W, narrower when it would be taller than H; empty: the figure's
+  // own size. The figures lay their text out in points, so the size is found by drawing.
+  std::vector<double> size;
+};
+
+// Writes one figure (PNG, or SVG/PDF for grasps, cem and heatmap) to out. Error naming out for
+// an extension the kind does not write, a size for a fixed-size kind, or missing data (a session
+// without a grasp function, without sampled seeds).
+void write_session_figure(SessionFigure figure, const SessionFigureData& data,
+                          const FigureStyle& style, const std::filesystem::path& out);
+
+// Sessions on one scene through the CEM side by side (Figures 5.7, 5.8), one row per run.
+void write_comparison_figure(const SessionFigureData& data, const std::vector<std::string>& names,
+                             const std::vector<const sessions::CemResult*>& runs,
+                             const FigureStyle& style, const std::filesystem::path& out);
+
+}  // namespace graspscope::exporting

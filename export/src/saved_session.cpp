@@ -1,0 +1,129 @@
+#include "graspscope/export/saved_session.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <opencv2/core.hpp>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/json_file.hpp"
+#include "graspscope/core/npy.hpp"
+
+namespace graspscope::exporting {
+namespace fs = std::filesystem;
+namespace {
+
+Eigen::Vector2d pixel(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>()};
+}
+
+sessions::CemCandidate candidate_from(const nlohmann::json& c) {
+  sessions::CemCandidate out;
+  out.id = c.at("id").get<std::uint64_t>();
+  const nlohmann::json& g = c.at("grasp");
+  out.grasp.center = pixel(g.at("center"));
+  out.grasp.angle = g.at("angle").get<double>();
+  out.grasp.depth = g.at("depth").get<double>();
+  out.grasp.width = g.at("width").get<double>();
+  out.quality.p = c.at("distribution").get<std::vector<double>>();
+  out.quality.expected = c.at("expected").get<double>();
+  out.quality.most_likely = c.at("class").get<int>();
+  out.elite = c.at("elite").get<bool>();
+  out.outlier = c.at("outlier").get<bool>();
+  return out;
+}
+
+// A float64 rows x cols grid, or float32 H x W image, from an .npy the results name.
+cv::Mat read_grid(const fs::path& path, NpyType type, int rows, int cols) {
+  const NpyArray a = read_npy(path);
+  const std::vector<std::size_t> shape = {static_cast<std::size_t>(rows),
+                                          static_cast<std::size_t>(cols)};
+  if (a.type != type || a.shape != shape)
+    throw_file_error(path, "expected a " +
+                               std::string(type == NpyType::kFloat64 ? "float64 " : "float32 ") +
+                               std::to_string(rows) + " x " + std::to_string(cols) + " array");
+  cv::Mat m(rows, cols, type == NpyType::kFloat64 ? CV_64FC1 : CV_32FC1);
+  std::memcpy(m.data, a.bytes.data(), a.bytes.size());
+  return m;
+}
+
+}  // namespace
+
+SavedSession read_saved_session(const fs::path& path) {
+  SavedSession s;
+  s.folder = path.parent_path();
+  s.results = read_json_file(path);
+  const nlohmann::json& r = s.results;
+  if (!r.is_object() || r.value("schema", "") != "graspscope.results/1")
+    throw_file_error(path, "not a session's results.json (schema graspscope.results/1)");
+  try {
+    s.intrinsics = render::intrinsics_from_json(r.at("camera").at("intrinsics"), path.string());
+    const nlohmann::json& g = r.at("gripper");
+    s.gripper.max_opening = g.at("max_opening").get<double>();
+    s.gripper.jaw_width = g.at("jaw_width").get<double>();
+    s.gripper.jaw_length = g.at("jaw_length").get<double>();
+    s.gripper.jaw_depth = g.at("jaw_depth").get<double>();
+    s.scorer = r.at("scorer").at("kind").get<std::string>();
+    s.depth = read_grid(s.folder / r.at("frame").at("depth").get<std::string>(), NpyType::kFloat32,
+                        s.intrinsics.height, s.intrinsics.width);
+    cv::patchNaNs(s.depth, 0.0);
+    for (const auto& it : r.at("iterations")) {
+      sessions::CemIteration iteration;
+      iteration.index = it.at("index").get<int>();
+      for (const auto& c : it.at("candidates")) iteration.candidates.push_back(candidate_from(c));
+      iteration.rejected_draws = it.at("rejected_draws").get<std::size_t>();
+      iteration.unplaced = it.at("unplaced").get<std::size_t>();
+      iteration.guard_kept_all = it.at("guard_kept_all").get<bool>();
+      s.cem.iterations.push_back(std::move(iteration));
+    }
+    if (s.cem.iterations.empty()) throw_file_error(path, "iterations: empty");
+    const nlohmann::json& best = r.at("best");
+    s.cem.best_iteration = best.at("iteration").get<std::size_t>();
+    if (s.cem.best_iteration >= s.cem.iterations.size())
+      throw_file_error(path, "best.iteration: no such iteration");
+    const auto& candidates = s.cem.iterations[s.cem.best_iteration].candidates;
+    const auto found = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
+      return c.id == best.at("id").get<std::uint64_t>();
+    });
+    if (found == candidates.end()) throw_file_error(path, "best.id: not among its iteration's");
+    s.cem.best_index = static_cast<std::size_t>(found - candidates.begin());
+
+    for (const auto& c : s.cem.iterations.front().candidates) s.sample.grasps.push_back(c.grasp);
+    const nlohmann::json& sampler = r.at("sampler");
+    s.sample.diagnostics.edge_pixels = sampler.value("edge_pixels", std::size_t{0});
+    if (const auto edges = sampler.find("edges"); edges != sampler.end() && edges->is_string()) {
+      const fs::path file = s.folder / edges->get<std::string>();
+      const NpyArray a = read_npy(file);
+      if (a.type != NpyType::kFloat64 || a.shape.size() != 2 || a.shape[1] != 4)
+        throw_file_error(file, "expected a float64 N x 4 array of x, y, nx, ny");
+      const auto v = a.values<double>();
+      for (std::size_t i = 0; i < a.shape[0]; ++i)
+        s.sample.edges.push_back({{v[4 * i], v[4 * i + 1]}, {v[4 * i + 2], v[4 * i + 3]}});
+    }
+    if (const nlohmann::json& f = r.at("grasp_function"); !f.is_null()) {
+      sessions::GraspFunction gf;
+      gf.step = f.at("step").get<int>();
+      gf.origin = pixel(f.at("origin"));
+      const int rows = f.at("rows").get<int>(), cols = f.at("cols").get<int>();
+      const nlohmann::json& files = f.at("files");
+      gf.raw =
+          read_grid(s.folder / files.at("raw").get<std::string>(), NpyType::kFloat64, rows, cols);
+      gf.smoothed = read_grid(s.folder / files.at("smoothed").get<std::string>(), NpyType::kFloat64,
+                              rows, cols);
+      gf.angle =
+          read_grid(s.folder / files.at("angle").get<std::string>(), NpyType::kFloat64, rows, cols);
+      gf.grasp_depth = f.at("grasp_depth").get<double>();
+      gf.sigma_px = f.at("sigma_px").get<double>();
+      gf.grasps_scored = f.at("grasps_scored").get<std::size_t>();
+      gf.raw_peak = pixel(f.at("raw_peak").at("pixel"));
+      gf.raw_peak_value = f.at("raw_peak").at("expected").get<double>();
+      gf.smoothed_peak = pixel(f.at("smoothed_peak").at("pixel"));
+      gf.smoothed_peak_value = f.at("smoothed_peak").at("expected").get<double>();
+      s.grasp_function = std::move(gf);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw_file_error(path, std::string("not a complete graspscope.results/1 file: ") + e.what());
+  }
+  return s;
+}
+
+}  // namespace graspscope::exporting

@@ -1,0 +1,143 @@
+#include "graspscope/export/session_folder.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/json_file.hpp"
+#include "graspscope/core/npy.hpp"
+#include "graspscope/export/frame_files.hpp"
+#include "graspscope/export/session_figures.hpp"
+#include "graspscope/export/session_report.hpp"
+#include "graspscope/export/session_results_json.hpp"
+
+namespace graspscope::exporting {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void write_grid(const cv::Mat& grid, const fs::path& path) {
+  GS_CHECK(grid.type() == CV_64FC1 && grid.isContinuous(), "float64 grid");
+  write_npy(path, NpyType::kFloat64,
+            {static_cast<std::size_t>(grid.rows), static_cast<std::size_t>(grid.cols)}, grid.data);
+}
+
+}  // namespace
+
+SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::path& out,
+                                   Manifest& manifest) {
+  SessionFolder folder;
+  folder.timings = r.timings;
+  Clock::time_point start = Clock::now();
+  const render::Scene& scene = r.built.scene;
+  const render::CameraIntrinsics& k = scene.intrinsics;
+  const sessions::SessionSpec& spec = r.spec;
+  fs::create_directories(out);
+
+  FrameFileOptions frame_options;
+  frame_options.formats =
+      RenderFormats::parse(spec.outputs.frame_files ? "npy,png,color,mask,camera" : "npy,mask");
+  write_frame_files(r.frame, scene, out, "", frame_options, manifest);
+  nlohmann::json files = {{"frame", {{"depth", "depth.npy"}, {"mask", "mask.npy"}}}};
+  if (!r.sample.edges.empty()) {
+    std::vector<double> edges;
+    for (const auto& e : r.sample.edges)
+      edges.insert(edges.end(), {e.pixel.x(), e.pixel.y(), e.normal.x(), e.normal.y()});
+    write_npy(out / "sampler_edges.npy", NpyType::kFloat64, {r.sample.edges.size(), 4},
+              edges.data());
+    manifest.add("sampler_edges.npy", "the sampler's edge points: N x 4 float64 x, y, nx, ny");
+    files["sampler_edges"] = "sampler_edges.npy";
+  }
+  if (r.grasp_function) {
+    write_grid(r.grasp_function->raw, out / "grasp_function_raw.npy");
+    write_grid(r.grasp_function->smoothed, out / "grasp_function_smoothed.npy");
+    write_grid(r.grasp_function->angle, out / "grasp_function_angle.npy");
+    manifest.add("grasp_function_raw.npy",
+                 "E of the best angle per grid cell, float64 rows x cols");
+    manifest.add("grasp_function_smoothed.npy", "the same smoothed by the pose-uncertainty kernel");
+    manifest.add("grasp_function_angle.npy", "the best jaw angle per grid cell, radians");
+    files["grasp_function"] = {{"raw", "grasp_function_raw.npy"},
+                               {"smoothed", "grasp_function_smoothed.npy"},
+                               {"angle", "grasp_function_angle.npy"}};
+  }
+  const std::string session_text = sessions::session_yaml(spec);
+  write_file_atomically(
+      out / "session.yaml",
+      "# The session as run: every key resolved, paths absolute.\n" + session_text);
+  manifest.add("session.yaml", "the session as run (every key resolved)");
+  const nlohmann::json results = session_results_json(r, files);
+  write_json_file(out / "results.json", results);
+  manifest.add("results.json", "graspscope.results/1: every CEM iteration, the best grasp");
+  folder.results = out / "results.json";
+  folder.timings.push_back(
+      {"results", std::chrono::duration<double>(Clock::now() - start).count()});
+
+  // Figures: PNG always (the report embeds them), SVG and PDF copies as asked.
+  start = Clock::now();
+  std::vector<ReportFigure> figures;
+  SessionFigureData data;
+  data.depth = r.frame.depth;
+  data.intrinsics = k;
+  data.gripper = spec.gripper;
+  data.cem = &r.cem;
+  data.sample = r.sample.edges.empty() ? nullptr : &r.sample;
+  data.grasp_function = r.grasp_function ? &*r.grasp_function : nullptr;
+  data.kernel_sigma = spec.grasp_function.sigma;
+  data.include_off_object = spec.grasp_function.include_off_object;
+  FigureStyle style;
+  style.colormap = spec.outputs.quality_cmap;
+  style.dpi = spec.outputs.dpi;
+  const std::vector<std::pair<SessionFigure, const char*>> kinds = {
+      {SessionFigure::kGrasps,
+       "the final candidates on the depth image coloured by E, best highlighted"},
+      {SessionFigure::kCem,
+       "CEM snapshots: every iteration's candidates, elites marked (Figure 5.4)"},
+      {SessionFigure::kHeatmap, "the grasp function, raw and smoothed, peaks marked (Figure 3.5)"},
+      {SessionFigure::kSampling, "sampling stages: edges, edge normals, seeds (Figure 5.1)"},
+      {SessionFigure::kCrops,
+       "aligned crops of the best candidates with class and E (Figure 5.2)"}};
+  for (const auto& [kind, caption] : kinds) {
+    if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
+    if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
+    const std::string stem = session_figure_name(kind);
+    const bool vector = kind != SessionFigure::kSampling && kind != SessionFigure::kCrops;
+    for (const auto& format : spec.outputs.formats) {
+      if (format != "png" && !vector) continue;
+      write_session_figure(kind, data, style, out / (stem + "." + format));
+      manifest.add(stem + "." + format, caption);
+    }
+    if (std::find(spec.outputs.formats.begin(), spec.outputs.formats.end(), "png") ==
+        spec.outputs.formats.end()) {
+      write_session_figure(kind, data, style, out / (stem + ".png"));
+      manifest.add(stem + ".png", caption);
+    }
+    figures.push_back({out / (stem + ".png"), caption});
+  }
+  folder.timings.push_back(
+      {"figures", std::chrono::duration<double>(Clock::now() - start).count()});
+
+  start = Clock::now();
+  nlohmann::json stages = nlohmann::json::array();
+  double total = 0.0;
+  for (const auto& t : folder.timings) {
+    stages.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
+    total += t.seconds;
+  }
+  const nlohmann::json timings = {{"stages", stages}, {"total_seconds", total}};
+  write_file_atomically(out / "report.html",
+                        session_report_html(results, session_text, figures, timings));
+  manifest.add("report.html", "the session's report: figures, best grasp, diagnostics");
+  folder.report = out / "report.html";
+  folder.timings.push_back({"report", std::chrono::duration<double>(Clock::now() - start).count()});
+  stages.push_back({{"stage", "report"}, {"seconds", folder.timings.back().seconds}});
+  write_json_file(out / "timings.json",
+                  {{"stages", stages}, {"total_seconds", total + folder.timings.back().seconds}});
+  manifest.add("timings.json", "seconds per stage (not part of results.json: they vary)");
+  manifest.write(out);
+  return folder;
+}
+
+}  // namespace graspscope::exporting

@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+using testing::quoted;
+using testing::read_text;
+using testing::run_graspscope;
+using testing::ScratchDir;
+using testing::write_text;
+
+// One small session, run once for every test here.
+class FigureCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir;
+    render::write_mesh(render::make_box({0.03, 0.04, 0.05}), *dir_ / "box.stl");
+    write_text(*dir_ / "s.yaml",
+               "scene:\n  objects:\n    - {mesh: box.stl, rotation_deg: 30}\n"
+               "scorer:\n  analytic: {samples: 5}\n"
+               "cem: {seeds: 30, samples: 15, iterations: 2}\n"
+               "grasp_function: {step: 16, angles: 4}\n");
+    const auto run =
+        run_graspscope("run " + quoted(*dir_ / "s.yaml") + " --out " + quoted(*dir_ / "run"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static std::string results() { return quoted(*dir_ / "run" / "results.json"); }
+  static std::filesystem::path path(const std::string& name) { return *dir_ / name; }
+  static ScratchDir* dir_;
+};
+ScratchDir* FigureCommand::dir_ = nullptr;
+
+TEST_F(FigureCommand, RedrawsEveryKindAsTheRunDrewIt) {
+  for (const std::string kind : {"grasps", "cem", "heatmap", "sampling", "crops"}) {
+    const auto fig = run_graspscope("figure " + kind + " --in " + results() + " --out " +
+                                    quoted(path(kind + ".png")));
+    ASSERT_EQ(fig.exit_code, 0) << kind << ": " << fig.err;
+    EXPECT_EQ(fig.out, path(kind + ".png").string() + "\n");
+    // Same results, same style: the same bytes as the figure `run` wrote.
+    EXPECT_EQ(read_text(path(kind + ".png")), read_text(path("run") / (kind + ".png"))) << kind;
+  }
+}
+
+TEST_F(FigureCommand, VectorOutputsRenderBack) {
+  for (const std::string kind : {"grasps", "cem", "heatmap"}) {
+    ASSERT_EQ(run_graspscope("figure " + kind + " --in " + results() + " --out " +
+                             quoted(path(kind + ".svg")))
+                  .exit_code,
+              0);
+    ASSERT_EQ(run_graspscope("figure " + kind + " --in " + results() + " --out " +
+                             quoted(path(kind + ".pdf")))
+                  .exit_code,
+              0);
+    EXPECT_EQ(read_text(path(kind + ".pdf")).rfind("%PDF-", 0), 0u);
+    if (testing::run_command("command -v rsvg-convert").exit_code == 0) {
+      const auto back = testing::run_command("rsvg-convert " + quoted(path(kind + ".svg")) +
+                                             " -o " + quoted(path(kind + "-svg.png")));
+      EXPECT_EQ(back.exit_code, 0) << back.err;
+    }
+    if (testing::run_command("command -v pdftoppm").exit_code == 0) {
+      const auto back = testing::run_command("pdftoppm -png -r 50 " + quoted(path(kind + ".pdf")) +
+                                             " " + quoted(path(kind + "-pdf")));
+      EXPECT_EQ(back.exit_code, 0) << back.err;
+    }
+  }
+}
+
+TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
+  const auto fig = run_graspscope("figure cem --in " + results() + " --size 6 --dpi 100 --out " +
+                                  quoted(path("cem6.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_NEAR(overlays::read_png_image(path("cem6.png")).width, 600, 3);
+  ASSERT_EQ(run_graspscope("figure heatmap --in " + results() + " --size 8,2 --dpi 100 --out " +
+                           quoted(path("h.png")))
+                .exit_code,
+            0);
+  const auto h = overlays::read_png_image(path("h.png"));
+  EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
+  EXPECT_LT(h.width, 800);
+  EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
+  ASSERT_EQ(run_graspscope("figure compare --in " + results() + " --in " + results() +
+                           " --names analytic,again --cmap magma --out " + quoted(path("cmp.png")))
+                .exit_code,
+            0);
+}
+
+TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
+  auto expect_bad = [](const std::string& args, const std::string& fragment) {
+    const auto r = run_graspscope(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  };
+  expect_bad("figure sampling --in " + results() + " --out " + quoted(path("s.svg")),
+             "drawn as PNG only");
+  expect_bad("figure compare --in " + results() + " --out " + quoted(path("c.png")),
+             "compare draws two sessions or more");
+  expect_bad("figure cem --in " + results() + " --cmap nope --out " + quoted(path("c.png")),
+             "nope");
+  expect_bad("figure cem --in " + results() + " --out " + quoted(path("c.gif")), "c.gif");
+  write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
+  expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
+             "not a session's results.json");
+  write_text(path("partial.json"), "{\"schema\": \"graspscope.results/1\"}");
+  expect_bad("figure cem --in " + quoted(path("partial.json")) + " --out " + quoted(path("c.png")),
+             "not a complete graspscope.results/1 file");
+  EXPECT_FALSE(std::filesystem::exists(path("c.png")));
+}
+
+}  // namespace
+}  // namespace graspscope

@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/primitives.hpp"
+#include "test_support.hpp"
+
+namespace graspscope {
+namespace {
+
+using testing::quoted;
+using testing::read_text;
+using testing::run_graspscope;
+using testing::ScratchDir;
+using testing::write_text;
+
+// Two boxes, a small CEM and a coarse grasp function: a whole session in about a second.
+std::string small_session(const std::string& extra = "") {
+  return "scene:\n  objects:\n"
+         "    - {mesh: box.stl, offset: [-0.06, 0.0], rotation_deg: 20}\n"
+         "    - {mesh: box.stl, offset: [0.07, 0.03]}\n"
+         "scorer:\n  analytic: {samples: 5}\n"
+         "cem: {seeds: 40, samples: 20, iterations: 2}\n"
+         "grasp_function: {step: 16, angles: 4}\n" +
+         extra;
+}
+
+void write_scene(const ScratchDir& dir, const std::string& session) {
+  render::write_mesh(render::make_box({0.03, 0.04, 0.05}), dir / "box.stl");
+  write_text(dir / "s.yaml", session);
+}
+
+TEST(RunCommand, WritesResultsFiguresAndAReport) {
+  ScratchDir dir;
+  write_scene(dir, small_session("outputs: {formats: [png, svg, pdf]}\n"));
+  const auto run =
+      run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, (dir / "out" / "report.html").string() + "\n");
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+d = sys.argv[1]
+r = json.load(open(d + "/results.json"))
+assert r["schema"] == "graspscope.results/1"
+assert r["seed"] == 0
+its = r["iterations"]
+assert [i["index"] for i in its] == [0, 1, 2]
+assert [len(i["candidates"]) for i in its] == [40, 20, 20]
+assert [sum(c["elite"] for c in i["candidates"]) for i in its] == [10, 5, 0]
+assert [len(i["gmm"]["weights"]) if i["gmm"] else 0 for i in its] == [4, 2, 0]
+for i in its:
+    for c in i["candidates"]:
+        p = np.array(c["distribution"])
+        assert len(p) == 6 and abs(p.sum() - 1) < 1e-12
+        assert abs(c["expected"] - p @ np.linspace(0, 1, 6)) < 1e-12
+        assert c["class"] == int(np.argmax(p))
+final = its[-1]["candidates"]
+best = max(final, key=lambda c: (c["expected"], -c["id"]))
+assert r["best"]["id"] == best["id"] and r["best"]["iteration"] == 2
+# The elites of each fitted iteration are its best quarter.
+for i in its[:-1]:
+    e = sorted(c["expected"] for c in i["candidates"] if c["elite"])
+    rest = [c["expected"] for c in i["candidates"] if not c["elite"]]
+    assert min(e) >= max(rest)
+g = r["grasp_function"]
+raw = np.load(d + "/" + g["files"]["raw"])
+assert raw.shape == (g["rows"], g["cols"]), raw.shape
+sm = np.load(d + "/" + g["files"]["smoothed"])
+assert np.nanmax(raw) == g["raw_peak"]["expected"]
+assert abs(np.nanmax(sm) - g["smoothed_peak"]["expected"]) < 1e-12
+m = json.load(open(d + "/manifest.json"))
+paths = {a["path"] for a in m["artifacts"]}
+for f in ["results.json", "report.html", "cem.png", "cem.svg", "cem.pdf", "grasps.svg", "heatmap.pdf", "timings.json"]:
+    assert f in paths, f
+t = json.load(open(d + "/timings.json"))
+assert {s["stage"] for s in t["stages"]} >= {"scene", "render", "sample", "score", "cem", "grasp_function", "figures", "report"}
+print("ok")
+)",
+                                         quoted(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+  const std::string report = read_text(dir / "out" / "report.html");
+  EXPECT_NE(report.find("data:image/png;base64,"), std::string::npos);  // self-contained
+  EXPECT_NE(report.find("Best grasp"), std::string::npos);
+}
+
+TEST(RunCommand, TheSameSessionAndSeedGiveTheSameResultsBytes) {
+  ScratchDir dir;
+  write_scene(dir, small_session());
+  const std::string base = "run " + quoted(dir / "s.yaml") + " --out ";
+  ASSERT_EQ(run_graspscope(base + quoted(dir / "a")).exit_code, 0);
+  ASSERT_EQ(run_graspscope(base + quoted(dir / "b")).exit_code, 0);
+  ASSERT_EQ(run_graspscope(base + quoted(dir / "c") + " --seed 7").exit_code, 0);
+  EXPECT_EQ(read_text(dir / "a/results.json"), read_text(dir / "b/results.json"));
+  EXPECT_EQ(read_text(dir / "a/cem.png"), read_text(dir / "b/cem.png"));
+  EXPECT_NE(read_text(dir / "a/results.json"), read_text(dir / "c/results.json"));
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir / "c/results.json"))["seed"], 7);
+}
+
+TEST(RunCommand, ABadSessionIsExitTwoWithOneLineAndNothingWritten) {
+  ScratchDir dir;
+  write_scene(dir, small_session("cem: {seeds: 10}\n"));  // a second cem section
+  auto run = run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(":9: cem: given twice"), std::string::npos) << run.err;
+  write_scene(dir, small_session() + "outputs: {dpi: lots}\n");
+  run = run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "graspscope: error: " + (dir / "s.yaml").string() +
+                         ":9: outputs.dpi: expected an integer in [30, 1200], found 'lots'\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  write_scene(dir, "scene:\n  objects:\n    - {mesh: nowhere.stl}\n");
+  run = run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("nowhere.stl"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(RunCommand, AFailedStageIsExitOneNamingTheStage) {
+  ScratchDir dir;
+  // Jaws 2 mm apart fit around no edge pair of 3 cm boxes.
+  write_scene(dir, small_session("gripper: {max_opening: 0.002}\n"));
+  const auto run =
+      run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("graspscope: failed: sample: no antipodal grasps: ", 0), 0u) << run.err;
+  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(SessionCommand, DefaultsAreACompleteFileTheDocsShow) {
+  const auto defaults = run_graspscope("session --defaults");
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  const std::string docs = read_text(testing::source_dir() / "docs/session.md");
+  EXPECT_NE(docs.find("```yaml\n" + defaults.out + "```"), std::string::npos)
+      << "docs/session.md must show `graspscope session --defaults` as it is";
+  ScratchDir dir;
+  write_text(dir / "d.yaml", defaults.out);
+  const auto check = run_graspscope("session --check " + quoted(dir / "d.yaml"));
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("reg_covar: 0.01"), std::string::npos) << check.out;
+  const auto bad = run_graspscope("session --check " + quoted(dir / "missing.yaml"));
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace graspscope
