@@ -23,8 +23,6 @@ int run(const FigureOptions& o) {
   const bool compare = o.kind == "compare";
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
-  if (compare && o.inputs.size() < 2)
-    throw Error("--in: compare draws two sessions or more (give --in twice)");
   overlays::Colormap::named(o.style.colormap);  // an Error listing the names
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
@@ -40,13 +38,24 @@ int run(const FigureOptions& o) {
   data.kernel_sigma = gf.value("sigma", data.kernel_sigma);
   data.include_off_object = gf.value("include_off_object", true);
   if (compare) {
+    // Each session's run, and its second scorer's when it compared two.
     std::vector<const sessions::CemResult*> runs;
-    std::vector<std::string> names = o.names;
-    for (const auto& one : saved) runs.push_back(&one.cem);
-    if (names.empty())
-      for (const auto& one : saved) names.push_back(one.scorer);
-    if (names.size() != runs.size())
-      throw Error("--names: give one name per --in (" + std::to_string(runs.size()) + ")");
+    std::vector<std::string> names;
+    for (const auto& one : saved) {
+      runs.push_back(&one.cem);
+      names.push_back(one.scorer_name);
+      if (one.comparison) {
+        runs.push_back(&one.comparison->second);
+        names.push_back(one.comparison->first);
+      }
+    }
+    if (runs.size() < 2)
+      throw Error(
+          "--in: compare draws two runs or more: a session with a compare section, or "
+          "--in given twice");
+    if (!o.names.empty() && o.names.size() != runs.size())
+      throw Error("--names: give one name per run (" + std::to_string(runs.size()) + ")");
+    if (!o.names.empty()) names = o.names;
     exporting::write_comparison_figure(data, names, runs, o.style, o.out);
   } else {
     exporting::write_session_figure(exporting::parse_session_figure(o.kind), data, o.style, o.out);
@@ -63,17 +72,19 @@ void add_figure_command(CLI::App& app, Action& action) {
       "figure",
       "Redraw one figure of a session from its saved results.json (as `run` and `demo` write "
       "it), without recomputing: grasps (the final candidates coloured by E), sampling (edges, "
-      "normals, seeds; PNG), cem (the CEM snapshot grid), compare (two or more sessions of one "
-      "scene through the CEM side by side), heatmap (the grasp function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops; PNG). The output's extension picks PNG, SVG "
+      "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
+      "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
+      "function, raw and smoothed) or "
+      "crops (the best candidates' aligned crops). The output's extension picks PNG, SVG "
       "or PDF.");
   cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap or crops")
       ->required()
       ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops"}));
-  cmd->add_option("--in", o->inputs, "A session's results.json (compare: give it twice or more)")
+  cmd->add_option("--in", o->inputs,
+                  "A session's results.json (compare: one that compared scorers, or several)")
       ->required();
   cmd->add_option("--out", o->out, "The figure file: .png, .svg or .pdf")->required();
-  cmd->add_option("--names", o->names, "compare: a name per --in (default: the scorers' kinds)")
+  cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
       ->delimiter(',');
   cmd->add_option("--size", o->style.size,
                   "W or W,H in inches: the figure as wide as W, narrower when it would be "

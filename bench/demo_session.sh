@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The demo session (assets/sessions/demo.yaml: six objects, 200 antipodal seeds, robust analytic
-# scoring with 25 perturbations, three CEM iterations of 50, the grasp function, figures, report)
+# scoring with 25 perturbations, three CEM iterations of 50, the same seeds through the CEM with
+# the nominal metric for comparison, the grasp function, figures, report)
 # run by `graspscope demo` on one core (taskset), REPEATS times: the process's wall time and each
 # stage's seconds from timings.json, as medians. Side by side for the CEM stage: scikit-learn's
 # GaussianMixture (gqcnn's policy fits and samples with it) fitting and sampling the same elites
@@ -9,7 +10,7 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh" demo_session 5 "$@"
 
-stages=(scene render sample score cem grasp_function results figures report)
+stages=(scene render sample score cem compare grasp_function results figures report)
 declare -A seconds
 walls=() sklearn=()
 for ((r = 1; r <= repeats; r++)); do

@@ -4,6 +4,8 @@ graspscope_add_library(overlays
   src/cairo_image.cpp
   src/png_file.cpp
   src/grasp_glyph.cpp
+  src/figure_parts.cpp
+  src/scale_bar.cpp
   src/sampling_figure.cpp
   src/crop_montage.cpp
   src/canvas.cpp

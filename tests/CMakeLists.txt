@@ -78,7 +78,10 @@ graspscope_add_test_suite(overlays
   overlays/chart_test.cpp
   overlays/quality_figure_test.cpp
   overlays/cem_figure_test.cpp
-  overlays/grasp_function_figure_test.cpp)
+  overlays/grasp_function_figure_test.cpp
+  overlays/scale_bar_test.cpp
+  overlays/sampling_figure_test.cpp
+  overlays/crop_montage_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(app

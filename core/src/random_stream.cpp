@@ -25,6 +25,7 @@ double RandomStream::uniform(double lo, double hi) {
 }
 
 double RandomStream::normal(double mean, double sigma) {
+  if (sigma == 0.0) return mean;  // std::normal_distribution requires sigma > 0
   return std::normal_distribution<double>(mean, sigma)(engine_);
 }
 

@@ -102,10 +102,12 @@ void write_class_samples(const sessions::AuditResult& a, const sessions::AuditOp
       captions.push_back(text);
     }
   }
+  overlays::CropMontageOptions montage;
+  montage.columns = columns;
   overlays::write_crop_montage(crops, captions,
                                std::string("random samples per class, ") +
                                    sessions::bin_method_name(o.bins.method) + ", one row a class",
-                               png, columns);
+                               montage, png);
 }
 
 std::string report_html(const nlohmann::json& j, const std::vector<std::string>& figures) {

@@ -170,7 +170,7 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
       overlays::write_crop_montage(
           crops, captions,
           "true bin " + std::to_string(cell.first) + ", predicted " + std::to_string(cell.second),
-          out / cell_name(cell.first, cell.second));
+          {}, out / cell_name(cell.first, cell.second));
     }
     manifest.add("cells/", "samples of each cell of the first model's matrix");
   }

@@ -81,7 +81,7 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
                    {"diagnostics", summary.diagnostics},
                    {"grasps", grasps}});
   manifest.add("grasps.json", "antipodal grasps with the sampler's diagnostics and collisions");
-  overlays::write_sampling_figure(frame.depth, sample, collides, k, job.gripper,
+  overlays::write_sampling_figure(frame.depth, sample, collides, k, job.gripper, {},
                                   out / "sampling.png");
   manifest.add("sampling.png", "sampling stages: edges, edge normals, grasps (Figure 5.1)");
 
@@ -135,7 +135,7 @@ SampleSummary sample_frame(const render::Frame& frame, const render::Scene& scen
                                crops.empty()
                                    ? "no grasps, no crops"
                                    : "aligned crops: 32 x 32, jaw axis along x, gray_r per crop",
-                               out / "crops.png");
+                               {}, out / "crops.png");
   manifest.add("crops.png", "aligned 32 x 32 crops of the first grasps (Figure 5.2)");
   if (dataset) {
     const std::size_t points = dataset->finish();

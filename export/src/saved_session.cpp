@@ -46,6 +46,32 @@ cv::Mat read_grid(const fs::path& path, NpyType type, int rows, int cols) {
   return m;
 }
 
+// The iterations and the best candidate of one run of the CEM.
+sessions::CemResult cem_from(const nlohmann::json& iterations, const nlohmann::json& best,
+                             const fs::path& path) {
+  sessions::CemResult cem;
+  for (const auto& it : iterations) {
+    sessions::CemIteration iteration;
+    iteration.index = it.at("index").get<int>();
+    for (const auto& c : it.at("candidates")) iteration.candidates.push_back(candidate_from(c));
+    iteration.rejected_draws = it.at("rejected_draws").get<std::size_t>();
+    iteration.unplaced = it.at("unplaced").get<std::size_t>();
+    iteration.guard_kept_all = it.at("guard_kept_all").get<bool>();
+    cem.iterations.push_back(std::move(iteration));
+  }
+  if (cem.iterations.empty()) throw_file_error(path, "iterations: empty");
+  cem.best_iteration = best.at("iteration").get<std::size_t>();
+  if (cem.best_iteration >= cem.iterations.size())
+    throw_file_error(path, "best.iteration: no such iteration");
+  const auto& candidates = cem.iterations[cem.best_iteration].candidates;
+  const auto id = best.at("id").get<std::uint64_t>();
+  const auto found =
+      std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) { return c.id == id; });
+  if (found == candidates.end()) throw_file_error(path, "best.id: not among its iteration's");
+  cem.best_index = static_cast<std::size_t>(found - candidates.begin());
+  return cem;
+}
+
 }  // namespace
 
 SavedSession read_saved_session(const fs::path& path) {
@@ -62,31 +88,14 @@ SavedSession read_saved_session(const fs::path& path) {
     s.gripper.jaw_width = g.at("jaw_width").get<double>();
     s.gripper.jaw_length = g.at("jaw_length").get<double>();
     s.gripper.jaw_depth = g.at("jaw_depth").get<double>();
-    s.scorer = r.at("scorer").at("kind").get<std::string>();
     s.depth = read_grid(s.folder / r.at("frame").at("depth").get<std::string>(), NpyType::kFloat32,
                         s.intrinsics.height, s.intrinsics.width);
     cv::patchNaNs(s.depth, 0.0);
-    for (const auto& it : r.at("iterations")) {
-      sessions::CemIteration iteration;
-      iteration.index = it.at("index").get<int>();
-      for (const auto& c : it.at("candidates")) iteration.candidates.push_back(candidate_from(c));
-      iteration.rejected_draws = it.at("rejected_draws").get<std::size_t>();
-      iteration.unplaced = it.at("unplaced").get<std::size_t>();
-      iteration.guard_kept_all = it.at("guard_kept_all").get<bool>();
-      s.cem.iterations.push_back(std::move(iteration));
-    }
-    if (s.cem.iterations.empty()) throw_file_error(path, "iterations: empty");
-    const nlohmann::json& best = r.at("best");
-    s.cem.best_iteration = best.at("iteration").get<std::size_t>();
-    if (s.cem.best_iteration >= s.cem.iterations.size())
-      throw_file_error(path, "best.iteration: no such iteration");
-    const auto& candidates = s.cem.iterations[s.cem.best_iteration].candidates;
-    const auto found = std::find_if(candidates.begin(), candidates.end(), [&](const auto& c) {
-      return c.id == best.at("id").get<std::uint64_t>();
-    });
-    if (found == candidates.end()) throw_file_error(path, "best.id: not among its iteration's");
-    s.cem.best_index = static_cast<std::size_t>(found - candidates.begin());
-
+    s.cem = cem_from(r.at("iterations"), r.at("best"), path);
+    s.scorer_name = r.at("scorer").at("name").get<std::string>();
+    if (const nlohmann::json& c = r.at("comparison"); !c.is_null())
+      s.comparison.emplace(c.at("scorer").at("name").get<std::string>(),
+                           cem_from(c.at("iterations"), c.at("best"), path));
     for (const auto& c : s.cem.iterations.front().candidates) s.sample.grasps.push_back(c.grasp);
     const nlohmann::json& sampler = r.at("sampler");
     s.sample.diagnostics.edge_pixels = sampler.value("edge_pixels", std::size_t{0});

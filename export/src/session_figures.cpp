@@ -53,11 +53,19 @@ void draw_to_size(const Draw& draw, double knob, const FigureStyle& style, const
   draw(knob, out);
 }
 
-void require_fixed_png(SessionFigure figure, const FigureStyle& style, const fs::path& out) {
-  const std::string name = session_figure_name(figure);
-  if (out.extension() != ".png")
-    throw_file_error(out, "the " + name + " figure is drawn as PNG only (give a .png)");
-  if (!style.size.empty()) throw Error("size: the " + name + " figure has a fixed size");
+// The CEM figures, whose size knob is a panel's width.
+void draw_cem_to_size(
+    const FigureStyle& style, const fs::path& out,
+    const std::function<void(const overlays::CemFigureOptions&, const fs::path&)>& draw) {
+  overlays::CemFigureOptions c;
+  c.colormap = style.colormap;
+  c.dpi = style.dpi;
+  draw_to_size(
+      [&](double w, const fs::path& p) {
+        c.panel_width_in = w;
+        draw(c, p);
+      },
+      c.panel_width_in, style, out);
 }
 
 // The best candidates of the whole run, best first (ties to the lower id).
@@ -73,19 +81,20 @@ std::vector<const sessions::CemCandidate*> best_candidates(const sessions::CemRe
   return all;
 }
 
-void write_crops(const SessionFigureData& d, const fs::path& out) {
+void write_crops(const SessionFigureData& d, const overlays::CropMontageOptions& o,
+                 const fs::path& out) {
   std::vector<cv::Mat> crops;
   std::vector<std::string> captions;
   for (const auto* c : best_candidates(*d.cem)) {
     crops.push_back(sessions::crop_grasp(d.depth, c->grasp).depth);
     char text[64];
-    std::snprintf(text, sizeof text, "#%llu class %d E %.2f",
+    std::snprintf(text, sizeof text, "#%llu: class %d\nE = %.2f",
                   static_cast<unsigned long long>(c->id), c->quality.most_likely,
                   c->quality.expected);
     captions.emplace_back(text);
   }
   overlays::write_crop_montage(
-      crops, captions, "the best candidates: aligned 32 x 32 crops, jaw axis along x", out, 8);
+      crops, captions, "the best candidates: aligned 32 x 32 crops, jaw axis along x", o, out);
 }
 
 }  // namespace
@@ -141,18 +150,11 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
           q.width_in, style, out);
       return;
     }
-    case SessionFigure::kCem: {
-      overlays::CemFigureOptions c;
-      c.colormap = style.colormap;
-      c.dpi = style.dpi;
-      draw_to_size(
-          [&](double w, const fs::path& p) {
-            c.panel_width_in = w;
-            overlays::write_cem_figure(d.depth, *d.cem, k, d.gripper, c, p);
-          },
-          c.panel_width_in, style, out);
+    case SessionFigure::kCem:
+      draw_cem_to_size(style, out, [&](const overlays::CemFigureOptions& c, const fs::path& p) {
+        overlays::write_cem_figure(d.depth, *d.cem, k, d.gripper, c, p);
+      });
       return;
-    }
     case SessionFigure::kHeatmap: {
       if (d.grasp_function == nullptr)
         throw_file_error(out, "the session has no grasp function (grasp_function.enabled)");
@@ -169,31 +171,39 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
           h.width_in, style, out);
       return;
     }
-    case SessionFigure::kSampling:
-      require_fixed_png(figure, style, out);
+    case SessionFigure::kSampling: {
       if (d.sample == nullptr || d.sample->edges.empty())
         throw_file_error(out, "the session's seeds were not sampled (sampler.grasps)");
-      overlays::write_sampling_figure(d.depth, *d.sample, {}, k, d.gripper, out);
+      overlays::SamplingFigureOptions s;
+      s.dpi = style.dpi;
+      draw_to_size(
+          [&](double w, const fs::path& p) {
+            s.width_in = w;
+            overlays::write_sampling_figure(d.depth, *d.sample, {}, k, d.gripper, s, p);
+          },
+          s.width_in, style, out);
       return;
-    case SessionFigure::kCrops:
-      require_fixed_png(figure, style, out);
-      write_crops(d, out);
+    }
+    case SessionFigure::kCrops: {
+      overlays::CropMontageOptions c;
+      c.dpi = style.dpi;
+      draw_to_size(
+          [&](double w, const fs::path& p) {
+            c.cell_in = w;
+            write_crops(d, c, p);
+          },
+          c.cell_in, style, out);
       return;
+    }
   }
 }
 
 void write_comparison_figure(const SessionFigureData& d, const std::vector<std::string>& names,
                              const std::vector<const sessions::CemResult*>& runs,
                              const FigureStyle& style, const fs::path& out) {
-  overlays::CemFigureOptions c;
-  c.colormap = style.colormap;
-  c.dpi = style.dpi;
-  draw_to_size(
-      [&](double w, const fs::path& p) {
-        c.panel_width_in = w;
-        overlays::write_cem_comparison_figure(d.depth, names, runs, d.intrinsics, d.gripper, c, p);
-      },
-      c.panel_width_in, style, out);
+  draw_cem_to_size(style, out, [&](const overlays::CemFigureOptions& c, const fs::path& p) {
+    overlays::write_cem_comparison_figure(d.depth, names, runs, d.intrinsics, d.gripper, c, p);
+  });
 }
 
 }  // namespace graspscope::exporting

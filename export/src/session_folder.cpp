@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <numeric>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -99,22 +100,29 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
       {SessionFigure::kSampling, "sampling stages: edges, edge normals, seeds (Figure 5.1)"},
       {SessionFigure::kCrops,
        "aligned crops of the best candidates with class and E (Figure 5.2)"}};
+  // Each figure in every format asked for, and as PNG for the report.
+  std::vector<std::string> formats = spec.outputs.formats;
+  if (std::find(formats.begin(), formats.end(), "png") == formats.end()) formats.push_back("png");
+  auto emit = [&](const std::string& stem, const std::string& caption,
+                  const std::function<void(const fs::path&)>& draw) {
+    for (const auto& format : formats) {
+      draw(out / (stem + "." + format));
+      manifest.add(stem + "." + format, caption);
+    }
+    figures.push_back({out / (stem + ".png"), caption});
+  };
   for (const auto& [kind, caption] : kinds) {
     if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
-    const std::string stem = session_figure_name(kind);
-    const bool vector = kind != SessionFigure::kSampling && kind != SessionFigure::kCrops;
-    for (const auto& format : spec.outputs.formats) {
-      if (format != "png" && !vector) continue;
-      write_session_figure(kind, data, style, out / (stem + "." + format));
-      manifest.add(stem + "." + format, caption);
-    }
-    if (std::find(spec.outputs.formats.begin(), spec.outputs.formats.end(), "png") ==
-        spec.outputs.formats.end()) {
-      write_session_figure(kind, data, style, out / (stem + ".png"));
-      manifest.add(stem + ".png", caption);
-    }
-    figures.push_back({out / (stem + ".png"), caption});
+    emit(session_figure_name(kind), caption,
+         [&](const fs::path& p) { write_session_figure(kind, data, style, p); });
+  }
+  if (r.comparison) {
+    const std::vector<std::string> names = {spec.scorer.display_name(), r.comparison->name};
+    emit("compare", "the two scorers through the CEM from the same seeds (Figures 5.7, 5.8)",
+         [&](const fs::path& p) {
+           write_comparison_figure(data, names, {&r.cem, &r.comparison->cem}, style, p);
+         });
   }
   folder.timings.push_back(
       {"figures", std::chrono::duration<double>(Clock::now() - start).count()});

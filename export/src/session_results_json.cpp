@@ -66,6 +66,34 @@ nlohmann::json grasp_function_json(const sessions::GraspFunction& f, const nlohm
       {"files", files}};
 }
 
+nlohmann::json iterations_json(const sessions::CemResult& cem, const render::CameraIntrinsics& k) {
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const auto& it : cem.iterations) {
+    nlohmann::json candidates = nlohmann::json::array();
+    for (const auto& c : it.candidates) candidates.push_back(candidate_json(c, k));
+    iterations.push_back({{"index", it.index},
+                          {"candidates", candidates},
+                          {"gmm", it.mixture ? mixture_json(*it.mixture) : nlohmann::json()},
+                          {"rejected_draws", it.rejected_draws},
+                          {"unplaced", it.unplaced},
+                          {"guard_kept_all", it.guard_kept_all}});
+  }
+  return iterations;
+}
+
+nlohmann::json best_json(const sessions::CemResult& cem, const render::CameraIntrinsics& k) {
+  nlohmann::json best = candidate_json(cem.best(), k);
+  best["iteration"] = cem.best_iteration;
+  return best;
+}
+
+nlohmann::json scorer_json(const std::string& name, const sessions::ScorerSpec& spec, int classes) {
+  return {{"name", name},
+          {"kind", sessions::scorer_kind_name(spec.kind)},
+          {"classes", classes},
+          {"class_values", sessions::class_values(classes)}};
+}
+
 }  // namespace
 
 nlohmann::json session_results_json(const sessions::SessionResults& r,
@@ -79,21 +107,8 @@ nlohmann::json session_results_json(const sessions::SessionResults& r,
                        {"mass", o.mass.mass},
                        {"vertices", o.vertex_count},
                        {"triangles", o.triangle_count}});
-  nlohmann::json iterations = nlohmann::json::array();
-  for (const auto& it : r.cem.iterations) {
-    nlohmann::json candidates = nlohmann::json::array();
-    for (const auto& c : it.candidates) candidates.push_back(candidate_json(c, k));
-    iterations.push_back({{"index", it.index},
-                          {"candidates", candidates},
-                          {"gmm", it.mixture ? mixture_json(*it.mixture) : nlohmann::json()},
-                          {"rejected_draws", it.rejected_draws},
-                          {"unplaced", it.unplaced},
-                          {"guard_kept_all", it.guard_kept_all}});
-  }
-  nlohmann::json best = candidate_json(r.cem.best(), k);
   nlohmann::json sampler = r.sample.diagnostics.to_json();
   sampler["edges"] = files.contains("sampler_edges") ? files["sampler_edges"] : nlohmann::json();
-  best["iteration"] = r.cem.best_iteration;
   const auto& g = r.spec.gripper;
   return {{"schema", "graspscope.results/1"},
           {"seed", r.spec.seed},
@@ -106,18 +121,22 @@ nlohmann::json session_results_json(const sessions::SessionResults& r,
             {"jaw_width", g.jaw_width},
             {"jaw_length", g.jaw_length},
             {"jaw_depth", g.jaw_depth}}},
-          {"scorer",
-           {{"kind", sessions::scorer_kind_name(r.spec.scorer.kind)},
-            {"classes", r.classes},
-            {"class_values", sessions::class_values(r.classes)}}},
+          {"scorer", scorer_json(r.spec.scorer.display_name(), r.spec.scorer, r.classes)},
           {"objects", objects},
           {"noise",
            {{"applied", r.spec.noise},
             {"gamma_factor", r.noise.gamma_factor},
             {"gp_applied", r.noise.gp_applied}}},
           {"sampler", sampler},
-          {"iterations", iterations},
-          {"best", best},
+          {"iterations", iterations_json(r.cem, k)},
+          {"best", best_json(r.cem, k)},
+          {"comparison",
+           r.comparison
+               ? nlohmann::json{{"scorer", scorer_json(r.comparison->name, r.spec.compare_scorer,
+                                                       r.comparison->classes)},
+                                {"iterations", iterations_json(r.comparison->cem, k)},
+                                {"best", best_json(r.comparison->cem, k)}}
+               : nlohmann::json()},
           {"grasp_function", r.grasp_function
                                  ? grasp_function_json(*r.grasp_function, files["grasp_function"])
                                  : nlohmann::json()},

@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "cairo_image.hpp"
+#include "figure_parts.hpp"
 #include "grasp_glyph.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/chart.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -31,7 +33,6 @@ constexpr double kMinAspect = 0.6;  // the crop's short side at least this share
 constexpr int kMaxColumns = 4;      // snapshot panels in a row of the grid
 constexpr Rgb kBestColor{228, 26, 28};
 constexpr Rgb kOutlierColor{228, 26, 28};
-constexpr Rgb kFrameColor{80, 80, 80};
 constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kEliteOutline{0, 0, 0};     // shows on the near (white) objects and the grey table
 constexpr Rgb kChipColor{175, 175, 175};  // legend samples on about the faded table's grey
@@ -55,12 +56,6 @@ constexpr double kBarGap = 12, kBarWidth = 12, kBarRoom = 48;  // colour bar, ti
 constexpr double kLegendLine = 16;
 constexpr double kChipWidth = 20, kChipHeight = 11, kLegendSpacing = 14;
 constexpr double kTitleFont = 11, kPanelFont = 9, kSmallFont = 9;
-
-std::string format(const char* pattern, auto... values) {
-  std::string text(std::max(0, std::snprintf(nullptr, 0, pattern, values...)), '\0');
-  std::snprintf(text.data(), text.size() + 1, pattern, values...);
-  return text;
-}
 
 std::string panel_letter(std::size_t i) {
   std::string letter;
@@ -90,16 +85,6 @@ struct Extent {
     }
   }
 };
-
-// Moves [lo, hi] into [0, limit], shrinking it only where it is longer.
-void fit_into(double& lo, double& hi, double limit) {
-  if (hi - lo >= limit) {
-    lo = 0, hi = limit;
-    return;
-  }
-  if (lo < 0) hi -= lo, lo = 0;
-  if (hi > limit) lo -= hi - limit, hi = limit;
-}
 
 // The padded extent, widened to a readable aspect and kept within the image; pixel (x, y) covers
 // [x - 0.5, x + 0.5].
@@ -257,36 +242,6 @@ void check_run(const CemResult& cem, const std::filesystem::path& out, const std
                                  which.c_str(), cem.best_iteration, cem.best_index));
 }
 
-// style, its size shrunk (to 6 pt at least) where text would not fit width.
-TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width) {
-  const double w = canvas.measure_text(text, style).width;
-  if (w > width) style.size_pt = std::max(6.0, style.size_pt * width / w);
-  return style;
-}
-
-// "(A) " in bold, then the rest, 4 pt above the panel, shrunk to its width where needed.
-void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
-                      const std::string& text) {
-  const std::string head = "(" + letter + ") ";
-  TextStyle bold{kPanelFont};
-  bold.bold = true;
-  bold.v_align = VAlign::kBottom;
-  TextStyle plain = bold;
-  plain.bold = false;
-  const double w = canvas.measure_text(head, bold).width + canvas.measure_text(text, plain).width;
-  if (w > panel.width) bold.size_pt = plain.size_pt = std::max(6.0, kPanelFont * panel.width / w);
-  const double y = panel.y - 4;
-  canvas.draw_text(panel.x, y, head, bold);
-  canvas.draw_text(panel.x + canvas.measure_text(head, bold).width, y, text, plain);
-}
-
-void draw_frame(Canvas& canvas, const Rect& p) {
-  canvas.stroke_line(p.x, p.y, p.x + p.width, p.y, kFrameColor, 0.6);
-  canvas.stroke_line(p.x, p.y + p.height, p.x + p.width, p.y + p.height, kFrameColor, 0.6);
-  canvas.stroke_line(p.x, p.y, p.x, p.y + p.height, kFrameColor, 0.6);
-  canvas.stroke_line(p.x + p.width, p.y, p.x + p.width, p.y + p.height, kFrameColor, 0.6);
-}
-
 // Enters the panel in image pixel coordinates (pixel centres at integers) over the faded depth;
 // cairo_restore leaves it.
 void enter_depth_panel(cairo_t* cr, const CemFigureLayout& l, const Rect& p,
@@ -367,17 +322,6 @@ std::string best_caption(const char* what, const CemCandidate& best) {
   return format("%s (red): depth %.3f m, E = %.3f", what, best.grasp.depth, best.quality.expected);
 }
 
-// A glyph as draw_grasp draws it, horizontal, in points about (x, y).
-void legend_glyph(cairo_t* cr, double x, double y) {
-  cairo_move_to(cr, x - 6, y);
-  cairo_line_to(cr, x + 6, y);
-  for (double end : {x - 6, x + 6}) {
-    cairo_move_to(cr, end, y - 3.5);
-    cairo_line_to(cr, end, y + 3.5);
-  }
-  cairo_stroke(cr);
-}
-
 void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
   cairo_t* cr = canvas.cr();
   TextStyle text{kSmallFont};
@@ -397,15 +341,15 @@ void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
         case Marker::kCandidate:
           cairo_set_line_width(cr, kCandidateLine);
           set_source(cr, map.at(0.5));
-          legend_glyph(cr, cx, y);
+          draw_legend_glyph(cr, cx, y);
           break;
         case Marker::kElite:
           cairo_set_line_width(cr, kEliteLine + 2 * kHalo);
           set_source(cr, kEliteOutline);
-          legend_glyph(cr, cx, y);
+          draw_legend_glyph(cr, cx, y);
           cairo_set_line_width(cr, kEliteLine);
           set_source(cr, map.at(0.8));
-          legend_glyph(cr, cx, y);
+          draw_legend_glyph(cr, cx, y);
           break;
         case Marker::kOutlier:
           draw_outlier(cr, cx, y, 1);
@@ -413,7 +357,7 @@ void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
         case Marker::kBest:
           cairo_set_line_width(cr, kBestLine);
           set_source(cr, kBestColor);
-          legend_glyph(cr, cx, y);
+          draw_legend_glyph(cr, cx, y);
           break;
         case Marker::kNoReturn:
           break;
@@ -442,8 +386,7 @@ void draw_title_and_bar(Canvas& canvas, const Plan& plan, const Colormap& map) {
 }  // namespace
 
 Eigen::Vector2d CemFigureLayout::to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const {
-  const Rect& p = panels.at(panel);
-  return {p.x + (pixel.x() - crop.x + 0.5) * scale, p.y + (pixel.y() - crop.y + 0.5) * scale};
+  return panel_point(panels.at(panel), crop, scale, pixel);
 }
 
 CemFigureLayout cem_figure_layout(const cv::Mat& depth, const sessions::CemResult& cem,
@@ -479,9 +422,12 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
     if (i == last) draw_best(cr, cem.best().grasp, k, gripper, l.scale);
     cairo_restore(cr);
     draw_frame(canvas, p);
-    draw_panel_title(canvas, p, panel_letter(i), iteration_text(cem.iterations[i], i == 0));
+    draw_panel_title(canvas, p, panel_letter(i), iteration_text(cem.iterations[i], i == 0),
+                     kPanelFont);
   }
+  // One scale bar for all the panels, which share the crop and the scale: in the last.
   const Rect& p = l.panels[last];
+  draw_scale_bar(canvas, p, depth, l.crop, l.scale, k);
   TextStyle caption{kSmallFont};
   caption.v_align = VAlign::kTop;
   const std::string text = best_caption("best grasp", cem.best());
@@ -525,7 +471,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
       cairo_restore(cr);
       draw_frame(canvas, panel(i));
       draw_panel_title(canvas, panel(i), panel_letter(letter++),
-                       iteration_text(run.iterations[i], i == 0));
+                       iteration_text(run.iterations[i], i == 0), kPanelFont);
     }
     const Rect& final_panel = panel(l.columns - 1);
     enter_depth_panel(cr, l, final_panel, background.get());
@@ -535,7 +481,9 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
     draw_panel_title(canvas, final_panel, panel_letter(letter++),
                      run.best_iteration == 0 ? std::string("final grasp (seeds)")
                                              : format("final grasp (iteration %d)",
-                                                      run.iterations[run.best_iteration].index));
+                                                      run.iterations[run.best_iteration].index),
+                     kPanelFont);
+    if (r + 1 == runs.size()) draw_scale_bar(canvas, final_panel, depth, l.crop, l.scale, k);
     const std::string text = best_caption("final", run.best());
     canvas.draw_text(final_panel.x, final_panel.y + final_panel.height + 4, text,
                      fitted(canvas, text, caption, final_panel.width));

@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "cairo_image.hpp"
+#include "figure_parts.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/chart.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -24,7 +26,6 @@ namespace {
 constexpr double kGridAlpha = 0.7;  // the E cells over the depth
 constexpr int kMaxPixelsPerCell = 16;
 constexpr Rgb kPeakColor{228, 26, 28};
-constexpr Rgb kFrameColor{80, 80, 80};
 constexpr Rgb kChipColor{175, 175, 175};
 
 // Markers, points.
@@ -36,12 +37,6 @@ constexpr double kTitleBand = 22, kPanelTitleBand = 15, kCaptionLine = 12;
 constexpr double kBarGap = 12, kBarWidth = 12, kBarRoom = 48;
 constexpr double kLegendLine = 16, kChipWidth = 20, kChipHeight = 11, kLegendSpacing = 14;
 constexpr double kTitleFont = 11, kPanelFont = 10, kSmallFont = 9;
-
-std::string format(const char* pattern, auto... values) {
-  std::string text(std::max(0, std::snprintf(nullptr, 0, pattern, values...)), '\0');
-  std::snprintf(text.data(), text.size() + 1, pattern, values...);
-  return text;
-}
 
 // The cells that hold a value in either grid and half a cell around them, within the image; pixel
 // (x, y) covers [x - 0.5, x + 0.5].
@@ -86,20 +81,6 @@ Layout plan(const cv::Mat& depth, const sessions::GraspFunction& f,
   plan.legend_top = plan.caption_top + 2 * kCaptionLine + 2;
   l.height_pt = plan.legend_top + kLegendLine + kMargin - 4;
   return plan;
-}
-
-// style, its size shrunk (to 6 pt at least) where text would not fit width.
-TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width) {
-  const double w = canvas.measure_text(text, style).width;
-  if (w > width) style.size_pt = std::max(6.0, style.size_pt * width / w);
-  return style;
-}
-
-void draw_frame(Canvas& canvas, const Rect& p) {
-  canvas.stroke_line(p.x, p.y, p.x + p.width, p.y, kFrameColor, 0.6);
-  canvas.stroke_line(p.x, p.y + p.height, p.x + p.width, p.y + p.height, kFrameColor, 0.6);
-  canvas.stroke_line(p.x, p.y, p.x, p.y + p.height, kFrameColor, 0.6);
-  canvas.stroke_line(p.x + p.width, p.y, p.x + p.width, p.y + p.height, kFrameColor, 0.6);
 }
 
 // grid as an ARGB32 surface of `per_cell` x `per_cell` pixels a cell: the colour map's colour at
@@ -199,21 +180,6 @@ void draw_panel(Canvas& canvas, const GraspFunctionFigureLayout& l, std::size_t 
   draw_frame(canvas, p);
 }
 
-// "(A) " in bold, then the rest, 4 pt above the panel, shrunk to its width where needed.
-void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
-                      const std::string& text) {
-  const std::string head = "(" + letter + ") ";
-  TextStyle bold{kPanelFont};
-  bold.bold = true;
-  bold.v_align = VAlign::kBottom;
-  TextStyle plain = bold;
-  plain.bold = false;
-  const double w = canvas.measure_text(head, bold).width + canvas.measure_text(text, plain).width;
-  if (w > panel.width) bold.size_pt = plain.size_pt = std::max(6.0, kPanelFont * panel.width / w);
-  canvas.draw_text(panel.x, panel.y - 4, head, bold);
-  canvas.draw_text(panel.x + canvas.measure_text(head, bold).width, panel.y - 4, text, plain);
-}
-
 void check_grid(const cv::Mat& grid, const cv::Mat& raw, const char* name,
                 const std::filesystem::path& out) {
   if (grid.type() != CV_64FC1 || grid.size() != raw.size())
@@ -225,8 +191,7 @@ void check_grid(const cv::Mat& grid, const cv::Mat& raw, const char* name,
 
 Eigen::Vector2d GraspFunctionFigureLayout::to_canvas(std::size_t panel,
                                                      const Eigen::Vector2d& pixel) const {
-  const Rect& p = panels.at(panel);
-  return {p.x + (pixel.x() - crop.x + 0.5) * scale, p.y + (pixel.y() - crop.y + 0.5) * scale};
+  return panel_point(panels.at(panel), crop, scale, pixel);
 }
 
 GraspFunctionFigureLayout grasp_function_figure_layout(const cv::Mat& depth,
@@ -236,7 +201,7 @@ GraspFunctionFigureLayout grasp_function_figure_layout(const cv::Mat& depth,
 }
 
 void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunction& f,
-                                 const render::CameraIntrinsics& /*k*/,
+                                 const render::CameraIntrinsics& k,
                                  const GraspFunctionFigureOptions& o,
                                  const std::filesystem::path& out) {
   if (depth.empty() || depth.type() != CV_32FC1)
@@ -259,6 +224,8 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   const Surface background = faded_depth_surface(depth);
   draw_panel(canvas, l, 0, background.get(), f.raw, map, f);
   draw_panel(canvas, l, 1, background.get(), f.smoothed, map, f);
+  // One scale bar for both panels, which share the crop and the scale.
+  draw_scale_bar(canvas, l.panels[1], depth, l.crop, l.scale, k);
 
   TextStyle title{kTitleFont};
   title.v_align = VAlign::kTop;
@@ -268,8 +235,8 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
           : o.title;
   canvas.draw_text(kMargin, kMargin, title_text,
                    fitted(canvas, title_text, title, l.width_pt - 2 * kMargin));
-  draw_panel_title(canvas, l.panels[0], "A", "raw, best jaw angle per centre");
-  draw_panel_title(canvas, l.panels[1], "B", "smoothed by the pose uncertainty");
+  draw_panel_title(canvas, l.panels[0], "A", "raw, best jaw angle per centre", kPanelFont);
+  draw_panel_title(canvas, l.panels[1], "B", "smoothed by the pose uncertainty", kPanelFont);
 
   TextStyle caption{kSmallFont};
   caption.v_align = VAlign::kTop;

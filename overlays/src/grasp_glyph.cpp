@@ -18,4 +18,14 @@ void draw_grasp(cairo_t* cr, const sessions::Grasp2D& g, const render::CameraInt
   cairo_stroke(cr);
 }
 
+void draw_legend_glyph(cairo_t* cr, double x, double y) {
+  cairo_move_to(cr, x - 6, y);
+  cairo_line_to(cr, x + 6, y);
+  for (double end : {x - 6, x + 6}) {
+    cairo_move_to(cr, end, y - 3.5);
+    cairo_line_to(cr, end, y + 3.5);
+  }
+  cairo_stroke(cr);
+}
+
 }  // namespace graspscope::overlays

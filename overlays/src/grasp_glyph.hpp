@@ -13,4 +13,8 @@ namespace graspscope::overlays {
 void draw_grasp(cairo_t* cr, const sessions::Grasp2D& grasp, const render::CameraIntrinsics& k,
                 const sessions::Gripper& gripper);
 
+// A glyph as draw_grasp draws it, horizontal, 12 units long with 7-unit jaw bars, about (x, y) in
+// the current units: a legend's sample.
+void draw_legend_glyph(cairo_t* cr, double x, double y);
+
 }  // namespace graspscope::overlays

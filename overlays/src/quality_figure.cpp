@@ -7,10 +7,12 @@
 #include <numeric>
 
 #include "cairo_image.hpp"
+#include "figure_parts.hpp"
 #include "grasp_glyph.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/chart.hpp"
+#include "graspscope/overlays/scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -79,10 +81,8 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
     draw_grasp(cr, grasps[order.back()], k, gripper);
   }
   cairo_restore(cr);
-  canvas.stroke_line(left, top, left + panel_w, top, {80, 80, 80}, 0.6);
-  canvas.stroke_line(left, top + panel_h, left + panel_w, top + panel_h, {80, 80, 80}, 0.6);
-  canvas.stroke_line(left, top, left, top + panel_h, {80, 80, 80}, 0.6);
-  canvas.stroke_line(left + panel_w, top, left + panel_w, top + panel_h, {80, 80, 80}, 0.6);
+  draw_frame(canvas, {left, top, panel_w, panel_h});
+  draw_scale_bar(canvas, {left, top, panel_w, panel_h}, depth, roi, scale, k);
 
   TextStyle title{11};
   title.v_align = VAlign::kBottom;

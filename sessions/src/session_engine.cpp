@@ -28,15 +28,18 @@ double seconds_since(Clock::time_point start) {
 // The session's scorer behind one call: qualities of grasps by id, and E of grid grasps.
 class SessionScorer {
  public:
-  SessionScorer(const SessionSpec& spec, const render::Scene& scene, const cv::Mat& depth)
-      : spec_(spec), depth_(depth), random_(RandomStream(spec.seed).substream(kScorerStream)) {
-    switch (spec.scorer.kind) {
+  // Perturbations are drawn per grasp id from the seed's scorer stream, so that two scorers of
+  // one session see the same draws for the same grasp.
+  SessionScorer(const ScorerSpec& spec, std::uint64_t seed, const render::Scene& scene,
+                const cv::Mat& depth)
+      : spec_(spec), depth_(depth), random_(RandomStream(seed).substream(kScorerStream)) {
+    switch (spec.kind) {
       case ScorerKind::kAnalytic:
-        analytic_.emplace(scene, spec.scorer.analytic);
-        classes_ = spec.scorer.analytic.bins.classes();
+        analytic_.emplace(scene, spec.analytic);
+        classes_ = spec.analytic.bins.classes();
         break;
       case ScorerKind::kOnnx:
-        network_.emplace(spec.scorer.model, spec.scorer.network);
+        network_.emplace(spec.model, spec.network);
         classes_ = network_->classes();
         break;
       case ScorerKind::kPredictions:
@@ -60,7 +63,7 @@ class SessionScorer {
       q = network_->score(crops(grasps), depths(grasps));
     } else {
       const std::vector<std::int64_t> int_ids(ids.begin(), ids.end());
-      q = read_predictions(spec_.scorer.predictions, int_ids, spec_.scorer.prediction_outputs);
+      q = read_predictions(spec_.predictions, int_ids, spec_.prediction_outputs);
       classes_ = q.empty() ? 0 : static_cast<int>(q.front().p.size());
     }
     seconds_ += seconds_since(start);
@@ -93,7 +96,7 @@ class SessionScorer {
     return out;
   }
 
-  const SessionSpec& spec_;
+  const ScorerSpec& spec_;
   const cv::Mat& depth_;
   RandomStream random_;
   std::optional<AnalyticScorer> analytic_;
@@ -157,8 +160,6 @@ SessionResults run_session(const SessionSpec& spec) {
     throw SessionFailure("sample", "no antipodal grasps: " + r.sample.diagnostics.summary());
   stage("sample", start);
 
-  start = Clock::now();
-  SessionScorer scorer(spec, r.built.scene, r.frame.depth);
   const cv::Mat& mask = r.frame.mask;
   const bool use_mask = spec.sampler.on_mask && !mask.empty();
   auto accept = [&](const Grasp2D& g) {
@@ -166,22 +167,36 @@ SessionResults run_session(const SessionSpec& spec) {
     if (x < 0 || y < 0 || x >= k.width || y >= k.height) return false;
     return !use_mask || on_mask(mask, static_cast<int>(y), static_cast<int>(x));
   };
-  RandomStream cem_random = RandomStream(spec.seed).substream(kCemStream);
-  try {
-    r.cem = run_cem(
-        seeds, seed_ids, spec.cem, k, spec.gripper.max_opening,
-        [&](const std::vector<Grasp2D>& g, const std::vector<std::uint64_t>& ids) {
-          return scorer.score(g, ids);
-        },
-        accept, cem_random);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw SessionFailure("cem", e.what());
-  }
+  // The CEM from the seeds with one scorer; both scorers of a comparison draw from the same
+  // stream, so that they differ by their scores alone.
+  auto cem_with = [&](SessionScorer& scorer, const char* stage_name) {
+    RandomStream cem_random = RandomStream(spec.seed).substream(kCemStream);
+    try {
+      return run_cem(
+          seeds, seed_ids, spec.cem, k, spec.gripper.max_opening,
+          [&](const std::vector<Grasp2D>& g, const std::vector<std::uint64_t>& ids) {
+            return scorer.score(g, ids);
+          },
+          accept, cem_random);
+    } catch (const Error&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      throw SessionFailure(stage_name, e.what());
+    }
+  };
+  start = Clock::now();
+  SessionScorer scorer(spec.scorer, spec.seed, r.built.scene, r.frame.depth);
+  r.cem = cem_with(scorer, "cem");
   r.classes = scorer.classes();
   r.timings.push_back({"score", scorer.seconds()});
   r.timings.push_back({"cem", seconds_since(start) - scorer.seconds()});
+  if (spec.compare) {
+    start = Clock::now();
+    SessionScorer second(spec.compare_scorer, spec.seed, r.built.scene, r.frame.depth);
+    r.comparison = ComparedRun{spec.compare_scorer.display_name(), 0, cem_with(second, "compare")};
+    r.comparison->classes = second.classes();
+    stage("compare", start);
+  }
 
   if (spec.grasp_function.enabled && spec.scorer.kind == ScorerKind::kPredictions) {
     r.warnings.push_back(

@@ -151,8 +151,8 @@ void visit_sampler(SessionSpec& s, SessionVisitor& v) {
            {"the Gaussian of the smoothed and curvature normals", "px", 0, 100, true});
 }
 
-void visit_scorer(SessionSpec& s, SessionVisitor& v) {
-  auto& sc = s.scorer;
+void visit_scorer(ScorerSpec& sc, SessionVisitor& v) {
+  v.text("name", sc.name, "its name in figures and reports (default: the kind)");
   std::string kind = scorer_kind_name(sc.kind);
   v.choice("kind", kind, {"analytic", "onnx", "predictions"},
            "analytic robust Ferrari-Canny on the meshes, an ONNX network on the depth crops, or "
@@ -321,12 +321,51 @@ void visit_session(SessionSpec& s, SessionVisitor& v) {
   v.section("sampler", "gqcnn's antipodal depth-image sampler (Dex-Net 2.0 settings)",
             [&] { visit_sampler(s, v); });
   v.section("scorer", "what gives each grasp its quality distribution",
-            [&] { visit_scorer(s, v); });
+            [&] { visit_scorer(s.scorer, v); });
   s.scorer.analytic.gripper = s.gripper;
+  v.section("compare",
+            "a second scorer through the CEM from the same seeds, drawn beside the first "
+            "(thesis Figures 5.7, 5.8); the keys of scorer",
+            [&] {
+              v.flag("enabled", s.compare, "run it");
+              visit_scorer(s.compare_scorer, v);
+            });
+  s.compare_scorer.analytic.gripper = s.gripper;
   v.section("cem", "the cross-entropy method (thesis Algorithm 1)", [&] { visit_cem(s, v); });
   v.section("grasp_function", "expected quality over image positions (thesis Figure 3.5)",
             [&] { visit_grasp_function(s, v); });
   v.section("outputs", "figures and files", [&] { visit_outputs(s, v); });
+}
+
+namespace {
+
+// A scorer's required files, and what a predictions file cannot do.
+template <typename Fail>
+void check_scorer(const SessionSpec& s, const ScorerSpec& scorer, const std::string& key,
+                  const Fail& fail) {
+  const std::string file = s.file.empty() ? std::string("session") : s.file.string();
+  if (scorer.kind == ScorerKind::kOnnx && scorer.model.empty())
+    fail(key + ".onnx.model", "required when " + key + ".kind is onnx");
+  if (scorer.kind == ScorerKind::kPredictions) {
+    if (scorer.predictions.empty())
+      fail(key + ".predictions.file", "required when " + key + ".kind is predictions");
+    if (s.sampler.grasps.empty())
+      fail("sampler.grasps", "required when " + key +
+                                 ".kind is predictions: predictions are matched to the seeds of "
+                                 "a grasps.json by grasp id");
+    if (s.cem.iterations > 0)
+      fail("cem.iterations", "must be 0 when " + key +
+                                 ".kind is predictions: a predictions file cannot score the "
+                                 "candidates the cross-entropy method draws");
+  }
+  scorer.analytic.bins.validate(file + ": " + key + ".analytic.bins");
+  scorer.network.validate(file + ": " + key + ".onnx");
+}
+
+}  // namespace
+
+std::string ScorerSpec::display_name() const {
+  return name.empty() ? std::string(scorer_kind_name(kind)) : name;
 }
 
 void check_session(const SessionSpec& s) {
@@ -338,22 +377,8 @@ void check_session(const SessionSpec& s) {
   const auto& a = s.sampler.antipodal;
   if (a.min_depth_offset > a.max_depth_offset)
     fail("sampler.min_depth_offset", "must not exceed sampler.max_depth_offset");
-  if (s.scorer.kind == ScorerKind::kOnnx && s.scorer.model.empty())
-    fail("scorer.onnx.model", "required when scorer.kind is onnx");
-  if (s.scorer.kind == ScorerKind::kPredictions) {
-    if (s.scorer.predictions.empty())
-      fail("scorer.predictions.file", "required when scorer.kind is predictions");
-    if (s.sampler.grasps.empty())
-      fail("sampler.grasps",
-           "required when scorer.kind is predictions: predictions are matched to the seeds of a "
-           "grasps.json by grasp id");
-    if (s.cem.iterations > 0)
-      fail("cem.iterations",
-           "must be 0 when scorer.kind is predictions: a predictions file cannot score the "
-           "candidates the cross-entropy method draws");
-  }
-  s.scorer.analytic.bins.validate(file + ": scorer.analytic.bins");
-  s.scorer.network.validate(file + ": scorer.onnx");
+  check_scorer(s, s.scorer, "scorer", fail);
+  if (s.compare) check_scorer(s, s.compare_scorer, "compare", fail);
 }
 
 }  // namespace graspscope::sessions

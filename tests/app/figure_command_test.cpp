@@ -48,7 +48,7 @@ TEST_F(FigureCommand, RedrawsEveryKindAsTheRunDrewIt) {
 }
 
 TEST_F(FigureCommand, VectorOutputsRenderBack) {
-  for (const std::string kind : {"grasps", "cem", "heatmap"}) {
+  for (const std::string kind : {"grasps", "cem", "heatmap", "sampling", "crops"}) {
     ASSERT_EQ(run_graspscope("figure " + kind + " --in " + results() + " --out " +
                              quoted(path(kind + ".svg")))
                   .exit_code,
@@ -84,6 +84,13 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
   EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
+  // The sampling figure by its width, the crops by their cells' size: both to the width asked.
+  for (const std::string kind : {"sampling", "crops"}) {
+    const auto sized = run_graspscope("figure " + kind + " --in " + results() +
+                                      " --size 5 --dpi 100 --out " + quoted(path(kind + "5.png")));
+    ASSERT_EQ(sized.exit_code, 0) << kind << ": " << sized.err;
+    EXPECT_NEAR(overlays::read_png_image(path(kind + "5.png")).width, 500, 3) << kind;
+  }
   ASSERT_EQ(run_graspscope("figure compare --in " + results() + " --in " + results() +
                            " --names analytic,again --cmap magma --out " + quoted(path("cmp.png")))
                 .exit_code,
@@ -97,10 +104,8 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
     EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   };
-  expect_bad("figure sampling --in " + results() + " --out " + quoted(path("s.svg")),
-             "drawn as PNG only");
   expect_bad("figure compare --in " + results() + " --out " + quoted(path("c.png")),
-             "compare draws two sessions or more");
+             "compare draws two runs or more");
   expect_bad("figure cem --in " + results() + " --cmap nope --out " + quoted(path("c.png")),
              "nope");
   expect_bad("figure cem --in " + results() + " --out " + quoted(path("c.gif")), "c.gif");

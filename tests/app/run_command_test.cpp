@@ -16,11 +16,12 @@ using testing::ScratchDir;
 using testing::write_text;
 
 // Two boxes, a small CEM and a coarse grasp function: a whole session in about a second.
-std::string small_session(const std::string& extra = "") {
+std::string small_session(const std::string& extra = "",
+                          const std::string& scorer = "scorer:\n  analytic: {samples: 5}\n") {
   return "scene:\n  objects:\n"
          "    - {mesh: box.stl, offset: [-0.06, 0.0], rotation_deg: 20}\n"
-         "    - {mesh: box.stl, offset: [0.07, 0.03]}\n"
-         "scorer:\n  analytic: {samples: 5}\n"
+         "    - {mesh: box.stl, offset: [0.07, 0.03]}\n" +
+         scorer +
          "cem: {seeds: 40, samples: 20, iterations: 2}\n"
          "grasp_function: {step: 16, angles: 4}\n" +
          extra;
@@ -33,7 +34,10 @@ void write_scene(const ScratchDir& dir, const std::string& session) {
 
 TEST(RunCommand, WritesResultsFiguresAndAReport) {
   ScratchDir dir;
-  write_scene(dir, small_session("outputs: {formats: [png, svg, pdf]}\n"));
+  write_scene(dir, small_session("outputs: {formats: [png, svg, pdf]}\n"
+                                 "compare: {enabled: true, name: nominal, analytic: {samples: 1, "
+                                 "grasp_sigma_t: 0, grasp_sigma_r: 0, object_sigma_t: 0, "
+                                 "object_sigma_r: 0, friction_sigma: 0}}\n"));
   const auto run =
       run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -71,10 +75,19 @@ assert np.nanmax(raw) == g["raw_peak"]["expected"]
 assert abs(np.nanmax(sm) - g["smoothed_peak"]["expected"]) < 1e-12
 m = json.load(open(d + "/manifest.json"))
 paths = {a["path"] for a in m["artifacts"]}
-for f in ["results.json", "report.html", "cem.png", "cem.svg", "cem.pdf", "grasps.svg", "heatmap.pdf", "timings.json"]:
+for f in ["results.json", "report.html", "cem.png", "cem.svg", "cem.pdf", "grasps.svg", "heatmap.pdf", "sampling.svg", "sampling.pdf", "crops.svg", "crops.pdf", "timings.json"]:
     assert f in paths, f
 t = json.load(open(d + "/timings.json"))
 assert {s["stage"] for s in t["stages"]} >= {"scene", "render", "sample", "score", "cem", "grasp_function", "figures", "report"}
+# The second scorer ran from the same seeds; the nominal metric's distributions are one-hot.
+c = r["comparison"]
+assert c["scorer"]["name"] == "nominal" and r["scorer"]["name"] == "analytic"
+assert [len(i["candidates"]) for i in c["iterations"]] == [40, 20, 20]
+assert [x["grasp"] for x in c["iterations"][0]["candidates"]] == [x["grasp"] for x in its[0]["candidates"]]
+for i in c["iterations"]:
+    for x in i["candidates"]:
+        assert sorted(x["distribution"]) == [0, 0, 0, 0, 0, 1], x["distribution"]
+assert "compare.png" in paths and "compare.svg" in paths
 print("ok")
 )",
                                          quoted(dir / "out"));
@@ -126,6 +139,68 @@ TEST(RunCommand, AFailedStageIsExitOneNamingTheStage) {
   EXPECT_EQ(run.err.rfind("graspscope: failed: sample: no antipodal grasps: ", 0), 0u) << run.err;
   EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(RunCommand, NetworkAndPredictionsScorersRunTheirSessions) {
+  ScratchDir dir;
+  write_scene(dir, "");
+  const auto models = testing::run_command(
+      "/usr/bin/python3 " + quoted(testing::source_dir() / "tests/sessions/make_quality_model.py") +
+      " models " + quoted(dir.path()));
+  ASSERT_EQ(models.exit_code, 0) << models.err;
+  // An ONNX network through the CEM and the grasp function, beside the analytic scorer.
+  write_text(dir / "onnx.yaml",
+             small_session("", "scorer: {kind: onnx, onnx: {model: six.onnx}}\n"));
+  auto run = run_graspscope("run " + quoted(dir / "onnx.yaml") + " --out " + quoted(dir / "onnx"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  write_text(dir / "analytic.yaml", small_session());
+  run =
+      run_graspscope("run " + quoted(dir / "analytic.yaml") + " --out " + quoted(dir / "analytic"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto compare =
+      run_graspscope("figure compare --in " + quoted(dir / "analytic/results.json") + " --in " +
+                     quoted(dir / "onnx/results.json") + " --out " + quoted(dir / "compare.png"));
+  EXPECT_EQ(compare.exit_code, 0) << compare.err;
+
+  // Predictions for the seeds of a grasps.json, matched by id; no CEM iterations.
+  const auto sampled = run_graspscope("sample " + quoted(dir / "box.stl") +
+                                      " --grasps 12 --seed 3 --out " + quoted(dir / "sampled"));
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const auto make =
+      testing::run_python(R"(
+import sys, json, numpy as np
+g = json.load(open(sys.argv[1]))["grasps"]
+rng = np.random.default_rng(4)
+p = rng.random((len(g), 6)); p /= p.sum(axis=1, keepdims=True)
+np.save(sys.argv[2], p)
+)",
+                          quoted(dir / "sampled/grasps.json") + " " + quoted(dir / "p.npy"));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  write_text(dir / "predicted.yaml",
+             "scene:\n  objects:\n    - {mesh: box.stl}\n"
+             "sampler: {grasps: sampled/grasps.json}\n"
+             "scorer: {kind: predictions, predictions: {file: p.npy}}\ncem: {iterations: 0}\n");
+  run = run_graspscope("run " + quoted(dir / "predicted.yaml") + " --out " + quoted(dir / "pred"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("grasp_function: skipped"), std::string::npos) << run.err;
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+o = json.load(open(sys.argv[1] + "/onnx/results.json"))
+assert o["scorer"] == {"name": "onnx", "kind": "onnx", "classes": 6, "class_values": [0, 0.2, 0.4, 0.6, 0.8, 1.0]}, o["scorer"]
+assert [len(i["candidates"]) for i in o["iterations"]] == [40, 20, 20]
+assert o["grasp_function"] is not None
+r = json.load(open(sys.argv[1] + "/pred/results.json"))
+p = np.load(sys.argv[1] + "/p.npy")
+c = r["iterations"][0]["candidates"]
+assert len(r["iterations"]) == 1 and len(c) == 12
+for x in c:
+    assert np.allclose(x["distribution"], p[x["id"]], atol=1e-12), x["id"]
+assert r["best"]["id"] == max(c, key=lambda x: (x["expected"], -x["id"]))["id"]
+assert r["grasp_function"] is None
+print("ok")
+)",
+                                         quoted(dir.path()));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
 TEST(SessionCommand, DefaultsAreACompleteFileTheDocsShow) {

@@ -146,7 +146,8 @@ TEST(GraspFunctionFigure, SameInputGivesSameBytesAndSvgAndPdfRenderBack) {
                            " " + testing::quoted(dir / "pdf"));
   ASSERT_EQ(pdf.exit_code, 0) << pdf.err;
   // Both render back to the PNG's size with the cells' colours where the PNG has them, the
-  // peak cell and the last (the cells are one image, which must show whole).
+  // peak cell and the last (the cells are one image, which must show whole), in (A): (B) holds
+  // the scale bar in that corner.
   const GraspFunctionFigureLayout l = grasp_function_figure_layout(depth, f, o);
   const PngImage png = read_png_image(dir / "a.png");
   const Colormap viridis = Colormap::named("viridis");
@@ -159,8 +160,8 @@ TEST(GraspFunctionFigure, SameInputGivesSameBytesAndSvgAndPdfRenderBack) {
                        blend(viridis.at(0.9), faded({0, 0, 0}))),
               12)
         << name;
-    EXPECT_LE(distance(pixel_at(back, l, 1, f.cell_center(4, 6), o.dpi),
-                       blend(viridis.at(0.3), {255, 255, 255})),
+    EXPECT_LE(distance(pixel_at(back, l, 0, f.cell_center(4, 6), o.dpi),
+                       blend(viridis.at(0.2), {255, 255, 255})),
               12)
         << name;
   }

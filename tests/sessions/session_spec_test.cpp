@@ -86,6 +86,27 @@ TEST(SessionSpec, ReadsEveryKindOfValue) {
   EXPECT_NEAR(s.grasp_function.angle, std::numbers::pi / 4, 1e-15);
   EXPECT_EQ(s.outputs.formats, (std::vector<std::string>{"png", "svg", "pdf"}));
   EXPECT_EQ(s.outputs.dpi, 300);
+  EXPECT_FALSE(s.compare);
+}
+
+TEST(SessionSpec, ACompareSectionIsASecondScorer) {
+  ScratchDir dir;
+  write_text(dir / "s.yaml", std::string(kScene) +
+                                 "scorer: {name: robust}\n"
+                                 "compare: {enabled: true, name: nominal, analytic: {samples: 1, "
+                                 "grasp_sigma_t: 0, object_sigma_t: 0}}\n"
+                                 "gripper: {max_opening: 0.07}\n");
+  const SessionSpec s = read_session_file(dir / "s.yaml");
+  EXPECT_TRUE(s.compare);
+  EXPECT_EQ(s.scorer.display_name(), "robust");
+  EXPECT_EQ(s.compare_scorer.display_name(), "nominal");
+  EXPECT_EQ(s.compare_scorer.analytic.uncertainty.samples, 1);
+  EXPECT_EQ(s.compare_scorer.analytic.uncertainty.grasp_translation_sigma, 0.0);
+  EXPECT_EQ(s.scorer.analytic.uncertainty.samples, 25);
+  EXPECT_DOUBLE_EQ(s.compare_scorer.analytic.gripper.max_opening, 0.07);
+  ScorerSpec unnamed;
+  unnamed.kind = ScorerKind::kOnnx;
+  EXPECT_EQ(unnamed.display_name(), "onnx");
 }
 
 TEST(SessionSpec, TheDefaultsFileReadsBackAsTheDefaults) {

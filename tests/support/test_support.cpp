@@ -70,6 +70,21 @@ CommandResult run_graspscope(const std::string& arguments) {
   return run_command(shell_quote(GRASPSCOPE_BINARY) + " " + arguments);
 }
 
+CommandResult render_back(const fs::path& figure, const fs::path& png, double dpi) {
+  const std::string r = std::to_string(dpi);
+  if (figure.extension() == ".svg") {
+    if (run_command("command -v rsvg-convert").exit_code != 0) return {127, "", "no rsvg-convert"};
+    return run_command("rsvg-convert -d " + r + " -p " + r + " -f png -o " + quoted(png) + " " +
+                       quoted(figure));
+  }
+  if (run_command("command -v pdftoppm").exit_code != 0) return {127, "", "no pdftoppm"};
+  // pdftoppm names its output STEM.png.
+  fs::path stem = png;
+  stem.replace_extension();
+  return run_command("pdftoppm -png -r " + r + " -singlefile " + quoted(figure) + " " +
+                     quoted(stem));
+}
+
 CommandResult run_python(const std::string& program, const std::string& arguments) {
   return run_command("/usr/bin/python3 -c " + shell_quote(program) + " " + arguments);
 }

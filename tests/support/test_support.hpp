@@ -34,6 +34,11 @@ CommandResult run_graspscope(const std::string& arguments);
 // Runs a Python program with Debian's interpreter; arguments follow the program.
 CommandResult run_python(const std::string& program, const std::string& arguments = "");
 
+// Renders a figure file back as a PNG at dpi, as a reader's viewer would: .svg with librsvg's
+// rsvg-convert, .pdf with poppler's pdftoppm. Exit code 127 when the tool is not installed.
+CommandResult render_back(const std::filesystem::path& figure, const std::filesystem::path& png,
+                          double dpi);
+
 // action must throw graspscope::Error with a one-line message "PATH: ..." containing reason.
 void expect_file_error(const std::function<void()>& action, const std::filesystem::path& path,
                        const std::string& reason);

@@ -15,7 +15,7 @@ class RandomStream {
   RandomStream substream(std::uint64_t index) const;
 
   double uniform(double lo, double hi);
-  double normal(double mean, double sigma);
+  double normal(double mean, double sigma);  // sigma >= 0; 0 gives the mean
   double gamma(double shape, double scale);
   std::uint64_t seed() const { return seed_; }
   std::mt19937_64& engine() { return engine_; }

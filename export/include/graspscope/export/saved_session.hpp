@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
@@ -22,9 +23,11 @@ struct SavedSession {
   render::CameraIntrinsics intrinsics;
   sessions::Gripper gripper;
   sessions::CemResult cem;  // candidates, flags and the best; the mixtures stay in `results`
+  std::string scorer_name;
+  // The session's second scorer through the CEM, when it compared two.
+  std::optional<std::pair<std::string, sessions::CemResult>> comparison;
   sessions::AntipodalSample sample;  // the seeds, with the edges when they were saved
   std::optional<sessions::GraspFunction> grasp_function;
-  std::string scorer;  // "analytic", "onnx", "predictions"
 };
 
 // Error naming the file (and the key) when it is not a graspscope.results/1 file or a file it

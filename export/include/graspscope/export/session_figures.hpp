@@ -38,9 +38,8 @@ struct FigureStyle {
   std::vector<double> size;
 };
 
-// Writes one figure (PNG, or SVG/PDF for grasps, cem and heatmap) to out. Error naming out for
-// an extension the kind does not write, a size for a fixed-size kind, or missing data (a session
-// without a grasp function, without sampled seeds).
+// Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another
+// extension or missing data (a session without a grasp function, without sampled seeds).
 void write_session_figure(SessionFigure figure, const SessionFigureData& data,
                           const FigureStyle& style, const std::filesystem::path& out);
 

@@ -57,7 +57,8 @@ CemFigureLayout cem_comparison_layout(const cv::Mat& depth,
 // The snapshot grid of one run: a panel per iteration (index 0 the seeds), at most four in a row,
 // titled "(A) seeds: 200 candidates, best E 0.43"; candidates in ascending E (the best on top),
 // elites thicker with a black outline, outliers with a red cross; cem.best() in red in the last
-// panel, captioned with its depth and E; one colour bar "expected quality" [0, 1]; a legend line.
+// panel, captioned with its depth and E, and a scale bar there for all the panels; one colour bar
+// "expected quality" [0, 1]; a legend line.
 // depth: H x W float32 metres (0 or NaN: no return). PNG, SVG or PDF by out's extension. Error
 // naming out for an unknown extension, a depth that is not float32, or a run without iterations.
 void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
@@ -65,9 +66,9 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
                       const CemFigureOptions& options, const std::filesystem::path& out);
 
 // Runs of the CEM on one scene (e.g. two scorers) side by side: a row per run labelled by its
-// name, a column per iteration and a last column with the run's final grasp in red; one crop and
-// one colour scale for all. Error naming out as above, and when names and runs differ in number,
-// are empty, or a run is null.
+// name, a column per iteration and a last column with the run's final grasp in red; one crop,
+// one colour scale and one scale bar (in the last panel) for all. Error naming out as above, and
+// when names and runs differ in number, are empty, or a run is null.
 void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::string>& names,
                                  const std::vector<const sessions::CemResult*>& runs,
                                  const render::CameraIntrinsics& k,

@@ -1,5 +1,6 @@
-// Aligned grasp crops side by side (thesis Figure 5.2): each 32 x 32 crop enlarged with nearest
-// pixels, gray_r over its own depth range, captioned (grasp id, class, E). PNG, drawn with cairo.
+// Aligned grasp crops in a grid (thesis Figure 5.2): each square depth crop drawn with nearest
+// pixels (sharp in PNG, SVG and PDF), gray_r over its own depth range, captioned (grasp id,
+// class, E) under a title line. PNG, SVG or PDF by extension.
 #pragma once
 
 #include <filesystem>
@@ -7,12 +8,33 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/canvas.hpp"
+
 namespace graspscope::overlays {
 
-// crops: float32 square depth crops (metres), one caption each, under a title line. At most
-// `columns` per row; an empty crop leaves its cell blank (a row that has fewer).
+struct CropMontageOptions {
+  int columns = 8;               // crops a row at most
+  double cell_in = 128.0 / 150;  // each crop's side: 128 px at 150 dpi, 4 a pixel of 32 x 32
+  double dpi = 150;              // of a PNG
+};
+
+// Where the montage draws, in canvas points.
+struct CropMontageLayout {
+  double width_pt = 0, height_pt = 0;  // the canvas
+  std::vector<Rect> cells;             // one per crop, row-major, options.columns a row at most
+};
+
+CropMontageLayout crop_montage_layout(const std::vector<cv::Mat>& crops,
+                                      const std::vector<std::string>& captions,
+                                      const std::string& title, const CropMontageOptions& options);
+
+// crops: float32 square depth crops (metres) of one size, one caption each in 8 pt ('\n' breaks
+// it into lines; a line too long for the cell is set smaller, to 6.5 pt, then wrapped at its
+// spaces), under the title (10 pt, to 8 pt to fit the grid's width; the figure widens beyond).
+// At most options.columns a row; an empty crop leaves its cell blank (a row that has fewer).
+// Error naming out for an unknown extension or options that are not positive.
 void write_crop_montage(const std::vector<cv::Mat>& crops, const std::vector<std::string>& captions,
-                        const std::string& title, const std::filesystem::path& png, int columns = 8,
-                        int zoom = 4);
+                        const std::string& title, const CropMontageOptions& options,
+                        const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

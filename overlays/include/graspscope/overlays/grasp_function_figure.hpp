@@ -1,6 +1,6 @@
 // The grasp function as a figure (thesis Figure 3.5): (A) the raw E over the grid of grasp centres
 // and (B) the same smoothed by the pose-uncertainty kernel, each over the faded depth, with both
-// peaks marked and one colour bar "expected quality". PNG, SVG or PDF by extension.
+// peaks marked, one colour bar "expected quality" and a scale bar. PNG, SVG or PDF by extension.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,7 +46,8 @@ GraspFunctionFigureLayout grasp_function_figure_layout(const cv::Mat& depth,
 // f.smoothed: rows x cols float64 E (NaN: no value, left transparent), cell (r, c) a square of
 // f.step pixels centred at f.cell_center(r, c), drawn at alpha 0.7. The raw peak is marked by a
 // cross, the smoothed one by a circle, in both panels. k is the camera the grid was computed for
-// (the grid itself is in pixels). Error naming out for an unknown extension, a depth that is not
+// (the grid itself is in pixels): a scale bar in (B) spans fx * L / Z pixels for L metres at Z
+// the median depth shown. Error naming out for an unknown extension, a depth that is not
 // float32, or grids that are not float64 of one size.
 void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunction& f,
                                  const render::CameraIntrinsics& k,

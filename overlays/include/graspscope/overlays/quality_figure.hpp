@@ -1,7 +1,8 @@
 // Grasps on the depth image coloured by their expected quality (thesis Figures 3.4, 5.3): the
 // depth in gray_r, faded, each grasp drawn as gqcnn draws it in the colour map's colour of its E,
 // in ascending E so that the best lie on top, a colour bar "expected quality", and the best grasp
-// highlighted and captioned with its depth and E (Figure 5.6). PNG, SVG or PDF by extension.
+// highlighted and captioned with its depth and E (Figure 5.6), and a scale bar. PNG, SVG or PDF
+// by extension.
 #pragma once
 
 #include <filesystem>

@@ -1,21 +1,55 @@
 // The stages of the antipodal sampler as one figure (thesis Figure 5.1): (A) the edge map,
-// (B) the edge points with their normals, (C) the candidate grasps, each over the depth image,
-// cropped to the region the edges cover. PNG, drawn with cairo.
+// (B) the edge points with their normals, (C) the candidate grasps over the depth image, each
+// panel showing the region the edges cover; a scale bar in (C). PNG, SVG or PDF by extension.
 #pragma once
 
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
 #include <filesystem>
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 #include <vector>
 
+#include "graspscope/overlays/canvas.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/gripper.hpp"
 
 namespace graspscope::overlays {
 
-// in_collision (one flag per grasp, or empty) colours the grasps: free green, in collision red.
+struct SamplingFigureOptions {
+  double width_in = 7.5;  // the three panels side by side
+  double dpi = 150;       // of a PNG
+};
+
+// Where the figure draws: the three panels show the same crop of the image at the same scale.
+struct SamplingFigureLayout {
+  // Image pixels: the edges' bounding box with 25 px around it, square where the image allows,
+  // at least 120 px a side; the whole image without edges.
+  cv::Rect crop;
+  double scale = 0;                    // points per image pixel
+  double width_pt = 0, height_pt = 0;  // the canvas
+  std::array<Rect, 3> panels;          // canvas points: (A) edges, (B) normals, (C) grasps
+  // The canvas point (points) of image pixel (x, y) in panel 0, 1 or 2.
+  Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
+};
+
+// in_collision: one flag per grasp, or empty (then whether a grasp collides is not shown).
+SamplingFigureLayout sampling_figure_layout(const cv::Mat& depth,
+                                            const sessions::AntipodalSample& sample,
+                                            const std::vector<bool>& in_collision,
+                                            const SamplingFigureOptions& options);
+
+// depth: H x W float32 metres (0 or NaN: no return). (A) the edge pixels in white on black;
+// (B) at most about 300 edge points with their normals (6 px long, pointing off the object)
+// over the depth in gray_r; (C) the grasps over the depth as gqcnn draws them: free ones green
+// on top of those in collision in red, with a legend counting both, or all orange without
+// in_collision. Error naming out for an unknown extension, a depth that is not float32, a
+// width too small for the panels, or in_collision flags that do not match the grasps.
 void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample& sample,
                            const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
-                           const sessions::Gripper& gripper, const std::filesystem::path& png);
+                           const sessions::Gripper& gripper, const SamplingFigureOptions& options,
+                           const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

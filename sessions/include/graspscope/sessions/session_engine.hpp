@@ -34,6 +34,13 @@ struct StageTiming {
   double seconds = 0.0;
 };
 
+// The session's second scorer through the CEM from the same seeds.
+struct ComparedRun {
+  std::string name;
+  int classes = 0;
+  CemResult cem;
+};
+
 struct SessionResults {
   SessionSpec spec;  // as run
   BuiltScene built;
@@ -42,8 +49,9 @@ struct SessionResults {
   AntipodalSample sample;  // the sampler's grasps, edges and diagnostics (empty with seed files)
   int classes = 0;         // of the scorer's distributions
   CemResult cem;
+  std::optional<ComparedRun> comparison;  // when the session compares scorers
   std::optional<GraspFunction> grasp_function;
-  std::vector<StageTiming> timings;  // scene, render, sample, score, cem, grasp_function
+  std::vector<StageTiming> timings;  // scene, render, sample, score, cem, compare, grasp_function
   std::vector<std::string> warnings;
 };
 

@@ -30,12 +30,14 @@ enum class ScorerKind { kAnalytic, kOnnx, kPredictions };
 const char* scorer_kind_name(ScorerKind kind);  // "analytic", "onnx", "predictions"
 
 struct ScorerSpec {
+  std::string name;  // in figures and reports; empty: the kind
   ScorerKind kind = ScorerKind::kAnalytic;
   AnalyticScorerOptions analytic;  // its gripper is the session's
   std::filesystem::path model;     // onnx
   NetworkOptions network;
   std::filesystem::path predictions;  // predictions: .npy/.csv by grasp id
   ModelOutputs prediction_outputs = ModelOutputs::kProbabilities;
+  std::string display_name() const;  // name, or the kind
 };
 
 // The outlier guard for thesis Figure 5.6b: an elite needs at least min_support other elites
@@ -90,6 +92,10 @@ struct SessionSpec {
   Gripper gripper;
   SamplerSpec sampler;
   ScorerSpec scorer;
+  // A second scorer through the CEM from the same seeds, drawn beside the first (thesis Figures
+  // 5.7, 5.8).
+  bool compare = false;
+  ScorerSpec compare_scorer;
   CemOptions cem;
   GraspFunctionOptions grasp_function;
   OutputSpec outputs;

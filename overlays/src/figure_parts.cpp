@@ -1,0 +1,71 @@
+#include "figure_parts.hpp"
+
+#include <cmath>
+
+namespace graspscope::overlays {
+
+TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width) {
+  const double w = canvas.measure_text(text, style).width;
+  if (w > width) style.size_pt = std::max(6.0, style.size_pt * width / w);
+  return style;
+}
+
+namespace {
+
+std::string title_head(const std::string& letter) {
+  std::string head = "(";
+  return head.append(letter).append(") ");
+}
+
+}  // namespace
+
+double panel_title_size(const Canvas& canvas, double width, const std::string& letter,
+                        const std::string& text, double size_pt) {
+  TextStyle bold{size_pt};
+  bold.bold = true;
+  const double w = canvas.measure_text(title_head(letter), bold).width +
+                   canvas.measure_text(text, TextStyle{size_pt}).width;
+  return w > width ? std::max(6.0, size_pt * width / w) : size_pt;
+}
+
+void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
+                      const std::string& text, double size_pt) {
+  const std::string head = title_head(letter);
+  TextStyle bold{panel_title_size(canvas, panel.width, letter, text, size_pt)};
+  bold.bold = true;
+  bold.v_align = VAlign::kBottom;
+  TextStyle plain = bold;
+  plain.bold = false;
+  const double y = panel.y - 4;
+  canvas.draw_text(panel.x, y, head, bold);
+  canvas.draw_text(panel.x + canvas.measure_text(head, bold).width, y, text, plain);
+}
+
+void fit_into(double& lo, double& hi, double limit) {
+  if (hi - lo >= limit) {
+    lo = 0, hi = limit;
+    return;
+  }
+  if (lo < 0) hi -= lo, lo = 0;
+  if (hi > limit) lo -= hi - limit, hi = limit;
+}
+
+Eigen::Vector2d panel_point(const Rect& panel, const cv::Rect& crop, double scale,
+                            const Eigen::Vector2d& pixel) {
+  return {panel.x + (pixel.x() - crop.x + 0.5) * scale,
+          panel.y + (pixel.y() - crop.y + 0.5) * scale};
+}
+
+double snapped(double value_pt, double dpi) {
+  const double px = dpi / kPointsPerInch;
+  return std::round(value_pt * px) / px;
+}
+
+void draw_frame(Canvas& canvas, const Rect& p, Rgb color) {
+  canvas.stroke_line(p.x, p.y, p.x + p.width, p.y, color, 0.6);
+  canvas.stroke_line(p.x, p.y + p.height, p.x + p.width, p.y + p.height, color, 0.6);
+  canvas.stroke_line(p.x, p.y, p.x, p.y + p.height, color, 0.6);
+  canvas.stroke_line(p.x + p.width, p.y, p.x + p.width, p.y + p.height, color, 0.6);
+}
+
+}  // namespace graspscope::overlays

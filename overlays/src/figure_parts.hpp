@@ -1,0 +1,51 @@
+// Pieces the figures share: printf-style text, text shrunk to fit a width, panel titles
+// "(A) ...", the frames around image panels, crops and their panels' points, and points
+// snapped to a PNG's pixels.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdio>
+#include <opencv2/core/types.hpp>
+#include <string>
+
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/colormap.hpp"
+
+namespace graspscope::overlays {
+
+inline constexpr Rgb kPanelFrameColor{80, 80, 80};
+
+template <typename... Values>
+std::string format(const char* pattern, Values... values) {
+  std::string text(std::max(0, std::snprintf(nullptr, 0, pattern, values...)), '\0');
+  std::snprintf(text.data(), text.size() + 1, pattern, values...);
+  return text;
+}
+
+// style, its size shrunk (to 6 pt at least) where text would not fit width.
+TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width);
+
+// The size of draw_panel_title's text: size_pt, shrunk (to 6 pt at least) to fit width.
+double panel_title_size(const Canvas& canvas, double width, const std::string& letter,
+                        const std::string& text, double size_pt);
+
+// "(A) " in bold, then the rest, size_pt, 4 pt above the panel, shrunk to its width where needed.
+void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
+                      const std::string& text, double size_pt);
+
+// [lo, hi] moved into [0, limit], shrunk only where it is longer: a crop's span within an image.
+void fit_into(double& lo, double& hi, double limit);
+
+// The canvas point (points) of image pixel (x, y) in a panel that shows crop at scale points per
+// image pixel, pixel centres at integers.
+Eigen::Vector2d panel_point(const Rect& panel, const cv::Rect& crop, double scale,
+                            const Eigen::Vector2d& pixel);
+
+// The point nearest value_pt on the grid of a PNG's pixels at dpi, so that edges there are crisp.
+double snapped(double value_pt, double dpi);
+
+// A 0.6 pt frame along the panel's edges.
+void draw_frame(Canvas& canvas, const Rect& panel, Rgb color = kPanelFrameColor);
+
+}  // namespace graspscope::overlays

@@ -1,0 +1,143 @@
+// The crop montage (thesis Figure 5.2): crops in a grid of `columns`, each in gray_r over its own
+// range with whole, sharp pixels (in PNG, and in SVG and PDF rendered back at another
+// resolution), no returns in their colour, empty crops left blank, multi-line captions; the
+// same input gives the same bytes in every format; bad options name the file.
+#include "graspscope/overlays/crop_montage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/colormap.hpp"
+#include "test_support.hpp"
+
+namespace graspscope::overlays {
+namespace {
+
+constexpr Rgb kWhite{255, 255, 255}, kBlack{0, 0, 0};
+
+int distance(Rgb a, Rgb b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
+
+// Near (0.6 m, white in gray_r) where (r + c) is even, far (0.7 m, black) where odd: every
+// pixel differs from its neighbours, as blurring would show.
+cv::Mat checkerboard() {
+  cv::Mat crop(32, 32, CV_32FC1);
+  for (int r = 0; r < 32; ++r)
+    for (int c = 0; c < 32; ++c) crop.at<float>(r, c) = (r + c) % 2 == 0 ? 0.6f : 0.7f;
+  return crop;
+}
+
+// The colour `png` (at dpi) shows at crop pixel (c, r) + offset (crop pixels) of cell.
+Rgb crop_pixel(const PngImage& png, const Rect& cell, double c, double r, double dpi) {
+  const double px = dpi / kPointsPerInch, per = cell.width / 32;
+  return png.at(static_cast<int>((cell.x + (c + 0.5) * per) * px),
+                static_cast<int>((cell.y + (r + 0.5) * per) * px));
+}
+
+// Every pixel of the checkerboard but the outermost (under the frame), at its centre and 0.3 of
+// a pixel towards each side, shows its own colour: the pixels stay whole at any resolution.
+void expect_sharp(const PngImage& png, const Rect& cell, double dpi, const char* what) {
+  int wrong = 0;
+  for (int r = 1; r < 31; ++r)
+    for (int c = 1; c < 31; ++c)
+      for (const auto& [dx, dy] : {std::pair{0.0, 0.0}, std::pair{-0.3, 0.0}, std::pair{0.3, 0.0},
+                                   std::pair{0.0, -0.3}, std::pair{0.0, 0.3}})
+        wrong += distance(crop_pixel(png, cell, c + dx, r + dy, dpi),
+                          (r + c) % 2 == 0 ? kWhite : kBlack) > 12;
+  EXPECT_EQ(wrong, 0) << what;
+}
+
+TEST(CropMontage, CropsAreGrayRPerCropWithWholePixels) {
+  testing::ScratchDir dir;
+  cv::Mat halves(32, 32, CV_32FC1, cv::Scalar(0.65));
+  halves(cv::Rect(16, 0, 16, 32)) = 0.9;  // gray_r over its own range: 0.65 white, 0.9 black
+  halves(cv::Rect(0, 0, 4, 4)) = 0.0f;    // no return
+  const std::vector<cv::Mat> crops{checkerboard(), cv::Mat(), halves};
+  const std::vector<std::string> captions{"#1 class 2", "", "#3"};
+  CropMontageOptions o;
+  o.columns = 2;
+  write_crop_montage(crops, captions, "test crops", o, dir / "m.png");
+  const PngImage png = read_png_image(dir / "m.png");
+  const CropMontageLayout l = crop_montage_layout(crops, captions, "test crops", o);
+  EXPECT_EQ(png.width, static_cast<int>(std::lround(l.width_pt / kPointsPerInch * o.dpi)));
+  EXPECT_EQ(png.height, static_cast<int>(std::lround(l.height_pt / kPointsPerInch * o.dpi)));
+  ASSERT_EQ(l.cells.size(), 3u);
+  // Two a row: the third below the first.
+  EXPECT_DOUBLE_EQ(l.cells[1].y, l.cells[0].y);
+  EXPECT_GT(l.cells[1].x, l.cells[0].x + l.cells[0].width);
+  EXPECT_DOUBLE_EQ(l.cells[2].x, l.cells[0].x);
+  EXPECT_GT(l.cells[2].y, l.cells[0].y + l.cells[0].height);
+  // 128 px a cell at 150 dpi: 4 a crop pixel.
+  EXPECT_NEAR(l.cells[0].width * o.dpi / kPointsPerInch, 128, 1e-9);
+  expect_sharp(png, l.cells[0], o.dpi, "png");
+  // The empty crop's cell is blank.
+  EXPECT_EQ(distance(crop_pixel(png, l.cells[1], 16, 16, o.dpi), kWhite), 0);
+  EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 8, 16, o.dpi), kWhite), 0);
+  EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 24, 16, o.dpi), kBlack), 0);
+  EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 2, 2, o.dpi), kNoReturnColor), 0);
+}
+
+TEST(CropMontage, CaptionLinesAndTheTitleSizeTheFigure) {
+  const std::vector<cv::Mat> crops(3, checkerboard());
+  CropMontageOptions o;
+  const CropMontageLayout one = crop_montage_layout(crops, {"a", "b", "c"}, "t", o);
+  const CropMontageLayout two = crop_montage_layout(crops, {"a\nb", "b", "c"}, "t", o);
+  EXPECT_NEAR(two.height_pt - one.height_pt, 10, 1e-9);  // a caption line
+  EXPECT_NEAR(one.width_pt, 2 * 8 + 3 * 128.0 / 150 * 72 + 2 * 6, 1e-9);
+  const CropMontageLayout wide =
+      crop_montage_layout(crops, {"a", "b", "c"}, std::string(120, 'm'), o);
+  EXPECT_GT(wide.width_pt, one.width_pt + 500);  // the title fits
+  o.columns = 1;
+  o.cell_in = 1;
+  const CropMontageLayout column = crop_montage_layout(crops, {"a", "b", "c"}, "t", o);
+  EXPECT_DOUBLE_EQ(column.cells[2].x, column.cells[0].x);
+  EXPECT_DOUBLE_EQ(column.cells[0].width, 72);
+}
+
+TEST(CropMontage, SameInputGivesSameBytesAndSvgAndPdfStaySharp) {
+  testing::ScratchDir dir;
+  const std::vector<cv::Mat> crops{checkerboard(), checkerboard()};
+  const std::vector<std::string> captions{"#1: class 2\nE = 0.50", "#2"};
+  const CropMontageOptions o;
+  for (const std::string ext : {".png", ".svg", ".pdf"}) {
+    write_crop_montage(crops, captions, "crops", o, dir / ("a" + ext));
+    write_crop_montage(crops, captions, "crops", o, dir / ("b" + ext));
+    EXPECT_EQ(read_file(dir / ("a" + ext)), read_file(dir / ("b" + ext))) << ext;
+  }
+  const CropMontageLayout l = crop_montage_layout(crops, captions, "crops", o);
+  // At 300 dpi a crop pixel is 8 px: a viewer's smoothing of a 32 px image would mix its
+  // neighbours 0.3 of a pixel from its centre.
+  for (const std::string format : {"svg", "pdf"}) {
+    const std::filesystem::path png = dir / (format + ".png");
+    const testing::CommandResult back = testing::render_back(dir / ("a." + format), png, 300);
+    if (back.exit_code == 127) continue;  // the tool is not installed
+    ASSERT_EQ(back.exit_code, 0) << back.err;
+    expect_sharp(read_png_image(png), l.cells[1], 300, format.c_str());
+  }
+}
+
+TEST(CropMontage, BadOptionsNameTheFile) {
+  testing::ScratchDir dir;
+  const std::vector<cv::Mat> crops{checkerboard()};
+  CropMontageOptions o;
+  o.columns = 0;
+  testing::expect_file_error([&] { write_crop_montage(crops, {"a"}, "t", o, dir / "m.png"); },
+                             dir / "m.png", "columns must be a positive number, got 0");
+  o.columns = 8;
+  o.cell_in = -1;
+  testing::expect_file_error([&] { write_crop_montage(crops, {"a"}, "t", o, dir / "m.png"); },
+                             dir / "m.png", "cell_in must be a positive number");
+  testing::expect_file_error([&] { write_crop_montage(crops, {"a"}, "t", {}, dir / "m.tiff"); },
+                             dir / "m.tiff", "unknown figure format");
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
+}
+
+}  // namespace
+}  // namespace graspscope::overlays
