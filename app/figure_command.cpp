@@ -29,6 +29,7 @@ int run(const FigureOptions& o) {
   const exporting::SavedSession& s = saved.front();
   exporting::SessionFigureData data;
   data.depth = s.depth;
+  data.color = s.color;
   data.intrinsics = s.intrinsics;
   data.gripper = s.gripper;
   data.cem = &s.cem;
@@ -96,6 +97,18 @@ void add_figure_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(30.0, 1200.0));
   cmd->add_option("--cmap", o->style.colormap, "Colour map of expected quality")
       ->capture_default_str();
+  auto& glyph = o->style.glyph;
+  cmd->add_option("--line-width", glyph.line_width, "grasps: the glyphs' line width, points")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 20.0));
+  cmd->add_option("--glyph-scale", glyph.scale, "grasps: the jaw bars' length, times the jaws'")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
+  cmd->add_flag("!--no-axis-line", glyph.axis_line, "grasps: no line between the jaws");
+  cmd->add_flag("--center-markers", glyph.center_marker, "grasps: a dot at each grasp centre");
+  cmd->add_flag("--class-labels", o->style.class_labels, "grasps: each grasp's class beside it");
+  cmd->add_flag("--on-color", o->style.on_color,
+                "grasps: on the colour image (color.png of the folder) instead of the depth");
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -7,6 +7,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npy.hpp"
+#include "graspscope/overlays/canvas.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -91,6 +92,18 @@ SavedSession read_saved_session(const fs::path& path) {
     s.depth = read_grid(s.folder / r.at("frame").at("depth").get<std::string>(), NpyType::kFloat32,
                         s.intrinsics.height, s.intrinsics.width);
     cv::patchNaNs(s.depth, 0.0);
+    if (const auto color = r.at("frame").find("color"); color != r.at("frame").end()) {
+      const fs::path file = s.folder / color->get<std::string>();
+      const overlays::PngImage png = overlays::read_png_image(file);
+      if (png.width != s.intrinsics.width || png.height != s.intrinsics.height)
+        throw_file_error(file, "the colour image is not the camera's size");
+      s.color = cv::Mat(png.height, png.width, CV_8UC3);
+      for (int y = 0; y < png.height; ++y)
+        for (int x = 0; x < png.width; ++x) {
+          const overlays::Rgb c = png.at(x, y);
+          s.color.at<cv::Vec3b>(y, x) = {c.b, c.g, c.r};
+        }
+    }
     s.cem = cem_from(r.at("iterations"), r.at("best"), path);
     s.scorer_name = r.at("scorer").at("name").get<std::string>();
     if (const nlohmann::json& c = r.at("comparison"); !c.is_null())

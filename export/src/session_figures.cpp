@@ -139,6 +139,14 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
       overlays::QualityFigureOptions q;
       q.colormap = style.colormap;
       q.dpi = style.dpi;
+      q.glyph = style.glyph;
+      if (style.class_labels)
+        for (const auto& c : last.candidates) q.classes.push_back(c.quality.most_likely);
+      if (style.on_color) {
+        if (d.color.empty())
+          throw_file_error(out, "the session has no colour image (outputs.frame_files)");
+        q.color = d.color;
+      }
       q.title = last.index == 0 ? std::to_string(grasps.size()) + " seeds coloured by E"
                                 : "final iteration: " + std::to_string(grasps.size()) +
                                       " candidates coloured by E";

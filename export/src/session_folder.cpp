@@ -43,6 +43,7 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
       RenderFormats::parse(spec.outputs.frame_files ? "npy,png,color,mask,camera" : "npy,mask");
   write_frame_files(r.frame, scene, out, "", frame_options, manifest);
   nlohmann::json files = {{"frame", {{"depth", "depth.npy"}, {"mask", "mask.npy"}}}};
+  if (spec.outputs.frame_files) files["frame"]["color"] = "color.png";
   if (!r.sample.edges.empty()) {
     std::vector<double> edges;
     for (const auto& e : r.sample.edges)
@@ -81,6 +82,7 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
   std::vector<ReportFigure> figures;
   SessionFigureData data;
   data.depth = r.frame.depth;
+  data.color = r.frame.color;
   data.intrinsics = k;
   data.gripper = spec.gripper;
   data.cem = &r.cem;
@@ -116,6 +118,14 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
     emit(session_figure_name(kind), caption,
          [&](const fs::path& p) { write_session_figure(kind, data, style, p); });
+  }
+  if (!r.frame.color.empty()) {
+    FigureStyle on_color = style;
+    on_color.on_color = true;
+    emit("grasps_color", "the final candidates on the colour image coloured by E (Figure 3.4)",
+         [&](const fs::path& p) {
+           write_session_figure(SessionFigure::kGrasps, data, on_color, p);
+         });
   }
   if (r.comparison) {
     const std::vector<std::string> names = {spec.scorer.display_name(), r.comparison->name};

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -61,6 +62,15 @@ Surface depth_surface(const cv::Mat& depth, double lo, double hi, const Colormap
 
 void write_surface_png(cairo_surface_t* surface, const std::filesystem::path& path) {
   write_file_atomically(path, encode_png(surface, 0));
+}
+
+Surface color_surface(const cv::Mat& image) {
+  Surface surface = make_surface(image.cols, image.rows);
+  put_pixels(surface.get(), image.rows, image.cols, [&](int r, int c) {
+    const auto& bgr = image.at<cv::Vec3b>(r, c);
+    return Rgb{bgr[2], bgr[1], bgr[0]};
+  });
+  return surface;
 }
 
 Rgb faded(Rgb c) {

@@ -50,6 +50,9 @@ std::pair<double, double> depth_range(const cv::Mat& depth);
 // depth: H x W float32 metres, mapped lo -> 0, hi -> 1; no return in kNoReturnColor.
 Surface depth_surface(const cv::Mat& depth, double lo, double hi, const Colormap& map);
 
+// image: H x W 8-bit BGR.
+Surface color_surface(const cv::Mat& image);
+
 // Figures that draw over the depth fade it towards white by this share, so that the grasps stand
 // out (quality_figure paints white over it; the others fade the pixels once, as faded() does).
 constexpr double kDepthFade = 0.45;

@@ -4,14 +4,17 @@
 
 #include <cairo.h>
 
+#include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/gripper.hpp"
 
 namespace graspscope::overlays {
 
+// The line width is the caller's (cairo's current one); style's axis line, bar scale and centre
+// marker apply.
 void draw_grasp(cairo_t* cr, const sessions::Grasp2D& grasp, const render::CameraIntrinsics& k,
-                const sessions::Gripper& gripper);
+                const sessions::Gripper& gripper, const GlyphStyle& style = {});
 
 // A glyph as draw_grasp draws it, horizontal, 12 units long with 7-unit jaw bars, about (x, y) in
 // the current units: a legend's sample.

@@ -3,7 +3,6 @@
 #include <cairo.h>
 
 #include <cstdint>
-#include <memory>
 
 #include "cairo_image.hpp"
 #include "graspscope/core/error.hpp"
@@ -12,18 +11,13 @@ namespace graspscope::overlays {
 
 void write_png(const cv::Mat& image, const std::filesystem::path& path) {
   GS_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1, "PNG images are 8-bit BGR or grey");
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.cols, image.rows);
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owner(surface,
-                                                                           cairo_surface_destroy);
-  put_pixels(surface, image.rows, image.cols, [&](int r, int c) {
-    if (image.channels() == 1) {
-      const std::uint8_t v = image.at<std::uint8_t>(r, c);
-      return Rgb{v, v, v};
-    }
-    const cv::Vec3b bgr = image.at<cv::Vec3b>(r, c);
-    return Rgb{bgr[2], bgr[1], bgr[0]};
+  if (image.channels() == 3) return write_surface_png(color_surface(image).get(), path);
+  const Surface surface = make_surface(image.cols, image.rows);
+  put_pixels(surface.get(), image.rows, image.cols, [&](int r, int c) {
+    const std::uint8_t v = image.at<std::uint8_t>(r, c);
+    return Rgb{v, v, v};
   });
-  write_surface_png(surface, path);
+  write_surface_png(surface.get(), path);
 }
 
 }  // namespace graspscope::overlays

@@ -45,6 +45,10 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
                           const std::filesystem::path& out) {
   if (expected.size() != grasps.size())
     throw_file_error(out, "one expected quality per grasp is needed");
+  if (!o.classes.empty() && o.classes.size() != grasps.size())
+    throw_file_error(out, "one class per grasp is needed for the class labels");
+  if (!o.color.empty() && (o.color.type() != CV_8UC3 || o.color.size() != depth.size()))
+    throw_file_error(out, "the colour image must be 8-bit BGR of the depth image's size");
   const Colormap map = Colormap::named(o.colormap);
   const cv::Rect roi = grasp_region(grasps, k, depth.size());
   const double top = 30, bottom = 30, left = 10, bar_room = 70;
@@ -54,9 +58,11 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   Canvas canvas(o.width_in, (top + panel_h + bottom) / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
 
-  // The depth image, then the grasps in image pixels.
+  // The depth (or colour) image, then the grasps in image pixels.
   const auto [lo, hi] = depth_range(depth);
-  const Surface background = depth_surface(depth, lo, hi, Colormap::named("gray_r"));
+  const Surface background = o.color.empty()
+                                 ? depth_surface(depth, lo, hi, Colormap::named("gray_r"))
+                                 : color_surface(o.color);
   enter_image_panel(cr, left, top, panel_w, panel_h, scale, roi);
   cairo_set_source_surface(cr, background.get(), 0, 0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
@@ -69,18 +75,29 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_width(cr, 1.6 / scale);
+  cairo_set_line_width(cr, o.glyph.line_width / scale);
   for (std::size_t i : order) {
     set_source(cr, map.at(expected[i]));
-    draw_grasp(cr, grasps[i], k, gripper);
+    draw_grasp(cr, grasps[i], k, gripper, o.glyph);
   }
   const bool best = o.highlight_best && !grasps.empty();
   if (best) {
-    cairo_set_line_width(cr, 3.2 / scale);
+    cairo_set_line_width(cr, 2 * o.glyph.line_width / scale);
     set_source(cr, kBestColor);
-    draw_grasp(cr, grasps[order.back()], k, gripper);
+    draw_grasp(cr, grasps[order.back()], k, gripper, o.glyph);
   }
   cairo_restore(cr);
+  // Class labels in points beside each centre, over everything (text does not scale with pixels).
+  if (!o.classes.empty()) {
+    TextStyle label{7};
+    label.v_align = VAlign::kCenter;
+    for (std::size_t i : order) {
+      const Eigen::Vector2d c = grasps[i].center;
+      if (!roi.contains(cv::Point(static_cast<int>(c.x()), static_cast<int>(c.y())))) continue;
+      canvas.draw_text(left + (c.x() - roi.x) * scale + 4, top + (c.y() - roi.y) * scale,
+                       std::to_string(o.classes[i]), label);
+    }
+  }
   draw_frame(canvas, {left, top, panel_w, panel_h});
   draw_scale_bar(canvas, {left, top, panel_w, panel_h}, depth, roi, scale, k);
 

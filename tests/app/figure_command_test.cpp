@@ -47,6 +47,19 @@ TEST_F(FigureCommand, RedrawsEveryKindAsTheRunDrewIt) {
   }
 }
 
+TEST_F(FigureCommand, GraspsOnTheColourImageAndGlyphOptions) {
+  auto fig = run_graspscope("figure grasps --on-color --in " + results() + " --out " +
+                            quoted(path("on_color.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_EQ(read_text(path("on_color.png")), read_text(path("run") / "grasps_color.png"));
+  fig = run_graspscope(
+      "figure grasps --class-labels --center-markers --no-axis-line "
+      "--glyph-scale 1.5 --line-width 1 --in " +
+      results() + " --out " + quoted(path("styled.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_NE(read_text(path("styled.png")), read_text(path("run") / "grasps.png"));
+}
+
 TEST_F(FigureCommand, VectorOutputsRenderBack) {
   for (const std::string kind : {"grasps", "cem", "heatmap", "sampling", "crops"}) {
     ASSERT_EQ(run_graspscope("figure " + kind + " --in " + results() + " --out " +

@@ -20,6 +20,7 @@ struct SavedSession {
   std::filesystem::path folder;
   nlohmann::json results;
   cv::Mat depth;  // H x W float32 metres
+  cv::Mat color;  // H x W 8-bit BGR, when the folder has the colour image
   render::CameraIntrinsics intrinsics;
   sessions::Gripper gripper;
   sessions::CemResult cem;  // candidates, flags and the best; the mixtures stay in `results`

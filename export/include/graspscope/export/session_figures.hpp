@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
 #include "graspscope/sessions/grasp_function.hpp"
@@ -21,6 +22,7 @@ SessionFigure parse_session_figure(const std::string& name);
 
 struct SessionFigureData {
   cv::Mat depth;  // H x W float32 metres
+  cv::Mat color;  // H x W 8-bit BGR, or empty
   render::CameraIntrinsics intrinsics;
   sessions::Gripper gripper;
   const sessions::CemResult* cem = nullptr;
@@ -36,6 +38,10 @@ struct FigureStyle {
   // W or W,H inches: as wide as W, narrower when it would be taller than H; empty: the figure's
   // own size. The figures lay their text out in points, so the size is found by drawing.
   std::vector<double> size;
+  // The grasps figure: its glyphs, each grasp's class beside it, the colour image behind.
+  overlays::GlyphStyle glyph;
+  bool class_labels = false;
+  bool on_color = false;
 };
 
 // Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another

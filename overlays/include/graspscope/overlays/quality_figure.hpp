@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/gripper.hpp"
@@ -18,6 +19,12 @@ namespace graspscope::overlays {
 
 struct QualityFigureOptions {
   std::string colormap = "viridis";
+  // H x W 8-bit BGR: the grasps lie on the colour image instead of the depth (then only its size
+  // and the depth's returns, for the scale bar, are used of the depth).
+  cv::Mat color;
+  GlyphStyle glyph;
+  // One class per grasp, or empty: each grasp labelled with its class beside its centre.
+  std::vector<int> classes;
   std::string title;  // empty: "<N> grasps coloured by expected quality"
   bool highlight_best = true;
   double width_in = 6.4;  // the image panel and its colour bar
@@ -25,7 +32,7 @@ struct QualityFigureOptions {
 };
 
 // depth: H x W float32 metres (0 or NaN: no return); one E in [0, 1] per grasp. Error naming out
-// for an unknown extension or a count mismatch.
+// for an unknown extension, a count mismatch, or a colour image of another size or type.
 void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
                           const std::vector<double>& expected, const render::CameraIntrinsics& k,
                           const sessions::Gripper& gripper, const QualityFigureOptions& options,
