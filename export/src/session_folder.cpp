@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
-#include <numeric>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
