@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "cairo_image.hpp"
 #include "graspscope/core/atomic_file.hpp"
@@ -62,21 +63,6 @@ std::string renumber_svg_ids(const std::string& svg) {
   return out;
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-void paint_recording(cairo_surface_t* target, cairo_surface_t* recording, double scale) {
-  cairo_t* cr = cairo_create(target);
-  cairo_scale(cr, scale, scale);
-  cairo_set_source_surface(cr, recording, 0, 0);
-  cairo_paint(cr);
-  cairo_destroy(cr);
-}
-
 void check_status(cairo_status_t status, const std::filesystem::path& path, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw_file_error(path,
@@ -111,10 +97,37 @@ void require_positive(double value, const char* what) {
   }
 }
 
+// Unhinted outlines and metrics: text is laid out in points and must keep its size at any scale.
+void set_unhinted_font(cairo_t* cr) {
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_set_font_options(cr, options);
+  cairo_font_options_destroy(options);
+  select_font(cr, TextStyle{});
+}
+
 }  // namespace
 
-Canvas::Canvas(double width_in, double height_in, double dpi)
-    : width_in_(width_in), height_in_(height_in), dpi_(dpi) {
+Canvas::Format Canvas::format_of(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") return Format::kPng;
+  if (ext == ".svg") return Format::kSvg;
+  if (ext == ".pdf") return Format::kPdf;
+  throw_file_error(path, (ext.empty() ? std::string("no file extension")
+                                      : "unknown figure format \"" + ext + "\"") +
+                             "; expected .png, .svg or .pdf");
+}
+
+Canvas::Canvas(std::filesystem::path file, double width_in, double height_in, double dpi)
+    : file_(std::move(file)),
+      format_(format_of(file_)),
+      width_in_(width_in),
+      height_in_(height_in),
+      dpi_(dpi) {
   // A figure's raster and PNG buffers are megabytes each: from the heap, reused by the next
   // figure, they cost nothing; as fresh pages mapped for each, their faults cost more than the
   // PNG encoding.
@@ -128,17 +141,22 @@ Canvas::Canvas(double width_in, double height_in, double dpi)
          << kMaxRasterSide << " px a side";
     throw Error(text.str());
   }
-  const cairo_rectangle_t extents{0, 0, width_pt(), height_pt()};
-  recording_ = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &extents);
-  cr_ = cairo_create(recording_);
-  // Unhinted outlines and metrics: text is laid out in points and must keep its size at any scale.
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_set_font_options(cr_, options);
-  cairo_font_options_destroy(options);
-  select_font(cr_, TextStyle{});
+  // Drawn straight onto the file's own surface: pixels at the DPI for PNG, a page in points for
+  // SVG and PDF, streamed into bytes_ until save().
+  if (format_ == Format::kPng) {
+    surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px(), height_px());
+  } else if (format_ == Format::kSvg) {
+    surface_ =
+        cairo_svg_surface_create_for_stream(append_to_string, &bytes_, width_pt(), height_pt());
+  } else {
+    surface_ =
+        cairo_pdf_surface_create_for_stream(append_to_string, &bytes_, width_pt(), height_pt());
+    // cairo stamps a PDF with the time it was made unless the date is set; empty leaves it out.
+    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  }
+  cr_ = cairo_create(surface_);
+  if (format_ == Format::kPng) cairo_scale(cr_, dpi / kPointsPerInch, dpi / kPointsPerInch);
+  set_unhinted_font(cr_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
   cairo_paint(cr_);
   cairo_set_source_rgb(cr_, 0, 0, 0);
@@ -146,40 +164,23 @@ Canvas::Canvas(double width_in, double height_in, double dpi)
 
 Canvas::~Canvas() {
   cairo_destroy(cr_);
-  cairo_surface_destroy(recording_);
+  cairo_surface_destroy(surface_);
 }
 
 int Canvas::width_px() const { return static_cast<int>(std::lround(width_in_ * dpi_)); }
 int Canvas::height_px() const { return static_cast<int>(std::lround(height_in_ * dpi_)); }
 
-void Canvas::write(const std::filesystem::path& path) const {
-  const std::string ext = lower_extension(path);
-  std::string bytes;
-  if (ext == ".png") {
-    const Surface image = make_surface(width_px(), height_px());
-    paint_recording(image.get(), recording_, dpi_ / kPointsPerInch);
-    cairo_surface_flush(image.get());
-    bytes = encode_png(image.get(), dpi_);
-  } else if (ext == ".svg" || ext == ".pdf") {
-    cairo_surface_t* vector =
-        ext == ".svg"
-            ? cairo_svg_surface_create_for_stream(append_to_string, &bytes, width_pt(), height_pt())
-            : cairo_pdf_surface_create_for_stream(append_to_string, &bytes, width_pt(),
-                                                  height_pt());
-    // cairo stamps a PDF with the time it was made unless the date is set; empty leaves it out.
-    if (ext == ".pdf") cairo_pdf_surface_set_metadata(vector, CAIRO_PDF_METADATA_CREATE_DATE, "");
-    paint_recording(vector, recording_, 1.0);
-    cairo_surface_finish(vector);
-    const cairo_status_t status = cairo_surface_status(vector);
-    cairo_surface_destroy(vector);
-    check_status(status, path, ext == ".svg" ? "SVG" : "PDF");
-    if (ext == ".svg") bytes = renumber_svg_ids(bytes);
+void Canvas::save() {
+  GS_CHECK(!saved_, "a canvas is saved once");
+  saved_ = true;
+  if (format_ == Format::kPng) {
+    bytes_ = encode_png(surface_, dpi_);
   } else {
-    throw_file_error(path, (ext.empty() ? std::string("no file extension")
-                                        : "unknown figure format \"" + ext + "\"") +
-                               "; expected .png, .svg or .pdf");
+    cairo_surface_finish(surface_);
+    check_status(cairo_surface_status(surface_), file_, format_ == Format::kSvg ? "SVG" : "PDF");
+    if (format_ == Format::kSvg) bytes_ = renumber_svg_ids(bytes_);
   }
-  write_file_atomically(path, bytes);
+  write_file_atomically(file_, bytes_);
 }
 
 void Canvas::fill_rect(const Rect& rect, Rgb color) {
@@ -203,20 +204,29 @@ void Canvas::stroke_line(double x0_pt, double y0_pt, double x1_pt, double y1_pt,
   cairo_restore(cr_);
 }
 
-TextSize Canvas::measure_text(std::string_view utf8, const TextStyle& style) const {
-  cairo_save(cr_);
-  select_font(cr_, style);
+TextSize measure_text(std::string_view utf8, const TextStyle& style) {
+  // One small context per thread: text measures the same on every surface (unhinted metrics).
+  struct Meter {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t* cr = cairo_create(surface);
+    Meter() { set_unhinted_font(cr); }
+    ~Meter() {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+    }
+  };
+  thread_local Meter meter;
+  select_font(meter.cr, style);
   const std::string text(utf8);
   cairo_text_extents_t text_extents;
-  cairo_text_extents(cr_, text.c_str(), &text_extents);
+  cairo_text_extents(meter.cr, text.c_str(), &text_extents);
   cairo_font_extents_t font_extents;
-  cairo_font_extents(cr_, &font_extents);
-  cairo_restore(cr_);
+  cairo_font_extents(meter.cr, &font_extents);
   return {text_extents.x_advance, font_extents.ascent, font_extents.descent};
 }
 
 void Canvas::draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style) {
-  const TextSize size = measure_text(utf8, style);
+  const TextSize size = overlays::measure_text(utf8, style);
   double dx = 0, dy = 0;
   switch (style.h_align) {
     case HAlign::kLeft:

@@ -146,11 +146,10 @@ Plan plan_grid(const cv::Mat& depth, const Extent& extent, int panels, int colum
                  {Marker::kOutlier, "outlier (dropped by the guard)"},
                  {Marker::kBest, best_text}};
   if (has_no_return(depth, l.crop)) plan.legend.push_back({Marker::kNoReturn, "no return"});
-  const Canvas measure(1, 1, 72);
   const double legend_w = l.width_pt - 2 * kMargin;
   for (std::size_t i = 0; i < plan.legend.size(); ++i) {
     LegendItem& item = plan.legend[i];
-    item.width = kChipWidth + 4 + measure.measure_text(item.text, TextStyle{kSmallFont}).width;
+    item.width = kChipWidth + 4 + measure_text(item.text, TextStyle{kSmallFont}).width;
     double used = -kLegendSpacing;
     if (!plan.legend_lines.empty())
       for (std::size_t j : plan.legend_lines.back()) used += plan.legend[j].width + kLegendSpacing;
@@ -283,7 +282,9 @@ void draw_best(cairo_t* cr, const sessions::Grasp2D& g, const render::CameraIntr
   draw_grasp(cr, g, k, gripper);
 }
 
-// The candidates of one iteration in ascending E, elites outlined, outliers crossed.
+// The candidates of one iteration in ascending E, elites outlined, outliers crossed. Elites next
+// to each other in that order with one colour are outlined together, then drawn: where they
+// overlap they merge into one outlined shape.
 void draw_candidates(cairo_t* cr, const CemIteration& it, const Colormap& map,
                      const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
                      double scale) {
@@ -293,16 +294,21 @@ void draw_candidates(cairo_t* cr, const CemIteration& it, const Colormap& map,
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return cs[a].quality.expected < cs[b].quality.expected;
   });
-  for (std::size_t i : order) {
-    if (cs[i].elite) {
-      cairo_set_line_width(cr, (kEliteLine + 2 * kHalo) / scale);
-      set_source(cr, kEliteOutline);
-      draw_grasp(cr, cs[i].grasp, k, gripper);
+  const auto color_of = [&](std::size_t i) { return map.at(cs[order[i]].quality.expected); };
+  std::vector<GlyphStroke> strokes;
+  for (std::size_t begin = 0, end = 0; begin < order.size(); begin = end) {
+    const Rgb color = color_of(begin);
+    if (!cs[order[begin]].elite) {
+      strokes.push_back({&cs[order[begin]].grasp, color, kCandidateLine / scale});
+      end = begin + 1;
+      continue;
     }
-    cairo_set_line_width(cr, (cs[i].elite ? kEliteLine : kCandidateLine) / scale);
-    set_source(cr, map.at(cs[i].quality.expected));
-    draw_grasp(cr, cs[i].grasp, k, gripper);
+    for (end = begin; end < order.size() && cs[order[end]].elite && color_of(end) == color; ++end)
+      strokes.push_back({&cs[order[end]].grasp, kEliteOutline, (kEliteLine + 2 * kHalo) / scale});
+    for (std::size_t i = begin; i < end; ++i)
+      strokes.push_back({&cs[order[i]].grasp, color, kEliteLine / scale});
   }
+  draw_grasps(cr, strokes, k, gripper);
   for (const CemCandidate& c : cs)
     if (c.outlier) draw_outlier(cr, c.grasp.center.x(), c.grasp.center.y(), 1 / scale);
 }
@@ -374,7 +380,7 @@ void draw_title_and_bar(Canvas& canvas, const Plan& plan, const Colormap& map) {
   TextStyle title{kTitleFont};
   title.v_align = VAlign::kTop;
   canvas.draw_text(l.panels.front().x, kMargin, plan.title,
-                   fitted(canvas, plan.title, title, l.width_pt - l.panels.front().x - kMargin));
+                   fitted(plan.title, title, l.width_pt - l.panels.front().x - kMargin));
   double right = 0, bottom = 0;
   for (const Rect& p : l.panels) right = std::max(right, p.x + p.width);
   for (const Rect& p : l.panels) bottom = std::max(bottom, p.y + p.height);
@@ -410,7 +416,7 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
   const Colormap map = Colormap::named(o.colormap);
   const Plan plan = plan_cem(depth, cem, k, gripper, o);
   const CemFigureLayout& l = plan.layout;
-  Canvas canvas(l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   const Surface background = faded_depth_surface(depth);
 
@@ -431,10 +437,10 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
   TextStyle caption{kSmallFont};
   caption.v_align = VAlign::kTop;
   const std::string text = best_caption("best grasp", cem.best());
-  canvas.draw_text(p.x, p.y + p.height + 4, text, fitted(canvas, text, caption, p.width));
+  canvas.draw_text(p.x, p.y + p.height + 4, text, fitted(text, caption, p.width));
   draw_title_and_bar(canvas, plan, map);
   draw_legend(canvas, plan, map);
-  canvas.write(out);
+  canvas.save();
 }
 
 void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::string>& names,
@@ -455,7 +461,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
   const Colormap map = Colormap::named(o.colormap);
   const Plan plan = plan_comparison(depth, names, runs, k, gripper, o);
   const CemFigureLayout& l = plan.layout;
-  Canvas canvas(l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   const Surface background = faded_depth_surface(depth);
 
@@ -486,7 +492,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
     if (r + 1 == runs.size()) draw_scale_bar(canvas, final_panel, depth, l.crop, l.scale, k);
     const std::string text = best_caption("final", run.best());
     canvas.draw_text(final_panel.x, final_panel.y + final_panel.height + 4, text,
-                     fitted(canvas, text, caption, final_panel.width));
+                     fitted(text, caption, final_panel.width));
 
     // The run's name along the left of its row, reading upwards.
     const Rect& first = panel(0);
@@ -496,11 +502,11 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
     name.v_align = VAlign::kBottom;
     name.angle_deg = 90;
     canvas.draw_text(first.x - 4, first.y + first.height / 2, names[r],
-                     fitted(canvas, names[r], name, first.height));
+                     fitted(names[r], name, first.height));
   }
   draw_title_and_bar(canvas, plan, map);
   draw_legend(canvas, plan, map);
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

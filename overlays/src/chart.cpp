@@ -366,12 +366,9 @@ Axes::Layout Axes::layout() const {
   Layout l;
   l.x = content_x();
   l.y = content_y();
-  const Canvas& canvas = *canvas_;
   const TextStyle tick_style{.size_pt = kTickFont};
-  const double tick_height = canvas.measure_text("0", tick_style).height();
-  const auto width_of = [&](const std::string& s) {
-    return canvas.measure_text(s, tick_style).width;
-  };
+  const double tick_height = measure_text("0", tick_style).height();
+  const auto width_of = [&](const std::string& s) { return measure_text(s, tick_style).width; };
 
   Margins m{kOuterPad, kOuterPad, kOuterPad, kOuterPad};
   for (int pass = 0; pass < 6; ++pass) {
@@ -427,7 +424,7 @@ Axes::Layout Axes::layout() const {
     for (const Tick& t : l.y_ticks) widest_y = std::max(widest_y, width_of(t.label));
     need.left += widest_y;
     if (!y_label_.empty())
-      need.left += kLabelPad + canvas.measure_text(y_label_, {.size_pt = kLabelFont}).height();
+      need.left += kLabelPad + measure_text(y_label_, {.size_pt = kLabelFont}).height();
     need.bottom = kOuterPad + kTickLength;
     const double sin_a = std::sin(kSlantDeg * std::numbers::pi / 180);
     const double cos_a = std::cos(kSlantDeg * std::numbers::pi / 180);
@@ -448,13 +445,13 @@ Axes::Layout Axes::layout() const {
       need.bottom += kTickPad + label_height;
     }
     if (!x_label_.empty())
-      need.bottom += kLabelPad + canvas.measure_text(x_label_, {.size_pt = kLabelFont}).height();
+      need.bottom += kLabelPad + measure_text(x_label_, {.size_pt = kLabelFont}).height();
     need.top = kOuterPad + tick_height / 2;  // the top y tick label reaches above the plot
     double header = 0;
-    if (!title_.empty()) header = canvas.measure_text(title_, {.size_pt = kTitleFont}).height();
+    if (!title_.empty()) header = measure_text(title_, {.size_pt = kTitleFont}).height();
     if (!letter_.empty())
-      header = std::max(
-          header, canvas.measure_text(letter_, {.size_pt = kLetterFont, .bold = true}).height());
+      header =
+          std::max(header, measure_text(letter_, {.size_pt = kLetterFont, .bold = true}).height());
     if (header > 0) need.top = std::max(need.top, kOuterPad + header + kTitlePad);
     const bool same = std::abs(need.left - m.left) < 0.01 &&
                       std::abs(need.right - m.right) < 0.01 && std::abs(need.top - m.top) < 0.01 &&
@@ -524,7 +521,7 @@ std::vector<std::pair<std::size_t, Rect>> Axes::line_label_boxes(const Layout& l
     if (v.label.empty() || (x_scale_ == Scale::kLog10 && !(v.x > 0))) continue;
     const double x = l.map_x(v.x, x_scale_);
     if (x < p.x || x > right) continue;
-    const TextSize size = canvas_->measure_text(v.label, {.size_pt = kLineLabelFont});
+    const TextSize size = measure_text(v.label, {.size_pt = kLineLabelFont});
     const bool on_right = x + 3 + size.width <= right - 2;
     Rect box{on_right ? x + 3 : x - 3 - size.width, p.y + 3, size.width, size.height()};
     while (std::any_of(boxes.begin(), boxes.end(),
@@ -543,13 +540,13 @@ void Axes::place_legend(Layout& l) const {
   l.legend = Rect{};
   if (legend_.empty() || legend_place_ == LegendPlace::kNone) return;
   const TextStyle text_style{.size_pt = kLegendFont};
-  const double row = canvas_->measure_text("0", text_style).height() * 1.25;
+  const double row = measure_text("0", text_style).height() * 1.25;
   const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
     return e.kind != LegendEntry::kText;
   });
   double widest = 0;
   for (const LegendEntry& e : legend_)
-    widest = std::max(widest, canvas_->measure_text(e.text, text_style).width);
+    widest = std::max(widest, measure_text(e.text, text_style).width);
   const double w = 2 * kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0) + widest;
   const double h = 2 * kLegendPad + row * legend_.size();
   const Rect& p = l.plot;
@@ -803,7 +800,7 @@ void Axes::draw() const {
   // The legend, where place_legend put it.
   if (l.legend.width > 0) {
     const TextStyle text_style{.size_pt = kLegendFont, .v_align = VAlign::kCenter};
-    const double row = canvas.measure_text("0", text_style).height() * 1.25;
+    const double row = measure_text("0", text_style).height() * 1.25;
     const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
       return e.kind != LegendEntry::kText;
     });
@@ -890,7 +887,7 @@ void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double 
     const double y = y1 - bar.height * (t.value - lo) / (hi - lo);
     canvas.stroke_line(x1, y, x1 + 3, y, black, 0.6);
     canvas.draw_text(x1 + 5, y, t.label, tick);
-    widest = std::max(widest, canvas.measure_text(t.label, tick).width);
+    widest = std::max(widest, measure_text(t.label, tick).width);
   }
   TextStyle side{10};
   side.h_align = HAlign::kCenter;

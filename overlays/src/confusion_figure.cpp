@@ -50,7 +50,7 @@ void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
   const double grid = panel_pt - left - 10;
   const double width_pt = panels.size() * panel_pt + (panels.size() - 1) * gap + bar_room;
   const double height_pt = top + grid + bottom;
-  Canvas canvas(width_pt / kPointsPerInch, height_pt / kPointsPerInch, options.dpi);
+  Canvas canvas(out, width_pt / kPointsPerInch, height_pt / kPointsPerInch, options.dpi);
   const double cell = grid / static_cast<double>(k);
   const Rgb black{0, 0, 0};
 
@@ -114,7 +114,7 @@ void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
   }
   const double bar_x = panels.size() * panel_pt + (panels.size() - 1) * gap + 4;
   draw_colorbar(canvas, {bar_x, top, 14, grid}, map, 0.0, 100.0, "share of the true bin (%)");
-  canvas.write(out);
+  canvas.save();
 }
 
 void write_difference_figure(const std::vector<DifferenceSeries>& series,
@@ -127,7 +127,7 @@ void write_difference_figure(const std::vector<DifferenceSeries>& series,
     std::string label = d > 0 ? "+" : "";
     categories.push_back(label.append(std::to_string(d)));
   }
-  Canvas canvas(6.4, 4.0, dpi);
+  Canvas canvas(out, 6.4, 4.0, dpi);
   Axes axes(canvas);
   std::vector<BarSeries> bars;
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -144,7 +144,7 @@ void write_difference_figure(const std::vector<DifferenceSeries>& series,
   axes.set_y_label("samples (%)");
   axes.set_legend(series.size() > 1 ? LegendPlace::kBest : LegendPlace::kNone);
   axes.draw();
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

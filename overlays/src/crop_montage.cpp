@@ -33,7 +33,7 @@ struct CaptionText {
   double height() const { return lines.size() * kLineSpacing * style.size_pt; }
 };
 
-CaptionText set_caption(const Canvas& measure, const std::string& caption, double width) {
+CaptionText set_caption(const std::string& caption, double width) {
   CaptionText text;
   text.style.size_pt = kCaptionFont;
   text.style.v_align = VAlign::kTop;
@@ -41,15 +41,14 @@ CaptionText set_caption(const Canvas& measure, const std::string& caption, doubl
   std::istringstream in(caption);
   for (std::string line; std::getline(in, line);) given.push_back(line);
   for (const std::string& line : given)
-    text.style.size_pt =
-        std::min(text.style.size_pt, fitted(measure, line, text.style, width).size_pt);
+    text.style.size_pt = std::min(text.style.size_pt, fitted(line, text.style, width).size_pt);
   text.style.size_pt = std::max(text.style.size_pt, kMinCaptionFont);
   for (const std::string& line : given) {
     std::istringstream words(line);
     std::string wrapped;
     for (std::string word; words >> word;) {
       std::string longer = wrapped.empty() ? word : wrapped + " " + word;
-      if (!wrapped.empty() && measure.measure_text(longer, text.style).width > width) {
+      if (!wrapped.empty() && measure_text(longer, text.style).width > width) {
         text.lines.push_back(wrapped);
         longer = word;
       }
@@ -65,7 +64,7 @@ CaptionText set_caption(const Canvas& measure, const std::string& caption, doubl
 TextStyle title_style(const std::string& title, double width_pt) {
   TextStyle style{kTitleFont};
   style.v_align = VAlign::kTop;
-  const double w = Canvas(1, 1, 72).measure_text(title, style).width;
+  const double w = measure_text(title, style).width;
   if (w > width_pt) style.size_pt = std::max(kMinTitleFont, kTitleFont * width_pt / w);
   return style;
 }
@@ -99,13 +98,12 @@ CropMontageLayout crop_montage_layout(const std::vector<cv::Mat>& crops,
   const int cols = columns_of(crops.size(), o);
   const int rows = std::max<int>(1, (static_cast<int>(crops.size()) + cols - 1) / cols);
   const double cell = o.cell_in * kPointsPerInch;
-  const Canvas measure(1, 1, 72);
   double captions_h = kLineSpacing * kCaptionFont;  // a line at least, for rows without
   for (const std::string& caption : captions)
-    captions_h = std::max(captions_h, set_caption(measure, caption, cell).height());
+    captions_h = std::max(captions_h, set_caption(caption, cell).height());
   const double row_h = cell + kCaptionGap + captions_h + kRowGap;
   const double grid_w = grid_width(crops.size(), o);
-  const double title_w = measure.measure_text(title, title_style(title, grid_w)).width;
+  const double title_w = measure_text(title, title_style(title, grid_w)).width;
   CropMontageLayout l;
   l.width_pt = 2 * kMargin + std::max(grid_w, title_w);
   l.height_pt = kMargin + kTitleBand + rows * row_h - kRowGap + kMargin;
@@ -129,7 +127,7 @@ void write_crop_montage(const std::vector<cv::Mat>& crops, const std::vector<std
       std::find_if(crops.begin(), crops.end(), [](const cv::Mat& c) { return !c.empty(); });
   const int size = first == crops.end() ? 32 : first->cols;
   const CropMontageLayout l = crop_montage_layout(crops, captions, title, o);
-  Canvas canvas(l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   canvas.draw_text(kMargin, kMargin, title, title_style(title, grid_width(crops.size(), o)));
 
@@ -149,13 +147,13 @@ void write_crop_montage(const std::vector<cv::Mat>& crops, const std::vector<std
     cairo_fill(cr);
     cairo_restore(cr);
     draw_frame(canvas, cell);
-    const CaptionText text = set_caption(canvas, captions[i], cell.width);
+    const CaptionText text = set_caption(captions[i], cell.width);
     for (std::size_t line = 0; line < text.lines.size(); ++line)
       canvas.draw_text(
           cell.x, cell.y + cell.height + kCaptionGap + line * kLineSpacing * text.style.size_pt,
           text.lines[line], text.style);
   }
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

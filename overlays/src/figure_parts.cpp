@@ -4,8 +4,8 @@
 
 namespace graspscope::overlays {
 
-TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width) {
-  const double w = canvas.measure_text(text, style).width;
+TextStyle fitted(const std::string& text, TextStyle style, double width) {
+  const double w = measure_text(text, style).width;
   if (w > width) style.size_pt = std::max(6.0, style.size_pt * width / w);
   return style;
 }
@@ -19,26 +19,26 @@ std::string title_head(const std::string& letter) {
 
 }  // namespace
 
-double panel_title_size(const Canvas& canvas, double width, const std::string& letter,
-                        const std::string& text, double size_pt) {
+double panel_title_size(double width, const std::string& letter, const std::string& text,
+                        double size_pt) {
   TextStyle bold{size_pt};
   bold.bold = true;
-  const double w = canvas.measure_text(title_head(letter), bold).width +
-                   canvas.measure_text(text, TextStyle{size_pt}).width;
+  const double w =
+      measure_text(title_head(letter), bold).width + measure_text(text, TextStyle{size_pt}).width;
   return w > width ? std::max(6.0, size_pt * width / w) : size_pt;
 }
 
 void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
                       const std::string& text, double size_pt) {
   const std::string head = title_head(letter);
-  TextStyle bold{panel_title_size(canvas, panel.width, letter, text, size_pt)};
+  TextStyle bold{panel_title_size(panel.width, letter, text, size_pt)};
   bold.bold = true;
   bold.v_align = VAlign::kBottom;
   TextStyle plain = bold;
   plain.bold = false;
   const double y = panel.y - 4;
   canvas.draw_text(panel.x, y, head, bold);
-  canvas.draw_text(panel.x + canvas.measure_text(head, bold).width, y, text, plain);
+  canvas.draw_text(panel.x + measure_text(head, bold).width, y, text, plain);
 }
 
 void fit_into(double& lo, double& hi, double limit) {

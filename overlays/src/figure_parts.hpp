@@ -24,11 +24,11 @@ std::string format(const char* pattern, Values... values) {
 }
 
 // style, its size shrunk (to 6 pt at least) where text would not fit width.
-TextStyle fitted(const Canvas& canvas, const std::string& text, TextStyle style, double width);
+TextStyle fitted(const std::string& text, TextStyle style, double width);
 
 // The size of draw_panel_title's text: size_pt, shrunk (to 6 pt at least) to fit width.
-double panel_title_size(const Canvas& canvas, double width, const std::string& letter,
-                        const std::string& text, double size_pt);
+double panel_title_size(double width, const std::string& letter, const std::string& text,
+                        double size_pt);
 
 // "(A) " in bold, then the rest, size_pt, 4 pt above the panel, shrunk to its width where needed.
 void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,

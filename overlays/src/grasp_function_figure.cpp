@@ -220,7 +220,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   const Colormap map = Colormap::named(o.colormap);
   const Layout layout = plan(depth, f, o);
   const GraspFunctionFigureLayout& l = layout.figure;
-  Canvas canvas(l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   const Surface background = faded_depth_surface(depth);
   draw_panel(canvas, l, 0, background.get(), f.raw, map, f);
   draw_panel(canvas, l, 1, background.get(), f.smoothed, map, f);
@@ -234,7 +234,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
           ? format("grasp function: E over %d x %d grasp centres", f.raw.cols, f.raw.rows)
           : o.title;
   canvas.draw_text(kMargin, kMargin, title_text,
-                   fitted(canvas, title_text, title, l.width_pt - 2 * kMargin));
+                   fitted(title_text, title, l.width_pt - 2 * kMargin));
   draw_panel_title(canvas, l.panels[0], "A", "raw, best jaw angle per centre", kPanelFont);
   draw_panel_title(canvas, l.panels[1], "B", "smoothed by the pose uncertainty", kPanelFont);
 
@@ -249,8 +249,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
     const double y = layout.caption_top + i * kCaptionLine;
     for (const auto& [p, text] :
          {std::pair{&l.panels[0], &raw_lines[i]}, std::pair{&l.panels[1], &smoothed_lines[i]}})
-      if (!text->empty())
-        canvas.draw_text(p->x, y, *text, fitted(canvas, *text, caption, p->width));
+      if (!text->empty()) canvas.draw_text(p->x, y, *text, fitted(*text, caption, p->width));
   }
 
   // Legend: the two peaks, and the depth's no-return colour where the crop shows some.
@@ -262,7 +261,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   const auto item = [&](const std::string& label, auto draw_chip) {
     draw_chip(Rect{x, y - kChipHeight / 2, kChipWidth, kChipHeight});
     canvas.draw_text(x + kChipWidth + 4, y, label, text);
-    x += kChipWidth + 4 + canvas.measure_text(label, text).width + kLegendSpacing;
+    x += kChipWidth + 4 + measure_text(label, text).width + kLegendSpacing;
   };
   const auto peak = [&](const char* what, double value) {
     return std::isfinite(value) ? format("%s (E %.2f)", what, value) : format("%s: none", what);
@@ -287,7 +286,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   const Rect& b = l.panels[1];
   draw_colorbar(canvas, {b.x + b.width + kBarGap, a.y, kBarWidth, a.height}, map, 0.0, 1.0,
                 "expected quality");
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

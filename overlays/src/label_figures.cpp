@@ -97,7 +97,7 @@ void write_metric_histogram(const MetricHistogram& h, const std::filesystem::pat
       h.height_in > 0 ? h.height_in
                       : (h.edge_sets.empty() ? kStandaloneIn
                                              : kTopPanelIn + kMethodPanelIn * h.edge_sets.size());
-  Canvas canvas(h.width_in, height_in, h.dpi);
+  Canvas canvas(out, h.width_in, height_in, h.dpi);
 
   std::vector<Axes> axes;
   axes.reserve(panels);
@@ -162,7 +162,7 @@ void write_metric_histogram(const MetricHistogram& h, const std::filesystem::pat
   weights[0] = 2;  // the histogram itself
   stack_vertically(stack, Rect{0, 0, canvas.width_pt(), canvas.height_pt()}, 2, weights);
   for (const Axes& a : axes) a.draw();
-  canvas.write(out);
+  canvas.save();
 }
 
 std::vector<std::string> class_value_labels(int classes) {
@@ -194,7 +194,7 @@ void write_class_counts(const ClassCounts& c, const std::filesystem::path& out) 
     series.push_back({method.method, tab10(m + 1),
                       std::vector<double>(method.counts.begin(), method.counts.end())});
   }
-  Canvas canvas(c.width_in, c.height_in, c.dpi);
+  Canvas canvas(out, c.width_in, c.height_in, c.dpi);
   Axes axes(canvas);
   if (c.log_y) axes.set_y_scale(Scale::kLog10);
   axes.set_title(c.title);
@@ -203,7 +203,7 @@ void write_class_counts(const ClassCounts& c, const std::filesystem::path& out) 
   axes.set_y_integer(true);
   axes.add_grouped_bars(std::move(classes), std::move(series));
   axes.draw();
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

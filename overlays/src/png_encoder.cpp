@@ -41,7 +41,8 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
 
   // Filtered scanlines: a filter byte (2, Up: each byte less the one above it), then R, G, B.
   const std::size_t line = 3 * static_cast<std::size_t>(width);
-  std::vector<unsigned char> raw(static_cast<std::size_t>(height) * (line + 1));
+  const std::size_t raw_size = static_cast<std::size_t>(height) * (line + 1);
+  const std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size]);  // no zeroing
   std::vector<unsigned char> current(line), above(line, 0);
   for (int y = 0; y < height; ++y) {
     const auto* row =
@@ -51,7 +52,7 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
       current[3 * x + 1] = static_cast<unsigned char>(row[x] >> 8);
       current[3 * x + 2] = static_cast<unsigned char>(row[x]);
     }
-    unsigned char* out = raw.data() + static_cast<std::size_t>(y) * (line + 1);
+    unsigned char* out = raw.get() + static_cast<std::size_t>(y) * (line + 1);
     out[0] = 2;
     for (std::size_t i = 0; i < line; ++i) out[1 + i] = current[i] - above[i];
     current.swap(above);
@@ -59,9 +60,10 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
   std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
       libdeflate_alloc_compressor(kDeflateLevel), libdeflate_free_compressor);
   GS_CHECK(compressor != nullptr, "libdeflate compressor");
-  std::vector<unsigned char> idat(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), raw_size);
+  const std::unique_ptr<unsigned char[]> idat(new unsigned char[bound]);
   const std::size_t idat_size =
-      libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), idat.data(), idat.size());
+      libdeflate_zlib_compress(compressor.get(), raw.get(), raw_size, idat.get(), bound);
   GS_CHECK(idat_size > 0, "the bound holds the compressed image");
 
   std::string png("\x89PNG\r\n\x1a\n", 8);
@@ -78,7 +80,7 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
     phys += '\x01';  // unit: metre
     append_chunk(png, "pHYs", reinterpret_cast<const unsigned char*>(phys.data()), phys.size());
   }
-  append_chunk(png, "IDAT", idat.data(), idat_size);
+  append_chunk(png, "IDAT", idat.get(), idat_size);
   append_chunk(png, "IEND", nullptr, 0);
   return png;
 }

@@ -55,7 +55,7 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   const double panel_w = o.width_in * kPointsPerInch - left - bar_room;
   const double scale = panel_w / roi.width;
   const double panel_h = roi.height * scale;
-  Canvas canvas(o.width_in, (top + panel_h + bottom) / kPointsPerInch, o.dpi);
+  Canvas canvas(out, o.width_in, (top + panel_h + bottom) / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
 
   // The depth (or colour) image, then the grasps in image pixels.
@@ -75,11 +75,10 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_width(cr, o.glyph.line_width / scale);
-  for (std::size_t i : order) {
-    set_source(cr, map.at(expected[i]));
-    draw_grasp(cr, grasps[i], k, gripper, o.glyph);
-  }
+  std::vector<GlyphStroke> strokes;
+  for (std::size_t i : order)
+    strokes.push_back({&grasps[i], map.at(expected[i]), o.glyph.line_width / scale});
+  draw_grasps(cr, strokes, k, gripper, o.glyph);
   const bool best = o.highlight_best && !grasps.empty();
   if (best) {
     cairo_set_line_width(cr, 2 * o.glyph.line_width / scale);
@@ -118,7 +117,7 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
     canvas.draw_text(left, top + panel_h + 8, caption, text);
   }
   draw_colorbar(canvas, {left + panel_w + 12, top, 12, panel_h}, map, 0.0, 1.0, "expected quality");
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

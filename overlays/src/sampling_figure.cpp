@@ -132,22 +132,21 @@ void draw_normals(cairo_t* cr, const sessions::AntipodalSample& sample, double s
   }
 }
 
-void draw_grasps(cairo_t* cr, const sessions::AntipodalSample& sample,
-                 const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
-                 const sessions::Gripper& gripper, double scale) {
-  cairo_set_line_width(cr, kGraspLine / scale);
+// The candidates, in one colour or, given collisions, the free ones over the colliding ones.
+void draw_candidates(cairo_t* cr, const sessions::AntipodalSample& sample,
+                     const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
+                     const sessions::Gripper& gripper, double scale) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  if (in_collision.empty()) {
-    set_source(cr, kGraspColor);
-    for (const auto& g : sample.grasps) draw_grasp(cr, g, k, gripper);
-    return;
-  }
-  // Free grasps drawn last, so that they lie on top.
-  for (const bool colliding : {true, false}) {
-    set_source(cr, colliding ? kCollisionColor : kFreeColor);
+  std::vector<GlyphStroke> strokes;
+  for (const bool colliding : {true, false})
     for (std::size_t i = 0; i < sample.grasps.size(); ++i)
-      if (in_collision[i] == colliding) draw_grasp(cr, sample.grasps[i], k, gripper);
-  }
+      if (in_collision.empty() ? !colliding : in_collision[i] == colliding)
+        strokes.push_back({&sample.grasps[i],
+                           in_collision.empty() ? kGraspColor
+                           : colliding          ? kCollisionColor
+                                                : kFreeColor,
+                           kGraspLine / scale});
+  draw_grasps(cr, strokes, k, gripper);
 }
 
 double legend_top(const SamplingFigureLayout& l) { return l.panels[0].y + l.panels[0].height + 4; }
@@ -171,7 +170,7 @@ void draw_legend(Canvas& canvas, const SamplingFigureLayout& l,
       cairo_restore(cr);
     }
     canvas.draw_text(x + kChipWidth + 4, y, item.text, text);
-    x += kChipWidth + 4 + canvas.measure_text(item.text, text).width + kLegendSpacing;
+    x += kChipWidth + 4 + measure_text(item.text, text).width + kLegendSpacing;
   }
 }
 
@@ -206,7 +205,7 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
                            const std::filesystem::path& out) {
   check_input(depth, sample, in_collision, o, out);
   const SamplingFigureLayout l = sampling_figure_layout(depth, sample, in_collision, o);
-  Canvas canvas(l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   const Surface background = faded_depth_surface(depth);
 
@@ -219,7 +218,7 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
   cairo_restore(cr);
   enter_panel(cr, l, l.panels[2]);
   paint_depth(cr, background.get());
-  draw_grasps(cr, sample, in_collision, k, gripper, l.scale);
+  draw_candidates(cr, sample, in_collision, k, gripper, l.scale);
   cairo_restore(cr);
   draw_scale_bar(canvas, l.panels[2], depth, l.crop, l.scale, k);
 
@@ -229,14 +228,14 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
   const std::string letters[3] = {"A", "B", "C"};
   double title_size = kPanelFont;  // one for all three, the largest that fits each
   for (std::size_t i = 0; i < 3; ++i)
-    title_size = std::min(
-        title_size, panel_title_size(canvas, l.panels[i].width, letters[i], titles[i], kPanelFont));
+    title_size = std::min(title_size,
+                          panel_title_size(l.panels[i].width, letters[i], titles[i], kPanelFont));
   for (std::size_t i = 0; i < 3; ++i) {
     draw_frame(canvas, l.panels[i]);
     draw_panel_title(canvas, l.panels[i], letters[i], titles[i], title_size);
   }
   draw_legend(canvas, l, legend_of(depth, l.crop, sample, in_collision));
-  canvas.write(out);
+  canvas.save();
 }
 
 }  // namespace graspscope::overlays

@@ -73,7 +73,7 @@ std::optional<ScaleBar> draw_scale_bar(Canvas& canvas, const Rect& panel, const 
   ScaleBar bar = round_scale_bar(k.fx / *z * scale, panel.width);
   const TextStyle label{
       .size_pt = kLabelFont, .color = kInk, .h_align = HAlign::kCenter, .v_align = VAlign::kTop};
-  const TextSize text = canvas.measure_text(bar.label, label);
+  const TextSize text = measure_text(bar.label, label);
   const double plate_w = std::max(bar.bar.width, text.width) + 2 * kPad;
   const double plate_h = kPad + text.height() + kGap + kThickness + kPad;
   if (plate_w + 2 * kInset > panel.width || plate_h + 2 * kInset > panel.height)

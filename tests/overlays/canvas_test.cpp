@@ -59,11 +59,12 @@ double ink_share(const PngImage& image) {
 
 TEST(Canvas, DefaultPngIs640x480WithPhysOf3937PixelsPerMetre) {
   ScratchDir dir;
-  Canvas canvas;
+  Canvas canvas(dir / "figure.png");
   EXPECT_DOUBLE_EQ(canvas.width_pt(), 460.8);
   EXPECT_DOUBLE_EQ(canvas.height_pt(), 345.6);
   draw_sample(canvas);
-  canvas.write(dir / "figure.png");
+  EXPECT_FALSE(std::filesystem::exists(dir / "figure.png"));  // nothing before save()
+  canvas.save();
   const std::string chunks = png_chunks(dir / "figure.png");
   // pHYs right after IHDR (before IDAT), every CRC right.
   EXPECT_EQ(chunks.rfind("IHDR ok 640 480\npHYs ok 3937 3937 1\n", 0), 0u) << chunks;
@@ -77,9 +78,9 @@ TEST(Canvas, DefaultPngIs640x480WithPhysOf3937PixelsPerMetre) {
 
 TEST(Canvas, PngFollowsTheDpi) {
   ScratchDir dir;
-  Canvas canvas(3.0, 2.0, 300.0);
+  Canvas canvas(dir / "figure.PNG", 3.0, 2.0, 300.0);
   draw_sample(canvas);
-  canvas.write(dir / "figure.PNG");
+  canvas.save();
   EXPECT_EQ(png_chunks(dir / "figure.PNG").rfind("IHDR ok 900 600\npHYs ok 11811 11811 1\n", 0),
             0u);
   // The 2-inch square at (1 in, 1 in) is 600 px at 300 dpi.
@@ -93,13 +94,18 @@ TEST(Canvas, PngFollowsTheDpi) {
 TEST(Canvas, SameDrawingGivesSameBytesInEveryFormat) {
   ScratchDir dir;
   for (const std::string ext : {".png", ".svg", ".pdf"}) {
-    // Two canvases, so that anything numbered per process (cairo's surface ids) would show.
-    Canvas first, second;
+    // Canvases alive at once and one after them, so that anything numbered per process (cairo's
+    // surface ids) would show.
+    Canvas first(dir / ("a" + ext)), second(dir / ("b" + ext));
     draw_sample(first);
     draw_sample(second);
-    first.write(dir / ("a" + ext));
-    second.write(dir / ("b" + ext));
-    first.write(dir / ("c" + ext));
+    second.save();
+    first.save();
+    {
+      Canvas third(dir / ("c" + ext));
+      draw_sample(third);
+      third.save();
+    }
     const std::string a = read_file(dir / ("a" + ext));
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, read_file(dir / ("b" + ext))) << ext;
@@ -110,9 +116,9 @@ TEST(Canvas, SameDrawingGivesSameBytesInEveryFormat) {
 
 TEST(Canvas, SvgRendersBackWithRsvgConvert) {
   ScratchDir dir;
-  Canvas canvas;
+  Canvas canvas(dir / "figure.svg");
   draw_sample(canvas);
-  canvas.write(dir / "figure.svg");
+  canvas.save();
   const std::string svg = read_file(dir / "figure.svg");
   EXPECT_NE(svg.find("width=\"460.8pt\" height=\"345.6pt\""), std::string::npos);
   const testing::CommandResult result = testing::run_command(
@@ -127,9 +133,9 @@ TEST(Canvas, SvgRendersBackWithRsvgConvert) {
 
 TEST(Canvas, PdfRendersBackWithPdftoppm) {
   ScratchDir dir;
-  Canvas canvas;
+  Canvas canvas(dir / "figure.pdf");
   draw_sample(canvas);
-  canvas.write(dir / "figure.pdf");
+  canvas.save();
   EXPECT_EQ(read_file(dir / "figure.pdf").rfind("%PDF-", 0), 0u);
   const testing::CommandResult result = testing::run_command(
       "pdftoppm -png -r 100 -singlefile " + testing::shell_quote((dir / "figure.pdf").string()) +
@@ -146,18 +152,18 @@ TEST(Canvas, PdfRendersBackWithPdftoppm) {
 
 TEST(Canvas, TextIsAlignedAndRotatedAboutItsAnchor) {
   ScratchDir dir;
-  Canvas canvas(6, 4, 72);  // one pixel per point: 432 x 288
+  Canvas canvas(dir / "text.png", 6, 4, 72);  // one pixel per point: 432 x 288
   const TextStyle style{.size_pt = 20};
-  const TextSize size = canvas.measure_text("MMMM", style);
+  const TextSize size = measure_text("MMMM", style);
   EXPECT_GT(size.width, 4 * 12.0);
-  EXPECT_NEAR(canvas.measure_text("MMMM", {.size_pt = 40}).width, 2 * size.width, 1e-6);
+  EXPECT_NEAR(measure_text("MMMM", {.size_pt = 40}).width, 2 * size.width, 1e-6);
   EXPECT_GT(size.ascent, size.descent);
   canvas.draw_text(300, 60, "MMMM",
                    {.size_pt = 20, .h_align = HAlign::kRight, .v_align = VAlign::kCenter});
   canvas.draw_text(
       40, 270, "MMMM",
       {.size_pt = 20, .h_align = HAlign::kLeft, .v_align = VAlign::kTop, .angle_deg = 90});
-  canvas.write(dir / "text.png");
+  canvas.save();
   const PngImage image = read_png_image(dir / "text.png");
   // The ink of each text within a box of the image.
   const auto ink = [&](int x0, int y0, int x1, int y1) {
@@ -185,19 +191,18 @@ TEST(Canvas, TextIsAlignedAndRotatedAboutItsAnchor) {
 
 TEST(Canvas, UnknownExtensionIsAnErrorNamingTheFileAndTheFormats) {
   ScratchDir dir;
-  Canvas canvas;
-  testing::expect_file_error([&] { canvas.write(dir / "figure.jpg"); }, dir / "figure.jpg",
+  testing::expect_file_error([&] { Canvas canvas(dir / "figure.jpg"); }, dir / "figure.jpg",
                              "unknown figure format \".jpg\"; expected .png, .svg or .pdf");
-  testing::expect_file_error([&] { canvas.write(dir / "figure"); }, dir / "figure",
+  testing::expect_file_error([&] { Canvas canvas(dir / "figure"); }, dir / "figure",
                              "no file extension");
   EXPECT_FALSE(std::filesystem::exists(dir / "figure.jpg"));
 }
 
 TEST(Canvas, SizesMustBePositiveAndFitARaster) {
-  EXPECT_THROW(Canvas(0, 4.8), Error);
-  EXPECT_THROW(Canvas(6.4, -1), Error);
-  EXPECT_THROW(Canvas(6.4, 4.8, 0), Error);
-  EXPECT_THROW(Canvas(100, 4.8, 1000), Error);
+  EXPECT_THROW(Canvas("f.png", 0, 4.8), Error);
+  EXPECT_THROW(Canvas("f.png", 6.4, -1), Error);
+  EXPECT_THROW(Canvas("f.png", 6.4, 4.8, 0), Error);
+  EXPECT_THROW(Canvas("f.png", 100, 4.8, 1000), Error);
 }
 
 TEST(Canvas, ReadingAMissingOrBrokenPngNamesTheFile) {

@@ -103,14 +103,15 @@ Eigen::Vector2d on_jaw(const sessions::Grasp2D& g) {
   return g.endpoints(kCamera)[0] + Eigen::Vector2d(0, jaw.width_px(kCamera) / 4);
 }
 
-// Whether some PNG pixel within radius PNG pixels of image pixel p (in panel) is black.
+// Whether some PNG pixel within radius PNG pixels of image pixel p (in panel) is near black: the
+// outline is 0.55 pt (1.1 px at 150 dpi) each side, not always a whole pixel.
 bool black_near(const PngImage& png, const CemFigureLayout& l, std::size_t panel,
                 const Eigen::Vector2d& p, double dpi, int radius) {
   const Eigen::Vector2d at = l.to_canvas(panel, p) * dpi / kPointsPerInch;
   for (int dy = -radius; dy <= radius; ++dy)
     for (int dx = -radius; dx <= radius; ++dx) {
       const Rgb c = png.at(static_cast<int>(at.x()) + dx, static_cast<int>(at.y()) + dy);
-      if (c.r <= 8 && c.g <= 8 && c.b <= 8) return true;
+      if (c.r <= 40 && c.g <= 40 && c.b <= 40) return true;
     }
   return false;
 }

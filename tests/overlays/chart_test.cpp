@@ -101,7 +101,7 @@ TEST(Histogram, CountsMatchNumpy) {
 
 TEST(Axes, BarOfKnownHeightIsDrawnWhereExpected) {
   ScratchDir dir;
-  Canvas canvas;
+  Canvas canvas(dir / "bar.png");
   Axes axes(canvas);
   axes.set_x_limits(0, 10);
   axes.set_y_limits(0, 100);
@@ -110,7 +110,7 @@ TEST(Axes, BarOfKnownHeightIsDrawnWhereExpected) {
   const Rgb red{214, 39, 40};
   axes.add_bars({{2, 4}, {50}, red, ""});
   axes.draw();
-  canvas.write(dir / "bar.png");
+  canvas.save();
   const PngImage image = read_png_image(dir / "bar.png");
   const double left = px(axes.x_to_pt(2)), right = px(axes.x_to_pt(4));
   const double top = px(axes.y_to_pt(50)), base = px(axes.y_to_pt(0));
@@ -133,7 +133,7 @@ TEST(Axes, BarOfKnownHeightIsDrawnWhereExpected) {
 TEST(Axes, VerticalLineLandsOnTheColumnOfItsValue) {
   ScratchDir dir;
   for (const Scale scale : {Scale::kLinear, Scale::kLog10}) {
-    Canvas canvas;
+    Canvas canvas(dir / "line.png");
     Axes axes(canvas);
     axes.set_x_scale(scale);
     axes.set_x_limits(scale == Scale::kLog10 ? 1e-4 : 0, scale == Scale::kLog10 ? 1e-1 : 10);
@@ -142,7 +142,7 @@ TEST(Axes, VerticalLineLandsOnTheColumnOfItsValue) {
     const Rgb blue{31, 119, 180};
     axes.add_vline({x, blue, LineStyle::kSolid, 1.0, "", ""});
     axes.draw();
-    canvas.write(dir / "line.png");
+    canvas.save();
     const PngImage image = read_png_image(dir / "line.png");
     const int row = static_cast<int>(px(axes.y_to_pt(0.5)));
     int darkest = -1, best = 255 * 3;
@@ -173,12 +173,12 @@ TEST(Axes, LegendGoesWhereItCoversNoData) {
   ScratchDir dir;
   {
     // Tall bars on the right: the legend moves to the upper left.
-    Canvas canvas;
+    Canvas canvas(dir / "left.png");
     Axes axes(canvas);
     axes.add_bars({{0, 5, 10}, {10, 100}, tab10(0), "grasps"});
     axes.add_legend_text("12 not shown");
     axes.draw();
-    canvas.write(dir / "left.png");
+    canvas.save();
     const auto [left, right] = legend_border_pixels(read_png_image(dir / "left.png"), axes);
     EXPECT_GT(left, 100);
     EXPECT_EQ(right, 0);
@@ -186,11 +186,11 @@ TEST(Axes, LegendGoesWhereItCoversNoData) {
   }
   {
     // Tall everywhere: upper right, with the y range raised so the bars stay under it.
-    Canvas canvas;
+    Canvas canvas(dir / "right.png");
     Axes axes(canvas);
     axes.add_bars({{0, 5, 10}, {100, 100}, tab10(0), "grasps"});
     axes.draw();
-    canvas.write(dir / "right.png");
+    canvas.save();
     const PngImage image = read_png_image(dir / "right.png");
     const auto [left, right] = legend_border_pixels(image, axes);
     EXPECT_EQ(left, 0);
@@ -208,7 +208,7 @@ TEST(Axes, LegendGoesWhereItCoversNoData) {
 }
 
 TEST(Axes, StackedPanelsShareEdgesAndHeightsFollowWeights) {
-  Canvas canvas(6.4, 8);
+  Canvas canvas("stacked.png", 6.4, 8);  // laid out only, never saved
   Axes top(canvas), middle(canvas), bottom(canvas);
   top.set_title("a title");
   top.set_panel_letter("A");

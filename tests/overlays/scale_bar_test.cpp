@@ -74,17 +74,18 @@ TEST(ScaleBar, IsAsLongAsTheCameraSaysInTheBottomRightCorner) {
   cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(0.7));
   depth(cv::Rect(100, 50, 80, 20)) = 2.0;
   const cv::Rect crop(100, 50, 80, 60);
-  for (const double dpi : {72.0, 144.0}) {
-    Canvas canvas(100.0 / 72, 80.0 / 72, dpi);  // 1 or 2 px a point
-    const Rect panel{10, 10, 80, 60};           // the crop at 1 pt a pixel
+  for (const double dpi : {72.0, 144.0, 150.0}) {
+    const std::filesystem::path png =
+        dir / ("bar" + std::to_string(static_cast<int>(dpi)) + ".png");
+    Canvas canvas(png, 100.0 / 72, 80.0 / 72, dpi);  // 1, 2 or 2.08 px a point
+    const Rect panel{10, 10, 80, 60};                // the crop at 1 pt a pixel
     const std::optional<ScaleBar> bar = draw_scale_bar(canvas, panel, depth, crop, 1.0, kCamera);
     ASSERT_TRUE(bar);
     EXPECT_EQ(bar->label, "2 cm");
     // 525 px * 0.02 m / 0.7 m = 15 image pixels, 15 points at this scale.
-    EXPECT_NEAR(bar->bar.width, 15, 1e-9);
-    const std::filesystem::path png =
-        dir / ("bar" + std::to_string(static_cast<int>(dpi)) + ".png");
-    canvas.write(png);
+    // snapped to whole pixels: 31 of them at 150 dpi.
+    EXPECT_NEAR(bar->bar.width, std::round(15 * dpi / 72) * 72 / dpi, 1e-9);
+    canvas.save();
     const PngImage image = read_png_image(png);
     const double px = dpi / 72;
     const int row = static_cast<int>((bar->bar.y + bar->bar.height / 2) * px);
@@ -105,7 +106,7 @@ TEST(ScaleBar, IsAsLongAsTheCameraSaysInTheBottomRightCorner) {
     EXPECT_GT(label_ink, 8 * px * px) << dpi;
   }
   // Twice as far, half as long: 5 cm is then nearest a fifth (18.75 px).
-  Canvas canvas(100.0 / 72, 80.0 / 72, 72);
+  Canvas canvas(dir / "far.png", 100.0 / 72, 80.0 / 72, 72);
   const cv::Mat far(240, 320, CV_32FC1, cv::Scalar(1.4));
   const std::optional<ScaleBar> bar =
       draw_scale_bar(canvas, {10, 10, 80, 60}, far, crop, 1.0, kCamera);
@@ -113,7 +114,7 @@ TEST(ScaleBar, IsAsLongAsTheCameraSaysInTheBottomRightCorner) {
   EXPECT_EQ(bar->label, "5 cm");
   EXPECT_NEAR(bar->bar.width, 18.75, 0.5);  // snapped to whole pixels
   // At twice the scale (points per image pixel), twice as long on the canvas.
-  Canvas twice(200.0 / 72, 160.0 / 72, 72);
+  Canvas twice(dir / "twice.png", 200.0 / 72, 160.0 / 72, 72);
   const std::optional<ScaleBar> zoomed =
       draw_scale_bar(twice, {10, 10, 160, 120}, depth, crop, 2.0, kCamera);
   ASSERT_TRUE(zoomed);
@@ -122,7 +123,8 @@ TEST(ScaleBar, IsAsLongAsTheCameraSaysInTheBottomRightCorner) {
 }
 
 TEST(ScaleBar, NothingWithoutReturnsOrRoom) {
-  Canvas canvas(1, 1, 72);
+  testing::ScratchDir dir;
+  Canvas canvas(dir / "none.png", 1, 1, 72);
   const cv::Mat none(100, 100, CV_32FC1, cv::Scalar(0));
   EXPECT_FALSE(draw_scale_bar(canvas, {0, 0, 60, 60}, none, {0, 0, 60, 60}, 1.0, kCamera));
   const cv::Mat flat(100, 100, CV_32FC1, cv::Scalar(0.7));

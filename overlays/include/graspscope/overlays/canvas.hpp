@@ -1,10 +1,11 @@
 // The figure canvas every figure of the toolkit draws on: a page of W x H inches drawn in points
-// (1/72 in) and written, by the file's extension, as PNG at the canvas's DPI, SVG or PDF; text in
-// DejaVu Sans; and PNG files read back as pixels.
+// (1/72 in) straight onto a PNG at the canvas's DPI, an SVG or a PDF, by the file's extension;
+// text in DejaVu Sans; and PNG files read back as pixels.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -45,11 +46,20 @@ struct TextSize {
   double height() const { return ascent + descent; }
 };
 
+// Text in DejaVu Sans, unrotated, as any canvas draws it; alignment and angle are ignored.
+TextSize measure_text(std::string_view utf8, const TextStyle& style);
+
+// A figure file being drawn: a page of W x H inches in points, drawn straight onto the file's
+// own surface, chosen by the extension (case-insensitive): .png (raster at the DPI, recorded in
+// its pHYs chunk), .svg or .pdf (vector, fonts embedded). save() writes it; the same drawing
+// gives the same bytes.
 class Canvas {
  public:
-  // matplotlib's default figure: 6.4 x 4.8 in at 100 dpi (640 x 480 px). Error when a size or the
-  // DPI is not positive and finite, or the raster would exceed 32767 px a side.
-  explicit Canvas(double width_in = 6.4, double height_in = 4.8, double dpi = 100.0);
+  // matplotlib's default figure: 6.4 x 4.8 in at 100 dpi (640 x 480 px). Error naming the file
+  // for another extension; Error when a size or the DPI is not positive and finite, or the raster
+  // would exceed 32767 px a side. Nothing is written before save().
+  explicit Canvas(std::filesystem::path file, double width_in = 6.4, double height_in = 4.8,
+                  double dpi = 100.0);
   ~Canvas();
   Canvas(const Canvas&) = delete;
   Canvas& operator=(const Canvas&) = delete;
@@ -63,25 +73,28 @@ class Canvas {
   int width_px() const;  // of the PNG: round(width_in * dpi)
   int height_px() const;
 
-  // Writes the drawing so far by path's extension (case-insensitive): .png (raster at dpi(), the
-  // DPI in its pHYs chunk), .svg or .pdf (vector, fonts embedded). The same drawing gives the
-  // same bytes. One atomic write; Error naming the file for another extension or a failure.
-  // May be called again after more drawing, or for another format.
-  void write(const std::filesystem::path& path) const;
+  // Writes the drawing in one atomic write, once; nothing may be drawn after. Error naming the
+  // file on a failure.
+  void save();
 
   // Shapes for the common cases; anything else through cr(). Both leave cr()'s state as it was.
   void fill_rect(const Rect& rect, Rgb color);
   void stroke_line(double x0_pt, double y0_pt, double x1_pt, double y1_pt, Rgb color,
                    double width_pt = 1.0, LineStyle style = LineStyle::kSolid);
 
-  // Text in DejaVu Sans; measure_text ignores alignment and angle.
-  TextSize measure_text(std::string_view utf8, const TextStyle& style) const;
   void draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style);
 
  private:
+  enum class Format { kPng, kSvg, kPdf };
+  static Format format_of(const std::filesystem::path& path);  // Error naming it otherwise
+
+  std::filesystem::path file_;
+  Format format_;
   double width_in_, height_in_, dpi_;
-  cairo_surface_t* recording_ = nullptr;
+  std::string bytes_;  // the SVG or PDF as cairo streams it, then the file's bytes
+  cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
+  bool saved_ = false;
 };
 
 // A PNG read back (through cairo) as opaque pixels, row-major.
