@@ -15,7 +15,8 @@ graspscope_add_library(overlays
   src/quality_figure.cpp
   src/cem_figure.cpp
   src/grasp_function_figure.cpp
-  src/png_encoder.cpp)
+  src/png_encoder.cpp
+  src/run_deflate.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO PkgConfig::LIBDEFLATE)

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "figure_parts.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "png_encoder.hpp"
@@ -14,8 +15,12 @@
 namespace graspscope::overlays {
 
 Surface make_surface(int width, int height) {
-  return Surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height),
-                 cairo_surface_destroy);
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height),
+                  cairo_surface_destroy);
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS)
+    throw Error(format("cannot make a %d x %d px image: %s (at most %d px a side)", width, height,
+                       cairo_status_to_string(cairo_surface_status(surface.get())), kMaxImageSide));
+  return surface;
 }
 
 Context make_context(cairo_surface_t* surface) {
@@ -80,7 +85,7 @@ Rgb faded(Rgb c) {
   return {f(c.r), f(c.g), f(c.b)};
 }
 
-Surface faded_depth_surface(const cv::Mat& depth) {
+FadedDepth faded_depth(const cv::Mat& depth, const cv::Rect& crop) {
   const auto [lo, hi] = depth_range(depth);
   // gray_r's 256 entries faded once, indexed as Colormap::at indexes them: per pixel, the lookup
   // and the rounding would cost more than the rest of the figure's pixels.
@@ -88,14 +93,22 @@ Surface faded_depth_surface(const cv::Mat& depth) {
   std::array<Rgb, 256> lut;
   for (int i = 0; i < 256; ++i) lut[i] = faded(gray.at((i + 0.5) / 256));
   const Rgb none = faded(kNoReturnColor);
-  Surface surface = make_surface(depth.cols, depth.rows);
-  put_pixels(surface.get(), depth.rows, depth.cols, [&](int r, int c) {
-    const float d = depth.at<float>(r, c);
+  FadedDepth background{make_surface(crop.width, crop.height), crop};
+  put_pixels(background.surface.get(), crop.height, crop.width, [&](int r, int c) {
+    const float d = depth.at<float>(crop.y + r, crop.x + c);
     if (!(d > 0)) return none;
     const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
     return lut[std::min(static_cast<int>(t * 256.0), 255)];
   });
-  return surface;
+  return background;
+}
+
+void paint_faded_depth(cairo_t* cr, const FadedDepth& background) {
+  cairo_set_source_surface(cr, background.surface.get(), background.crop.x - 0.5,
+                           background.crop.y - 0.5);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_pattern_set_extend(cairo_get_source(cr), CAIRO_EXTEND_PAD);
+  cairo_paint(cr);
 }
 
 bool has_no_return(const cv::Mat& depth, const cv::Rect& crop) {

@@ -35,7 +35,8 @@ void write_surface_png(cairo_surface_t* surface, const std::filesystem::path& pa
 
 using Surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using Context = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
-Surface make_surface(int width, int height);  // RGB24
+inline constexpr int kMaxImageSide = 32767;   // cairo's image surfaces
+Surface make_surface(int width, int height);  // RGB24; Error beyond kMaxImageSide
 Context make_context(cairo_surface_t* surface);
 
 void set_source(cairo_t* cr, Rgb color);
@@ -57,8 +58,16 @@ Surface color_surface(const cv::Mat& image);
 // out (quality_figure paints white over it; the others fade the pixels once, as faded() does).
 constexpr double kDepthFade = 0.45;
 Rgb faded(Rgb c);
-// The depth in gray_r over its depth_range, no return in kNoReturnColor, faded.
-Surface faded_depth_surface(const cv::Mat& depth);
+// The depth in gray_r over its depth_range (of the whole image), no return in kNoReturnColor,
+// faded: for the pixels of crop only, the part of the image a panel shows.
+struct FadedDepth {
+  Surface surface{nullptr, cairo_surface_destroy};
+  cv::Rect crop;
+};
+FadedDepth faded_depth(const cv::Mat& depth, const cv::Rect& crop);
+// Paints it where the current units are image pixels with pixel centres at integers, each pixel
+// a square (nearest neighbour), edge pixels extended.
+void paint_faded_depth(cairo_t* cr, const FadedDepth& background);
 // Whether the crop of depth holds a pixel without a return (0 or NaN).
 bool has_no_return(const cv::Mat& depth, const cv::Rect& crop);
 

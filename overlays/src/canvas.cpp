@@ -23,8 +23,6 @@
 namespace graspscope::overlays {
 namespace {
 
-constexpr int kMaxRasterSide = 32767;  // cairo's image surface limit
-
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
@@ -135,10 +133,10 @@ Canvas::Canvas(std::filesystem::path file, double width_in, double height_in, do
   require_positive(width_in, "width (in)");
   require_positive(height_in, "height (in)");
   require_positive(dpi, "DPI");
-  if (width_in * dpi > kMaxRasterSide || height_in * dpi > kMaxRasterSide) {
+  if (width_in * dpi > kMaxImageSide || height_in * dpi > kMaxImageSide) {
     std::ostringstream text;
     text << "figure of " << width_in << " x " << height_in << " in at " << dpi << " dpi exceeds "
-         << kMaxRasterSide << " px a side";
+         << kMaxImageSide << " px a side";
     throw Error(text.str());
   }
   // Drawn straight onto the file's own surface: pixels at the DPI for PNG, a page in points for

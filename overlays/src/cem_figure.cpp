@@ -244,12 +244,10 @@ void check_run(const CemResult& cem, const std::filesystem::path& out, const std
 // Enters the panel in image pixel coordinates (pixel centres at integers) over the faded depth;
 // cairo_restore leaves it.
 void enter_depth_panel(cairo_t* cr, const CemFigureLayout& l, const Rect& p,
-                       cairo_surface_t* background) {
+                       const FadedDepth& background) {
   enter_image_panel(cr, p.x, p.y, p.width, p.height, l.scale, l.crop);
   cairo_translate(cr, 0.5, 0.5);
-  cairo_set_source_surface(cr, background, -0.5, -0.5);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-  cairo_paint(cr);
+  paint_faded_depth(cr, background);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
   // Hundreds of glyphs: cairo's 4 x 4 supersampled coverage looks the same on lines of 1-3 pt as
@@ -418,12 +416,12 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
   const CemFigureLayout& l = plan.layout;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
-  const Surface background = faded_depth_surface(depth);
+  const FadedDepth background = faded_depth(depth, l.crop);
 
   const std::size_t last = cem.iterations.size() - 1;
   for (std::size_t i = 0; i <= last; ++i) {
     const Rect& p = l.panels[i];
-    enter_depth_panel(cr, l, p, background.get());
+    enter_depth_panel(cr, l, p, background);
     draw_candidates(cr, cem.iterations[i], map, k, gripper, l.scale);
     if (i == last) draw_best(cr, cem.best().grasp, k, gripper, l.scale);
     cairo_restore(cr);
@@ -463,7 +461,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
   const CemFigureLayout& l = plan.layout;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
-  const Surface background = faded_depth_surface(depth);
+  const FadedDepth background = faded_depth(depth, l.crop);
 
   std::size_t letter = 0;
   TextStyle caption{kSmallFont};
@@ -472,7 +470,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
     const CemResult& run = *runs[r];
     const auto panel = [&](std::size_t c) -> const Rect& { return l.panels[r * l.columns + c]; };
     for (std::size_t i = 0; i < run.iterations.size(); ++i) {
-      enter_depth_panel(cr, l, panel(i), background.get());
+      enter_depth_panel(cr, l, panel(i), background);
       draw_candidates(cr, run.iterations[i], map, k, gripper, l.scale);
       cairo_restore(cr);
       draw_frame(canvas, panel(i));
@@ -480,7 +478,7 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
                        iteration_text(run.iterations[i], i == 0), kPanelFont);
     }
     const Rect& final_panel = panel(l.columns - 1);
-    enter_depth_panel(cr, l, final_panel, background.get());
+    enter_depth_panel(cr, l, final_panel, background);
     draw_best(cr, run.best().grasp, k, gripper, l.scale);
     cairo_restore(cr);
     draw_frame(canvas, final_panel);

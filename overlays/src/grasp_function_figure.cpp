@@ -142,15 +142,13 @@ void draw_circle(cairo_t* cr, double x, double y) {
 
 // One panel: the faded depth, the grid at kGridAlpha, then the peaks (in points, clipped).
 void draw_panel(Canvas& canvas, const GraspFunctionFigureLayout& l, std::size_t index,
-                cairo_surface_t* background, const cv::Mat& grid, const Colormap& map,
+                const FadedDepth& background, const cv::Mat& grid, const Colormap& map,
                 const sessions::GraspFunction& f) {
   cairo_t* cr = canvas.cr();
   const Rect& p = l.panels[index];
   enter_image_panel(cr, p.x, p.y, p.width, p.height, l.scale, l.crop);
   cairo_translate(cr, 0.5, 0.5);  // pixel centres at integers
-  cairo_set_source_surface(cr, background, -0.5, -0.5);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-  cairo_paint(cr);
+  paint_faded_depth(cr, background);
   if (!grid.empty()) {
     const int per_cell = std::clamp(f.step, 1, kMaxPixelsPerCell);
     const Surface cells = grid_surface(grid, map, per_cell);
@@ -221,9 +219,9 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   const Layout layout = plan(depth, f, o);
   const GraspFunctionFigureLayout& l = layout.figure;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
-  const Surface background = faded_depth_surface(depth);
-  draw_panel(canvas, l, 0, background.get(), f.raw, map, f);
-  draw_panel(canvas, l, 1, background.get(), f.smoothed, map, f);
+  const FadedDepth background = faded_depth(depth, l.crop);
+  draw_panel(canvas, l, 0, background, f.raw, map, f);
+  draw_panel(canvas, l, 1, background, f.smoothed, map, f);
   // One scale bar for both panels, which share the crop and the scale.
   draw_scale_bar(canvas, l.panels[1], depth, l.crop, l.scale, k);
 

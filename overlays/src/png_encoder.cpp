@@ -2,18 +2,20 @@
 
 #include <libdeflate.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "graspscope/core/error.hpp"
+#include "run_deflate.hpp"
 
 namespace graspscope::overlays {
 namespace {
 
-// libdeflate's level 2: as small as zlib's default on figures, at a third of zlib level 1's time.
-constexpr int kDeflateLevel = 2;
+static_assert(std::endian::native == std::endian::little, "cairo's pixels are B, G, R in memory");
+
 constexpr double kMetresPerInch = 0.0254;
 
 void append_be32(std::string& out, std::uint32_t value) {
@@ -40,31 +42,27 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
   const unsigned char* pixels = cairo_image_surface_get_data(surface);
 
   // Filtered scanlines: a filter byte (2, Up: each byte less the one above it), then R, G, B.
-  const std::size_t line = 3 * static_cast<std::size_t>(width);
-  const std::size_t raw_size = static_cast<std::size_t>(height) * (line + 1);
+  // The pixels less those above them first, byte by byte, then their bytes put in order (two
+  // loops the compiler vectorises).
+  const std::size_t line = 3 * static_cast<std::size_t>(width) + 1;
+  const std::size_t raw_size = static_cast<std::size_t>(height) * line;
   const std::unique_ptr<unsigned char[]> raw(new unsigned char[raw_size]);  // no zeroing
-  std::vector<unsigned char> current(line), above(line, 0);
+  const std::size_t row_bytes = 4 * static_cast<std::size_t>(width);
+  const std::vector<unsigned char> zeros(row_bytes, 0);
+  std::vector<unsigned char> difference(row_bytes);
   for (int y = 0; y < height; ++y) {
-    const auto* row =
-        reinterpret_cast<const std::uint32_t*>(pixels + static_cast<std::size_t>(y) * stride);
-    for (int x = 0; x < width; ++x) {
-      current[3 * x] = static_cast<unsigned char>(row[x] >> 16);
-      current[3 * x + 1] = static_cast<unsigned char>(row[x] >> 8);
-      current[3 * x + 2] = static_cast<unsigned char>(row[x]);
+    const unsigned char* row = pixels + static_cast<std::size_t>(y) * stride;
+    const unsigned char* above = y == 0 ? zeros.data() : row - stride;
+    for (std::size_t i = 0; i < row_bytes; ++i) difference[i] = row[i] - above[i];
+    unsigned char* out = raw.get() + static_cast<std::size_t>(y) * line;
+    *out++ = 2;
+    for (int x = 0; x < width; ++x) {  // B, G, R, unused in memory
+      out[3 * x] = difference[4 * x + 2];
+      out[3 * x + 1] = difference[4 * x + 1];
+      out[3 * x + 2] = difference[4 * x];
     }
-    unsigned char* out = raw.get() + static_cast<std::size_t>(y) * (line + 1);
-    out[0] = 2;
-    for (std::size_t i = 0; i < line; ++i) out[1 + i] = current[i] - above[i];
-    current.swap(above);
   }
-  std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> compressor(
-      libdeflate_alloc_compressor(kDeflateLevel), libdeflate_free_compressor);
-  GS_CHECK(compressor != nullptr, "libdeflate compressor");
-  const std::size_t bound = libdeflate_zlib_compress_bound(compressor.get(), raw_size);
-  const std::unique_ptr<unsigned char[]> idat(new unsigned char[bound]);
-  const std::size_t idat_size =
-      libdeflate_zlib_compress(compressor.get(), raw.get(), raw_size, idat.get(), bound);
-  GS_CHECK(idat_size > 0, "the bound holds the compressed image");
+  const std::string idat = run_deflate(raw.get(), raw_size);
 
   std::string png("\x89PNG\r\n\x1a\n", 8);
   std::string header;
@@ -80,7 +78,7 @@ std::string encode_png(cairo_surface_t* surface, double dpi) {
     phys += '\x01';  // unit: metre
     append_chunk(png, "pHYs", reinterpret_cast<const unsigned char*>(phys.data()), phys.size());
   }
-  append_chunk(png, "IDAT", idat.get(), idat_size);
+  append_chunk(png, "IDAT", reinterpret_cast<const unsigned char*>(idat.data()), idat.size());
   append_chunk(png, "IEND", nullptr, 0);
   return png;
 }

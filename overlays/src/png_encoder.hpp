@@ -1,7 +1,7 @@
-// PNG files of cairo image surfaces, encoded with libdeflate: cairo's own writer goes through
+// PNG files of cairo image surfaces, compressed by run_deflate: cairo's own writer goes through
 // zlib at its default level, which made PNG encoding most of a figure's time (35 ms of a 2000 x
-// 500 CEM grid, against 6 ms here at the same file size). RGB, 8 bits, the Up filter; the DPI is
-// recorded in a pHYs chunk. The same pixels give the same bytes.
+// 500 CEM grid). RGB, 8 bits, the Up filter; the DPI is recorded in a pHYs chunk; CRCs by
+// libdeflate. The same pixels give the same bytes.
 #pragma once
 
 #include <cairo.h>

@@ -99,12 +99,6 @@ void enter_panel(cairo_t* cr, const SamplingFigureLayout& l, const Rect& p) {
   cairo_translate(cr, 0.5, 0.5);
 }
 
-void paint_depth(cairo_t* cr, cairo_surface_t* background) {
-  cairo_set_source_surface(cr, background, -0.5, -0.5);
-  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-  cairo_paint(cr);
-}
-
 void draw_edges(cairo_t* cr, const sessions::AntipodalSample& sample) {
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_paint(cr);
@@ -207,17 +201,17 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
   const SamplingFigureLayout l = sampling_figure_layout(depth, sample, in_collision, o);
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
-  const Surface background = faded_depth_surface(depth);
+  const FadedDepth background = faded_depth(depth, l.crop);
 
   enter_panel(cr, l, l.panels[0]);
   draw_edges(cr, sample);
   cairo_restore(cr);
   enter_panel(cr, l, l.panels[1]);
-  paint_depth(cr, background.get());
+  paint_faded_depth(cr, background);
   draw_normals(cr, sample, l.scale);
   cairo_restore(cr);
   enter_panel(cr, l, l.panels[2]);
-  paint_depth(cr, background.get());
+  paint_faded_depth(cr, background);
   draw_candidates(cr, sample, in_collision, k, gripper, l.scale);
   cairo_restore(cr);
   draw_scale_bar(canvas, l.panels[2], depth, l.crop, l.scale, k);
