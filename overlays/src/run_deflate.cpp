@@ -223,6 +223,20 @@ std::string run_deflate(const unsigned char* data, std::size_t size) {
   while (code_length_count > 4 && code_length_lengths[kCodeLengthOrder[code_length_count - 1]] == 0)
     --code_length_count;
 
+  // Each run length's code and extra bits, at most 15 + 5 of them.
+  struct RunCode {
+    std::uint32_t bits = 0;
+    int count = 0;
+  };
+  std::array<RunCode, kMaxRun + 1> run_codes;
+  for (std::size_t run = kMinRun; run <= kMaxRun; ++run) {
+    const int c = kLengthCode[run];
+    const int symbol = 257 + c;
+    run_codes[run] = {literal_codes[symbol] | (static_cast<std::uint32_t>(run) - kLengthBase[c])
+                                                  << literal_lengths[symbol],
+                      literal_lengths[symbol] + kLengthExtra[c]};
+  }
+
   // At most 15 + 5 + 15 bits for a token of three bytes or more, 15 for a literal byte.
   const std::size_t bound = 2 * size + 1024;
   const std::unique_ptr<unsigned char[]> out(new unsigned char[bound]);
@@ -242,11 +256,8 @@ std::string run_deflate(const unsigned char* data, std::size_t size) {
       bits.put(literal_codes[t], literal_lengths[t]);
       continue;
     }
-    const std::size_t run = t & 0x1FF;
-    const int c = kLengthCode[run];
-    bits.put(literal_codes[257 + c], literal_lengths[257 + c]);
-    if (kLengthExtra[c] > 0)
-      bits.put(static_cast<std::uint32_t>(run) - kLengthBase[c], kLengthExtra[c]);
+    const RunCode& code = run_codes[t & 0x1FF];
+    bits.put(code.bits, code.count);
     const std::uint32_t d = (t >> 9) & 3;
     bits.put(distance_codes[d], distance_lengths[d]);
   }
