@@ -1,14 +1,12 @@
 // graspscope sample INPUT --out DIR: antipodal grasps on a rendered mesh or on a depth image, with
 // the sampler's diagnostics, collision checks, figures and optionally a Dex-Net tensor dataset.
-#include <cmath>
-#include <cstring>
 #include <iostream>
-#include <opencv2/core.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/core/npy.hpp"
 #include "graspscope/export/sample_job.hpp"
+#include "graspscope/render/depth_image_file.hpp"
 #include "scene_options.hpp"
 
 namespace graspscope::app {
@@ -26,27 +24,6 @@ struct SampleOptions {
 
 bool is_depth_image(const std::string& path) {
   return path.size() > 4 && path.compare(path.size() - 4, 4, ".npy") == 0;
-}
-
-// A depth.npy: float32 H x W metres, the size of the camera's image.
-cv::Mat read_depth(const std::string& path, const render::CameraIntrinsics& k) {
-  const NpyArray array = read_npy(path);
-  if (array.type != NpyType::kFloat32 || array.shape.size() != 2)
-    throw_file_error(path, "expected a float32 H x W depth image in metres");
-  if (array.shape[0] != static_cast<std::size_t>(k.height) ||
-      array.shape[1] != static_cast<std::size_t>(k.width))
-    throw_file_error(path, "the image is " + std::to_string(array.shape[1]) + " x " +
-                               std::to_string(array.shape[0]) + " pixels, the camera's " +
-                               std::to_string(k.width) + " x " + std::to_string(k.height) +
-                               " (give --intrinsics or --width/--height)");
-  cv::Mat depth(k.height, k.width, CV_32FC1);
-  std::memcpy(depth.data, array.bytes.data(), array.bytes.size());
-  for (const float d : array.values<float>()) {
-    if (std::isinf(d) || d < 0)
-      throw_file_error(path, "depth values must be metres >= 0 (0 or NaN = no return)");
-  }
-  cv::patchNaNs(depth, 0.0);  // NaN = no return, as 0
-  return depth;
 }
 
 // A scene file as it is (its camera set by any camera flags given), or one mesh placed by the
@@ -74,7 +51,8 @@ int run(SampleOptions& o, const CLI::App& command) {
   // Everything that can be wrong with the input fails before the first file is written.
   if (is_depth_image(o.input)) {
     const render::CameraIntrinsics k = o.scene.intrinsics();
-    const cv::Mat depth = read_depth(o.input, k);
+    const cv::Mat depth =
+        render::read_depth_image(o.input, k, "give --intrinsics or --width/--height");
     const auto pose = o.scene.camera_pose(k);
     render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height);
     camera.from_frame = k.frame;

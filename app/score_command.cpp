@@ -1,17 +1,16 @@
 // graspscope score GRASPS.json (--scene S | --model M.onnx | --predictions P) --out DIR: a
 // quality distribution, expected quality and class for every grasp, into qualities.json.
-#include <cstring>
 #include <iostream>
 #include <opencv2/core.hpp>
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/manifest.hpp"
-#include "graspscope/core/npy.hpp"
 #include "graspscope/core/progress.hpp"
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/export/qualities_file.hpp"
 #include "graspscope/overlays/quality_figure.hpp"
+#include "graspscope/render/depth_image_file.hpp"
 #include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
@@ -58,20 +57,6 @@ sessions::BuiltScene scene_for(const ScoreOptions& o, const sessions::GraspFile&
   return sessions::build_scene(spec);
 }
 
-cv::Mat read_depth_image(const fs::path& path, const render::CameraIntrinsics& k) {
-  const NpyArray array = read_npy(path);
-  if (array.type != NpyType::kFloat32 || array.shape.size() != 2 ||
-      array.shape[0] != static_cast<std::size_t>(k.height) ||
-      array.shape[1] != static_cast<std::size_t>(k.width))
-    throw_file_error(path, "expected a float32 " + std::to_string(k.height) + " x " +
-                               std::to_string(k.width) +
-                               " depth image in metres (the grasp file's camera)");
-  cv::Mat depth(k.height, k.width, CV_32FC1);
-  std::memcpy(depth.data, array.bytes.data(), array.bytes.size());
-  cv::patchNaNs(depth, 0.0);
-  return depth;
-}
-
 int run(ScoreOptions& o, const CLI::App& command) {
   const int chosen = !o.scene.empty() + !o.model.empty() + !o.predictions.empty();
   if (chosen != 1) throw Error("give exactly one of --scene, --model, --predictions");
@@ -85,7 +70,7 @@ int run(ScoreOptions& o, const CLI::App& command) {
       o.depth.empty() ? fs::path(o.grasps).parent_path() / "depth.npy" : fs::path(o.depth);
   cv::Mat depth;
   if (!o.model.empty() || !o.depth.empty() || fs::exists(depth_path))
-    depth = read_depth_image(depth_path, grasps.intrinsics);
+    depth = render::read_depth_image(depth_path, grasps.intrinsics, "the grasp file's camera");
   nlohmann::json scorer;
   std::vector<std::string> object_names;
 

@@ -15,7 +15,8 @@ graspscope_add_library(render
   src/depth_noise.cpp
   src/point_cloud.cpp
   src/occupancy_map.cpp
-  src/mesh_ray_caster.cpp)
+  src/mesh_ray_caster.cpp
+  src/depth_image_file.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -42,7 +42,8 @@ graspscope_add_test_suite(render
   render/depth_noise_test.cpp
   render/point_cloud_test.cpp
   render/occupancy_map_test.cpp
-  render/mesh_ray_caster_test.cpp)
+  render/mesh_ray_caster_test.cpp
+  render/depth_image_file_test.cpp)
 # PCL's readers are the tests' reference for the cloud files.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
 add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()

@@ -8,6 +8,7 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npy.hpp"
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/render/depth_image_file.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -33,16 +34,15 @@ sessions::CemCandidate candidate_from(const nlohmann::json& c) {
   return out;
 }
 
-// A float64 rows x cols grid, or float32 H x W image, from an .npy the results name.
-cv::Mat read_grid(const fs::path& path, NpyType type, int rows, int cols) {
+// A float64 rows x cols grid from an .npy the results name.
+cv::Mat read_grid(const fs::path& path, int rows, int cols) {
   const NpyArray a = read_npy(path);
   const std::vector<std::size_t> shape = {static_cast<std::size_t>(rows),
                                           static_cast<std::size_t>(cols)};
-  if (a.type != type || a.shape != shape)
-    throw_file_error(path, "expected a " +
-                               std::string(type == NpyType::kFloat64 ? "float64 " : "float32 ") +
-                               std::to_string(rows) + " x " + std::to_string(cols) + " array");
-  cv::Mat m(rows, cols, type == NpyType::kFloat64 ? CV_64FC1 : CV_32FC1);
+  if (a.type != NpyType::kFloat64 || a.shape != shape)
+    throw_file_error(path, "expected a float64 " + std::to_string(rows) + " x " +
+                               std::to_string(cols) + " array");
+  cv::Mat m(rows, cols, CV_64FC1);
   std::memcpy(m.data, a.bytes.data(), a.bytes.size());
   return m;
 }
@@ -89,9 +89,8 @@ SavedSession read_saved_session(const fs::path& path) {
     s.gripper.jaw_width = g.at("jaw_width").get<double>();
     s.gripper.jaw_length = g.at("jaw_length").get<double>();
     s.gripper.jaw_depth = g.at("jaw_depth").get<double>();
-    s.depth = read_grid(s.folder / r.at("frame").at("depth").get<std::string>(), NpyType::kFloat32,
-                        s.intrinsics.height, s.intrinsics.width);
-    cv::patchNaNs(s.depth, 0.0);
+    s.depth = render::read_depth_image(s.folder / r.at("frame").at("depth").get<std::string>(),
+                                       s.intrinsics, "the results' camera");
     if (const auto color = r.at("frame").find("color"); color != r.at("frame").end()) {
       const fs::path file = s.folder / color->get<std::string>();
       const overlays::PngImage png = overlays::read_png_image(file);
@@ -127,12 +126,9 @@ SavedSession read_saved_session(const fs::path& path) {
       gf.origin = pixel(f.at("origin"));
       const int rows = f.at("rows").get<int>(), cols = f.at("cols").get<int>();
       const nlohmann::json& files = f.at("files");
-      gf.raw =
-          read_grid(s.folder / files.at("raw").get<std::string>(), NpyType::kFloat64, rows, cols);
-      gf.smoothed = read_grid(s.folder / files.at("smoothed").get<std::string>(), NpyType::kFloat64,
-                              rows, cols);
-      gf.angle =
-          read_grid(s.folder / files.at("angle").get<std::string>(), NpyType::kFloat64, rows, cols);
+      gf.raw = read_grid(s.folder / files.at("raw").get<std::string>(), rows, cols);
+      gf.smoothed = read_grid(s.folder / files.at("smoothed").get<std::string>(), rows, cols);
+      gf.angle = read_grid(s.folder / files.at("angle").get<std::string>(), rows, cols);
       gf.grasp_depth = f.at("grasp_depth").get<double>();
       gf.sigma_px = f.at("sigma_px").get<double>();
       gf.grasps_scored = f.at("grasps_scored").get<std::size_t>();
