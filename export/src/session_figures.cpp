@@ -73,10 +73,8 @@ std::vector<const sessions::CemCandidate*> best_candidates(const sessions::CemRe
   std::vector<const sessions::CemCandidate*> all;
   for (const auto& it : cem.iterations)
     for (const auto& c : it.candidates) all.push_back(&c);
-  std::sort(all.begin(), all.end(), [](const auto* a, const auto* b) {
-    return a->quality.expected != b->quality.expected ? a->quality.expected > b->quality.expected
-                                                      : a->id < b->id;
-  });
+  std::sort(all.begin(), all.end(),
+            [](const auto* a, const auto* b) { return sessions::ranks_above(*a, *b); });
   if (all.size() > kMontageCrops) all.resize(kMontageCrops);
   return all;
 }

@@ -21,8 +21,7 @@ std::vector<std::size_t> ranked(const std::vector<CemCandidate>& candidates) {
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const double ea = candidates[a].quality.expected, eb = candidates[b].quality.expected;
-    return ea != eb ? ea > eb : candidates[a].id < candidates[b].id;
+    return ranks_above(candidates[a], candidates[b]);
   });
   return order;
 }
@@ -80,6 +79,11 @@ CemMixture fit_mixture(const std::vector<Feature>& features, const CemOptions& o
 }
 
 }  // namespace
+
+bool ranks_above(const CemCandidate& a, const CemCandidate& b) {
+  return a.quality.expected != b.quality.expected ? a.quality.expected > b.quality.expected
+                                                  : a.id < b.id;
+}
 
 void CemOptions::validate(const std::string& source) const {
   auto fail = [&](const char* key, const std::string& what) {

@@ -27,6 +27,10 @@ struct CemCandidate {
   bool outlier = false;  // among the best, but dropped by the outlier guard
 };
 
+// The CEM's ranking of candidates (its elites, its final pick): higher E first, ties to the
+// lower id.
+bool ranks_above(const CemCandidate& a, const CemCandidate& b);
+
 // The mixture an iteration's elites fitted, in feature units: [p1x, p1y, p2x, p2y] pixels and
 // depth metres (EM ran on the features standardised by feature_mean and feature_std).
 struct CemMixture {
