@@ -35,11 +35,13 @@ Eigen::Vector2d GraspFunction::cell_center(int row, int col) const {
 GraspFunction compute_grasp_function(const cv::Mat& depth, const cv::Mat& mask,
                                      const render::CameraIntrinsics& k,
                                      const GraspFunctionOptions& o, double gripper_width,
-                                     int border, const GraspFunctionScorer& score) {
+                                     const AntipodalSamplerOptions& sampler,
+                                     const GraspFunctionScorer& score) {
   GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
   GS_CHECK(o.step >= 1 && o.angles >= 0, "grasp function options");
   GraspFunction f;
   f.step = o.step;
+  const int border = sampler.min_distance_from_border;
   f.origin = Eigen::Vector2d(border, border);
   const int rows = std::max(0, (depth.rows - 2 * border + o.step - 1) / o.step);
   const int cols = std::max(0, (depth.cols - 2 * border + o.step - 1) / o.step);
@@ -57,7 +59,7 @@ GraspFunction compute_grasp_function(const cv::Mat& depth, const cv::Mat& mask,
     for (int c = 0; c < cols; ++c) {
       const Eigen::Vector2d centre = f.cell_center(r, c);
       const int y = static_cast<int>(centre.y()), x = static_cast<int>(centre.x());
-      const double surface = nearest_depth(depth, centre, 1);
+      const double surface = nearest_depth(depth, centre, sampler.depth_window);
       if (!(surface > 0)) continue;
       const bool on = on_mask(mask, y, x);
       f.on_object.at<std::uint8_t>(r, c) = on;

@@ -203,10 +203,10 @@ SessionResults run_session(const SessionSpec& spec) {
         "grasp_function: skipped, a predictions file scores only the grasps it lists");
   } else if (spec.grasp_function.enabled) {
     start = Clock::now();
-    r.grasp_function = compute_grasp_function(
-        r.frame.depth, use_mask ? mask : cv::Mat(), k, spec.grasp_function,
-        spec.gripper.max_opening, spec.sampler.antipodal.min_distance_from_border,
-        [&](const std::vector<Grasp2D>& g) { return scorer.expected(g); });
+    r.grasp_function =
+        compute_grasp_function(r.frame.depth, use_mask ? mask : cv::Mat(), k, spec.grasp_function,
+                               spec.gripper.max_opening, spec.sampler.antipodal,
+                               [&](const std::vector<Grasp2D>& g) { return scorer.expected(g); });
     stage("grasp_function", start);
   }
   return r;

@@ -22,9 +22,13 @@ struct Case {
   cv::Mat depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(0.7f));
   cv::Mat mask = cv::Mat(480, 640, CV_16UC1, cv::Scalar(0));
   GraspFunctionOptions options;
-  Case() { mask(cv::Rect(200, 150, 240, 160)) = 1; }
+  AntipodalSamplerOptions sampler;
+  Case() {
+    mask(cv::Rect(200, 150, 240, 160)) = 1;
+    sampler.min_distance_from_border = 45;
+  }
   GraspFunction run() const {
-    return compute_grasp_function(depth, mask, kCamera, options, 0.05, 45,
+    return compute_grasp_function(depth, mask, kCamera, options, 0.05, sampler,
                                   [](const std::vector<Grasp2D>& grasps) {
                                     std::vector<double> e;
                                     for (const auto& g : grasps) e.push_back(known_quality(g));
@@ -71,6 +75,24 @@ TEST(GraspFunction, RawIsTheBestAngleAtEveryGridCentre) {
   }
   // The raw peak is the cell nearest (300, 220): (45 + 8 * 32, 45 + 8 * 22) = (301, 221).
   EXPECT_EQ(f.raw_peak, Eigen::Vector2d(301, 221));
+}
+
+TEST(GraspFunction, CentreDepthsAreReadInTheSamplersDepthWindow) {
+  Case c;
+  // No return in the 3 x 3 pixels around the centre of cell (10, 20), (205, 125), and a nearer
+  // surface two pixels from it.
+  const Eigen::Vector2d centre = c.run().cell_center(10, 20);
+  const int x = static_cast<int>(centre.x()), y = static_cast<int>(centre.y());
+  c.depth(cv::Rect(x - 1, y - 1, 3, 3)) = 0.0f;
+  c.depth.at<float>(y, x + 2) = 0.5f;
+  c.sampler.depth_window = 1;
+  EXPECT_TRUE(std::isnan(c.run().raw.at<double>(10, 20)));
+  c.sampler.depth_window = 2;
+  const GraspFunction f = c.run();
+  Grasp2D g;
+  g.center = centre;
+  g.angle = kAngle;
+  EXPECT_NEAR(f.raw.at<double>(10, 20), known_quality(g), 1e-12);
 }
 
 TEST(GraspFunction, SmoothingIsTheGaussianOfTheUncertaintyInPixels) {

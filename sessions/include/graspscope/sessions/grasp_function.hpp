@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/session_spec.hpp"
 
@@ -35,10 +36,13 @@ struct GraspFunction {
 using GraspFunctionScorer = std::function<std::vector<double>(const std::vector<Grasp2D>& grasps)>;
 
 // depth: H x W float32 metres; mask: H x W uint16 object ids (or empty: every centre is on an
-// object). border: least distance of a centre from the image border, pixels.
+// object). The grid reads the image as the sampler does: centres at least its
+// min_distance_from_border from the image border, each centre's depth the nearest return in its
+// depth_window.
 GraspFunction compute_grasp_function(const cv::Mat& depth, const cv::Mat& mask,
                                      const render::CameraIntrinsics& k,
                                      const GraspFunctionOptions& options, double gripper_width,
-                                     int border, const GraspFunctionScorer& score);
+                                     const AntipodalSamplerOptions& sampler,
+                                     const GraspFunctionScorer& score);
 
 }  // namespace graspscope::sessions
