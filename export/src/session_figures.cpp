@@ -23,34 +23,61 @@ constexpr std::size_t kMontageCrops = 24;
 // Draws at a width knob in inches (the figure's width, or one panel's).
 using Draw = std::function<void(double knob, const fs::path& out)>;
 
+// When nothing fits the size asked.
+std::string size_error(const FigureStyle& style) {
+  char size[64];
+  if (style.size.size() == 2)
+    std::snprintf(size, sizeof size, "%g x %g", style.size[0], style.size[1]);
+  else
+    std::snprintf(size, sizeof size, "%g", style.size[0]);
+  return std::string("size: the figure does not fit ")
+      .append(size)
+      .append(" in: its text and margins alone are larger");
+}
+
 void draw_to_size(const Draw& draw, double knob, const FigureStyle& style, const fs::path& out) {
   if (style.size.empty()) return draw(knob, out);
   if (style.size.size() > 2 || !(style.size[0] > 0) ||
       (style.size.size() == 2 && !(style.size[1] > 0)))
     throw Error("size: expected W or W,H in inches, positive");
-  // How far the figure drawn at knob k overshoots the size: max(w / W, h / H) - 1, found by
-  // drawing. Text keeps its size in points, so this is affine in k only nearly: a secant
-  // search finds its zero in a few drawings.
+  // How far the figure drawn at knob k overshoots the size, max(w / W, h / H) - 1, found by
+  // drawing; it fits at 0.2 % over or less. Text keeps its size in points, so this is affine in
+  // k only nearly, and it steps where a legend wraps: a secant search from the figure's own knob,
+  // then halving between the largest knob found to fit and the smallest found not to.
   const fs::path probe = out.parent_path() / (".graspscope-size-" + out.stem().string() + ".png");
-  auto overshoot = [&](double k) {
+  constexpr double kFits = 0.002, kClose = 0.005;
+  double fit = 0, fit_overshoot = -1, too_big = 0;  // knobs: 0 until found
+  const auto try_knob = [&](double k) {
     draw(k, probe);
     const overlays::PngImage image = overlays::read_png_image(probe);
     double ratio = image.width / style.dpi / style.size[0];
     if (style.size.size() == 2) ratio = std::max(ratio, image.height / style.dpi / style.size[1]);
-    return ratio - 1;
+    const double overshoot = ratio - 1;
+    if (overshoot <= kFits && k > fit) fit = k, fit_overshoot = overshoot;
+    if (overshoot > kFits && (too_big == 0 || k < too_big)) too_big = k;
+    return overshoot;
   };
-  double k0 = knob, g0 = overshoot(k0);
+  double k0 = knob, g0 = try_knob(k0);
   double k1 = k0 / (1 + g0);
-  for (int pass = 0; pass < 6; ++pass) {
-    const double g1 = overshoot(k1);
-    if (std::abs(g1) < 0.002 || g1 == g0) break;
+  for (int pass = 0; pass < 6 && fit_overshoot < -kClose; ++pass) {
+    const double g1 = try_knob(k1);
+    if (g1 == g0) break;
     const double next = k1 - g1 * (k1 - k0) / (g1 - g0);
     k0 = k1, g0 = g1;
     k1 = next > 0 ? next : k1 / (1 + g1);
   }
-  knob = k1;
+  for (int pass = 0; fit == 0; ++pass) {  // nothing fits yet: smaller until something does
+    if (pass == 8) {
+      fs::remove(probe);
+      throw Error(size_error(style));
+    }
+    k1 = (too_big > 0 ? too_big : knob) / 2;
+    try_knob(k1);
+  }
+  for (int pass = 0; pass < 12 && fit_overshoot < -kClose && too_big > fit * (1 + kFits); ++pass)
+    try_knob((fit + too_big) / 2);
   fs::remove(probe);
-  draw(knob, out);
+  draw(fit, out);
 }
 
 // The CEM figures, whose size knob is a panel's width.

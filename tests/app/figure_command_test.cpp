@@ -97,6 +97,15 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
   EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
+  // Held by the height: the CEM grid's legend wraps onto more lines as it narrows, so its height
+  // steps; the figure is the largest that is no taller than asked.
+  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 300,2 --dpi 100 --out " +
+                           quoted(path("tall.png")))
+                .exit_code,
+            0);
+  const auto tall = overlays::read_png_image(path("tall.png"));
+  EXPECT_LE(tall.height, 201);
+  EXPECT_GT(tall.height, 170);
   // The sampling figure by its width, the crops by their cells' size: both to the width asked.
   for (const std::string kind : {"sampling", "crops"}) {
     const auto sized = run_graspscope("figure " + kind + " --in " + results() +
@@ -122,6 +131,8 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   expect_bad("figure cem --in " + results() + " --cmap nope --out " + quoted(path("c.png")),
              "nope");
   expect_bad("figure cem --in " + results() + " --out " + quoted(path("c.gif")), "c.gif");
+  expect_bad("figure cem --in " + results() + " --size 3,0.5 --out " + quoted(path("c.png")),
+             "size: the figure does not fit 3 x 0.5 in: its text and margins alone are larger");
   write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
   expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
              "not a session's results.json");
@@ -129,6 +140,7 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   expect_bad("figure cem --in " + quoted(path("partial.json")) + " --out " + quoted(path("c.png")),
              "not a complete graspscope.results/1 file");
   EXPECT_FALSE(std::filesystem::exists(path("c.png")));
+  EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-c.png")));
 }
 
 }  // namespace
