@@ -224,7 +224,7 @@ TextSize measure_text(std::string_view utf8, const TextStyle& style) {
 }
 
 void Canvas::draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style) {
-  const TextSize size = overlays::measure_text(utf8, style);
+  const TextSize size = measure_text(utf8, style);
   double dx = 0, dy = 0;
   switch (style.h_align) {
     case HAlign::kLeft:
