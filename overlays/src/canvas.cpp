@@ -142,7 +142,12 @@ Canvas::Canvas(std::filesystem::path file, double width_in, double height_in, do
   // Drawn straight onto the file's own surface: pixels at the DPI for PNG, a page in points for
   // SVG and PDF, streamed into bytes_ until save().
   if (format_ == Format::kPng) {
-    surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width_px(), height_px());
+    // The page starts white: the pixels filled once, rather than cleared by cairo and painted.
+    const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_RGB24, width_px());
+    pixels_.assign(static_cast<std::size_t>(stride / 4) * height_px(), 0xFFFFFFFFu);
+    surface_ =
+        cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(pixels_.data()),
+                                            CAIRO_FORMAT_RGB24, width_px(), height_px(), stride);
   } else if (format_ == Format::kSvg) {
     surface_ =
         cairo_svg_surface_create_for_stream(append_to_string, &bytes_, width_pt(), height_pt());
@@ -155,8 +160,10 @@ Canvas::Canvas(std::filesystem::path file, double width_in, double height_in, do
   cr_ = cairo_create(surface_);
   if (format_ == Format::kPng) cairo_scale(cr_, dpi / kPointsPerInch, dpi / kPointsPerInch);
   set_unhinted_font(cr_);
-  cairo_set_source_rgb(cr_, 1, 1, 1);
-  cairo_paint(cr_);
+  if (format_ != Format::kPng) {
+    cairo_set_source_rgb(cr_, 1, 1, 1);
+    cairo_paint(cr_);
+  }
   cairo_set_source_rgb(cr_, 0, 0, 0);
 }
 

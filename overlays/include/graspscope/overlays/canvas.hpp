@@ -91,7 +91,8 @@ class Canvas {
   std::filesystem::path file_;
   Format format_;
   double width_in_, height_in_, dpi_;
-  std::string bytes_;  // the SVG or PDF as cairo streams it, then the file's bytes
+  std::vector<std::uint32_t> pixels_;  // a PNG's, cairo's RGB24 rows
+  std::string bytes_;                  // the SVG or PDF as cairo streams it, then the file's bytes
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
   bool saved_ = false;
