@@ -140,23 +140,25 @@ std::vector<std::uint16_t> canonical_codes(const std::vector<std::uint8_t>& leng
   return codes;
 }
 
-// Bits LSB first into a buffer sized by the caller for the worst case.
+// Bits LSB first into a buffer sized by the caller for the worst case, plus 8 bytes: put() at
+// most 57 bits between flushes, which write the whole bytes so far (8 bytes at once) without a
+// branch.
 class BitWriter {
  public:
   explicit BitWriter(unsigned char* out) : out_(out) {}
   void put(std::uint32_t bits, int count) {
     buffer_ |= std::uint64_t{bits} << filled_;
     filled_ += count;
-    if (filled_ >= 32) {
-      std::memcpy(out_, &buffer_, 4);
-      out_ += 4;
-      buffer_ >>= 32;
-      filled_ -= 32;
-    }
+  }
+  void flush() {
+    std::memcpy(out_, &buffer_, 8);
+    out_ += filled_ >> 3;
+    buffer_ >>= filled_ & ~7;
+    filled_ &= 7;
   }
   unsigned char* finish() {  // the end of the bytes written, the last one padded with zeros
-    for (; filled_ > 0; filled_ -= std::min(filled_, 8), buffer_ >>= 8)
-      *out_++ = static_cast<unsigned char>(buffer_);
+    flush();
+    if (filled_ > 0) *out_++ = static_cast<unsigned char>(buffer_);
     return out_;
   }
 
@@ -237,8 +239,9 @@ std::string run_deflate(const unsigned char* data, std::size_t size) {
                       literal_lengths[symbol] + kLengthExtra[c]};
   }
 
-  // At most 15 + 5 + 15 bits for a token of three bytes or more, 15 for a literal byte.
-  const std::size_t bound = 2 * size + 1024;
+  // At most 15 + 5 + 15 bits for a token of three bytes or more, 15 for a literal byte; 8 more
+  // bytes for the last flush.
+  const std::size_t bound = 2 * size + 1024 + 8;
   const std::unique_ptr<unsigned char[]> out(new unsigned char[bound]);
   out[0] = 0x78;  // deflate, 32 KiB window
   out[1] = 0x01;  // no dictionary, fastest compression; (0x78 << 8 | 0x01) % 31 == 0
@@ -248,18 +251,25 @@ std::string run_deflate(const unsigned char* data, std::size_t size) {
   bits.put(static_cast<std::uint32_t>(literal_count - 257), 5);
   bits.put(static_cast<std::uint32_t>(distance_count - 1), 5);
   bits.put(static_cast<std::uint32_t>(code_length_count - 4), 4);
-  for (std::size_t k = 0; k < code_length_count; ++k)
+  bits.flush();
+  for (std::size_t k = 0; k < code_length_count; ++k) {
     bits.put(code_length_lengths[kCodeLengthOrder[k]], 3);
-  for (const std::uint8_t l : sent) bits.put(code_length_codes[l], code_length_lengths[l]);
+    bits.flush();
+  }
+  for (const std::uint8_t l : sent) {
+    bits.put(code_length_codes[l], code_length_lengths[l]);
+    bits.flush();
+  }
   for (const std::uint32_t t : tokens) {
     if (!(t & kRunFlag)) {
       bits.put(literal_codes[t], literal_lengths[t]);
-      continue;
+    } else {
+      const RunCode& code = run_codes[t & 0x1FF];
+      bits.put(code.bits, code.count);
+      const std::uint32_t d = (t >> 9) & 3;
+      bits.put(distance_codes[d], distance_lengths[d]);
     }
-    const RunCode& code = run_codes[t & 0x1FF];
-    bits.put(code.bits, code.count);
-    const std::uint32_t d = (t >> 9) & 3;
-    bits.put(distance_codes[d], distance_lengths[d]);
+    bits.flush();
   }
   bits.put(literal_codes[kEndOfBlock], literal_lengths[kEndOfBlock]);
   unsigned char* end = bits.finish();
