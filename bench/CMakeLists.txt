@@ -41,3 +41,14 @@ if(TARGET graspscope::overlays)
   target_link_libraries(bench_cem_figure PRIVATE graspscope::overlays graspscope_build_flags)
   set_target_properties(bench_cem_figure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
+
+# The PNG compressors on the figure bench/cem_figure.sh wrote: run_deflate is the overlays room's
+# own (not in its public headers), against libdeflate and zlib.
+if(TARGET graspscope::overlays)
+  find_package(ZLIB REQUIRED)
+  add_executable(bench_png_deflate png_deflate_bench.cpp)
+  target_include_directories(bench_png_deflate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../overlays/src)
+  target_link_libraries(bench_png_deflate PRIVATE graspscope::overlays PkgConfig::LIBDEFLATE
+                        ZLIB::ZLIB graspscope_build_flags)
+  set_target_properties(bench_png_deflate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -5,7 +5,8 @@
 # figure from the same files (bench/cem_figure_matplotlib.py: imshow in gray_r, the glyphs as
 # LineCollections in viridis, elites outlined, outliers crossed, the best in red, a colour bar).
 # Each tool times WRITES writes of the figure and reports their median; the driver runs that
-# REPEATS times and prints the medians of those as markdown.
+# REPEATS times and prints the medians of those as markdown. Then the PNG compressors on the
+# figure's own scanlines (bench_png_deflate: run_deflate, libdeflate level 2, zlib's default).
 #   bench/cem_figure.sh [BUILD_DIR=build] [REPEATS=5] [WRITES=21]   (KEEP=DIR keeps both PNGs)
 set -euo pipefail
 source "$(dirname "$0")/common.sh" cem_figure 5 "$@"
@@ -80,3 +81,13 @@ echo "|---|---:|"
 echo "| graspscope write_cem_figure (layout, cairo, PNG, atomic write) | $o |"
 echo "| matplotlib (Agg): imshow + LineCollection + colorbar, savefig | $t |"
 awk -v a="$o" -v b="$t" 'BEGIN {printf "\nmatplotlib / graspscope: %.1fx\n", b / a}'
+
+echo
+deflate=$(taskset -c 0 "$build_dir/bin/bench_png_deflate" "$work/ours.png" 41)
+echo "PNG compression of graspscope's figure ($(sed -n 's/scanlines bytes=//p' <<<"$deflate")" \
+  "bytes of filtered scanlines), median of 41:"
+echo
+echo "| compressor | ms | bytes |"
+echo "|---|---:|---:|"
+grep median_ms <<<"$deflate" |
+  sed 's/^\([a-z_0-9]*\) median_ms=\([0-9.]*\) bytes=\([0-9]*\)/| \1 | \2 | \3 |/'
