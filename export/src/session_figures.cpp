@@ -45,6 +45,13 @@ void draw_to_size(const Draw& draw, double knob, const FigureStyle& style, const
   // k only nearly, and it steps where a legend wraps: a secant search from the figure's own knob,
   // then halving between the largest knob found to fit and the smallest found not to.
   const fs::path probe = out.parent_path() / (".graspscope-size-" + out.stem().string() + ".png");
+  struct RemovedAtTheEnd {  // the probe, however this returns
+    const fs::path& file;
+    ~RemovedAtTheEnd() {
+      std::error_code ignored;
+      fs::remove(file, ignored);
+    }
+  } probe_guard{probe};
   constexpr double kFits = 0.002, kClose = 0.005;
   double fit = 0, fit_overshoot = -1, too_big = 0;  // knobs: 0 until found
   const auto try_knob = [&](double k) {
@@ -67,16 +74,12 @@ void draw_to_size(const Draw& draw, double knob, const FigureStyle& style, const
     k1 = next > 0 ? next : k1 / (1 + g1);
   }
   for (int pass = 0; fit == 0; ++pass) {  // nothing fits yet: smaller until something does
-    if (pass == 8) {
-      fs::remove(probe);
-      throw Error(size_error(style));
-    }
+    if (pass == 8) throw Error(size_error(style));
     k1 = (too_big > 0 ? too_big : knob) / 2;
     try_knob(k1);
   }
   for (int pass = 0; pass < 12 && fit_overshoot < -kClose && too_big > fit * (1 + kFits); ++pass)
     try_knob((fit + too_big) / 2);
-  fs::remove(probe);
   draw(fit, out);
 }
 
