@@ -1,5 +1,5 @@
 add_executable(graspscope main.cpp asset_dir.cpp scene_options.cpp render_command.cpp sample_command.cpp demo_command.cpp
-  quality_options.cpp epsilon_command.cpp score_command.cpp
+  schema_options.cpp shared_options.cpp epsilon_command.cpp score_command.cpp
   bins_command.cpp audit_command.cpp confusion_command.cpp session_run.cpp run_command.cpp
   session_command.cpp figure_command.cpp)
 target_link_libraries(graspscope PRIVATE graspscope::export CLI11::CLI11 graspscope_build_flags)

@@ -10,7 +10,8 @@
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
 #include "graspscope/sessions/robust_epsilon.hpp"
-#include "quality_options.hpp"
+#include "schema_options.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -31,6 +32,11 @@ struct EpsilonOptions {
 Eigen::Vector3d vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
 nlohmann::json point_json(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+void visit_epsilon(sessions::OptionVisitor& v, EpsilonOptions& o) {
+  sessions::visit_ferrari_canny(v, o.metric);
+  sessions::visit_pose_uncertainty(v, o.uncertainty);
+}
 
 int run(EpsilonOptions& o) {
   if (o.fit_size > 0) o.load.fit_size = o.fit_size;
@@ -127,15 +133,17 @@ void add_epsilon_command(CLI::App& app, Action& action) {
   cmd->add_option("--width", options->width, "Opening between the jaws, metres")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  add_metric_options(*cmd, options->metric);
-  add_uncertainty_options(*cmd, options->uncertainty, "--robust",
-                          "Also the robust epsilon: the mean over this many perturbations");
-  cmd->add_option("--seed", options->seed, "Seed of the perturbations")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", options->json, "Print the result as JSON");
-  cmd->callback([options, cmd, &action] {
-    options->robust = cmd->count("--robust") > 0;
+  auto schema = std::make_shared<SchemaOptions>(
+      *cmd, std::map<std::string, std::string>{{"samples", "--robust"}});
+  schema->declare([&](sessions::OptionVisitor& v) { visit_epsilon(v, *options); });
+  CLI::Option* robust = schema->option("samples");
+  robust->description("Also the robust epsilon, the mean over this many perturbations. " +
+                      robust->get_description());
+  add_seed_option(*cmd, options->seed, "Seed of the perturbations");
+  add_json_flag(*cmd, options->json, "Print the result as JSON");
+  cmd->callback([options, schema, robust, &action] {
+    schema->apply([&](sessions::OptionVisitor& v) { visit_epsilon(v, *options); });
+    options->robust = robust->count() > 0;
     action = [options] { return run(*options); };
   });
 }

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "graspscope/export/render_job.hpp"
 #include "scene_options.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -22,10 +23,10 @@ struct RenderOptions {
 int run(const RenderOptions& o, const CLI::App& command) {
   exporting::RenderJob job;
   job.files = o.scene.frame_files();
-  job.views = o.views;
-  job.seed = o.seed;
-  job.table = !o.scene.no_table;
-  if (o.noise) job.noise = render::DepthNoise{};
+  job.spec.views = o.views;
+  job.spec.seed = o.seed;
+  job.spec.request.table = !o.scene.no_table;
+  if (o.noise) job.spec.noise = render::DepthNoise{};
 
   // Everything that can be wrong with the input fails here, before the first file is written.
   const sessions::BuiltScene built = sessions::build_scene(o.scene.scene_spec(o.mesh));
@@ -58,15 +59,13 @@ void add_render_command(CLI::App& app, Action& action) {
   cmd->add_option("mesh", options->mesh,
                   "Mesh file: any format assimp reads (OBJ, STL, PLY, OFF, DAE, glTF, ...)")
       ->required();
-  cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
+  add_out_option(*cmd, options->out);
   add_scene_options(*cmd, options->scene);
   cmd->add_flag(
       "--noise", options->noise,
       "Add Dex-Net 2.0 depth noise: Gamma(1000, 0.001) per image times depth, plus with "
       "probability 0.5 Gaussian-process noise (sigma 0.005 m on an H/4 x W/4 grid, bicubic)");
-  cmd->add_option("--seed", options->seed, "Seed of every random choice (views, noise)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_seed_option(*cmd, options->seed, "Seed of every random choice (views, noise)");
   cmd->add_option(
          "--views", options->views,
          "Render N randomised viewsphere views (radius 0.65-0.75 m, elevation 0.1-5 deg, any "
@@ -76,7 +75,7 @@ void add_render_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0, 1000000))
       ->excludes(options->scene.camera_height_option)
       ->excludes(options->scene.camera_pose_option);
-  cmd->add_flag("--json", options->json, "Print a machine-readable summary on stdout");
+  add_json_flag(*cmd, options->json);
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run(*options, *cmd); }; });
 }

@@ -8,6 +8,8 @@
 #include "graspscope/export/sample_job.hpp"
 #include "graspscope/render/depth_image_file.hpp"
 #include "scene_options.hpp"
+#include "schema_options.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -18,7 +20,6 @@ struct SampleOptions {
   std::string dataset;
   SceneOptions scene;
   exporting::SampleJob job;
-  std::string normals = "gradient";
   bool json = false;
 };
 
@@ -42,11 +43,17 @@ sessions::SceneSpec scene_spec(const SampleOptions& o, const CLI::App& command) 
   return spec;
 }
 
+// The keys of the session file's gripper and sampler sections that `sample` takes as options.
+void visit_sample(sessions::OptionVisitor& v, sessions::SampleSpec& spec) {
+  sessions::visit_gripper(v, spec.gripper);
+  sessions::visit_antipodal_sampler(v, spec.sampler);
+}
+
 int run(SampleOptions& o, const CLI::App& command) {
   if (!o.dataset.empty()) o.job.dataset = o.dataset;
   o.job.files = o.scene.frame_files();
   o.job.files.formats.scene = false;
-  Manifest manifest("sample", recorded_options(command), o.job.seed);
+  Manifest manifest("sample", recorded_options(command), o.job.spec.seed);
   exporting::SampleSummary summary;
   // Everything that can be wrong with the input fails before the first file is written.
   if (is_depth_image(o.input)) {
@@ -89,70 +96,29 @@ void add_sample_command(CLI::App& app, Action& action) {
       "(edges, normals, grasps), crops.png (aligned crops) and manifest.json into --out.");
   cmd->add_option("input", options->input, "A mesh file, a scene .yaml, or a depth image as .npy")
       ->required();
-  cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
+  add_out_option(*cmd, options->out);
   add_scene_options(*cmd, options->scene);
-  auto& job = options->job;
-  cmd->add_option("--grasps", job.num_grasps, "Number of grasps to sample")
+  auto& spec = options->job.spec;
+  cmd->add_option("--grasps", spec.num_grasps, "Number of grasps to sample")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--friction", job.sampler.friction,
-                  "Friction coefficient of the antipodal cone test")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--gradient-threshold", job.sampler.depth_gradient_threshold,
-                  "Depth gradient that makes an edge, metres per downsampled pixel")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--sigma", job.sampler.gaussian_sigma,
-                  "Gaussian smoothing before the gradient, pixels")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--downsample", job.sampler.downsample,
-                  "Edge detection on an image this many times smaller")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 16));
-  cmd->add_option("--rejection-samples", job.sampler.max_rejection_samples,
-                  "Antipodal pairs drawn before giving up")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 10000000));
-  cmd->add_option("--border", job.sampler.min_distance_from_border,
-                  "Least distance of a grasp centre from the image border, pixels")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--min-depth-offset", job.sampler.min_depth_offset,
-                  "Grasp depth below the nearest surface at the centre, lower bound, metres")
-      ->capture_default_str();
-  cmd->add_option("--max-depth-offset", job.sampler.max_depth_offset, "... upper bound, metres")
-      ->capture_default_str();
-  cmd->add_option("--gripper-width", job.sampler.gripper_width, "Gripper opening, metres")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option(
-         "--normals", options->normals,
-         "Contact normals: gradient (gqcnn, first-order depth gradient), smoothed "
-         "(dominant gradient direction over a Gaussian neighbourhood) or curvature "
-         "(principal curvature direction of the Gaussian-smoothed depth, the thesis's 6.1)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"gradient", "smoothed", "curvature"}));
-  cmd->add_option("--normal-sigma", job.sampler.normal_sigma,
-                  "Neighbourhood of the smoothed normals, pixels")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("!--anywhere", job.use_mask,
+  auto schema = std::make_shared<SchemaOptions>(
+      *cmd, std::map<std::string, std::string>{
+                {"max_opening", "--gripper-width"},
+                {"depth_gradient_threshold", "--gradient-threshold"},
+                {"gaussian_sigma", "--sigma"},
+                {"max_rejection_samples", "--rejection-samples"},
+                {"min_distance_from_border", "--border"},
+            });
+  schema->declare([&](sessions::OptionVisitor& v) { visit_sample(v, spec); });
+  cmd->add_flag("!--anywhere", spec.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
   cmd->add_option("--dataset", options->dataset,
                   "Also write the grasps as a Dex-Net 2.0 tensor dataset into this folder");
-  cmd->add_option("--seed", job.seed, "Seed of the sampler")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", options->json, "Print a machine-readable summary on stdout");
-  cmd->callback([options, cmd, &action] {
-    options->job.gripper.max_opening = options->job.sampler.gripper_width;
-    const std::string& normals = options->normals;
-    options->job.sampler.normals =
-        normals == "smoothed"    ? sessions::NormalEstimate::kSmoothedGradient
-        : normals == "curvature" ? sessions::NormalEstimate::kCurvature
-                                 : sessions::NormalEstimate::kImageGradient;
+  add_seed_option(*cmd, spec.seed, "Seed of the sampler");
+  add_json_flag(*cmd, options->json);
+  cmd->callback([options, schema, cmd, &action] {
+    schema->apply([&](sessions::OptionVisitor& v) { visit_sample(v, options->job.spec); });
     action = [options, cmd] { return run(*options, *cmd); };
   });
 }

@@ -3,6 +3,7 @@ graspscope_add_library(export
   src/render_job.cpp
   src/sample_job.cpp
   src/qualities_file.cpp
+  src/score_job.cpp
   src/binning_json.cpp
   src/audit_report.cpp
   src/confusion_metrics.cpp

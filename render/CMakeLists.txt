@@ -9,6 +9,7 @@ graspscope_add_library(render
   src/stable_poses.cpp
   src/camera_intrinsics.cpp
   src/rigid_transform.cpp
+  src/camera_json.cpp
   src/viewsphere.cpp
   src/scene.cpp
   src/renderer_loader.cpp

@@ -18,6 +18,10 @@ graspscope_add_library(sessions
   src/ferrari_canny.cpp
   src/robust_epsilon.cpp
   src/analytic_scorer.cpp
+  src/grasp_scorer.cpp
+  src/score_run.cpp
+  src/sample_run.cpp
+  src/render_run.cpp
   src/predictions_file.cpp
   src/onnx_graph_inputs.cpp
   src/network_scorer.cpp

@@ -43,7 +43,8 @@ graspscope_add_test_suite(render
   render/point_cloud_test.cpp
   render/occupancy_map_test.cpp
   render/mesh_ray_caster_test.cpp
-  render/depth_image_file_test.cpp)
+  render/depth_image_file_test.cpp
+  render/camera_json_test.cpp)
 # PCL's readers are the tests' reference for the cloud files.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
 add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
@@ -52,6 +53,7 @@ target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp
   sessions/grasp2d_test.cpp
+  sessions/grasp_json_test.cpp
   sessions/antipodal_sampler_test.cpp
   sessions/uniform_sampler_test.cpp
   sessions/grasp_crop_test.cpp

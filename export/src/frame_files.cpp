@@ -58,34 +58,7 @@ const char* RenderFormats::help() {
 }
 
 void FrameFileOptions::validate(double reach) const {
-  // OctoMap's 16-bit keys reach 32767 leaves from the origin.
-  if (formats.occupancy && (!(octree_resolution > 0) || reach >= 32767.0 * octree_resolution)) {
-    throw Error("--octree-resolution " + std::to_string(octree_resolution) +
-                " m is too fine for a scene reaching " + std::to_string(reach) +
-                " m from the origin (OctoMap spans 32767 leaves each way; use at least " +
-                std::to_string(reach / 32767.0) + " m)");
-  }
-}
-
-nlohmann::json matrix_json(const Eigen::Matrix4d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
-  return rows;
-}
-
-double scene_reach(const render::Scene& scene, bool table, const render::ViewsphereRanges* views) {
-  double objects = 0.0;
-  for (const auto& object : scene.objects) {
-    const auto box = render::bounding_box(render::transformed(*object.mesh, object.pose));
-    objects = std::max({objects, box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff()});
-  }
-  const double camera =
-      views != nullptr ? objects + views->max_radius +
-                             std::hypot(std::max(std::abs(views->min_x), std::abs(views->max_x)),
-                                        std::max(std::abs(views->min_y), std::abs(views->max_y)))
-                       : scene.camera_pose.translation.cwiseAbs().maxCoeff();
-  const double plane = scene.table.enabled && table ? scene.table.half_size : 0.0;
-  return std::max({objects, camera, plane});
+  if (formats.occupancy) render::check_octree_resolution(octree_resolution, reach);
 }
 
 namespace {

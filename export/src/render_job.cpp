@@ -7,8 +7,7 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
-#include "graspscope/core/progress.hpp"
-#include "graspscope/render/renderer.hpp"
+#include "graspscope/render/camera_json.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -55,13 +54,12 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
           {vector_json(o.mass.bounding_box.min()), vector_json(o.mass.bounding_box.max())}},
          {"stable_pose", o.stable_pose},
          {"stable_poses", poses},
-         {"pose_object_to_world", matrix_json(built.scene.objects[i].pose.matrix())},
+         {"pose_object_to_world", render::transform_json(built.scene.objects[i].pose)},
          {"warnings", o.warnings}});
   }
-  const nlohmann::json camera = {
-      {"intrinsics", render::intrinsics_json(built.scene.intrinsics)},
-      {"pose_camera_to_world", matrix_json(built.scene.camera_pose.isometry().matrix())}};
-  return {{"objects", objects}, {"table", built.scene.table.enabled}, {"camera", camera}};
+  return {{"objects", objects},
+          {"table", built.scene.table.enabled},
+          {"camera", render::camera_json(built.scene.intrinsics, built.scene.camera_pose)}};
 }
 
 std::string view_folder(int index) {
@@ -70,71 +68,49 @@ std::string view_folder(int index) {
   return name;
 }
 
+// What was drawn for a frame: its camera, its viewsphere coordinates, its noise.
+nlohmann::json frame_record(const sessions::RenderedView& v, const std::string& folder) {
+  nlohmann::json record;
+  if (v.view)
+    record["view"] = {{"radius_m", v.view->radius},
+                      {"elevation_rad", v.view->elevation},
+                      {"azimuth_rad", v.view->azimuth},
+                      {"roll_rad", v.view->roll},
+                      {"offset_m", {v.view->x, v.view->y}}};
+  if (v.noise)
+    record["noise"] = {{"gamma_factor", v.noise->gamma_factor},
+                       {"gp_applied", v.noise->gp_applied}};
+  record["folder"] = folder.empty() ? "." : folder;
+  record["pose_camera_to_world"] = render::transform_json(v.scene.camera_pose);
+  return record;
+}
+
 }  // namespace
 
 RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob& job,
                              const fs::path& out, Manifest& manifest) {
   const auto start = std::chrono::steady_clock::now();
-  job.view_ranges.validate("views");
-  if (job.noise) job.noise->validate("noise");
-  job.files.validate(
-      scene_reach(built.scene, job.table, job.views > 0 ? &job.view_ranges : nullptr));
+  const sessions::RenderSpec& spec = job.spec;
+  spec.validate();
+  job.files.validate(render::scene_reach(built.scene, spec.request.table,
+                                         spec.views > 0 ? &spec.view_ranges : nullptr));
   RenderSummary summary;
-  for (const auto& o : built.objects) {
+  for (const auto& o : built.objects)
     summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
-  }
-  auto renderer = render::make_renderer();
-  summary.renderer = renderer->description();
-  render::RenderRequest request;
+  sessions::RenderSpec request = spec;
   const RenderFormats& formats = job.files.formats;
-  request.depth = formats.depth_npy || formats.depth_png || formats.cloud || formats.cloud_ply ||
-                  formats.occupancy;
-  request.color = formats.color;
-  request.mask = formats.mask;
-  request.table = job.table;
-
-  // Views look at the first object's centre of mass (plus the sampled offset).
-  const Eigen::Vector2d object_xy =
-      built.objects.empty()
-          ? Eigen::Vector2d::Zero()
-          : Eigen::Vector2d(
-                (built.scene.objects[0].pose * built.objects[0].mass.center_of_mass).head<2>());
-
-  const RandomStream root(job.seed);
-  render::Scene scene = built.scene;
-  const int frames = std::max(job.views, 1);
-  Progress progress("render views", static_cast<std::size_t>(frames),
-                    job.progress && job.views > 0 && Progress::stderr_is_terminal());
-  // What was drawn for each frame: its camera, its viewsphere coordinates, its noise.
+  request.request.depth = formats.depth_npy || formats.depth_png || formats.cloud ||
+                          formats.cloud_ply || formats.occupancy;
+  request.request.color = formats.color;
+  request.request.mask = formats.mask;
   nlohmann::json frame_records = nlohmann::json::array();
-  for (int i = 0; i < frames; ++i) {
-    RandomStream random = root.substream(static_cast<std::uint64_t>(i));
-    std::string prefix;
-    nlohmann::json record;
-    if (job.views > 0) {
-      const render::ViewSample view = render::sample_view(job.view_ranges, object_xy, random);
-      scene.camera_pose = view.camera_pose;
-      scene.camera_pose.from_frame = scene.intrinsics.frame;
-      prefix = view_folder(i);
-      record["view"] = {{"radius_m", view.radius},
-                        {"elevation_rad", view.elevation},
-                        {"azimuth_rad", view.azimuth},
-                        {"roll_rad", view.roll},
-                        {"offset_m", {view.x, view.y}}};
-    }
-    render::Frame frame = renderer->render(scene, request);
-    if (job.noise && !frame.depth.empty()) {
-      const render::DepthNoiseApplied noise =
-          render::apply_depth_noise(frame.depth, *job.noise, random);
-      record["noise"] = {{"gamma_factor", noise.gamma_factor}, {"gp_applied", noise.gp_applied}};
-    }
-    write_frame_files(frame, scene, out, prefix, job.files, manifest);
-    record["folder"] = prefix.empty() ? "." : prefix;
-    record["pose_camera_to_world"] = matrix_json(scene.camera_pose.isometry().matrix());
-    frame_records.push_back(record);
-    progress.advance();
-  }
-  if (job.views > 0 || job.noise) {
+  summary.renderer =
+      sessions::render_views(built, request, [&](const sessions::RenderedView& view) {
+        const std::string prefix = spec.views > 0 ? view_folder(view.index) : "";
+        write_frame_files(view.frame, view.scene, out, prefix, job.files, manifest);
+        frame_records.push_back(frame_record(view, prefix));
+      });
+  if (spec.views > 0 || spec.noise) {
     write_json_file(out / "frames.json", frame_records);
     manifest.add("frames.json", "per frame: camera pose, viewsphere coordinates, noise drawn");
   }
@@ -142,9 +118,9 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
     write_json_file(out / "scene.json", scene_json(built));
     manifest.add("scene.json", "scene: objects, mass properties, stable poses");
   }
-  summary.frames = frames;
+  summary.frames = std::max(spec.views, 1);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_json_file(out / "timings.json", {{"seconds", summary.seconds}, {"frames", frames}});
+  write_json_file(out / "timings.json", {{"seconds", summary.seconds}, {"frames", summary.frames}});
   manifest.add("timings.json", "run time (the one file that differs between identical runs)");
   manifest.write(out);
   return summary;

@@ -8,7 +8,9 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npy.hpp"
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/render/camera_json.hpp"
 #include "graspscope/render/depth_image_file.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -18,14 +20,11 @@ Eigen::Vector2d pixel(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>()};
 }
 
-sessions::CemCandidate candidate_from(const nlohmann::json& c) {
+sessions::CemCandidate candidate_from(const nlohmann::json& c, const fs::path& path) {
   sessions::CemCandidate out;
   out.id = c.at("id").get<std::uint64_t>();
-  const nlohmann::json& g = c.at("grasp");
-  out.grasp.center = pixel(g.at("center"));
-  out.grasp.angle = g.at("angle").get<double>();
-  out.grasp.depth = g.at("depth").get<double>();
-  out.grasp.width = g.at("width").get<double>();
+  out.grasp = sessions::grasp_from_json(c.at("grasp"),
+                                        path.string() + ": candidate " + std::to_string(out.id));
   out.quality.p = c.at("distribution").get<std::vector<double>>();
   out.quality.expected = c.at("expected").get<double>();
   out.quality.most_likely = c.at("class").get<int>();
@@ -54,7 +53,8 @@ sessions::CemResult cem_from(const nlohmann::json& iterations, const nlohmann::j
   for (const auto& it : iterations) {
     sessions::CemIteration iteration;
     iteration.index = it.at("index").get<int>();
-    for (const auto& c : it.at("candidates")) iteration.candidates.push_back(candidate_from(c));
+    for (const auto& c : it.at("candidates"))
+      iteration.candidates.push_back(candidate_from(c, path));
     iteration.rejected_draws = it.at("rejected_draws").get<std::size_t>();
     iteration.unplaced = it.at("unplaced").get<std::size_t>();
     iteration.guard_kept_all = it.at("guard_kept_all").get<bool>();
@@ -83,12 +83,8 @@ SavedSession read_saved_session(const fs::path& path) {
   if (!r.is_object() || r.value("schema", "") != "graspscope.results/1")
     throw_file_error(path, "not a session's results.json (schema graspscope.results/1)");
   try {
-    s.intrinsics = render::intrinsics_from_json(r.at("camera").at("intrinsics"), path.string());
-    const nlohmann::json& g = r.at("gripper");
-    s.gripper.max_opening = g.at("max_opening").get<double>();
-    s.gripper.jaw_width = g.at("jaw_width").get<double>();
-    s.gripper.jaw_length = g.at("jaw_length").get<double>();
-    s.gripper.jaw_depth = g.at("jaw_depth").get<double>();
+    s.intrinsics = render::camera_from_json(r.at("camera"), path.string()).intrinsics;
+    s.gripper = sessions::gripper_from_json(r.at("gripper"), path.string());
     s.depth = render::read_depth_image(s.folder / r.at("frame").at("depth").get<std::string>(),
                                        s.intrinsics, "the results' camera");
     if (const auto color = r.at("frame").find("color"); color != r.at("frame").end()) {

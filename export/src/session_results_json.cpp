@@ -1,6 +1,7 @@
 #include "graspscope/export/session_results_json.hpp"
 
-#include "graspscope/export/frame_files.hpp"
+#include "graspscope/render/camera_json.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
 
 namespace graspscope::exporting {
 namespace {
@@ -15,19 +16,9 @@ nlohmann::json matrix_rows(const Eigen::MatrixXd& m) {
   return rows;
 }
 
-nlohmann::json grasp_json(const sessions::Grasp2D& g, const render::CameraIntrinsics& k) {
-  const auto [p1, p2] = g.endpoints(k);
-  return {{"center", {g.center.x(), g.center.y()}},
-          {"angle", g.angle},
-          {"depth", g.depth},
-          {"width", g.width},
-          {"width_px", g.width_px(k)},
-          {"jaws", {{p1.x(), p1.y()}, {p2.x(), p2.y()}}}};
-}
-
 nlohmann::json candidate_json(const sessions::CemCandidate& c, const render::CameraIntrinsics& k) {
   return {{"id", c.id},
-          {"grasp", grasp_json(c.grasp, k)},
+          {"grasp", sessions::grasp_json(c.grasp, k)},
           {"distribution", c.quality.p},
           {"expected", c.quality.expected},
           {"class", c.quality.most_likely},
@@ -109,18 +100,11 @@ nlohmann::json session_results_json(const sessions::SessionResults& r,
                        {"triangles", o.triangle_count}});
   nlohmann::json sampler = r.sample.diagnostics.to_json();
   sampler["edges"] = files.contains("sampler_edges") ? files["sampler_edges"] : nlohmann::json();
-  const auto& g = r.spec.gripper;
   return {{"schema", "graspscope.results/1"},
           {"seed", r.spec.seed},
           {"session", sessions::session_json(r.spec)},
-          {"camera",
-           {{"intrinsics", render::intrinsics_json(k)},
-            {"pose_camera_to_world", matrix_json(r.built.scene.camera_pose.isometry().matrix())}}},
-          {"gripper",
-           {{"max_opening", g.max_opening},
-            {"jaw_width", g.jaw_width},
-            {"jaw_length", g.jaw_length},
-            {"jaw_depth", g.jaw_depth}}},
+          {"camera", render::camera_json(k, r.built.scene.camera_pose)},
+          {"gripper", sessions::gripper_json(r.spec.gripper)},
           {"scorer", scorer_json(r.spec.scorer.display_name(), r.spec.scorer, r.classes)},
           {"objects", objects},
           {"noise",

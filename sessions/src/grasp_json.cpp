@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
+#include "graspscope/render/camera_json.hpp"
 
 namespace graspscope::sessions {
 namespace {
@@ -13,8 +15,7 @@ nlohmann::json point(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 
 class GraspReader {
  public:
-  GraspReader(const std::string& source, std::size_t index)
-      : where_(source + ": grasps[" + std::to_string(index) + "]") {}
+  explicit GraspReader(std::string where) : where_(std::move(where)) {}
 
   double number(const nlohmann::json& j, const char* key) const {
     if (!j.contains(key)) fail(key, "missing");
@@ -39,20 +40,45 @@ class GraspReader {
 
 }  // namespace
 
-nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps,
-                              const render::CameraIntrinsics& k) {
+nlohmann::json grasp_json(const Grasp2D& g, const render::CameraIntrinsics& k) {
+  const auto [p1, p2] = g.endpoints(k);
+  nlohmann::json contacts = nullptr;
+  if (g.contacts) contacts = {point((*g.contacts)[0]), point((*g.contacts)[1])};
+  return {{"center", point(g.center)}, {"angle", g.angle},
+          {"depth", g.depth},          {"width", g.width},
+          {"width_px", g.width_px(k)}, {"jaws", {point(p1), point(p2)}},
+          {"contacts", contacts}};
+}
+
+Grasp2D grasp_from_json(const nlohmann::json& j, const std::string& where) {
+  const GraspReader read(where);
+  if (!j.is_object()) read.fail("", "expected an object");
+  Grasp2D g;
+  if (!j.contains("center")) read.fail("center", "missing");
+  g.center = read.pixel(j["center"], "center");
+  g.angle = read.number(j, "angle");
+  g.depth = read.number(j, "depth");
+  g.width = read.number(j, "width");
+  if (g.depth <= 0) read.fail("depth", "must be positive metres");
+  if (g.width <= 0) read.fail("width", "must be positive metres");
+  if (j.contains("contacts") && !j["contacts"].is_null()) {
+    const auto& c = j["contacts"];
+    if (!c.is_array() || c.size() != 2)
+      read.fail("contacts", "must be [[x1, y1], [x2, y2]] or null");
+    g.contacts = std::array<Eigen::Vector2d, 2>{read.pixel(c[0], "contacts[0]"),
+                                                read.pixel(c[1], "contacts[1]")};
+  }
+  return g;
+}
+
+nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps, const render::CameraIntrinsics& k,
+                              const std::vector<std::int64_t>& ids) {
+  GS_CHECK(ids.empty() || ids.size() == grasps.size(), "an id for every grasp");
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t i = 0; i < grasps.size(); ++i) {
-    const Grasp2D& g = grasps[i];
-    nlohmann::json contacts = nullptr;
-    if (g.contacts) contacts = {point((*g.contacts)[0]), point((*g.contacts)[1])};
-    list.push_back({{"id", i},
-                    {"center", point(g.center)},
-                    {"angle", g.angle},
-                    {"depth", g.depth},
-                    {"width", g.width},
-                    {"width_px", g.width_px(k)},
-                    {"contacts", contacts}});
+    nlohmann::json g = {{"id", ids.empty() ? static_cast<std::int64_t>(i) : ids[i]}};
+    g.update(grasp_json(grasps[i], k));
+    list.push_back(std::move(g));
   }
   return list;
 }
@@ -60,60 +86,29 @@ nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps,
 std::vector<Grasp2D> grasps_from_json(const nlohmann::json& list, const std::string& source) {
   if (!list.is_array()) throw Error(source + ": grasps: expected a list");
   std::vector<Grasp2D> grasps;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const GraspReader read(source, i);
-    const nlohmann::json& j = list[i];
-    if (!j.is_object()) read.fail("", "expected an object");
-    Grasp2D g;
-    if (!j.contains("center")) read.fail("center", "missing");
-    g.center = read.pixel(j["center"], "center");
-    g.angle = read.number(j, "angle");
-    g.depth = read.number(j, "depth");
-    g.width = read.number(j, "width");
-    if (g.depth <= 0) read.fail("depth", "must be positive metres");
-    if (g.width <= 0) read.fail("width", "must be positive metres");
-    if (j.contains("contacts") && !j["contacts"].is_null()) {
-      const auto& c = j["contacts"];
-      if (!c.is_array() || c.size() != 2)
-        read.fail("contacts", "must be [[x1, y1], [x2, y2]] or null");
-      g.contacts = std::array<Eigen::Vector2d, 2>{read.pixel(c[0], "contacts[0]"),
-                                                  read.pixel(c[1], "contacts[1]")};
-    }
-    grasps.push_back(g);
-  }
+  for (std::size_t i = 0; i < list.size(); ++i)
+    grasps.push_back(grasp_from_json(list[i], source + ": grasps[" + std::to_string(i) + "]"));
   return grasps;
 }
 
-namespace {
-
-render::RigidTransform pose_from_json(const nlohmann::json& j, const std::string& source) {
-  auto fail = [&] { throw Error(source + ": expected a 4 x 4 rigid transform (rows)"); };
-  if (!j.is_array() || j.size() != 4) fail();
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r) {
-    if (!j[r].is_array() || j[r].size() != 4) fail();
-    for (int c = 0; c < 4; ++c) {
-      if (!j[r][c].is_number()) fail();
-      m(r, c) = j[r][c].get<double>();
-    }
-  }
-  render::RigidTransform t;
-  t.rotation = m.topLeftCorner<3, 3>();
-  t.translation = m.topRightCorner<3, 1>();
-  if ((t.rotation * t.rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
-      t.rotation.determinant() < 0 || !m.allFinite())
-    throw Error(source + ": the rotation is not a proper rotation matrix");
-  return t;
+nlohmann::json grasp_file_json(const GraspFile& file) {
+  GS_CHECK(file.in_collision.empty() || file.in_collision.size() == file.grasps.size(),
+           "a collision flag for every grasp");
+  nlohmann::json grasps = grasps_to_json(file.grasps, file.intrinsics, file.ids);
+  for (std::size_t i = 0; i < file.in_collision.size(); ++i)
+    grasps[i]["collision"] = static_cast<bool>(file.in_collision[i]);
+  nlohmann::json j = {{"schema", "graspscope.grasps/1"},
+                      {"camera", render::camera_json(file.intrinsics, file.camera_pose)},
+                      {"gripper", gripper_json(file.gripper)}};
+  if (!file.collision_check.empty()) j["collision_check"] = file.collision_check;
+  if (!file.diagnostics.is_null()) j["diagnostics"] = file.diagnostics;
+  j["grasps"] = std::move(grasps);
+  return j;
 }
 
-double gripper_value(const nlohmann::json& g, const char* key, double fallback,
-                     const std::string& source) {
-  if (!g.contains(key)) return fallback;
-  if (!g[key].is_number()) throw Error(source + ": gripper." + key + " must be a number");
-  return g[key].get<double>();
+void write_grasps_file(const GraspFile& file, const std::filesystem::path& path) {
+  write_json_file(path, grasp_file_json(file));
 }
-
-}  // namespace
 
 GraspFile read_grasps_file(const std::filesystem::path& path) {
   const nlohmann::json j = read_json_file(path);
@@ -122,25 +117,18 @@ GraspFile read_grasps_file(const std::filesystem::path& path) {
     throw_file_error(path, "not a grasps file (schema graspscope.grasps/1, as `sample` writes)");
   for (const char* key : {"camera", "grasps"})
     if (!j.contains(key)) throw_file_error(path, std::string("missing key '") + key + "'");
-  const nlohmann::json& camera = j["camera"];
-  if (!camera.is_object() || !camera.contains("intrinsics") ||
-      !camera.contains("pose_camera_to_world"))
-    throw_file_error(path, "camera must hold intrinsics and pose_camera_to_world");
   GraspFile file;
-  file.intrinsics =
-      render::intrinsics_from_json(camera["intrinsics"], source + ": camera.intrinsics");
-  file.camera_pose =
-      pose_from_json(camera["pose_camera_to_world"], source + ": camera.pose_camera_to_world");
-  if (j.contains("gripper")) {
-    const nlohmann::json& g = j["gripper"];
-    if (!g.is_object()) throw_file_error(path, "gripper must be an object");
-    file.gripper.max_opening = gripper_value(g, "max_opening", file.gripper.max_opening, source);
-    file.gripper.jaw_width = gripper_value(g, "jaw_width", file.gripper.jaw_width, source);
-    file.gripper.jaw_length = gripper_value(g, "jaw_length", file.gripper.jaw_length, source);
-    file.gripper.jaw_depth = gripper_value(g, "jaw_depth", file.gripper.jaw_depth, source);
-    file.gripper.validate(source + ": gripper");
-  }
+  const render::CameraView camera = render::camera_from_json(j["camera"], source);
+  file.intrinsics = camera.intrinsics;
+  file.camera_pose = camera.pose;
+  if (j.contains("gripper")) file.gripper = gripper_from_json(j["gripper"], source);
   file.grasps = grasps_from_json(j["grasps"], source);
+  if (j.contains("collision_check")) {
+    if (!j["collision_check"].is_string())
+      throw_file_error(path, "collision_check must be a string");
+    file.collision_check = j["collision_check"].get<std::string>();
+  }
+  if (j.contains("diagnostics")) file.diagnostics = j["diagnostics"];
   std::set<std::int64_t> seen;
   for (std::size_t i = 0; i < file.grasps.size(); ++i) {
     const nlohmann::json& g = j["grasps"][i];
@@ -154,7 +142,14 @@ GraspFile read_grasps_file(const std::filesystem::path& path) {
       throw_file_error(path,
                        "grasps[" + std::to_string(i) + "].id " + std::to_string(id) + " repeats");
     file.ids.push_back(id);
+    if (g.contains("collision")) {
+      if (!g["collision"].is_boolean())
+        throw_file_error(path, "grasps[" + std::to_string(i) + "].collision must be true or false");
+      file.in_collision.push_back(g["collision"].get<bool>());
+    }
   }
+  if (!file.in_collision.empty() && file.in_collision.size() != file.grasps.size())
+    throw_file_error(path, "collision is given for some grasps, not all");
   return file;
 }
 

@@ -18,4 +18,26 @@ void Gripper::validate(const std::string& source) const {
   }
 }
 
+nlohmann::json gripper_json(const Gripper& g) {
+  return {{"max_opening", g.max_opening},
+          {"jaw_width", g.jaw_width},
+          {"jaw_length", g.jaw_length},
+          {"jaw_depth", g.jaw_depth}};
+}
+
+Gripper gripper_from_json(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object()) throw Error(source + ": gripper must be an object");
+  Gripper g;
+  for (auto [key, value] : {std::pair{"max_opening", &g.max_opening},
+                            {"jaw_width", &g.jaw_width},
+                            {"jaw_length", &g.jaw_length},
+                            {"jaw_depth", &g.jaw_depth}}) {
+    if (!j.contains(key)) continue;
+    if (!j[key].is_number()) throw Error(source + ": gripper." + key + " must be a number");
+    *value = j[key].get<double>();
+  }
+  g.validate(source);
+  return g;
+}
+
 }  // namespace graspscope::sessions

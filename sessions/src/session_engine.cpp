@@ -5,12 +5,9 @@
 #include <memory>
 
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/depth_window.hpp"
-#include "graspscope/sessions/grasp_crop.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
-#include "graspscope/sessions/network_scorer.hpp"
-#include "graspscope/sessions/predictions_file.hpp"
+#include "graspscope/sessions/grasp_scorer.hpp"
 #include "session_fields.hpp"
 
 namespace graspscope::sessions {
@@ -24,86 +21,6 @@ enum Stream : std::uint64_t { kNoiseStream = 1, kSamplerStream, kScorerStream, k
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// The session's scorer behind one call: qualities of grasps by id, and E of grid grasps.
-class SessionScorer {
- public:
-  // Perturbations are drawn per grasp id from the seed's scorer stream, so that two scorers of
-  // one session see the same draws for the same grasp.
-  SessionScorer(const ScorerSpec& spec, std::uint64_t seed, const render::Scene& scene,
-                const cv::Mat& depth)
-      : spec_(spec), depth_(depth), random_(RandomStream(seed).substream(kScorerStream)) {
-    switch (spec.kind) {
-      case ScorerKind::kAnalytic:
-        analytic_.emplace(scene, spec.analytic);
-        classes_ = spec.analytic.bins.classes();
-        break;
-      case ScorerKind::kOnnx:
-        network_.emplace(spec.model, spec.network);
-        classes_ = network_->classes();
-        break;
-      case ScorerKind::kPredictions:
-        break;
-    }
-  }
-
-  int classes() const { return classes_; }
-  double seconds() const { return seconds_; }
-
-  std::vector<Quality> score(const std::vector<Grasp2D>& grasps,
-                             const std::vector<std::uint64_t>& ids) {
-    const Clock::time_point start = Clock::now();
-    std::vector<Quality> q;
-    if (analytic_) {
-      for (std::size_t i = 0; i < grasps.size(); ++i) {
-        RandomStream stream = random_.substream(ids[i]);
-        q.push_back(analytic_->score(grasps[i], stream).quality);
-      }
-    } else if (network_) {
-      q = network_->score(crops(grasps), depths(grasps));
-    } else {
-      const std::vector<std::int64_t> int_ids(ids.begin(), ids.end());
-      q = read_predictions(spec_.predictions, int_ids, spec_.prediction_outputs);
-      classes_ = q.empty() ? 0 : static_cast<int>(q.front().p.size());
-    }
-    seconds_ += seconds_since(start);
-    return q;
-  }
-
-  // The raw grasp function's values: the nominal grasp's class value (analytic) or the
-  // network's E. Predictions know only their own grasps.
-  std::vector<double> expected(const std::vector<Grasp2D>& grasps) const {
-    GS_CHECK(analytic_ || network_, "a scorer of any grasp");
-    std::vector<double> e;
-    if (analytic_) {
-      for (const Grasp2D& g : grasps) e.push_back(analytic_->nominal(g).quality.expected);
-    } else {
-      for (const Quality& q : network_->score(crops(grasps), depths(grasps)))
-        e.push_back(q.expected);
-    }
-    return e;
-  }
-
- private:
-  std::vector<cv::Mat> crops(const std::vector<Grasp2D>& grasps) const {
-    std::vector<cv::Mat> out;
-    for (const Grasp2D& g : grasps) out.push_back(crop_grasp(depth_, g).depth);
-    return out;
-  }
-  static std::vector<double> depths(const std::vector<Grasp2D>& grasps) {
-    std::vector<double> out;
-    for (const Grasp2D& g : grasps) out.push_back(g.depth);
-    return out;
-  }
-
-  const ScorerSpec& spec_;
-  const cv::Mat& depth_;
-  RandomStream random_;
-  std::optional<AnalyticScorer> analytic_;
-  std::optional<NetworkScorer> network_;
-  int classes_ = 0;
-  double seconds_ = 0.0;
-};
 
 bool same_camera(const render::CameraIntrinsics& a, const render::CameraIntrinsics& b) {
   return a.width == b.width && a.height == b.height && std::abs(a.fx - b.fx) < 1e-9 &&
@@ -169,13 +86,15 @@ SessionResults run_session(const SessionSpec& spec) {
   };
   // The CEM from the seeds with one scorer; both scorers of a comparison draw from the same
   // stream, so that they differ by their scores alone.
-  auto cem_with = [&](SessionScorer& scorer, const char* stage_name) {
+  auto cem_with = [&](GraspScorer& scorer, const char* stage_name) {
     RandomStream cem_random = RandomStream(spec.seed).substream(kCemStream);
     try {
       return run_cem(
           seeds, seed_ids, spec.cem, k, spec.gripper.max_opening,
           [&](const std::vector<Grasp2D>& g, const std::vector<std::uint64_t>& ids) {
-            return scorer.score(g, ids);
+            std::vector<Quality> q;
+            for (GraspScore& s : scorer.score(g, ids)) q.push_back(std::move(s.quality));
+            return q;
           },
           accept, cem_random);
     } catch (const Error&) {
@@ -185,14 +104,15 @@ SessionResults run_session(const SessionSpec& spec) {
     }
   };
   start = Clock::now();
-  SessionScorer scorer(spec.scorer, spec.seed, r.built.scene, r.frame.depth);
+  const RandomStream scorer_random = RandomStream(spec.seed).substream(kScorerStream);
+  GraspScorer scorer(spec.scorer, scorer_random, r.built.scene, r.frame.depth);
   r.cem = cem_with(scorer, "cem");
   r.classes = scorer.classes();
   r.timings.push_back({"score", scorer.seconds()});
   r.timings.push_back({"cem", seconds_since(start) - scorer.seconds()});
   if (spec.compare) {
     start = Clock::now();
-    SessionScorer second(spec.compare_scorer, spec.seed, r.built.scene, r.frame.depth);
+    GraspScorer second(spec.compare_scorer, scorer_random, r.built.scene, r.frame.depth);
     r.comparison = ComparedRun{spec.compare_scorer.display_name(), 0, cem_with(second, "compare")};
     r.comparison->classes = second.classes();
     stage("compare", start);

@@ -31,7 +31,7 @@ std::string number_text(double v) {
 
 // Radians stored, degrees in the file. The degrees a file gave come back as given: the shortest
 // of 12 significant digits that gives the same radians.
-void visit_degrees(SessionVisitor& v, const char* key, double& radians, NumberRule rule) {
+void visit_degrees(OptionVisitor& v, const char* key, double& radians, NumberRule rule) {
   rule.unit = "deg";
   double degrees = radians / kDegree;
   char text[32];
@@ -70,7 +70,7 @@ ScorerKind parse_scorer_kind(const std::string& name) {
   return ScorerKind::kAnalytic;
 }
 
-void visit_object(SessionVisitor& v, ObjectSpec& o) {
+void visit_object(OptionVisitor& v, ObjectSpec& o) {
   v.text("name", o.name, "a name for figures and reports (default: the mesh file's stem)");
   v.path("mesh", o.mesh, true, "the mesh file: .obj .stl .ply .off .dae .glb ... (required)");
   v.number("scale", o.load.scale,
@@ -87,7 +87,7 @@ void visit_object(SessionVisitor& v, ObjectSpec& o) {
   o.offset = {offset[0], offset[1]};
 }
 
-void visit_scene(SessionSpec& s, SessionVisitor& v) {
+void visit_scene(SessionSpec& s, OptionVisitor& v) {
   v.objects("objects", s.scene.objects, "the objects on the table (at least one)",
             [&v](ObjectSpec& o) { visit_object(v, o); });
   v.flag("table", s.scene.table, "a table plane under the objects");
@@ -117,11 +117,110 @@ void visit_scene(SessionSpec& s, SessionVisitor& v) {
   });
 }
 
-void visit_sampler(SessionSpec& s, SessionVisitor& v) {
-  auto& a = s.sampler.antipodal;
+void visit_sampler(SessionSpec& s, OptionVisitor& v) {
   v.path("grasps", s.sampler.grasps, false,
          "seeds from this grasps.json (as `sample` writes it) instead of sampling");
   v.flag("on_mask", s.sampler.on_mask, "sample only edges on the objects' mask");
+  visit_antipodal_sampler(v, s.sampler.antipodal);
+}
+
+void visit_scorer(ScorerSpec& sc, OptionVisitor& v) {
+  v.text("name", sc.name, "its name in figures and reports (default: the kind)");
+  std::string kind = scorer_kind_name(sc.kind);
+  v.choice("kind", kind, {"analytic", "onnx", "predictions"},
+           "analytic robust Ferrari-Canny on the meshes, an ONNX network on the depth crops, or "
+           "a predictions file matched by grasp id");
+  sc.kind = parse_scorer_kind(kind);
+  v.section("analytic", "the robust Ferrari-Canny metric binned into classes", [&] {
+    visit_ferrari_canny(v, sc.analytic.metric);
+    visit_pose_uncertainty(v, sc.analytic.uncertainty);
+    v.numbers("bins", sc.analytic.bins.edges, 0, true,
+              {"ascending epsilon edges of classes 1..K-1: K - 2 values", "", 0, kInf, true});
+  });
+  v.section("onnx", "a network on 32 x 32 aligned depth crops", [&] {
+    v.path("model", sc.model, false, "the .onnx file (required for kind onnx)");
+    visit_network(v, sc.network);
+  });
+  v.section("predictions", "a model's outputs for the seeds, matched by grasp id", [&] {
+    v.path("file", sc.predictions, false,
+           "N x K .npy (row = grasp id) or .csv with an id column (required for kind "
+           "predictions)");
+    std::string outputs = model_outputs_name(sc.prediction_outputs);
+    v.choice("outputs", outputs, {"logits", "probabilities"},
+             "logits (soft-max applied) or probabilities");
+    sc.prediction_outputs = parse_model_outputs(outputs, "scorer.predictions.outputs");
+  });
+}
+
+void visit_cem(SessionSpec& s, OptionVisitor& v) {
+  auto& c = s.cem;
+  v.integer("seeds", c.seeds, {"M antipodal seeds", "", 1, 100000});
+  v.integer("samples", c.samples,
+            {"candidates drawn from the mixture per iteration", "", 1, 100000});
+  v.integer("iterations", c.iterations, {"I: mixture fits (0: score the seeds only)", "", 0, 100});
+  v.number("elite_fraction", c.elite_fraction,
+           {"the best ceil(fraction x candidates) refit the mixture", "", 0, 1, true});
+  v.number("component_fraction", c.component_fraction,
+           {"ceil(fraction x elites) mixture components", "", 0, 1, true});
+  v.number("reg_covar", c.mixture.reg_covar,
+           {"added to each covariance's diagonal (standardised features)", "", 0, 1e3});
+  v.integer("em_iterations", c.mixture.max_iterations, {"EM iterations at most", "", 1, 100000});
+  v.number("em_tolerance", c.mixture.tolerance,
+           {"EM stops when the mean log-likelihood gains less", "", 0, 1e3, true});
+  v.integer("max_resamples", c.max_resamples,
+            {"draws per candidate until its centre is in the image and on the mask", "", 1, 1e6});
+  v.section(
+      "outlier_guard", "drop elites without a local consensus before fitting (thesis Figure 5.6b)",
+      [&] {
+        auto& g = c.outlier_guard;
+        v.flag("enabled", g.enabled, "apply the guard");
+        v.number("radius", g.radius, {"neighbourhood of an elite's centre", "px", 0, 1e4, true});
+        v.integer("min_support", g.min_support,
+                  {"other elites needed in that neighbourhood", "", 1, 1000});
+      });
+}
+
+void visit_grasp_function(SessionSpec& s, OptionVisitor& v) {
+  auto& g = s.grasp_function;
+  v.flag("enabled", g.enabled,
+         "compute it: E of the nominal grasp (analytic) or the network's E (onnx) at every centre");
+  v.integer("step", g.step, {"pixels between grid centres", "px", 1, 1024});
+  v.integer("angles", g.angles,
+            {"jaw angles k x 180 / angles per centre, the best kept; 0: angle_deg", "", 0, 180});
+  visit_degrees(v, "angle_deg", g.angle, {"the one jaw angle when angles is 0", "", -180, 180});
+  v.number("depth_offset", g.depth_offset,
+           {"grasp depth below the surface at the centre", "m", -1, 1});
+  v.number("sigma", g.sigma,
+           {"gripper-pose uncertainty of the smoothing kernel, in the image plane", "m", 0, 1});
+  v.flag("include_off_object", g.include_off_object,
+         "smooth over grasps off the objects too (false: as the thesis did)");
+}
+
+void visit_outputs(SessionSpec& s, OptionVisitor& v) {
+  auto& o = s.outputs;
+  v.choices("formats", o.formats, {"png", "svg", "pdf"},
+            "figure files: PNG always (the report embeds it), SVG and PDF copies when listed");
+  v.integer("dpi", o.dpi, {"dots per inch of PNG figures", "", 30, 1200});
+  v.choice("quality_cmap", o.quality_cmap,
+           {"viridis", "magma", "turbo", "RdYlBu", "RdYlGn", "viridis_r", "magma_r", "turbo_r",
+            "RdYlBu_r", "RdYlGn_r"},
+           "colour map of expected quality");
+  v.flag(
+      "frame_files", o.frame_files,
+      "also depth.png, color.png, mask.png and the camera files (depth.npy and mask.npy always)");
+}
+
+}  // namespace
+
+void visit_gripper(OptionVisitor& v, Gripper& g) {
+  v.number("max_opening", g.max_opening,
+           {"opening between the jaws, and the widest grasp", "m", 0, 1, true});
+  v.number("jaw_width", g.jaw_width, {"each jaw's thickness along the jaw axis", "m", 0, 1, true});
+  v.number("jaw_length", g.jaw_length, {"each jaw's extent across the jaw axis", "m", 0, 1, true});
+  v.number("jaw_depth", g.jaw_depth, {"how far the jaws reach below the palm", "m", 0, 1, true});
+}
+
+void visit_antipodal_sampler(OptionVisitor& v, AntipodalSamplerOptions& a) {
   v.number("friction", a.friction,
            {"friction coefficient of the antipodal cone test", "", 0, 10, true});
   v.number("depth_gradient_threshold", a.depth_gradient_threshold,
@@ -151,125 +250,44 @@ void visit_sampler(SessionSpec& s, SessionVisitor& v) {
            {"the Gaussian of the smoothed and curvature normals", "px", 0, 100, true});
 }
 
-void visit_scorer(ScorerSpec& sc, SessionVisitor& v) {
-  v.text("name", sc.name, "its name in figures and reports (default: the kind)");
-  std::string kind = scorer_kind_name(sc.kind);
-  v.choice("kind", kind, {"analytic", "onnx", "predictions"},
-           "analytic robust Ferrari-Canny on the meshes, an ONNX network on the depth crops, or "
-           "a predictions file matched by grasp id");
-  sc.kind = parse_scorer_kind(kind);
-  v.section("analytic", "the robust Ferrari-Canny metric binned into classes", [&] {
-    auto& m = sc.analytic.metric;
-    auto& u = sc.analytic.uncertainty;
-    v.number("friction", m.friction, {"Coulomb friction coefficient", "", 0, 10});
-    v.integer("cone_facets", m.cone_facets, {"edges of each friction cone", "", 3, 30});
-    v.flag("soft_fingers", m.soft_fingers, "torsion about each contact normal");
-    v.number("finger_radius", m.finger_radius, {"soft contact patch radius", "m", 0, 1, true});
-    v.number("torque_scale", m.torque_scale,
-             {"torques against forces; 0: 1 / median of the object's bounding box about its "
-              "centre of mass",
-              "", 0, kInf});
-    v.integer("samples", u.samples, {"Monte-Carlo perturbations per grasp", "", 1, 100000});
-    v.number("grasp_sigma_t", u.grasp_translation_sigma,
-             {"gripper translation deviation", "m", 0, 1});
-    v.number("grasp_sigma_r", u.grasp_rotation_sigma,
-             {"gripper rotation deviation", "rad", 0, 3.2});
-    v.number("object_sigma_t", u.object_translation_sigma,
-             {"object translation deviation", "m", 0, 1});
-    v.number("object_sigma_r", u.object_rotation_sigma,
-             {"object rotation deviation", "rad", 0, 3.2});
-    v.number("friction_sigma", u.friction_sigma, {"friction deviation", "", 0, 10});
-    v.numbers("bins", sc.analytic.bins.edges, 0, true,
-              {"ascending epsilon edges of classes 1..K-1: K - 2 values", "", 0, kInf, true});
-  });
-  v.section("onnx", "a network on 32 x 32 aligned depth crops", [&] {
-    auto& n = sc.network;
-    v.path("model", sc.model, false, "the .onnx file (required for kind onnx)");
-    v.text("image_input", n.image_input, "the depth-crop input's name");
-    v.text("pose_input", n.pose_input, "the grasp-depth input's name ('' for none)");
-    std::string layout = layout_name(n.layout);
-    v.choice("layout", layout, {"nchw", "nhwc"}, "crop layout");
-    n.layout = layout == "nhwc" ? ImageLayout::kNhwc : ImageLayout::kNchw;
-    v.number("image_mean", n.image_mean, {"crops enter as (x - mean) / std", "m", -1e3, 1e3});
-    v.number("image_std", n.image_std, {"the crops' normalising deviation", "m", 0, 1e3, true});
-    v.number("pose_mean", n.pose_mean, {"depths enter as (x - mean) / std", "m", -1e3, 1e3});
-    v.number("pose_std", n.pose_std, {"the depths' normalising deviation", "m", 0, 1e3, true});
-    v.integer("batch", n.batch_size, {"grasps per forward pass", "", 1, 65536});
-    std::string outputs = model_outputs_name(n.output);
-    v.choice("outputs", outputs, {"logits", "probabilities"},
-             "logits (soft-max applied) or probabilities");
-    n.output = parse_model_outputs(outputs, "scorer.onnx.outputs");
-  });
-  v.section("predictions", "a model's outputs for the seeds, matched by grasp id", [&] {
-    v.path("file", sc.predictions, false,
-           "N x K .npy (row = grasp id) or .csv with an id column (required for kind "
-           "predictions)");
-    std::string outputs = model_outputs_name(sc.prediction_outputs);
-    v.choice("outputs", outputs, {"logits", "probabilities"},
-             "logits (soft-max applied) or probabilities");
-    sc.prediction_outputs = parse_model_outputs(outputs, "scorer.predictions.outputs");
-  });
+void visit_ferrari_canny(OptionVisitor& v, FerrariCannyParams& m) {
+  v.number("friction", m.friction, {"Coulomb friction coefficient", "", 0, 10});
+  v.integer("cone_facets", m.cone_facets, {"edges of each friction cone", "", 3, 30});
+  v.flag("soft_fingers", m.soft_fingers, "torsion about each contact normal");
+  v.number("finger_radius", m.finger_radius, {"soft contact patch radius", "m", 0, 1, true});
+  v.number("torque_scale", m.torque_scale,
+           {"torques against forces; 0: 1 / median of the object's bounding box about its "
+            "centre of mass",
+            "", 0, kInf});
 }
 
-void visit_cem(SessionSpec& s, SessionVisitor& v) {
-  auto& c = s.cem;
-  v.integer("seeds", c.seeds, {"M antipodal seeds", "", 1, 100000});
-  v.integer("samples", c.samples,
-            {"candidates drawn from the mixture per iteration", "", 1, 100000});
-  v.integer("iterations", c.iterations, {"I: mixture fits (0: score the seeds only)", "", 0, 100});
-  v.number("elite_fraction", c.elite_fraction,
-           {"the best ceil(fraction x candidates) refit the mixture", "", 0, 1, true});
-  v.number("component_fraction", c.component_fraction,
-           {"ceil(fraction x elites) mixture components", "", 0, 1, true});
-  v.number("reg_covar", c.mixture.reg_covar,
-           {"added to each covariance's diagonal (standardised features)", "", 0, 1e3});
-  v.integer("em_iterations", c.mixture.max_iterations, {"EM iterations at most", "", 1, 100000});
-  v.number("em_tolerance", c.mixture.tolerance,
-           {"EM stops when the mean log-likelihood gains less", "", 0, 1e3, true});
-  v.integer("max_resamples", c.max_resamples,
-            {"draws per candidate until its centre is in the image and on the mask", "", 1, 1e6});
-  v.section(
-      "outlier_guard", "drop elites without a local consensus before fitting (thesis Figure 5.6b)",
-      [&] {
-        auto& g = c.outlier_guard;
-        v.flag("enabled", g.enabled, "apply the guard");
-        v.number("radius", g.radius, {"neighbourhood of an elite's centre", "px", 0, 1e4, true});
-        v.integer("min_support", g.min_support,
-                  {"other elites needed in that neighbourhood", "", 1, 1000});
-      });
+void visit_pose_uncertainty(OptionVisitor& v, PoseUncertainty& u) {
+  v.integer("samples", u.samples, {"Monte-Carlo perturbations per grasp", "", 1, 100000});
+  v.number("grasp_sigma_t", u.grasp_translation_sigma,
+           {"gripper translation deviation", "m", 0, 1});
+  v.number("grasp_sigma_r", u.grasp_rotation_sigma, {"gripper rotation deviation", "rad", 0, 3.2});
+  v.number("object_sigma_t", u.object_translation_sigma,
+           {"object translation deviation", "m", 0, 1});
+  v.number("object_sigma_r", u.object_rotation_sigma, {"object rotation deviation", "rad", 0, 3.2});
+  v.number("friction_sigma", u.friction_sigma, {"friction deviation", "", 0, 10});
 }
 
-void visit_grasp_function(SessionSpec& s, SessionVisitor& v) {
-  auto& g = s.grasp_function;
-  v.flag("enabled", g.enabled,
-         "compute it: E of the nominal grasp (analytic) or the network's E (onnx) at every centre");
-  v.integer("step", g.step, {"pixels between grid centres", "px", 1, 1024});
-  v.integer("angles", g.angles,
-            {"jaw angles k x 180 / angles per centre, the best kept; 0: angle_deg", "", 0, 180});
-  visit_degrees(v, "angle_deg", g.angle, {"the one jaw angle when angles is 0", "", -180, 180});
-  v.number("depth_offset", g.depth_offset,
-           {"grasp depth below the surface at the centre", "m", -1, 1});
-  v.number("sigma", g.sigma,
-           {"gripper-pose uncertainty of the smoothing kernel, in the image plane", "m", 0, 1});
-  v.flag("include_off_object", g.include_off_object,
-         "smooth over grasps off the objects too (false: as the thesis did)");
+void visit_network(OptionVisitor& v, NetworkOptions& n) {
+  v.text("image_input", n.image_input, "the depth-crop input's name");
+  v.text("pose_input", n.pose_input, "the grasp-depth input's name ('' for none)");
+  std::string layout = layout_name(n.layout);
+  v.choice("layout", layout, {"nchw", "nhwc"}, "crop layout");
+  n.layout = layout == "nhwc" ? ImageLayout::kNhwc : ImageLayout::kNchw;
+  v.number("image_mean", n.image_mean, {"crops enter as (x - mean) / std", "m", -1e3, 1e3});
+  v.number("image_std", n.image_std, {"the crops' normalising deviation", "m", 0, 1e3, true});
+  v.number("pose_mean", n.pose_mean, {"depths enter as (x - mean) / std", "m", -1e3, 1e3});
+  v.number("pose_std", n.pose_std, {"the depths' normalising deviation", "m", 0, 1e3, true});
+  v.integer("batch", n.batch_size, {"grasps per forward pass", "", 1, 65536});
+  std::string outputs = model_outputs_name(n.output);
+  v.choice("outputs", outputs, {"logits", "probabilities"},
+           "logits (soft-max applied) or probabilities");
+  n.output = parse_model_outputs(outputs, "outputs");
 }
-
-void visit_outputs(SessionSpec& s, SessionVisitor& v) {
-  auto& o = s.outputs;
-  v.choices("formats", o.formats, {"png", "svg", "pdf"},
-            "figure files: PNG always (the report embeds it), SVG and PDF copies when listed");
-  v.integer("dpi", o.dpi, {"dots per inch of PNG figures", "", 30, 1200});
-  v.choice("quality_cmap", o.quality_cmap,
-           {"viridis", "magma", "turbo", "RdYlBu", "RdYlGn", "viridis_r", "magma_r", "turbo_r",
-            "RdYlBu_r", "RdYlGn_r"},
-           "colour map of expected quality");
-  v.flag(
-      "frame_files", o.frame_files,
-      "also depth.png, color.png, mask.png and the camera files (depth.npy and mask.npy always)");
-}
-
-}  // namespace
 
 std::string NumberRule::expected(bool integer) const {
   std::string words = unit_words(unit);
@@ -304,19 +322,10 @@ const char* scorer_kind_name(ScorerKind kind) {
   return "analytic";
 }
 
-void visit_session(SessionSpec& s, SessionVisitor& v) {
+void visit_session(SessionSpec& s, OptionVisitor& v) {
   v.seed("seed", s.seed, "seed of every random draw (`run --seed` overrides it)");
   v.section("scene", "objects on a table seen by a camera (required)", [&] { visit_scene(s, v); });
-  v.section("gripper", "the parallel-jaw gripper", [&] {
-    auto& g = s.gripper;
-    v.number("max_opening", g.max_opening,
-             {"opening between the jaws, and the widest grasp", "m", 0, 1, true});
-    v.number("jaw_width", g.jaw_width,
-             {"each jaw's thickness along the jaw axis", "m", 0, 1, true});
-    v.number("jaw_length", g.jaw_length,
-             {"each jaw's extent across the jaw axis", "m", 0, 1, true});
-    v.number("jaw_depth", g.jaw_depth, {"how far the jaws reach below the palm", "m", 0, 1, true});
-  });
+  v.section("gripper", "the parallel-jaw gripper", [&] { visit_gripper(v, s.gripper); });
   s.sampler.antipodal.gripper_width = s.gripper.max_opening;
   v.section("sampler", "gqcnn's antipodal depth-image sampler (Dex-Net 2.0 settings)",
             [&] { visit_sampler(s, v); });

@@ -1,6 +1,6 @@
 // Every key of a session file, described once: visit_session walks a SessionSpec's fields with
-// their units, ranges and help, and the reader, the commented defaults, the resolved YAML and the
-// JSON are visitors of that one walk.
+// their units, ranges and help (option_visitor.hpp), and the reader, the commented defaults, the
+// resolved YAML and the JSON are visitors of that one walk.
 #pragma once
 
 #include <cstdint>
@@ -10,50 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/option_visitor.hpp"
 #include "graspscope/sessions/session_spec.hpp"
 
 namespace graspscope::sessions {
 
-// What a number may be: its unit ("m", "px", "deg", "rad", "" for none) and its range.
-struct NumberRule {
-  const char* help = "";
-  const char* unit = "";
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;  // lo itself is out of range
-  // "metres > 0", "pixels in [1, 64]": the unit and range in words.
-  std::string expected(bool integer) const;
-  bool admits(double value) const;
-};
-
-class SessionVisitor {
- public:
-  virtual ~SessionVisitor() = default;
-  // A mapping under key, whose fields body visits.
-  virtual void section(const char* key, const char* help, const std::function<void()>& body) = 0;
-  virtual void number(const char* key, double& value, const NumberRule& rule) = 0;
-  virtual void integer(const char* key, int& value, const NumberRule& rule) = 0;
-  virtual void seed(const char* key, std::uint64_t& value, const char* help) = 0;
-  virtual void flag(const char* key, bool& value, const char* help) = 0;
-  virtual void text(const char* key, std::string& value, const char* help) = 0;
-  virtual void choice(const char* key, std::string& value, const std::vector<std::string>& allowed,
-                      const char* help) = 0;
-  // A list of choices (e.g. figure formats), at least one.
-  virtual void choices(const char* key, std::vector<std::string>& values,
-                       const std::vector<std::string>& allowed, const char* help) = 0;
-  // A file path, relative to the session file's folder in the file; empty when optional and
-  // not given.
-  virtual void path(const char* key, std::filesystem::path& value, bool required,
-                    const char* help) = 0;
-  // `count` numbers when count > 0, else any number of them (ascending when `ascending`).
-  virtual void numbers(const char* key, std::vector<double>& values, std::size_t count,
-                       bool ascending, const NumberRule& rule) = 0;
-  // The scene's objects: a list of at least one mapping, each visited by body.
-  virtual void objects(const char* key, std::vector<ObjectSpec>& objects, const char* help,
-                       const std::function<void(ObjectSpec&)>& body) = 0;
-};
-
-void visit_session(SessionSpec& spec, SessionVisitor& visitor);
+void visit_session(SessionSpec& spec, OptionVisitor& visitor);
 
 // The checks between keys (a scorer's required file, depth offsets in order) once all are read;
 // Error "FILE: key.path: ...".

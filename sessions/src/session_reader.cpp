@@ -53,7 +53,7 @@ std::string describe(const YAML::Node& node) {
   return "nothing";
 }
 
-class YamlSessionReader final : public SessionVisitor {
+class YamlSessionReader final : public OptionVisitor {
  public:
   YamlSessionReader(fs::path file, const YAML::Node& root) : file_(std::move(file)) {
     levels_.push_back({root, "", {}});

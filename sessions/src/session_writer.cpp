@@ -39,7 +39,7 @@ std::string absolute_path(const fs::path& p) {
   return p.empty() ? std::string() : fs::absolute(p).lexically_normal().string();
 }
 
-class YamlSessionWriter final : public SessionVisitor {
+class YamlSessionWriter final : public OptionVisitor {
  public:
   YamlSessionWriter(bool comments, bool scene_only)
       : comments_(comments), scene_only_(scene_only) {}
@@ -142,7 +142,7 @@ class YamlSessionWriter final : public SessionVisitor {
   std::string out_;
 };
 
-class JsonSessionWriter final : public SessionVisitor {
+class JsonSessionWriter final : public OptionVisitor {
  public:
   nlohmann::json result() const { return stack_.front(); }
 

@@ -118,3 +118,27 @@ TEST(EpsilonCommand, RobustIsTheMeanOfItsSamplesAndSeeded) {
 
 }  // namespace
 }  // namespace graspscope
+
+namespace graspscope {
+namespace {
+
+// A flag and the session-file key it stands for share one rule: the values a session file
+// refuses, the command line refuses, with the same words.
+TEST(EpsilonCommand, OptionsFollowTheSessionFilesRules) {
+  const std::string box = testing::quoted(testing::source_dir() / "assets/meshes/box.obj");
+  const std::string grasp = box + " --center 0,0,0 --axis 1,0,0 --width 0.08";
+  for (const auto& [flag, words] : std::vector<std::pair<std::string, std::string>>{
+           {"--friction 50", "expected a number in [0, 10], got 50"},
+           {"--grasp-sigma-t 5", "expected a number of metres in [0, 1], got 5"},
+           {"--cone-facets 2", "expected an integer in [3, 30], got 2"},
+           {"--robust 0", "expected an integer in [1, 100000], got 0"}}) {
+    const auto r = testing::run_graspscope("epsilon " + grasp + " " + flag);
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.err.find(words), std::string::npos) << flag << ": " << r.err;
+  }
+  const auto inside = testing::run_graspscope("epsilon " + grasp + " --friction 10 --json");
+  EXPECT_EQ(inside.exit_code, 0) << inside.err;
+}
+
+}  // namespace
+}  // namespace graspscope

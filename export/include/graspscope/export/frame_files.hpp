@@ -49,12 +49,4 @@ void write_frame_files(const render::Frame& frame, const render::Scene& scene,
                        const std::filesystem::path& out, const std::string& prefix,
                        const FrameFileOptions& options, Manifest& manifest);
 
-// A 4 x 4 transform as JSON rows, as scene.json, frames.json and grasps.json store poses.
-nlohmann::json matrix_json(const Eigen::Matrix4d& m);
-
-// How far from the world origin the table, the objects and the camera (or, with view ranges,
-// any viewsphere camera about the objects) reach, along any axis.
-double scene_reach(const render::Scene& scene, bool table,
-                   const render::ViewsphereRanges* views = nullptr);
-
 }  // namespace graspscope::exporting

@@ -1,18 +1,16 @@
-// `render` and `demo` output folders: renders a built scene (one view, or N randomised viewsphere
-// views), applies depth noise when asked, and writes the chosen files with a manifest.json.
+// `render` and `demo` output folders: the frames of sessions::render_views (one view, or N
+// randomised viewsphere views, with depth noise when asked) written as the chosen files, with
+// frames.json, scene.json and a manifest.json.
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
 #include "graspscope/export/frame_files.hpp"
-#include "graspscope/render/depth_noise.hpp"
-#include "graspscope/render/viewsphere.hpp"
+#include "graspscope/sessions/render_run.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
 
 // The export room's namespace is `exporting`: `export` is a C++ keyword.
@@ -20,12 +18,7 @@ namespace graspscope::exporting {
 
 struct RenderJob {
   FrameFileOptions files;
-  int views = 0;  // 0: the scene's own camera; N: N viewsphere views into views/NNNNN/
-  render::ViewsphereRanges view_ranges;
-  std::optional<render::DepthNoise> noise;
-  std::uint64_t seed = 0;
-  bool table = true;
-  bool progress = true;  // on a terminal only
+  sessions::RenderSpec spec;  // N views go into views/NNNNN/; the request follows the formats
 };
 
 struct RenderSummary {

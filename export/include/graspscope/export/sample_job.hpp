@@ -1,10 +1,8 @@
-// `sample` output folders: a frame (rendered from a scene, or a given depth image), antipodal
-// grasps with the sampler's per-stage diagnostics, a collision check for each (exact against the
-// meshes when they are known, else against an OctoMap of the depth), grasps.json, the
-// sampling-stages figure, the crop montage, and optionally a Dex-Net tensor dataset.
+// `sample` output folders: the frame files, grasps.json (the grasps with their collisions and the
+// sampler's per-stage diagnostics), the sampling-stages figure, the crop montage, and optionally a
+// Dex-Net tensor dataset, from sessions::run_sample.
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,24 +11,14 @@
 
 #include "graspscope/core/manifest.hpp"
 #include "graspscope/export/frame_files.hpp"
-#include "graspscope/sessions/analytic_scorer.hpp"
-#include "graspscope/sessions/antipodal_sampler.hpp"
-#include "graspscope/sessions/gripper.hpp"
-#include "graspscope/sessions/scene_spec.hpp"
+#include "graspscope/sessions/sample_run.hpp"
 
 namespace graspscope::exporting {
 
 struct SampleJob {
+  sessions::SampleSpec spec;  // its octree resolution is the frame files'
   FrameFileOptions files;
-  int num_grasps = 100;
-  sessions::AntipodalSamplerOptions sampler;
-  sessions::Gripper gripper;
-  std::uint64_t seed = 0;
   std::optional<std::filesystem::path> dataset;  // a Dex-Net tensor dataset of the grasps
-  // The dataset's metrics (meshes known): epsilon parameters and perturbations; the gripper is
-  // the job's.
-  sessions::AnalyticScorerOptions metric;
-  bool use_mask = true;  // with meshes: sample only on the objects' mask
 };
 
 struct SampleSummary {
@@ -43,7 +31,7 @@ struct SampleSummary {
 };
 
 // Builds the scene, renders it from its camera and samples it; writes the scene as scene.yaml.
-SampleSummary run_sample_job(const sessions::SceneSpec& spec, const SampleJob& job,
+SampleSummary run_sample_job(const sessions::SceneSpec& scene, const SampleJob& job,
                              const std::filesystem::path& out, Manifest& manifest);
 
 // Samples a given depth image (H x W float32 metres) seen by a camera with no meshes known.

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "graspscope/core/random_stream.hpp"
@@ -15,9 +16,31 @@
 #include "graspscope/sessions/gaussian_mixture.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
-#include "graspscope/sessions/session_spec.hpp"
 
 namespace graspscope::sessions {
+
+// The outlier guard for thesis Figure 5.6b: an elite needs at least min_support other elites
+// whose centres lie within radius pixels of its own (a local consensus), else it is dropped
+// before the mixture is fitted.
+struct OutlierGuard {
+  bool enabled = false;
+  double radius = 20.0;  // pixels
+  int min_support = 2;
+};
+
+// Defaults: the thesis's configuration (grasp_ucl's cfg/grasp.yaml, after gqcnn's
+// CrossEntropyRobustGraspingPolicy).
+struct CemOptions {
+  int seeds = 200;                  // M antipodal seeds
+  int samples = 50;                 // candidates drawn from the mixture per iteration
+  int iterations = 3;               // I
+  double elite_fraction = 0.25;     // N = ceil(fraction * candidates) elites refit the mixture
+  double component_fraction = 0.4;  // P = ceil(fraction * N) components
+  int max_resamples = 100;          // draws per candidate until its centre is on the mask
+  GaussianMixtureOptions mixture;   // components set per iteration from component_fraction
+  OutlierGuard outlier_guard;
+  void validate(const std::string& source) const;
+};
 
 struct CemCandidate {
   std::uint64_t id = 0;  // unique in the run: seeds keep theirs, drawn ones count on from them

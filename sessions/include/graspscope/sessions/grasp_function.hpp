@@ -11,9 +11,21 @@
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
-#include "graspscope/sessions/session_spec.hpp"
 
 namespace graspscope::sessions {
+
+// E over image positions (thesis Figure 3.5): grasps on a grid of centres, the best of `angles`
+// jaw angles per position (or the one angle `angle` when angles is 0), smoothed by the gripper
+// pose uncertainty, a Gaussian of sigma metres converted to pixels at the grasp depth.
+struct GraspFunctionOptions {
+  bool enabled = true;
+  int step = 8;                    // pixels between grid centres
+  int angles = 8;                  // k * pi / angles; 0: only `angle`
+  double angle = 0.0;              // radians, used when angles is 0
+  double depth_offset = 0.02;      // metres below the surface at the centre
+  double sigma = 0.005;            // metres in the image plane
+  bool include_off_object = true;  // smooth over off-object grasps too (the thesis's hindsight)
+};
 
 struct GraspFunction {
   int step = 0;            // pixels between grid centres

@@ -1,5 +1,7 @@
-// Grasps as JSON (the "grasps" list of grasps.json and results.json): id, centre [x, y] pixels,
-// angle radians, depth and width metres, width_px, contacts [[x1, y1], [x2, y2]] or null.
+// Grasps as JSON, the one form of a grasp in grasps.json and results.json: centre [x, y] pixels,
+// angle radians, depth and width metres, width_px, jaws [[x1, y1], [x2, y2]] (the jaw tips'
+// pixels), contacts [[x1, y1], [x2, y2]] or null; a list also gives each grasp's id. And the
+// grasps.json file, its writer beside its reader.
 #pragma once
 
 #include <cstdint>
@@ -13,20 +15,31 @@
 
 namespace graspscope::sessions {
 
-nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps,
-                              const render::CameraIntrinsics& k);
+nlohmann::json grasp_json(const Grasp2D& grasp, const render::CameraIntrinsics& k);
+// where names the grasp in errors ("FILE: grasps[3]"), which also give the key.
+Grasp2D grasp_from_json(const nlohmann::json& j, const std::string& where);
+
+// ids[i] is grasp i's id; the list index where ids is empty.
+nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps, const render::CameraIntrinsics& k,
+                              const std::vector<std::int64_t>& ids = {});
 // source names the file in errors, which also give the grasp index and key.
 std::vector<Grasp2D> grasps_from_json(const nlohmann::json& list, const std::string& source);
 
 // A grasps.json file (schema graspscope.grasps/1) as `sample` writes it: the grasps with their
-// ids (unique integers >= 0; the list index where a grasp has none), the camera and the gripper.
+// ids (unique integers >= 0; the list index where a grasp has none), the camera, the gripper,
+// and, when the grasps were checked, each one's collision and the sampler's diagnostics.
 struct GraspFile {
   std::vector<Grasp2D> grasps;
   std::vector<std::int64_t> ids;
   render::CameraIntrinsics intrinsics;
   render::RigidTransform camera_pose;  // camera -> world
   Gripper gripper;
+  std::string collision_check;     // "mesh" or "occupancy"; empty when not checked
+  std::vector<bool> in_collision;  // per grasp, when checked
+  nlohmann::json diagnostics;      // the sampler's per-stage counts, null when not known
 };
+nlohmann::json grasp_file_json(const GraspFile& file);
+void write_grasps_file(const GraspFile& file, const std::filesystem::path& path);
 GraspFile read_grasps_file(const std::filesystem::path& path);
 
 }  // namespace graspscope::sessions

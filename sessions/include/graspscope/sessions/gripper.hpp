@@ -2,6 +2,7 @@
 // samplers (maximum opening), the collision check (jaw boxes) and the figures (glyph sizes).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace graspscope::sessions {
@@ -14,5 +15,10 @@ struct Gripper {
   // Error naming source and the parameter when a value is not a positive number of metres.
   void validate(const std::string& source) const;
 };
+
+// The "gripper" block of grasps.json and results.json; a missing key keeps its default.
+nlohmann::json gripper_json(const Gripper& gripper);
+// Error naming source and the key when a value is not a positive number of metres.
+Gripper gripper_from_json(const nlohmann::json& j, const std::string& source);
 
 }  // namespace graspscope::sessions

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "graspscope/render/depth_noise.hpp"
-#include "graspscope/sessions/analytic_scorer.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
-#include "graspscope/sessions/gaussian_mixture.hpp"
+#include "graspscope/sessions/cem.hpp"
+#include "graspscope/sessions/grasp_function.hpp"
 #include "graspscope/sessions/gripper.hpp"
-#include "graspscope/sessions/network_scorer.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
+#include "graspscope/sessions/scorer_spec.hpp"
 
 namespace graspscope::sessions {
 
@@ -24,56 +24,6 @@ struct SamplerSpec {
   bool on_mask = true;                // sample only edges on the objects' mask
   // Seeds from a grasps.json (as `sample` writes it) instead of sampling; empty: sample.
   std::filesystem::path grasps;
-};
-
-enum class ScorerKind { kAnalytic, kOnnx, kPredictions };
-const char* scorer_kind_name(ScorerKind kind);  // "analytic", "onnx", "predictions"
-
-struct ScorerSpec {
-  std::string name;  // in figures and reports; empty: the kind
-  ScorerKind kind = ScorerKind::kAnalytic;
-  AnalyticScorerOptions analytic;  // its gripper is the session's
-  std::filesystem::path model;     // onnx
-  NetworkOptions network;
-  std::filesystem::path predictions;  // predictions: .npy/.csv by grasp id
-  ModelOutputs prediction_outputs = ModelOutputs::kProbabilities;
-  std::string display_name() const;  // name, or the kind
-};
-
-// The outlier guard for thesis Figure 5.6b: an elite needs at least min_support other elites
-// whose centres lie within radius pixels of its own (a local consensus), else it is dropped
-// before the mixture is fitted.
-struct OutlierGuard {
-  bool enabled = false;
-  double radius = 20.0;  // pixels
-  int min_support = 2;
-};
-
-// Defaults: the thesis's configuration (grasp_ucl's cfg/grasp.yaml, after gqcnn's
-// CrossEntropyRobustGraspingPolicy).
-struct CemOptions {
-  int seeds = 200;                  // M antipodal seeds
-  int samples = 50;                 // candidates drawn from the mixture per iteration
-  int iterations = 3;               // I
-  double elite_fraction = 0.25;     // N = ceil(fraction * candidates) elites refit the mixture
-  double component_fraction = 0.4;  // P = ceil(fraction * N) components
-  int max_resamples = 100;          // draws per candidate until its centre is on the mask
-  GaussianMixtureOptions mixture;   // components set per iteration from component_fraction
-  OutlierGuard outlier_guard;
-  void validate(const std::string& source) const;
-};
-
-// E over image positions (thesis Figure 3.5): grasps on a grid of centres, the best of `angles`
-// jaw angles per position (or the one angle `angle` when angles is 0), smoothed by the gripper
-// pose uncertainty, a Gaussian of sigma metres converted to pixels at the grasp depth.
-struct GraspFunctionOptions {
-  bool enabled = true;
-  int step = 8;                    // pixels between grid centres
-  int angles = 8;                  // k * pi / angles; 0: only `angle`
-  double angle = 0.0;              // radians, used when angles is 0
-  double depth_offset = 0.02;      // metres below the surface at the centre
-  double sigma = 0.005;            // metres in the image plane
-  bool include_off_object = true;  // smooth over off-object grasps too (the thesis's hindsight)
 };
 
 struct OutputSpec {

@@ -1,0 +1,17 @@
+#include "shared_options.hpp"
+
+namespace graspscope::app {
+
+CLI::Option* add_out_option(CLI::App& command, std::string& out, const std::string& help) {
+  return command.add_option("--out", out, help)->required();
+}
+
+CLI::Option* add_json_flag(CLI::App& command, bool& json, const std::string& help) {
+  return command.add_flag("--json", json, help);
+}
+
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help) {
+  return command.add_option("--seed", seed, help)->capture_default_str();
+}
+
+}  // namespace graspscope::app

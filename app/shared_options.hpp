@@ -1,0 +1,19 @@
+// The options every subcommand shares, declared once (DESIGN.md's CLI contract): --out DIR where
+// it writes, --json for a machine-readable summary on stdout, --seed N where anything is random.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+namespace graspscope::app {
+
+// Required; a caller whose --out is optional or a file says so through the returned option.
+CLI::Option* add_out_option(CLI::App& command, std::string& out,
+                            const std::string& help = "Output folder (created if missing)");
+CLI::Option* add_json_flag(CLI::App& command, bool& json,
+                           const std::string& help = "Print a machine-readable summary on stdout");
+// help says what the seed draws ("Seed of the sampler").
+CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help);
+
+}  // namespace graspscope::app
