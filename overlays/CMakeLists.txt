@@ -9,7 +9,11 @@ graspscope_add_library(overlays
   src/sampling_figure.cpp
   src/crop_montage.cpp
   src/canvas.cpp
-  src/chart.cpp
+  src/ticks.cpp
+  src/histogram_bins.cpp
+  src/axes.cpp
+  src/stack_vertically.cpp
+  src/colorbar.cpp
   src/label_figures.cpp
   src/confusion_figure.cpp
   src/quality_figure.cpp

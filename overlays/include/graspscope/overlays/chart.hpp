@@ -129,6 +129,13 @@ class Axes {
   std::vector<Rect> data_rects(const Layout& l) const;  // bars and lines, in points
   std::vector<std::pair<std::size_t, Rect>> line_label_boxes(const Layout& l) const;
   void place_legend(Layout& l) const;
+  // draw()'s parts, in the order it draws them: the grid under the data, the labels over it.
+  void draw_grid(const Layout& l) const;
+  void draw_data(const Layout& l) const;
+  void draw_line_labels(const Layout& l) const;
+  void draw_spines_and_ticks(const Layout& l) const;
+  void draw_labels(const Layout& l) const;
+  void draw_legend(const Layout& l) const;
 
   Canvas* canvas_;
   Rect frame_;

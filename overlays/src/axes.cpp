@@ -1,17 +1,15 @@
-#include "graspscope/overlays/chart.hpp"
-
 #include <cairo.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "cairo_image.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/overlays/chart.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -24,51 +22,9 @@ constexpr double kOuterPad = 5, kTitlePad = 6, kSpineWidth = 0.8;
 constexpr double kLegendInset = 6, kLegendPad = 5, kSwatchWidth = 16, kSwatchGap = 5;
 constexpr double kSlantDeg = 30;
 constexpr Rgb kInk{0, 0, 0}, kGrid{229, 229, 229}, kLegendBorder{204, 204, 204};
-constexpr char kMinus[] = "\u2212";
 
 double log10_safe(double v) {
   return v > 0 ? std::log10(v) : -std::numeric_limits<double>::infinity();
-}
-
-std::string with_unicode_minus(std::string text) {
-  if (!text.empty() && text[0] == '-') text.replace(0, 1, kMinus);
-  return text;
-}
-
-// "12345" -> "12,345" for the digits before any decimal point.
-std::string group_digits(const std::string& digits) {
-  std::size_t start = digits[0] == '-' ? 1 : 0;
-  std::size_t end = digits.find('.');
-  if (end == std::string::npos) end = digits.size();
-  std::string out = digits.substr(0, start);
-  for (std::size_t i = start; i < end; ++i) {
-    out += digits[i];
-    const std::size_t left = end - i - 1;
-    if (left > 0 && left % 3 == 0) out += ',';
-  }
-  return out + digits.substr(end);
-}
-
-std::string format_linear(double value, double step, bool scientific, bool grouped) {
-  if (std::abs(value) < step * 1e-6) return "0";
-  char text[64];
-  if (scientific) {
-    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(std::abs(value)) + 1e-9) -
-                                                   std::floor(std::log10(step) + 1e-9)) +
-                                      1,
-                                  1, 15);
-    std::snprintf(text, sizeof text, "%.*g", digits, value);
-    return with_unicode_minus(text);
-  }
-  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return with_unicode_minus(grouped ? group_digits(text) : std::string(text));
-}
-
-std::string format_g(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%g", value);
-  return with_unicode_minus(text);
 }
 
 double overlap(const Rect& a, const Rect& b) {
@@ -106,150 +62,6 @@ std::pair<double, double> pad_range(double lo, double hi, Scale scale, double sh
 
 }  // namespace
 
-std::vector<Tick> linear_ticks(double lo, double hi, int max_ticks, double min_step) {
-  GS_CHECK(std::isfinite(lo) && std::isfinite(hi) && lo < hi, "linear_ticks needs lo < hi");
-  max_ticks = std::max(max_ticks, 2);
-  const auto count = [&](double step) {
-    return static_cast<long long>(std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9)) + 1;
-  };
-  // Candidate steps ascending from a tenth of the raw step (or min_step); the first with few
-  // enough ticks, or the one before it when that leaves fewer than two.
-  const double raw = (hi - lo) / max_ticks;
-  double power = std::pow(10.0, std::floor(std::log10(raw)) - 1);
-  if (min_step > 0) power = std::max(power, std::pow(10.0, std::floor(std::log10(min_step))));
-  double step = 0, previous = 0;
-  for (int decade = 0; decade < 5 && step == 0; ++decade) {
-    for (double m : {1.0, 2.0, 5.0}) {
-      const double candidate = m * power * std::pow(10.0, decade);
-      if (candidate < min_step * (1 - 1e-9)) continue;
-      if (count(candidate) <= max_ticks) {
-        step = (count(candidate) < 2 && previous > 0) ? previous : candidate;
-        break;
-      }
-      previous = candidate;
-    }
-  }
-  GS_CHECK(step > 0, "no tick step found");
-  const long long first = static_cast<long long>(std::ceil(lo / step - 1e-9));
-  const long long last = static_cast<long long>(std::floor(hi / step + 1e-9));
-  const double largest = std::max(std::abs(first * step), std::abs(last * step));
-  const bool scientific = step < 1e-4 || largest >= 1e7;
-  const bool grouped = largest >= 1e4;
-  std::vector<Tick> ticks;
-  for (long long k = first; k <= last; ++k) {
-    const double value = k * step;
-    ticks.push_back({value, format_linear(value, step, scientific, grouped)});
-  }
-  return ticks;
-}
-
-std::vector<Tick> log_ticks(double lo, double hi, int max_ticks) {
-  GS_CHECK(lo > 0 && lo < hi && std::isfinite(hi), "log_ticks needs 0 < lo < hi");
-  max_ticks = std::max(max_ticks, 2);
-  const auto inside = [&](double v) { return v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9); };
-  const int d_low = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
-  const int d0 = static_cast<int>(std::ceil(std::log10(lo) - 1e-9));
-  const int d1 = static_cast<int>(std::floor(std::log10(hi) + 1e-9));
-  const int decades = d1 - d0 + 1;
-  std::vector<Tick> ticks;
-  const auto add_minors = [&](const std::vector<double>& skip) {
-    for (int d = d_low; d <= d1; ++d) {
-      for (int m = 2; m <= 9; ++m) {
-        const double v = m * std::pow(10.0, d);
-        const bool labelled = std::any_of(skip.begin(), skip.end(),
-                                          [&](double s) { return std::abs(s - v) <= v * 1e-9; });
-        if (inside(v) && !labelled) ticks.push_back({v, ""});
-      }
-    }
-  };
-  // Narrow ranges: 1, 2 and 5 times powers of ten, or every mantissa, where they fit.
-  if (std::log10(hi / lo) < 2.5) {
-    for (const auto& mantissas :
-         {std::vector<double>{1, 2, 5}, std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
-      std::vector<double> labelled;
-      for (int d = d_low; d <= d1; ++d) {
-        for (double m : mantissas) {
-          const double v = m * std::pow(10.0, d);
-          if (inside(v)) labelled.push_back(v);
-        }
-      }
-      if (labelled.size() >= 2 && static_cast<int>(labelled.size()) <= max_ticks) {
-        for (double v : labelled) ticks.push_back({v, format_g(v)});
-        add_minors(labelled);
-        break;
-      }
-    }
-  }
-  // Wider ones: every decade, or every n-th.
-  if (ticks.empty() && decades >= 2) {
-    const int stride = (decades + max_ticks - 1) / max_ticks;
-    std::vector<double> labelled;
-    for (int d = d0; d <= d1; ++d) {
-      const double v = std::pow(10.0, d);
-      if (d % stride == 0) {
-        ticks.push_back({v, format_g(v)});
-        labelled.push_back(v);
-      } else {
-        ticks.push_back({v, ""});
-      }
-    }
-    if (decades <= 8) add_minors(labelled);
-  }
-  if (ticks.empty()) return linear_ticks(lo, hi, max_ticks);
-  // Thousands grouped as on a linear axis, while %g writes the numbers out in full.
-  double largest = 0;
-  for (const Tick& t : ticks) {
-    if (!t.label.empty()) largest = std::max(largest, t.value);
-  }
-  if (largest >= 1e4 && largest < 1e6) {
-    for (Tick& t : ticks) {
-      if (!t.label.empty() && t.value >= 1) t.label = group_digits(t.label);
-    }
-  }
-  std::sort(ticks.begin(), ticks.end(),
-            [](const Tick& a, const Tick& b) { return a.value < b.value; });
-  return ticks;
-}
-
-std::string format_count(std::int64_t count) {
-  return with_unicode_minus(group_digits(std::to_string(count)));
-}
-
-std::vector<double> histogram_counts(std::span<const double> values,
-                                     std::span<const double> edges) {
-  GS_CHECK(edges.size() >= 2 && std::is_sorted(edges.begin(), edges.end()),
-           "histogram edges must be ascending, at least two");
-  std::vector<double> counts(edges.size() - 1, 0.0);
-  for (double v : values) {
-    if (!(v >= edges.front() && v <= edges.back())) continue;
-    auto bin =
-        static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), v) - edges.begin()) -
-        1;
-    counts[std::min(bin, counts.size() - 1)] += 1;
-  }
-  return counts;
-}
-
-std::vector<double> linear_edges(double lo, double hi, int bins) {
-  GS_CHECK(bins >= 1 && lo < hi, "linear_edges needs bins >= 1 and lo < hi");
-  std::vector<double> edges(bins + 1);
-  for (int i = 0; i <= bins; ++i) edges[i] = lo + (hi - lo) * i / bins;
-  edges.back() = hi;
-  return edges;
-}
-
-std::vector<double> log_edges(double lo, double hi, int bins) {
-  GS_CHECK(bins >= 1 && lo > 0 && lo < hi, "log_edges needs bins >= 1 and 0 < lo < hi");
-  std::vector<double> edges(bins + 1);
-  const double a = std::log10(lo), b = std::log10(hi);
-  for (int i = 0; i <= bins; ++i) edges[i] = std::pow(10.0, a + (b - a) * i / bins);
-  edges.front() = lo;
-  edges.back() = hi;
-  return edges;
-}
-
-// ---------------------------------------------------------------------------------------------
-
 struct Axes::Layout {
   std::pair<double, double> x, y;
   std::vector<Tick> x_ticks, y_ticks;
@@ -264,6 +76,10 @@ struct Axes::Layout {
                                                   (std::log10(x.second) - std::log10(x.first))
                                             : (v - x.first) / (x.second - x.first);
     return plot.x + t * plot.width;
+  }
+  // Where bars rise from: 0, or the bottom of a log axis.
+  double baseline(Scale scale) const {
+    return scale == Scale::kLog10 ? y.first : std::max(y.first, 0.0);
   }
   double map_y(double v, Scale scale) const {
     const double t = scale == Scale::kLog10 ? (log10_safe(v) - std::log10(y.first)) /
@@ -479,7 +295,7 @@ double Axes::y_to_pt(double y) const { return layout().map_y(y, y_scale_); }
 std::vector<Rect> Axes::data_rects(const Layout& l) const {
   const Rect& p = l.plot;
   const double bottom = p.y + p.height;
-  const double baseline = y_scale_ == Scale::kLog10 ? l.y.first : std::max(l.y.first, 0.0);
+  const double baseline = l.baseline(y_scale_);
   const double base_pt = std::min(l.map_y(baseline, y_scale_), bottom);
   const auto top_of = [&](double v) {
     if (y_scale_ == Scale::kLog10 && !(v > 0)) return base_pt;
@@ -573,7 +389,7 @@ void Axes::place_legend(Layout& l) const {
       candidates = {0, 1, 2, 3};
   }
 
-  const double baseline = y_scale_ == Scale::kLog10 ? l.y.first : std::max(l.y.first, 0.0);
+  const double baseline = l.baseline(y_scale_);
   const auto to_t = [&](double v) {  // data -> share of the y range
     return y_scale_ == Scale::kLog10 ? (std::log10(v) - std::log10(l.y.first)) /
                                            (std::log10(l.y.second) - std::log10(l.y.first))
@@ -657,35 +473,45 @@ void Axes::place_legend(Layout& l) const {
 
 void Axes::draw() const {
   const Layout l = layout();
-  Canvas& canvas = *canvas_;
-  cairo_t* cr = canvas.cr();
+  cairo_t* cr = canvas_->cr();
+  cairo_save(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  if (y_grid_) draw_grid(l);
+  draw_data(l);
+  draw_line_labels(l);
+  draw_spines_and_ticks(l);
+  draw_labels(l);
+  if (l.legend.width > 0) draw_legend(l);
+  cairo_restore(cr);
+}
+
+// Light lines under the data, at the labelled y ticks.
+void Axes::draw_grid(const Layout& l) const {
+  cairo_t* cr = canvas_->cr();
   const Rect& p = l.plot;
-  const double right = p.x + p.width, bottom = p.y + p.height;
-  const double baseline = y_scale_ == Scale::kLog10 ? l.y.first : std::max(l.y.first, 0.0);
-  const double base_pt = std::min(l.map_y(baseline, y_scale_), bottom);
+  set_source(cr, kGrid);
+  cairo_set_line_width(cr, kSpineWidth);
+  for (const Tick& t : l.y_ticks) {
+    if (t.label.empty()) continue;
+    const double y = l.map_y(t.value, y_scale_);
+    if (y < p.y - 0.01 || y > p.y + p.height + 0.01) continue;
+    cairo_move_to(cr, p.x, y);
+    cairo_line_to(cr, p.x + p.width, y);
+  }
+  cairo_stroke(cr);
+}
+
+// The bars and lines, clipped to the plot area.
+void Axes::draw_data(const Layout& l) const {
+  cairo_t* cr = canvas_->cr();
+  const Rect& p = l.plot;
+  const double bottom = p.y + p.height;
+  const double base_pt = std::min(l.map_y(l.baseline(y_scale_), y_scale_), bottom);
   const auto y_of = [&](double v) {
     if (y_scale_ == Scale::kLog10 && !(v > 0)) return base_pt;
     return l.map_y(v, y_scale_);
   };
-  cairo_save(cr);
-  cairo_set_dash(cr, nullptr, 0, 0);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-
-  // Light grid lines under the data, at the labelled y ticks.
-  if (y_grid_) {
-    set_source(cr, kGrid);
-    cairo_set_line_width(cr, kSpineWidth);
-    for (const Tick& t : l.y_ticks) {
-      if (t.label.empty()) continue;
-      const double y = l.map_y(t.value, y_scale_);
-      if (y < p.y - 0.01 || y > bottom + 0.01) continue;
-      cairo_move_to(cr, p.x, y);
-      cairo_line_to(cr, right, y);
-    }
-    cairo_stroke(cr);
-  }
-
-  // The data, clipped to the plot area.
   cairo_save(cr);
   cairo_rectangle(cr, p.x, p.y, p.width, p.height);
   cairo_clip(cr);
@@ -720,21 +546,29 @@ void Axes::draw() const {
   for (const VLine& v : vlines_) {
     if (x_scale_ == Scale::kLog10 && !(v.x > 0)) continue;
     const double x = l.map_x(v.x, x_scale_);
-    canvas.stroke_line(x, p.y, x, bottom, v.color, v.width_pt, v.style);
+    canvas_->stroke_line(x, p.y, x, bottom, v.color, v.width_pt, v.style);
   }
   cairo_restore(cr);
+}
 
-  // Labels at the top of the lines, on a light backing.
+// Labels at the top of the lines, on a light backing.
+void Axes::draw_line_labels(const Layout& l) const {
+  cairo_t* cr = canvas_->cr();
   for (const auto& [index, box] : line_label_boxes(l)) {
     const VLine& v = vlines_[index];
     cairo_set_source_rgba(cr, 1, 1, 1, 0.8);
     cairo_rectangle(cr, box.x - 1.5, box.y - 0.5, box.width + 3, box.height + 1);
     cairo_fill(cr);
-    canvas.draw_text(box.x, box.y, v.label,
-                     {.size_pt = kLineLabelFont, .color = v.color, .v_align = VAlign::kTop});
+    canvas_->draw_text(box.x, box.y, v.label,
+                       {.size_pt = kLineLabelFont, .color = v.color, .v_align = VAlign::kTop});
   }
+}
 
-  // Spines (left and bottom) and ticks, pointing out.
+// Spines (left and bottom) and ticks, pointing out.
+void Axes::draw_spines_and_ticks(const Layout& l) const {
+  cairo_t* cr = canvas_->cr();
+  const Rect& p = l.plot;
+  const double right = p.x + p.width, bottom = p.y + p.height;
   set_source(cr, kInk);
   cairo_set_line_width(cr, kSpineWidth);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
@@ -754,7 +588,7 @@ void Axes::draw() const {
     TextStyle style = tick_style;
     style.h_align = HAlign::kRight;
     style.v_align = VAlign::kCenter;
-    canvas.draw_text(p.x - kTickLength - kTickPad, y, t.label, style);
+    canvas_->draw_text(p.x - kTickLength - kTickPad, y, t.label, style);
   }
   for (const Tick& t : l.x_ticks) {
     const double x = l.map_x(t.value, x_scale_);
@@ -771,129 +605,64 @@ void Axes::draw() const {
     } else {
       style.h_align = HAlign::kCenter;
     }
-    canvas.draw_text(x, bottom + kTickLength + kTickPad, t.label, style);
+    canvas_->draw_text(x, bottom + kTickLength + kTickPad, t.label, style);
   }
+}
 
-  // Axis labels, title and panel letter.
+// Axis labels, title and panel letter, in the margins the layout left for them.
+void Axes::draw_labels(const Layout& l) const {
+  const Rect& p = l.plot;
   if (!x_label_.empty()) {
-    canvas.draw_text(
-        p.x + p.width / 2, bottom + l.margins.bottom - kOuterPad, x_label_,
+    canvas_->draw_text(
+        p.x + p.width / 2, p.y + p.height + l.margins.bottom - kOuterPad, x_label_,
         {.size_pt = kLabelFont, .h_align = HAlign::kCenter, .v_align = VAlign::kBottom});
   }
   if (!y_label_.empty()) {
-    canvas.draw_text(p.x - l.margins.left + kOuterPad, p.y + p.height / 2, y_label_,
-                     {.size_pt = kLabelFont,
-                      .h_align = HAlign::kCenter,
-                      .v_align = VAlign::kTop,
-                      .angle_deg = 90});
+    canvas_->draw_text(p.x - l.margins.left + kOuterPad, p.y + p.height / 2, y_label_,
+                       {.size_pt = kLabelFont,
+                        .h_align = HAlign::kCenter,
+                        .v_align = VAlign::kTop,
+                        .angle_deg = 90});
   }
   const double header_top = p.y - l.margins.top + kOuterPad;
   if (!title_.empty()) {
-    canvas.draw_text(p.x + p.width / 2, header_top, title_,
-                     {.size_pt = kTitleFont, .h_align = HAlign::kCenter, .v_align = VAlign::kTop});
+    canvas_->draw_text(
+        p.x + p.width / 2, header_top, title_,
+        {.size_pt = kTitleFont, .h_align = HAlign::kCenter, .v_align = VAlign::kTop});
   }
   if (!letter_.empty()) {
-    canvas.draw_text(frame_.x + kOuterPad, header_top, "(" + letter_ + ")",
-                     {.size_pt = kLetterFont, .bold = true, .v_align = VAlign::kTop});
-  }
-
-  // The legend, where place_legend put it.
-  if (l.legend.width > 0) {
-    const TextStyle text_style{.size_pt = kLegendFont, .v_align = VAlign::kCenter};
-    const double row = measure_text("0", text_style).height() * 1.25;
-    const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
-      return e.kind != LegendEntry::kText;
-    });
-    const double text_x = kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0);
-    const Rect& box = l.legend;
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_rectangle(cr, box.x, box.y, box.width, box.height);
-    cairo_fill_preserve(cr);
-    set_source(cr, kLegendBorder);
-    cairo_set_line_width(cr, kSpineWidth);
-    cairo_stroke(cr);
-    for (std::size_t i = 0; i < legend_.size(); ++i) {
-      const LegendEntry& e = legend_[i];
-      const double y = box.y + kLegendPad + row * (i + 0.5);
-      const double sx = box.x + kLegendPad;
-      if (e.kind == LegendEntry::kSwatch) {
-        canvas.fill_rect({sx, y - row * 0.3, kSwatchWidth, row * 0.6}, e.color);
-      } else if (e.kind == LegendEntry::kLine) {
-        canvas.stroke_line(sx, y, sx + kSwatchWidth, y, e.color, e.width_pt, e.style);
-      }
-      canvas.draw_text(box.x + text_x, y, e.text, text_style);
-    }
-  }
-  cairo_restore(cr);
-}
-
-void stack_vertically(std::span<Axes* const> panels, Rect area, double gap_pt,
-                      std::span<const double> weights) {
-  if (panels.empty()) return;
-  GS_CHECK(weights.empty() || weights.size() == panels.size(), "one weight per panel");
-  std::vector<double> w(panels.size(), 1.0);
-  if (!weights.empty()) w.assign(weights.begin(), weights.end());
-  double total = 0;
-  for (double x : w) total += x;
-  const double gaps = gap_pt * (panels.size() - 1.0);
-  double y = area.y;
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    const double height = (area.height - gaps) * w[i] / total;
-    panels[i]->set_min_margins({});
-    panels[i]->set_frame({area.x, y, area.width, height});
-    y += height + gap_pt;
-  }
-  // The margins depend a little on the plot heights (the number of y ticks), so settle them in
-  // a few passes; they only grow, so every panel keeps the room its labels need.
-  for (int pass = 0; pass < 3; ++pass) {
-    std::vector<Margins> margins;
-    double left = 0, right = 0, vertical = 0;
-    for (Axes* panel : panels) {
-      margins.push_back(panel->required_margins());
-      left = std::max(left, margins.back().left);
-      right = std::max(right, margins.back().right);
-      vertical += margins.back().top + margins.back().bottom;
-    }
-    const double plots = std::max(area.height - gaps - vertical, 1.0);
-    y = area.y;
-    for (std::size_t i = 0; i < panels.size(); ++i) {
-      const double height = margins[i].top + plots * w[i] / total + margins[i].bottom;
-      panels[i]->set_frame({area.x, y, area.width, height});
-      panels[i]->set_min_margins({left, right, margins[i].top, margins[i].bottom});
-      y += height + gap_pt;
-    }
+    canvas_->draw_text(frame_.x + kOuterPad, header_top, "(" + letter_ + ")",
+                       {.size_pt = kLetterFont, .bold = true, .v_align = VAlign::kTop});
   }
 }
 
-void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
-                   const std::string& label) {
-  constexpr int kSteps = 256;
-  for (int i = 0; i < kSteps; ++i) {
-    const double y0 = bar.y + bar.height * (1.0 - static_cast<double>(i + 1) / kSteps);
-    canvas.fill_rect({bar.x, y0, bar.width, bar.height / kSteps + 0.25},
-                     map.at((i + 0.5) / kSteps));
+// The legend, where place_legend put it.
+void Axes::draw_legend(const Layout& l) const {
+  cairo_t* cr = canvas_->cr();
+  const TextStyle text_style{.size_pt = kLegendFont, .v_align = VAlign::kCenter};
+  const double row = measure_text("0", text_style).height() * 1.25;
+  const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
+    return e.kind != LegendEntry::kText;
+  });
+  const double text_x = kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0);
+  const Rect& box = l.legend;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, box.x, box.y, box.width, box.height);
+  cairo_fill_preserve(cr);
+  set_source(cr, kLegendBorder);
+  cairo_set_line_width(cr, kSpineWidth);
+  cairo_stroke(cr);
+  for (std::size_t i = 0; i < legend_.size(); ++i) {
+    const LegendEntry& e = legend_[i];
+    const double y = box.y + kLegendPad + row * (i + 0.5);
+    const double sx = box.x + kLegendPad;
+    if (e.kind == LegendEntry::kSwatch) {
+      canvas_->fill_rect({sx, y - row * 0.3, kSwatchWidth, row * 0.6}, e.color);
+    } else if (e.kind == LegendEntry::kLine) {
+      canvas_->stroke_line(sx, y, sx + kSwatchWidth, y, e.color, e.width_pt, e.style);
+    }
+    canvas_->draw_text(box.x + text_x, y, e.text, text_style);
   }
-  const Rgb black{0, 0, 0};
-  const double x1 = bar.x + bar.width, y1 = bar.y + bar.height;
-  canvas.stroke_line(bar.x, bar.y, x1, bar.y, black, 0.6);
-  canvas.stroke_line(bar.x, y1, x1, y1, black, 0.6);
-  canvas.stroke_line(bar.x, bar.y, bar.x, y1, black, 0.6);
-  canvas.stroke_line(x1, bar.y, x1, y1, black, 0.6);
-  TextStyle tick{9};
-  tick.v_align = VAlign::kCenter;
-  double widest = 0;
-  for (const Tick& t : linear_ticks(lo, hi, 6)) {
-    if (t.label.empty()) continue;
-    const double y = y1 - bar.height * (t.value - lo) / (hi - lo);
-    canvas.stroke_line(x1, y, x1 + 3, y, black, 0.6);
-    canvas.draw_text(x1 + 5, y, t.label, tick);
-    widest = std::max(widest, measure_text(t.label, tick).width);
-  }
-  TextStyle side{10};
-  side.h_align = HAlign::kCenter;
-  side.v_align = VAlign::kTop;
-  side.angle_deg = 90;
-  canvas.draw_text(x1 + 10 + widest, bar.y + bar.height / 2, label, side);
 }
 
 }  // namespace graspscope::overlays

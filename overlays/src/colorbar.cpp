@@ -1,0 +1,38 @@
+#include <algorithm>
+
+#include "graspscope/overlays/chart.hpp"
+
+namespace graspscope::overlays {
+
+void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
+                   const std::string& label) {
+  constexpr int kSteps = 256;
+  for (int i = 0; i < kSteps; ++i) {
+    const double y0 = bar.y + bar.height * (1.0 - static_cast<double>(i + 1) / kSteps);
+    canvas.fill_rect({bar.x, y0, bar.width, bar.height / kSteps + 0.25},
+                     map.at((i + 0.5) / kSteps));
+  }
+  const Rgb black{0, 0, 0};
+  const double x1 = bar.x + bar.width, y1 = bar.y + bar.height;
+  canvas.stroke_line(bar.x, bar.y, x1, bar.y, black, 0.6);
+  canvas.stroke_line(bar.x, y1, x1, y1, black, 0.6);
+  canvas.stroke_line(bar.x, bar.y, bar.x, y1, black, 0.6);
+  canvas.stroke_line(x1, bar.y, x1, y1, black, 0.6);
+  TextStyle tick{9};
+  tick.v_align = VAlign::kCenter;
+  double widest = 0;
+  for (const Tick& t : linear_ticks(lo, hi, 6)) {
+    if (t.label.empty()) continue;
+    const double y = y1 - bar.height * (t.value - lo) / (hi - lo);
+    canvas.stroke_line(x1, y, x1 + 3, y, black, 0.6);
+    canvas.draw_text(x1 + 5, y, t.label, tick);
+    widest = std::max(widest, measure_text(t.label, tick).width);
+  }
+  TextStyle side{10};
+  side.h_align = HAlign::kCenter;
+  side.v_align = VAlign::kTop;
+  side.angle_deg = 90;
+  canvas.draw_text(x1 + 10 + widest, bar.y + bar.height / 2, label, side);
+}
+
+}  // namespace graspscope::overlays
