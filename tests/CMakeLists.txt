@@ -83,7 +83,8 @@ graspscope_add_test_suite(overlays
   overlays/scale_bar_test.cpp
   overlays/sampling_figure_test.cpp
   overlays/crop_montage_test.cpp
-  overlays/png_file_test.cpp)
+  overlays/png_file_test.cpp
+  overlays/figure_size_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(app

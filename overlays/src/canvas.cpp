@@ -172,8 +172,10 @@ Canvas::~Canvas() {
   cairo_surface_destroy(surface_);
 }
 
-int Canvas::width_px() const { return static_cast<int>(std::lround(width_in_ * dpi_)); }
-int Canvas::height_px() const { return static_cast<int>(std::lround(height_in_ * dpi_)); }
+int png_pixels(double inches, double dpi) { return static_cast<int>(std::lround(inches * dpi)); }
+
+int Canvas::width_px() const { return png_pixels(width_in_, dpi_); }
+int Canvas::height_px() const { return png_pixels(height_in_, dpi_); }
 
 void Canvas::save() {
   GS_CHECK(!saved_, "a canvas is saved once");

@@ -140,6 +140,10 @@ Plan plan_grid(const cv::Mat& depth, const Extent& extent, int panels, int colum
                         grid_top + r * (kPanelTitleBand + panel_h + kCaptionBand) + kPanelTitleBand,
                         panel_w, panel_h});
   }
+  double right = 0, bottom = 0;
+  for (const Rect& p : l.panels) right = std::max(right, p.x + p.width);
+  for (const Rect& p : l.panels) bottom = std::max(bottom, p.y + p.height);
+  l.colorbar = {right + kBarGap, l.panels.front().y, kBarWidth, bottom - l.panels.front().y};
 
   plan.legend = {{Marker::kCandidate, "candidate"},
                  {Marker::kElite, "elite (refits the mixture)"},
@@ -379,12 +383,7 @@ void draw_title_and_bar(Canvas& canvas, const Plan& plan, const Colormap& map) {
   title.v_align = VAlign::kTop;
   canvas.draw_text(l.panels.front().x, kMargin, plan.title,
                    fitted(plan.title, title, l.width_pt - l.panels.front().x - kMargin));
-  double right = 0, bottom = 0;
-  for (const Rect& p : l.panels) right = std::max(right, p.x + p.width);
-  for (const Rect& p : l.panels) bottom = std::max(bottom, p.y + p.height);
-  const double top = l.panels.front().y;
-  draw_colorbar(canvas, {right + kBarGap, top, kBarWidth, bottom - top}, map, 0.0, 1.0,
-                "expected quality");
+  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
 }
 
 }  // namespace

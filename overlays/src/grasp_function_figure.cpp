@@ -77,6 +77,7 @@ Layout plan(const cv::Mat& depth, const sessions::GraspFunction& f,
   const double top = kMargin + kTitleBand + kPanelTitleBand;
   l.panels[0] = {kMargin, top, panel_w, panel_h};
   l.panels[1] = {kMargin + panel_w + kGap, top, panel_w, panel_h};
+  l.colorbar = {l.panels[1].x + panel_w + kBarGap, top, kBarWidth, panel_h};
   plan.caption_top = top + panel_h + 4;
   plan.legend_top = plan.caption_top + 2 * kCaptionLine + 2;
   l.height_pt = plan.legend_top + kLegendLine + kMargin - 4;
@@ -280,10 +281,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
   if (has_no_return(depth, l.crop))
     item("no return", [&](const Rect& chip) { canvas.fill_rect(chip, faded(kNoReturnColor)); });
 
-  const Rect& a = l.panels[0];
-  const Rect& b = l.panels[1];
-  draw_colorbar(canvas, {b.x + b.width + kBarGap, a.y, kBarWidth, a.height}, map, 0.0, 1.0,
-                "expected quality");
+  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
   canvas.save();
 }
 

@@ -37,7 +37,26 @@ cv::Rect grasp_region(const std::vector<sessions::Grasp2D>& grasps,
   return {left, top, right - left, bottom - top};
 }
 
+// Layout, points.
+constexpr double kTop = 30, kBottom = 30, kLeft = 10, kBarRoom = 70, kBarGap = 12, kBarWidth = 12;
+
 }  // namespace
+
+QualityFigureLayout quality_figure_layout(const cv::Mat& depth,
+                                          const std::vector<sessions::Grasp2D>& grasps,
+                                          const render::CameraIntrinsics& k,
+                                          const QualityFigureOptions& o) {
+  QualityFigureLayout l;
+  l.crop = grasp_region(grasps, k, depth.size());
+  l.width_pt = o.width_in * kPointsPerInch;
+  const double panel_w = l.width_pt - kLeft - kBarRoom;
+  l.scale = panel_w / l.crop.width;
+  const double panel_h = l.crop.height * l.scale;
+  l.panel = {kLeft, kTop, panel_w, panel_h};
+  l.colorbar = {kLeft + panel_w + kBarGap, kTop, kBarWidth, panel_h};
+  l.height_pt = kTop + panel_h + kBottom;
+  return l;
+}
 
 void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
                           const std::vector<double>& expected, const render::CameraIntrinsics& k,
@@ -50,12 +69,11 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   if (!o.color.empty() && (o.color.type() != CV_8UC3 || o.color.size() != depth.size()))
     throw_file_error(out, "the colour image must be 8-bit BGR of the depth image's size");
   const Colormap map = Colormap::named(o.colormap);
-  const cv::Rect roi = grasp_region(grasps, k, depth.size());
-  const double top = 30, bottom = 30, left = 10, bar_room = 70;
-  const double panel_w = o.width_in * kPointsPerInch - left - bar_room;
-  const double scale = panel_w / roi.width;
-  const double panel_h = roi.height * scale;
-  Canvas canvas(out, o.width_in, (top + panel_h + bottom) / kPointsPerInch, o.dpi);
+  const QualityFigureLayout l = quality_figure_layout(depth, grasps, k, o);
+  const cv::Rect& roi = l.crop;
+  const Rect& panel = l.panel;
+  const double scale = l.scale;
+  Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
 
   // The depth (or colour) image, then the grasps in image pixels.
@@ -63,7 +81,7 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   const Surface background = o.color.empty()
                                  ? depth_surface(depth, lo, hi, Colormap::named("gray_r"))
                                  : color_surface(o.color);
-  enter_image_panel(cr, left, top, panel_w, panel_h, scale, roi);
+  enter_image_panel(cr, panel.x, panel.y, panel.width, panel.height, scale, roi);
   cairo_set_source_surface(cr, background.get(), 0, 0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
   cairo_paint(cr);
@@ -93,16 +111,16 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
     for (std::size_t i : order) {
       const Eigen::Vector2d c = grasps[i].center;
       if (!roi.contains(cv::Point(static_cast<int>(c.x()), static_cast<int>(c.y())))) continue;
-      canvas.draw_text(left + (c.x() - roi.x) * scale + 4, top + (c.y() - roi.y) * scale,
+      canvas.draw_text(panel.x + (c.x() - roi.x) * scale + 4, panel.y + (c.y() - roi.y) * scale,
                        std::to_string(o.classes[i]), label);
     }
   }
-  draw_frame(canvas, {left, top, panel_w, panel_h});
-  draw_scale_bar(canvas, {left, top, panel_w, panel_h}, depth, roi, scale, k);
+  draw_frame(canvas, panel);
+  draw_scale_bar(canvas, panel, depth, roi, scale, k);
 
   TextStyle title{11};
   title.v_align = VAlign::kBottom;
-  canvas.draw_text(left, top - 8,
+  canvas.draw_text(panel.x, panel.y - 8,
                    o.title.empty()
                        ? std::to_string(grasps.size()) + " grasps coloured by expected quality"
                        : o.title,
@@ -114,9 +132,9 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
                   expected[order.back()]);
     TextStyle text{10};
     text.v_align = VAlign::kTop;
-    canvas.draw_text(left, top + panel_h + 8, caption, text);
+    canvas.draw_text(panel.x, panel.y + panel.height + 8, caption, text);
   }
-  draw_colorbar(canvas, {left + panel_w + 12, top, 12, panel_h}, map, 0.0, 1.0, "expected quality");
+  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
   canvas.save();
 }
 

@@ -36,7 +36,8 @@ struct FigureStyle {
   std::string colormap = "viridis";
   double dpi = 150;
   // W or W,H inches: as wide as W, narrower when it would be taller than H; empty: the figure's
-  // own size. The figures lay their text out in points, so the size is found by drawing.
+  // own size. The figures lay their text out in points, so the size is found by measuring their
+  // layouts (overlays::fit_to_size), without drawing.
   std::vector<double> size;
   // The grasps figure: its glyphs, each grasp's class beside it, the colour image behind.
   overlays::GlyphStyle glyph;

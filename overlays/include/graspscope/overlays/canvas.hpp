@@ -49,6 +49,9 @@ struct TextSize {
 // Text in DejaVu Sans, unrotated, as any canvas draws it; alignment and angle are ignored.
 TextSize measure_text(std::string_view utf8, const TextStyle& style);
 
+// A page side of `inches` in a PNG at dpi: round(inches * dpi) pixels, as a Canvas makes it.
+int png_pixels(double inches, double dpi);
+
 // A figure file being drawn: a page of W x H inches in points, drawn straight onto the file's
 // own surface, chosen by the extension (case-insensitive): .png (raster at the DPI, recorded in
 // its pHYs chunk), .svg or .pdf (vector, fonts embedded). save() writes it; the same drawing

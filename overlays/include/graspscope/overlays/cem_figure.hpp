@@ -39,6 +39,7 @@ struct CemFigureLayout {
   // columns panels (iterations, then the final grasp); a run with fewer iterations leaves the
   // cells between its last iteration and its final grasp empty.
   std::vector<Rect> panels;
+  Rect colorbar;  // right of the panels, as tall as they are together
   // The canvas point (points) of image pixel (x, y) in panel `panel`.
   Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
 };

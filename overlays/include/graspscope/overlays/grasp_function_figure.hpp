@@ -34,6 +34,7 @@ struct GraspFunctionFigureLayout {
   double scale = 0;  // points per image pixel
   double width_pt = 0, height_pt = 0;  // the canvas
   std::array<Rect, 2> panels;          // canvas points: (A) raw, (B) smoothed
+  Rect colorbar;                       // right of (B), as tall
   // The canvas point (points) of image pixel (x, y) in panel 0 or 1.
   Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
@@ -30,6 +31,20 @@ struct QualityFigureOptions {
   double width_in = 6.4;  // the image panel and its colour bar
   double dpi = 100;
 };
+
+// Where the figure draws, in canvas points but for the crop.
+struct QualityFigureLayout {
+  cv::Rect crop;     // image pixels: the grasps' jaw ends with 40 px around, within the image
+  double scale = 0;  // points per image pixel
+  double width_pt = 0, height_pt = 0;  // the canvas
+  Rect panel;                          // the crop of the image, under the title
+  Rect colorbar;                       // right of the panel, its ticks and label right of it
+};
+
+QualityFigureLayout quality_figure_layout(const cv::Mat& depth,
+                                          const std::vector<sessions::Grasp2D>& grasps,
+                                          const render::CameraIntrinsics& k,
+                                          const QualityFigureOptions& options);
 
 // depth: H x W float32 metres (0 or NaN: no return); one E in [0, 1] per grasp. Error naming out
 // for an unknown extension, a count mismatch, or a colour image of another size or type.
