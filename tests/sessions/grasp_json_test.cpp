@@ -4,6 +4,7 @@
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
+#include "graspscope/render/scene.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::sessions {
