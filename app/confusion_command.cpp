@@ -10,6 +10,7 @@
 #include "graspscope/core/numeric_file.hpp"
 #include "graspscope/export/class_predictions_file.hpp"
 #include "graspscope/export/confusion_report.hpp"
+#include "graspscope/sessions/confusion_metrics.hpp"
 #include "scene_options.hpp"
 
 namespace graspscope::app {
@@ -41,7 +42,7 @@ int run(ConfusionOptions& o, const CLI::App& command) {
       throw_file_error(preds[i], "has " + std::to_string(m.predictions.classes) +
                                      " classes, the first model " +
                                      std::to_string(models.front().predictions.classes));
-    m.metrics = exporting::confusion_metrics(m.predictions);
+    m.metrics = sessions::confusion_metrics(m.predictions);
     models.push_back(std::move(m));
   }
   const nlohmann::json j = exporting::confusion_report_json(models);
@@ -60,7 +61,7 @@ int run(ConfusionOptions& o, const CLI::App& command) {
     return 0;
   }
   for (const exporting::EvaluatedModel& model : models) {
-    const exporting::ConfusionMetrics& m = model.metrics;
+    const sessions::ConfusionMetrics& m = model.metrics;
     if (!model.name.empty()) std::printf("%s:\n", model.name.c_str());
     std::printf(
         "%zu samples, %d classes: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, "

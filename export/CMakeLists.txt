@@ -5,7 +5,6 @@ graspscope_add_library(export
   src/qualities_file.cpp
   src/binning_json.cpp
   src/audit_report.cpp
-  src/confusion_metrics.cpp
   src/class_predictions_file.cpp
   src/confusion_json.cpp
   src/confusion_report.cpp

@@ -14,6 +14,7 @@ graspscope_add_library(sessions
   src/grasp_quality.cpp
   src/jenks.cpp
   src/quality_bins.cpp
+  src/confusion_metrics.cpp
   src/wrench_hull.cpp
   src/ferrari_canny.cpp
   src/robust_epsilon.cpp

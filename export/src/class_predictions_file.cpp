@@ -28,12 +28,13 @@ std::vector<int> class_ids(const std::vector<double>& values, int classes, const
 
 }  // namespace
 
-ClassPredictions read_class_predictions(const fs::path& truth, const fs::path& predictions,
-                                        std::optional<int> classes) {
+sessions::ClassPredictions read_class_predictions(const fs::path& truth,
+                                                  const fs::path& predictions,
+                                                  std::optional<int> classes) {
   const std::vector<double> t = read_numeric_values(truth);
   const NumericTable p = read_numeric_table(predictions);
   const bool per_class = p.columns >= 2;
-  ClassPredictions out;
+  sessions::ClassPredictions out;
   out.classes = classes     ? *classes
                 : per_class ? static_cast<int>(p.columns)
                             : sessions::kQualityClasses;

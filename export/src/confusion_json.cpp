@@ -6,7 +6,7 @@
 
 namespace graspscope::exporting {
 
-nlohmann::json confusion_json(const ConfusionMetrics& m) {
+nlohmann::json confusion_json(const sessions::ConfusionMetrics& m) {
   nlohmann::json names = nlohmann::json::array();
   for (double z : sessions::class_values(m.classes)) {
     char text[16];
@@ -14,7 +14,7 @@ nlohmann::json confusion_json(const ConfusionMetrics& m) {
     names.push_back(text);
   }
   nlohmann::json per_class = nlohmann::json::array();
-  for (const ClassScores& s : m.per_class)
+  for (const sessions::ClassScores& s : m.per_class)
     per_class.push_back(
         {{"precision", s.precision}, {"recall", s.recall}, {"f1", s.f1}, {"support", s.support}});
   nlohmann::json j = {{"samples", m.samples},
@@ -32,7 +32,7 @@ nlohmann::json confusion_json(const ConfusionMetrics& m) {
                       {"difference_counts", m.difference_counts}};
   if (!m.calibration.empty()) {
     nlohmann::json bins = nlohmann::json::array();
-    for (const CalibrationBin& b : m.calibration)
+    for (const sessions::CalibrationBin& b : m.calibration)
       bins.push_back({{"lo", b.lo},
                       {"hi", b.hi},
                       {"count", b.count},

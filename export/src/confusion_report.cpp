@@ -66,7 +66,7 @@ std::string report_html(const std::vector<EvaluatedModel>& models, const std::st
        "0.6em;text-align:right}th{background:#eee}</style></head><body>\n<h1>Confusion</h1>\n";
   h << "<p><img src=\"" << figure << "\" alt=\"confusion matrix\" style=\"max-width:100%\"></p>\n";
   for (const EvaluatedModel& m : models) {
-    const ConfusionMetrics& c = m.metrics;
+    const sessions::ConfusionMetrics& c = m.metrics;
     char line[256];
     std::snprintf(line, sizeof line,
                   "%zu samples: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, QWK %.4f, linear "
@@ -120,7 +120,7 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
                             Manifest& manifest) {
   GS_CHECK(!models.empty(), "at least one model");
   // Read everything the report needs before the first file is written.
-  const ClassPredictions& first = models.front().predictions;
+  const sessions::ClassPredictions& first = models.front().predictions;
   std::map<std::pair<int, int>, std::vector<std::size_t>> cells;  // (true, predicted) -> ids
   std::map<std::size_t, cv::Mat> images;
   if (o.dataset) {

@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "graspscope/export/confusion_metrics.hpp"
+#include "graspscope/sessions/confusion_metrics.hpp"
 
 namespace graspscope::exporting {
 
-nlohmann::json confusion_json(const ConfusionMetrics& metrics);
+nlohmann::json confusion_json(const sessions::ConfusionMetrics& metrics);
 
 }  // namespace graspscope::exporting

@@ -11,14 +11,14 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
-#include "graspscope/export/confusion_metrics.hpp"
+#include "graspscope/sessions/confusion_metrics.hpp"
 
 namespace graspscope::exporting {
 
 struct EvaluatedModel {
   std::string name;  // may be empty for a single model
-  ClassPredictions predictions;
-  ConfusionMetrics metrics;
+  sessions::ClassPredictions predictions;
+  sessions::ConfusionMetrics metrics;
 };
 
 struct ConfusionReportOptions {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace graspscope::exporting {
+namespace graspscope::sessions {
 
 struct ClassPredictions {
   int classes = 6;
@@ -50,4 +50,4 @@ struct ConfusionMetrics {
 
 ConfusionMetrics confusion_metrics(const ClassPredictions& predictions);
 
-}  // namespace graspscope::exporting
+}  // namespace graspscope::sessions

@@ -1,4 +1,4 @@
-#include "graspscope/export/confusion_metrics.hpp"
+#include "graspscope/sessions/confusion_metrics.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
 
-namespace graspscope::exporting {
+namespace graspscope::sessions {
 namespace {
 
 constexpr int kCalibrationBins = 10;
@@ -88,7 +88,7 @@ ConfusionMetrics confusion_metrics(const ClassPredictions& p) {
   }
   if (p.probabilities) {
     GS_CHECK(p.probabilities->size() == m.samples, "one probability row per sample");
-    const std::vector<double> z = sessions::class_values(p.classes);
+    const std::vector<double> z = class_values(p.classes);
     m.calibration.resize(kCalibrationBins);
     for (int b = 0; b < kCalibrationBins; ++b) {
       m.calibration[b].lo = static_cast<double>(b) / kCalibrationBins;
@@ -113,4 +113,4 @@ ConfusionMetrics confusion_metrics(const ClassPredictions& p) {
   return m;
 }
 
-}  // namespace graspscope::exporting
+}  // namespace graspscope::sessions
