@@ -60,6 +60,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_quality_test.cpp
   sessions/jenks_test.cpp
   sessions/quality_bins_test.cpp
+  sessions/confusion_metrics_test.cpp
   sessions/dataset_audit_test.cpp
   sessions/wrench_hull_test.cpp
   sessions/ferrari_canny_test.cpp
