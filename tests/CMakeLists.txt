@@ -87,6 +87,11 @@ graspscope_add_test_suite(overlays
   overlays/png_file_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
+graspscope_add_test_suite(export
+  export/confusion_json_test.cpp
+  export/binning_json_test.cpp)
+target_link_libraries(tests_export PRIVATE graspscope::export)
+
 graspscope_add_test_suite(app
   app/render_command_test.cpp
   app/bad_input_test.cpp
