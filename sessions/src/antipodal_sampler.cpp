@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 
 #include "graspscope/core/error.hpp"
@@ -103,6 +104,225 @@ double axis_angle(const Grasp2D& a, const Grasp2D& b) {
   return std::acos(std::clamp(std::abs(a.axis().dot(b.axis())), 0.0, 1.0));
 }
 
+// What the stages after the edges read: the depth and its smoothed copy (H x W float32 metres),
+// the optional object mask and the camera.
+struct SamplerImages {
+  const cv::Mat& depth;
+  const cv::Mat& smoothed;
+  const cv::Mat& mask;
+  const render::CameraIntrinsics& k;
+};
+
+// scipy.ndimage.gaussian_filter: reflect border, kernel radius 4 sigma.
+cv::Mat smooth_depth(const cv::Mat& depth, double sigma) {
+  cv::Mat smoothed = depth.clone();
+  if (sigma > 0) {
+    const int radius = static_cast<int>(4.0 * sigma + 0.5);
+    cv::GaussianBlur(depth, smoothed, cv::Size(2 * radius + 1, 2 * radius + 1), sigma, sigma,
+                     cv::BORDER_REFLECT);
+  }
+  return smoothed;
+}
+
+// A pixel without depth is an edge (as in gqcnn) only where it borders a return: the outline of
+// a hole, not the whole empty background of a render without a table.
+bool borders_a_return(const cv::Mat& image, int r, int c) {
+  for (const auto& [dr, dc] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+    const int nr = r + dr, nc = c + dc;
+    if (nr >= 0 && nr < image.rows && nc >= 0 && nc < image.cols && image.at<float>(nr, nc) > 0)
+      return true;
+  }
+  return false;
+}
+
+// The edges of the downsampled smoothed depth at full resolution, with their normals; those off
+// the mask or without a normal are counted and dropped.
+std::vector<EdgePoint> find_edges(const cv::Mat& smoothed, const cv::Mat& mask,
+                                  const AntipodalSamplerOptions& o, SamplerDiagnostics& diag) {
+  cv::Mat small;
+  cv::resize(smoothed, small, cv::Size(smoothed.cols / o.downsample, smoothed.rows / o.downsample),
+             0, 0, cv::INTER_LINEAR);
+  cv::Mat g_rows, g_cols;
+  gradient(small, g_rows, g_cols);
+  const NormalField normals(smoothed, o);
+  std::vector<EdgePoint> edges;
+  for (int r = 0; r < small.rows; ++r) {
+    for (int c = 0; c < small.cols; ++c) {
+      const float gr = g_rows.at<float>(r, c), gc = g_cols.at<float>(r, c);
+      const bool steep = std::hypot(gr, gc) > o.depth_gradient_threshold;
+      const bool hole_outline = !(small.at<float>(r, c) > 0) && borders_a_return(small, r, c);
+      if (!steep && !hole_outline) continue;
+      const int fr = r * o.downsample, fc = c * o.downsample;
+      if (!on_mask(mask, fr, fc)) {
+        ++diag.edge_pixels_off_mask;
+        continue;
+      }
+      const Eigen::Vector2d normal = normals.at(fr, fc);
+      if (!(normal.norm() > 0)) {
+        ++diag.edge_pixels_without_normal;
+        continue;
+      }
+      edges.push_back({Eigen::Vector2d(fc, fr), normal});
+    }
+  }
+  return edges;
+}
+
+// The gripper's opening in pixels at the nearest depth on the mask (at 1 m without any): no
+// grasp is wider.
+double max_width_px(const SamplerImages& images, double gripper_width) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < images.smoothed.rows; ++r) {
+    for (int c = 0; c < images.smoothed.cols; ++c) {
+      const float d = images.smoothed.at<float>(r, c);
+      if (d > 0 && on_mask(images.mask, r, c)) nearest = std::min<double>(nearest, d);
+    }
+  }
+  Grasp2D widest;
+  widest.depth = std::isfinite(nearest) ? nearest : 1.0;
+  widest.width = gripper_width;
+  return widest.width_px(images.k);
+}
+
+// Only pairs closer than the opening can grasp: the edges binned in cells of that size, so that
+// each edge is paired with those of its own and the eight neighbouring cells.
+class EdgeGrid {
+ public:
+  EdgeGrid(const std::vector<EdgePoint>& edges, double cell, cv::Size image)
+      : cell_(cell),
+        width_(static_cast<int>(image.width / cell) + 1),
+        height_(static_cast<int>(image.height / cell) + 1),
+        cells_(static_cast<std::size_t>(width_) * height_) {
+    for (int i = 0; i < static_cast<int>(edges.size()); ++i) {
+      const auto [cx, cy] = cell_of(edges[i].pixel);
+      cells_[static_cast<std::size_t>(cy) * width_ + cx].push_back(i);
+    }
+  }
+
+  // visit(j) for every edge j in the cell of p and its neighbours, cell by cell.
+  template <typename Visit>
+  void for_each_near(const Eigen::Vector2d& p, Visit visit) const {
+    const auto [cx, cy] = cell_of(p);
+    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, height_ - 1); ++gy)
+      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, width_ - 1); ++gx)
+        for (const int j : cells_[static_cast<std::size_t>(gy) * width_ + gx]) visit(j);
+  }
+
+ private:
+  std::pair<int, int> cell_of(const Eigen::Vector2d& p) const {
+    return {std::min(static_cast<int>(p.x() / cell_), width_ - 1),
+            std::min(static_cast<int>(p.y() / cell_), height_ - 1)};
+  }
+
+  double cell_;
+  int width_, height_;
+  std::vector<std::vector<int>> cells_;
+};
+
+// The ordered pairs (i, j) of edges closer than the opening whose normals lie in each other's
+// friction cone about the grasp axis, sorted.
+std::vector<std::pair<int, int>> antipodal_pairs(const std::vector<EdgePoint>& edges,
+                                                 double max_width_px, double friction,
+                                                 cv::Size image, SamplerDiagnostics& diag) {
+  // The friction cone's half-angle atan(mu): a contact normal within it of the axis has
+  // normal . axis > cos(atan(mu)); two normals opposed within it have n1 . n2 < -cos(atan(mu)).
+  const double cos_cone = std::cos(std::atan(friction));
+  std::vector<std::pair<int, int>> antipodal;
+  const int n = static_cast<int>(edges.size());
+  diag.pairs = n > 1 ? static_cast<std::size_t>(n) * (n - 1) : 0;
+  const EdgeGrid grid(edges, std::max(max_width_px, 1.0), image);
+  const double max_squared = max_width_px * max_width_px;
+  for (int i = 0; i < n; ++i) {
+    const EdgePoint& a = edges[i];
+    grid.for_each_near(a.pixel, [&](int j) {
+      const EdgePoint& b = edges[j];
+      const Eigen::Vector2d v = a.pixel - b.pixel;
+      const double squared = v.squaredNorm();
+      if (!(squared > 0 && squared < max_squared)) return;
+      ++diag.pairs_within_width;
+      if (a.normal.dot(b.normal) >= -cos_cone) return;
+      ++diag.pairs_opposed;
+      const Eigen::Vector2d axis = v / std::sqrt(squared);
+      if (a.normal.dot(axis) > cos_cone && b.normal.dot(-axis) > cos_cone)
+        antipodal.emplace_back(i, j);
+    });
+  }
+  // Cell order is not index order: sort, so the draws do not depend on the binning.
+  std::sort(antipodal.begin(), antipodal.end());
+  diag.pairs_antipodal = antipodal.size();
+  return antipodal;
+}
+
+// The grasp with its contacts at two edge pixels (its depth still to draw), or nothing (counted)
+// when they lie farther apart in 3-D than the opening or its centre is too near the border.
+std::optional<Grasp2D> grasp_on_contacts(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2,
+                                         const SamplerImages& images,
+                                         const AntipodalSamplerOptions& o,
+                                         SamplerDiagnostics& diag) {
+  const cv::Mat& depth = images.depth;
+  const Eigen::Vector3d x1 =
+      images.k.deproject(p1, depth.at<float>(static_cast<int>(p1.y()), static_cast<int>(p1.x())));
+  const Eigen::Vector3d x2 =
+      images.k.deproject(p2, depth.at<float>(static_cast<int>(p2.y()), static_cast<int>(p2.x())));
+  if ((x2 - x1).norm() > o.gripper_width) {
+    ++diag.rejected_width;
+    return std::nullopt;
+  }
+  Grasp2D g;
+  g.center = (p1 + p2) / 2;
+  const Eigen::Vector2d d = p2 - p1;
+  g.angle = std::atan2(d.y(), d.x());
+  g.width = o.gripper_width;
+  g.contacts = std::array<Eigen::Vector2d, 2>{p1, p2};
+  const int border = o.min_distance_from_border;
+  if (g.center.x() < border || g.center.x() >= depth.cols - border || g.center.y() < border ||
+      g.center.y() >= depth.rows - border) {
+    ++diag.rejected_border;
+    return std::nullopt;
+  }
+  return g;
+}
+
+bool too_close(const std::vector<Grasp2D>& kept, const Grasp2D& g,
+               const AntipodalSamplerOptions& o) {
+  return std::any_of(kept.begin(), kept.end(), [&](const Grasp2D& k) {
+    return (k.center - g.center).norm() + o.angle_distance_weight * axis_angle(k, g) <=
+           o.min_grasp_distance;
+  });
+}
+
+// As gqcnn: up to max_rejection_samples distinct pairs in random order (a partial shuffle of
+// antipodal), each a grasp unless rejected, until num_grasps are kept.
+std::vector<Grasp2D> draw_grasps(std::vector<std::pair<int, int>>& antipodal,
+                                 const std::vector<EdgePoint>& edges, const SamplerImages& images,
+                                 int num_grasps, const AntipodalSamplerOptions& o,
+                                 RandomStream& random, SamplerDiagnostics& diag) {
+  std::vector<Grasp2D> grasps;
+  const std::size_t draws = std::min<std::size_t>(antipodal.size(), o.max_rejection_samples);
+  for (std::size_t draw = 0; draw < draws && static_cast<int>(grasps.size()) < num_grasps; ++draw) {
+    std::uniform_int_distribution<std::size_t> pick(draw, antipodal.size() - 1);
+    std::swap(antipodal[draw], antipodal[pick(random.engine())]);
+    ++diag.draws;
+    const auto [i, j] = antipodal[draw];
+    std::optional<Grasp2D> g = grasp_on_contacts(edges[i].pixel, edges[j].pixel, images, o, diag);
+    if (!g) continue;
+    // The nearest (smoothed) depth on the mask in a small window at the centre.
+    const double centre_depth =
+        nearest_depth(images.smoothed, g->center, o.depth_window, images.mask);
+    if (!(centre_depth > 0)) {
+      ++diag.rejected_depth;
+      continue;
+    }
+    g->depth = centre_depth + random.uniform(o.min_depth_offset, o.max_depth_offset);
+    if (too_close(grasps, *g, o)) {
+      ++diag.rejected_too_close;
+      continue;
+    }
+    grasps.push_back(*g);
+  }
+  return grasps;
+}
+
 }  // namespace
 
 void AntipodalSamplerOptions::validate(const std::string& source) const {
@@ -186,157 +406,19 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   AntipodalSample result;
   SamplerDiagnostics& diag = result.diagnostics;
 
-  // 1. Smooth (scipy.ndimage.gaussian_filter: reflect border, kernel radius 4 sigma) and find
-  //    edges on the downsampled image.
-  cv::Mat smoothed = depth.clone();
-  if (o.gaussian_sigma > 0) {
-    const int radius = static_cast<int>(4.0 * o.gaussian_sigma + 0.5);
-    cv::GaussianBlur(depth, smoothed, cv::Size(2 * radius + 1, 2 * radius + 1), o.gaussian_sigma,
-                     o.gaussian_sigma, cv::BORDER_REFLECT);
-  }
-  cv::Mat small;
-  cv::resize(smoothed, small, cv::Size(depth.cols / o.downsample, depth.rows / o.downsample), 0, 0,
-             cv::INTER_LINEAR);
-  cv::Mat g_rows, g_cols;
-  gradient(small, g_rows, g_cols);
-  const NormalField normals(smoothed, o);
-  // A pixel without depth is an edge (as in gqcnn) only where it borders a return: the outline of
-  // a hole, not the whole empty background of a render without a table.
-  auto borders_a_return = [&](int r, int c) {
-    for (const auto& [dr, dc] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
-      const int nr = r + dr, nc = c + dc;
-      if (nr >= 0 && nr < small.rows && nc >= 0 && nc < small.cols && small.at<float>(nr, nc) > 0)
-        return true;
-    }
-    return false;
-  };
-  for (int r = 0; r < small.rows; ++r) {
-    for (int c = 0; c < small.cols; ++c) {
-      const float gr = g_rows.at<float>(r, c), gc = g_cols.at<float>(r, c);
-      const bool steep = std::hypot(gr, gc) > o.depth_gradient_threshold;
-      const bool hole_outline = !(small.at<float>(r, c) > 0) && borders_a_return(r, c);
-      if (!steep && !hole_outline) continue;
-      const int fr = r * o.downsample, fc = c * o.downsample;
-      if (!on_mask(mask, fr, fc)) {
-        ++diag.edge_pixels_off_mask;
-        continue;
-      }
-      const Eigen::Vector2d normal = normals.at(fr, fc);
-      if (!(normal.norm() > 0)) {
-        ++diag.edge_pixels_without_normal;
-        continue;
-      }
-      result.edges.push_back({Eigen::Vector2d(fc, fr), normal});
-    }
-  }
+  // 1. Smooth and find edges on the downsampled image.
+  const cv::Mat smoothed = smooth_depth(depth, o.gaussian_sigma);
+  result.edges = find_edges(smoothed, mask, o, diag);
   diag.edge_pixels = result.edges.size();
 
   // 2. Candidate contact pairs.
-  double nearest = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < depth.rows; ++r) {
-    for (int c = 0; c < depth.cols; ++c) {
-      const float d = smoothed.at<float>(r, c);
-      if (d > 0 && on_mask(mask, r, c)) nearest = std::min<double>(nearest, d);
-    }
-  }
-  Grasp2D widest;
-  widest.depth = std::isfinite(nearest) ? nearest : 1.0;
-  widest.width = o.gripper_width;
-  const double max_width_px = widest.width_px(k);
-  // The friction cone's half-angle atan(mu): a contact normal within it of the axis has
-  // normal . axis > cos(atan(mu)); two normals opposed within it have n1 . n2 < -cos(atan(mu)).
-  const double cos_cone = std::cos(std::atan(o.friction));
-  std::vector<std::pair<int, int>> antipodal;
-  const int n = static_cast<int>(result.edges.size());
-  diag.pairs = n > 1 ? static_cast<std::size_t>(n) * (n - 1) : 0;
-  // Only pairs closer than the opening can grasp: bin the edges in cells of that size and pair
-  // each edge with those of its own and the eight neighbouring cells.
-  const double cell = std::max(max_width_px, 1.0);
-  const int grid_w = static_cast<int>(depth.cols / cell) + 1,
-            grid_h = static_cast<int>(depth.rows / cell) + 1;
-  std::vector<std::vector<int>> cells(static_cast<std::size_t>(grid_w) * grid_h);
-  auto cell_of = [&](const Eigen::Vector2d& p) {
-    return std::pair{std::min(static_cast<int>(p.x() / cell), grid_w - 1),
-                     std::min(static_cast<int>(p.y() / cell), grid_h - 1)};
-  };
-  for (int i = 0; i < n; ++i) {
-    const auto [cx, cy] = cell_of(result.edges[i].pixel);
-    cells[static_cast<std::size_t>(cy) * grid_w + cx].push_back(i);
-  }
-  const double max_squared = max_width_px * max_width_px;
-  for (int i = 0; i < n; ++i) {
-    const EdgePoint& a = result.edges[i];
-    const auto [cx, cy] = cell_of(a.pixel);
-    for (int gy = std::max(cy - 1, 0); gy <= std::min(cy + 1, grid_h - 1); ++gy) {
-      for (int gx = std::max(cx - 1, 0); gx <= std::min(cx + 1, grid_w - 1); ++gx) {
-        for (const int j : cells[static_cast<std::size_t>(gy) * grid_w + gx]) {
-          const EdgePoint& b = result.edges[j];
-          const Eigen::Vector2d v = a.pixel - b.pixel;
-          const double squared = v.squaredNorm();
-          if (!(squared > 0 && squared < max_squared)) continue;
-          ++diag.pairs_within_width;
-          if (a.normal.dot(b.normal) >= -cos_cone) continue;
-          ++diag.pairs_opposed;
-          const Eigen::Vector2d axis = v / std::sqrt(squared);
-          if (a.normal.dot(axis) > cos_cone && b.normal.dot(-axis) > cos_cone)
-            antipodal.emplace_back(i, j);
-        }
-      }
-    }
-  }
-  // Cell order is not index order: sort, so the draws below do not depend on the binning.
-  std::sort(antipodal.begin(), antipodal.end());
-  diag.pairs_antipodal = antipodal.size();
+  const SamplerImages images{depth, smoothed, mask, k};
+  std::vector<std::pair<int, int>> antipodal = antipodal_pairs(
+      result.edges, max_width_px(images, o.gripper_width), o.friction, depth.size(), diag);
   if (antipodal.empty() || num_grasps <= 0) return result;
 
   // 3. Rejection sampling of grasps from the antipodal pairs.
-  // As gqcnn: up to max_rejection_samples distinct pairs in random order (a partial shuffle).
-  const std::size_t draws = std::min<std::size_t>(antipodal.size(), o.max_rejection_samples);
-  const int border = o.min_distance_from_border;
-  for (std::size_t draw = 0; draw < draws && static_cast<int>(result.grasps.size()) < num_grasps;
-       ++draw) {
-    std::uniform_int_distribution<std::size_t> pick(draw, antipodal.size() - 1);
-    std::swap(antipodal[draw], antipodal[pick(random.engine())]);
-    ++diag.draws;
-    const auto [i, j] = antipodal[draw];
-    const Eigen::Vector2d p1 = result.edges[i].pixel, p2 = result.edges[j].pixel;
-    const Eigen::Vector3d x1 =
-        k.deproject(p1, depth.at<float>(static_cast<int>(p1.y()), static_cast<int>(p1.x())));
-    const Eigen::Vector3d x2 =
-        k.deproject(p2, depth.at<float>(static_cast<int>(p2.y()), static_cast<int>(p2.x())));
-    if ((x2 - x1).norm() > o.gripper_width) {
-      ++diag.rejected_width;
-      continue;
-    }
-    Grasp2D g;
-    g.center = (p1 + p2) / 2;
-    const Eigen::Vector2d d = p2 - p1;
-    g.angle = std::atan2(d.y(), d.x());
-    g.width = o.gripper_width;
-    g.contacts = std::array<Eigen::Vector2d, 2>{p1, p2};
-    if (g.center.x() < border || g.center.x() >= depth.cols - border || g.center.y() < border ||
-        g.center.y() >= depth.rows - border) {
-      ++diag.rejected_border;
-      continue;
-    }
-    // The nearest (smoothed) depth on the mask in a small window at the centre.
-    const double centre_depth = nearest_depth(smoothed, g.center, o.depth_window, mask);
-    if (!(centre_depth > 0)) {
-      ++diag.rejected_depth;
-      continue;
-    }
-    g.depth = centre_depth + random.uniform(o.min_depth_offset, o.max_depth_offset);
-    const bool too_close =
-        std::any_of(result.grasps.begin(), result.grasps.end(), [&](const Grasp2D& kept) {
-          return (kept.center - g.center).norm() + o.angle_distance_weight * axis_angle(kept, g) <=
-                 o.min_grasp_distance;
-        });
-    if (too_close) {
-      ++diag.rejected_too_close;
-      continue;
-    }
-    result.grasps.push_back(g);
-  }
+  result.grasps = draw_grasps(antipodal, result.edges, images, num_grasps, o, random, diag);
   diag.accepted = result.grasps.size();
   return result;
 }
