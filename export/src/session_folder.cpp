@@ -19,76 +19,72 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 void write_grid(const cv::Mat& grid, const fs::path& path) {
   GS_CHECK(grid.type() == CV_64FC1 && grid.isContinuous(), "float64 grid");
   write_npy(path, NpyType::kFloat64,
             {static_cast<std::size_t>(grid.rows), static_cast<std::size_t>(grid.cols)}, grid.data);
 }
 
-}  // namespace
-
-SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::path& out,
-                                   Manifest& manifest) {
-  SessionFolder folder;
-  folder.timings = r.timings;
-  Clock::time_point start = Clock::now();
-  const render::Scene& scene = r.built.scene;
-  const render::CameraIntrinsics& k = scene.intrinsics;
-  const sessions::SessionSpec& spec = r.spec;
-  fs::create_directories(out);
-
+// The frame files; returns results.json's "files", naming them.
+nlohmann::json write_frame(const sessions::SessionResults& r, const fs::path& out,
+                           Manifest& manifest) {
+  const bool frame_files = r.spec.outputs.frame_files;
   FrameFileOptions frame_options;
   frame_options.formats =
-      RenderFormats::parse(spec.outputs.frame_files ? "npy,png,color,mask,camera" : "npy,mask");
-  write_frame_files(r.frame, scene, out, "", frame_options, manifest);
+      RenderFormats::parse(frame_files ? "npy,png,color,mask,camera" : "npy,mask");
+  write_frame_files(r.frame, r.built.scene, out, "", frame_options, manifest);
   nlohmann::json files = {{"frame", {{"depth", "depth.npy"}, {"mask", "mask.npy"}}}};
-  if (spec.outputs.frame_files) files["frame"]["color"] = "color.png";
-  if (!r.sample.edges.empty()) {
-    std::vector<double> edges;
-    for (const auto& e : r.sample.edges)
-      edges.insert(edges.end(), {e.pixel.x(), e.pixel.y(), e.normal.x(), e.normal.y()});
-    write_npy(out / "sampler_edges.npy", NpyType::kFloat64, {r.sample.edges.size(), 4},
-              edges.data());
-    manifest.add("sampler_edges.npy", "the sampler's edge points: N x 4 float64 x, y, nx, ny");
-    files["sampler_edges"] = "sampler_edges.npy";
-  }
-  if (r.grasp_function) {
-    write_grid(r.grasp_function->raw, out / "grasp_function_raw.npy");
-    write_grid(r.grasp_function->smoothed, out / "grasp_function_smoothed.npy");
-    write_grid(r.grasp_function->angle, out / "grasp_function_angle.npy");
-    manifest.add("grasp_function_raw.npy",
-                 "E of the best angle per grid cell, float64 rows x cols");
-    manifest.add("grasp_function_smoothed.npy", "the same smoothed by the pose-uncertainty kernel");
-    manifest.add("grasp_function_angle.npy", "the best jaw angle per grid cell, radians");
-    files["grasp_function"] = {{"raw", "grasp_function_raw.npy"},
-                               {"smoothed", "grasp_function_smoothed.npy"},
-                               {"angle", "grasp_function_angle.npy"}};
-  }
-  const std::string session_text = sessions::session_yaml(spec);
-  write_file_atomically(
-      out / "session.yaml",
-      "# The session as run: every key resolved, paths absolute.\n" + session_text);
-  manifest.add("session.yaml", "the session as run (every key resolved)");
-  const nlohmann::json results = session_results_json(r, files);
-  write_json_file(out / "results.json", results);
-  manifest.add("results.json", "graspscope.results/1: every CEM iteration, the best grasp");
-  folder.results = out / "results.json";
-  folder.timings.push_back(
-      {"results", std::chrono::duration<double>(Clock::now() - start).count()});
+  if (frame_files) files["frame"]["color"] = "color.png";
+  return files;
+}
 
-  // Figures: PNG always (the report embeds them), SVG and PDF copies as asked.
-  start = Clock::now();
-  std::vector<ReportFigure> figures;
+void write_sampler_edges(const std::vector<sessions::EdgePoint>& points, const fs::path& out,
+                         Manifest& manifest, nlohmann::json& files) {
+  std::vector<double> edges;
+  for (const auto& e : points)
+    edges.insert(edges.end(), {e.pixel.x(), e.pixel.y(), e.normal.x(), e.normal.y()});
+  write_npy(out / "sampler_edges.npy", NpyType::kFloat64, {points.size(), 4}, edges.data());
+  manifest.add("sampler_edges.npy", "the sampler's edge points: N x 4 float64 x, y, nx, ny");
+  files["sampler_edges"] = "sampler_edges.npy";
+}
+
+void write_grasp_function_grids(const sessions::GraspFunction& f, const fs::path& out,
+                                Manifest& manifest, nlohmann::json& files) {
+  write_grid(f.raw, out / "grasp_function_raw.npy");
+  write_grid(f.smoothed, out / "grasp_function_smoothed.npy");
+  write_grid(f.angle, out / "grasp_function_angle.npy");
+  manifest.add("grasp_function_raw.npy", "E of the best angle per grid cell, float64 rows x cols");
+  manifest.add("grasp_function_smoothed.npy", "the same smoothed by the pose-uncertainty kernel");
+  manifest.add("grasp_function_angle.npy", "the best jaw angle per grid cell, radians");
+  files["grasp_function"] = {{"raw", "grasp_function_raw.npy"},
+                             {"smoothed", "grasp_function_smoothed.npy"},
+                             {"angle", "grasp_function_angle.npy"}};
+}
+
+SessionFigureData figure_data(const sessions::SessionResults& r) {
   SessionFigureData data;
   data.depth = r.frame.depth;
   data.color = r.frame.color;
-  data.intrinsics = k;
-  data.gripper = spec.gripper;
+  data.intrinsics = r.built.scene.intrinsics;
+  data.gripper = r.spec.gripper;
   data.cem = &r.cem;
   data.sample = r.sample.edges.empty() ? nullptr : &r.sample;
   data.grasp_function = r.grasp_function ? &*r.grasp_function : nullptr;
-  data.kernel_sigma = spec.grasp_function.sigma;
-  data.include_off_object = spec.grasp_function.include_off_object;
+  data.kernel_sigma = r.spec.grasp_function.sigma;
+  data.include_off_object = r.spec.grasp_function.include_off_object;
+  return data;
+}
+
+// Every figure of the session in every format asked for, and as PNG for the report; returns the
+// PNGs with their captions.
+std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const fs::path& out,
+                                        Manifest& manifest) {
+  const sessions::SessionSpec& spec = r.spec;
+  const SessionFigureData data = figure_data(r);
   FigureStyle style;
   style.colormap = spec.outputs.quality_cmap;
   style.dpi = spec.outputs.dpi;
@@ -101,9 +97,9 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
       {SessionFigure::kSampling, "sampling stages: edges, edge normals, seeds (Figure 5.1)"},
       {SessionFigure::kCrops,
        "aligned crops of the best candidates with class and E (Figure 5.2)"}};
-  // Each figure in every format asked for, and as PNG for the report.
   std::vector<std::string> formats = spec.outputs.formats;
   if (std::find(formats.begin(), formats.end(), "png") == formats.end()) formats.push_back("png");
+  std::vector<ReportFigure> figures;
   auto emit = [&](const std::string& stem, const std::string& caption,
                   const std::function<void(const fs::path&)>& draw) {
     for (const auto& format : formats) {
@@ -133,25 +129,55 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
            write_comparison_figure(data, names, {&r.cem, &r.comparison->cem}, style, p);
          });
   }
-  folder.timings.push_back(
-      {"figures", std::chrono::duration<double>(Clock::now() - start).count()});
+  return figures;
+}
 
-  start = Clock::now();
+// {"stages": [{"stage", "seconds"}], "total_seconds"}: timings.json, and the report's table.
+nlohmann::json timings_json(const std::vector<sessions::StageTiming>& timings) {
   nlohmann::json stages = nlohmann::json::array();
   double total = 0.0;
-  for (const auto& t : folder.timings) {
+  for (const auto& t : timings) {
     stages.push_back({{"stage", t.stage}, {"seconds", t.seconds}});
     total += t.seconds;
   }
-  const nlohmann::json timings = {{"stages", stages}, {"total_seconds", total}};
-  write_file_atomically(out / "report.html",
-                        session_report_html(results, session_text, figures, timings));
+  return {{"stages", stages}, {"total_seconds", total}};
+}
+
+}  // namespace
+
+SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::path& out,
+                                   Manifest& manifest) {
+  SessionFolder folder;
+  folder.timings = r.timings;
+  Clock::time_point start = Clock::now();
+  fs::create_directories(out);
+  nlohmann::json files = write_frame(r, out, manifest);
+  if (!r.sample.edges.empty()) write_sampler_edges(r.sample.edges, out, manifest, files);
+  if (r.grasp_function) write_grasp_function_grids(*r.grasp_function, out, manifest, files);
+  const std::string session_text = sessions::session_yaml(r.spec);
+  write_file_atomically(
+      out / "session.yaml",
+      "# The session as run: every key resolved, paths absolute.\n" + session_text);
+  manifest.add("session.yaml", "the session as run (every key resolved)");
+  const nlohmann::json results = session_results_json(r, files);
+  write_json_file(out / "results.json", results);
+  manifest.add("results.json", "graspscope.results/1: every CEM iteration, the best grasp");
+  folder.results = out / "results.json";
+  folder.timings.push_back({"results", seconds_since(start)});
+
+  // Figures: PNG always (the report embeds them), SVG and PDF copies as asked.
+  start = Clock::now();
+  const std::vector<ReportFigure> figures = write_figures(r, out, manifest);
+  folder.timings.push_back({"figures", seconds_since(start)});
+
+  // The report shows the stages up to here; timings.json adds the report's own.
+  start = Clock::now();
+  write_file_atomically(out / "report.html", session_report_html(results, session_text, figures,
+                                                                 timings_json(folder.timings)));
   manifest.add("report.html", "the session's report: figures, best grasp, diagnostics");
   folder.report = out / "report.html";
-  folder.timings.push_back({"report", std::chrono::duration<double>(Clock::now() - start).count()});
-  stages.push_back({{"stage", "report"}, {"seconds", folder.timings.back().seconds}});
-  write_json_file(out / "timings.json",
-                  {{"stages", stages}, {"total_seconds", total + folder.timings.back().seconds}});
+  folder.timings.push_back({"report", seconds_since(start)});
+  write_json_file(out / "timings.json", timings_json(folder.timings));
   manifest.add("timings.json", "seconds per stage (not part of results.json: they vary)");
   manifest.write(out);
   return folder;
