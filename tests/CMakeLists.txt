@@ -62,6 +62,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_quality_test.cpp
   sessions/jenks_test.cpp
   sessions/quality_bins_test.cpp
+  sessions/confusion_metrics_test.cpp
   sessions/dataset_audit_test.cpp
   sessions/wrench_hull_test.cpp
   sessions/ferrari_canny_test.cpp
@@ -88,6 +89,11 @@ graspscope_add_test_suite(overlays
   overlays/png_file_test.cpp
   overlays/figure_size_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
+
+graspscope_add_test_suite(export
+  export/confusion_json_test.cpp
+  export/binning_json_test.cpp)
+target_link_libraries(tests_export PRIVATE graspscope::export)
 
 graspscope_add_test_suite(app
   app/render_command_test.cpp
