@@ -92,7 +92,8 @@ target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 
 graspscope_add_test_suite(export
   export/confusion_json_test.cpp
-  export/binning_json_test.cpp)
+  export/binning_json_test.cpp
+  export/qualities_file_test.cpp)
 target_link_libraries(tests_export PRIVATE graspscope::export)
 
 graspscope_add_test_suite(app
