@@ -19,7 +19,10 @@ graspscope_add_library(render
   src/depth_image_file.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS})
+  PRIVATE opencv_imgproc assimp::assimp Qhull::qhull_r embree ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS}
+          # pcl::VoxelGrid is compiled from pcl_filters' templates (point_cloud.cpp), so of PCL only
+          # libpcl_common is loaded: no VTK, and start-up stays as it was.
+          ${PCL_COMMON_LIBRARIES})
 target_include_directories(graspscope_render SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
 # The OSMesa back end as a module beside the library, loaded by make_renderer() on first use:

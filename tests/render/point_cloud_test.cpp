@@ -5,6 +5,7 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
+#include "graspscope/core/error.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::render {
@@ -22,6 +23,39 @@ TEST(PointCloud, DeprojectsValidPixelsThroughK) {
   EXPECT_NEAR(points[0].y(), (10 - 239.5) / 525.0 * 0.8, 1e-6);
   EXPECT_NEAR(points[1].x(), -0.5 / 525.0 * 0.5, 1e-7);
   EXPECT_NEAR(points[1].z(), 0.5, 1e-7);
+}
+
+TEST(PointCloud, VoxelGridKeepsOneCentroidPerCubeAlignedWithTheOrigin) {
+  // 1 cm cubes: 4 mm and 6 mm lie in different cubes, so do -1 mm and 1 mm.
+  const std::vector<Eigen::Vector3f> points = {{0.001f, 0.001f, 0.001f},
+                                               {0.003f, 0.005f, 0.001f},
+                                               {0.012f, 0.001f, 0.001f},
+                                               {-0.001f, 0.002f, 0.004f},
+                                               {0.014f, 0.003f, 0.009f}};
+  auto cubes = voxel_grid_centroids(points, 0.01);
+  ASSERT_EQ(cubes.size(), 3u);
+  std::sort(cubes.begin(), cubes.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+  EXPECT_TRUE(cubes[0].isApprox(points[3]));
+  EXPECT_TRUE(cubes[1].isApprox(Eigen::Vector3f(0.002f, 0.003f, 0.001f)));
+  EXPECT_TRUE(cubes[2].isApprox(Eigen::Vector3f(0.013f, 0.002f, 0.005f)));
+  EXPECT_TRUE(voxel_grid_centroids({}, 0.01).empty());
+  EXPECT_THROW(voxel_grid_centroids(points, 0.0), Error);
+  EXPECT_THROW(voxel_grid_centroids({{0.0f, std::nanf(""), 0.0f}}, 0.01), Error);
+}
+
+TEST(PointCloud, VoxelGridReducesCloudsTooWideForPclsCubeNumbers) {
+  // 300 m at 1 mm is 3e5 cubes a side, far beyond pcl::VoxelGrid's 32-bit cube numbers: the cloud
+  // is reduced in parts, not returned whole.
+  std::vector<Eigen::Vector3f> points;
+  for (const float x : {-150.0f, 0.0f, 150.0f}) {
+    for (const float y : {-150.0f, 150.0f}) {
+      points.emplace_back(x + 0.0002f, y + 0.0002f, 0.0002f);
+      points.emplace_back(x + 0.0006f, y + 0.0004f, 0.0008f);
+    }
+  }
+  const auto cubes = voxel_grid_centroids(points, 0.001);
+  ASSERT_EQ(cubes.size(), 6u);
+  for (const auto& c : cubes) EXPECT_NEAR(c.z(), 0.0005f, 1e-6f);
 }
 
 TEST(PointCloud, PcdAndPlyFilesRoundTrip) {

@@ -1,7 +1,6 @@
-// Depth images as point clouds: deprojection through K into the camera or world frame, and the
-// field's cloud files: binary PCD as PCL writes it, and binary PLY. (Written here rather than by
-// libpcl_io, which links 29 VTK libraries and adds 0.05 s to every process start; the tests read
-// the files back with PCL.)
+// Depth images as point clouds: deprojection through K, voxel-grid reduction (pcl::VoxelGrid) and
+// the field's cloud files, binary PCD as PCL writes it and binary PLY (written here: libpcl_io
+// links 29 VTK libraries and adds 0.05 s to every process start; the tests read them with PCL).
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +18,12 @@ std::vector<Eigen::Vector3f> deproject_depth(const cv::Mat& depth,
                                              const CameraIntrinsics& intrinsics);
 std::vector<Eigen::Vector3f> transform_points(const std::vector<Eigen::Vector3f>& points,
                                               const RigidTransform& transform);
+
+// The centroid of the points in each cube of edge `leaf` metres, one point per cube that holds
+// any, in an order fixed by the input (pcl::VoxelGrid). The cubes are aligned with the frame's
+// origin, as OctoMap's leaves are. Error when leaf is not positive or a point is not finite.
+std::vector<Eigen::Vector3f> voxel_grid_centroids(const std::vector<Eigen::Vector3f>& points,
+                                                  double leaf);
 
 // Binary PCD v0.7 and binary little-endian PLY with float x, y, z; atomically.
 void write_pcd(const std::vector<Eigen::Vector3f>& points, const std::filesystem::path& path);
