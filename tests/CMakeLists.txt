@@ -44,10 +44,12 @@ graspscope_add_test_suite(render
   render/occupancy_map_test.cpp
   render/mesh_ray_caster_test.cpp
   render/depth_image_file_test.cpp)
-# PCL's readers are the tests' reference for the cloud files.
-target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES})
+# PCL's readers are the tests' reference for the cloud files, OctoMap's own insertion for the
+# occupancy map.
+target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES}
+                      ${OCTOMAP_LIBRARIES})
 add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
-target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp

@@ -1,5 +1,6 @@
-// Occupancy of a scene as an OctoMap OcTree, built from a point cloud by casting a ray from the
-// sensor origin to every point (free along the ray, occupied at its end); written as .bt.
+// Occupancy of a scene as an OctoMap OcTree, built from a point cloud: the leaves that hold points
+// are occupied, those crossed by a ray from the sensor to the centroid of a leaf's points are
+// free; written as .bt.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -11,8 +12,9 @@ namespace graspscope::render {
 
 class OccupancyMap {
  public:
-  // points and origin in one frame (usually world), metres; resolution is the leaf size. Error
-  // when the tree cannot reach every point (OctoMap spans 32767 leaves each way).
+  // points and origin in one frame (usually world), metres; resolution is the leaf size; points
+  // beyond max_range (when >= 0) only free space up to it. Error when the tree cannot reach
+  // every point (OctoMap spans 32767 leaves each way) or a point is not finite.
   OccupancyMap(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& sensor_origin,
                double resolution, double max_range = -1.0);
   explicit OccupancyMap(const std::filesystem::path& bt_file);
