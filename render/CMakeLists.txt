@@ -14,6 +14,7 @@ graspscope_add_library(render
   src/renderer_loader.cpp
   src/depth_noise.cpp
   src/point_cloud.cpp
+  src/flying_pixels.cpp
   src/occupancy_map.cpp
   src/mesh_ray_caster.cpp
   src/depth_image_file.cpp)

@@ -41,6 +41,7 @@ graspscope_add_test_suite(render
   render/renderer_test.cpp
   render/depth_noise_test.cpp
   render/point_cloud_test.cpp
+  render/flying_pixels_test.cpp
   render/occupancy_map_test.cpp
   render/mesh_ray_caster_test.cpp
   render/depth_image_file_test.cpp)
