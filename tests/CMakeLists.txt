@@ -21,6 +21,7 @@ function(graspscope_add_test_suite room)
 endfunction()
 
 graspscope_add_test_suite(core
+  core/error_test.cpp
   core/npy_test.cpp
   core/atomic_file_test.cpp
   core/json_file_test.cpp

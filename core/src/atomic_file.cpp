@@ -43,7 +43,7 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec)
-      throw_file_error(path, "cannot move the finished file into place (" + ec.message() + ")");
+      throw_file_run_error(path, "cannot move the finished file into place (" + ec.message() + ")");
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
@@ -57,7 +57,7 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
     if (!out) throw_file_error(path, "cannot open for writing");
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
-    if (!out) throw_file_error(path, "write failed (disk full?)");
+    if (!out) throw_file_run_error(path, "write failed (disk full?)");
   });
 }
 
@@ -76,7 +76,7 @@ std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw_file_error(path, "read failed");
+  if (in.bad()) throw_file_run_error(path, "read failed");
   return std::move(buffer).str();
 }
 

@@ -3,9 +3,36 @@
 #include <string>
 
 namespace graspscope {
+namespace {
+
+std::string one_line(std::string_view text) {
+  constexpr std::string_view kBlank = " \t\r";
+  std::string joined;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
+    const std::size_t first = line.find_first_not_of(kBlank);
+    if (first == std::string_view::npos) continue;
+    line = line.substr(first, line.find_last_not_of(kBlank) - first + 1);
+    if (!joined.empty()) joined += "; ";
+    joined += line;
+  }
+  return joined;
+}
+
+}  // namespace
 
 void throw_file_error(const std::filesystem::path& path, std::string_view what) {
   throw Error(path.string() + ": " + std::string(what));
+}
+
+RunError::RunError(std::string_view what) : std::runtime_error(one_line(what)) {}
+
+RunError::~RunError() = default;
+
+void throw_file_run_error(const std::filesystem::path& path, std::string_view what) {
+  throw RunError(path.string() + ": " + std::string(what));
 }
 
 void fail_invariant(const char* file, int line, const char* condition, std::string_view detail) {

@@ -502,7 +502,7 @@ void write_npy(const std::filesystem::path& path, NpyType type,
     out.write(static_cast<const char*>(data),
               static_cast<std::streamsize>(count * npy_type_size(type)));
     out.close();
-    if (!out) throw_file_error(path, "write failed (disk full?)");
+    if (!out) throw_file_run_error(path, "write failed (disk full?)");
   });
 }
 

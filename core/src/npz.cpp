@@ -31,11 +31,12 @@ void write_npz(const fs::path& path, const NpzEntries& entries, bool compressed)
       if (status == ZIP_OK) status = zipCloseFileInZip(zip);
       if (status != ZIP_OK) {
         zipClose(zip, nullptr);
-        throw_file_error(
+        throw_file_run_error(
             path, "cannot write member " + member + " (zip error " + std::to_string(status) + ")");
       }
     }
-    if (zipClose(zip, nullptr) != ZIP_OK) throw_file_error(path, "cannot finish the zip archive");
+    if (zipClose(zip, nullptr) != ZIP_OK)
+      throw_file_run_error(path, "cannot finish the zip archive");
   });
 }
 

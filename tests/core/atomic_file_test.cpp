@@ -1,7 +1,9 @@
 #include "graspscope/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <fstream>
 
 #include "graspscope/core/error.hpp"
@@ -58,6 +60,29 @@ TEST(AtomicFile, UnwritableFolderIsAnError) {
   ScratchDir dir;
   write_file_atomically(dir / "file", "x");
   EXPECT_THROW(write_file_atomically(dir / "file/inside.txt", "y"), Error);
+}
+
+// A full disk, as the file-size limit makes one: the run failed (exit 1), its input was good.
+TEST(AtomicFile, WriteFailureIsARunError) {
+  ScratchDir dir;
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 1024;
+  // Without a handler, going past the limit raises SIGXFSZ, which ends the process.
+  const auto handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    write_file_atomically(dir / "big.bin", std::string(1 << 20, 'x'));
+  } catch (const RunError& e) {
+    threw = true;
+    EXPECT_EQ(std::string(e.what()), (dir / "big.bin").string() + ": write failed (disk full?)");
+  }
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, handler);
+  EXPECT_TRUE(threw);
+  EXPECT_EQ(entries(dir.path()), 0u);  // the temporary file is gone too
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The toolkit's error policy: graspscope::Error for bad input (a user message naming the file, key
-// or value), GS_CHECK for broken invariants (a bug, reported with file:line).
+// or value), RunError for a run that failed on good input, GS_CHECK for broken invariants (a bug,
+// reported with file:line).
 #pragma once
 
 #include <filesystem>
@@ -17,6 +18,22 @@ class Error : public std::runtime_error {
 
 // "PATH: what" - the form every file-related message takes.
 [[noreturn]] void throw_file_error(const std::filesystem::path& path, std::string_view what);
+
+// The run failed although its input was good: no off-screen OpenGL context, a renderer module that
+// does not load, a disk that fills up. The CLI prints what() and exits 1. Not an Error, so that
+// code which lets bad input through (catch (const Error&)) never mistakes one for the other.
+class RunError : public std::runtime_error {
+ public:
+  // The lines of what are joined with "; " (each trimmed, empty ones dropped): the CLI's report
+  // is one line, whatever a library or the system said.
+  explicit RunError(std::string_view what);
+  // Defined in error.cpp, so that the type's identity lives in the core library alone and a
+  // RunError thrown in a dlopen()ed module is caught as one.
+  ~RunError() override;
+};
+
+// "PATH: what" for a file the run could not write or read back (disk full, I/O error).
+[[noreturn]] void throw_file_run_error(const std::filesystem::path& path, std::string_view what);
 
 // A broken invariant inside the toolkit: not a user message.
 class InvariantError : public std::logic_error {

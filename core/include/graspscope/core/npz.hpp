@@ -14,7 +14,8 @@ namespace graspscope {
 
 using NpzEntries = std::vector<std::pair<std::string, NpyArray>>;  // name (without .npy), array
 
-// Atomically; compressed = deflate (savez_compressed), else stored (savez).
+// Atomically; compressed = deflate (savez_compressed), else stored (savez). RunError naming the
+// file when minizip cannot write a member or finish the archive.
 void write_npz(const std::filesystem::path& path, const NpzEntries& entries,
                bool compressed = true);
 
