@@ -47,8 +47,13 @@ int main(int argc, char** argv) {
   } catch (const graspscope::Error& e) {
     std::fprintf(stderr, "graspscope: error: %s\n", e.what());
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const graspscope::RunError& e) {
     std::fprintf(stderr, "graspscope: failed: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    // Failures not (yet) thrown as RunError, and bugs (InvariantError, bad_alloc), end the run
+    // as well: reported as one, on one line.
+    std::fprintf(stderr, "graspscope: failed: %s\n", graspscope::RunError(e.what()).what());
     return 1;
   }
 }

@@ -4,10 +4,10 @@
 #define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
 
-#include <stdexcept>
 #include <vector>
 
 #include "gl_scene_drawer.hpp"
+#include "graspscope/core/error.hpp"
 #include "graspscope/core/heap_policy.hpp"
 #include "graspscope/render/renderer.hpp"
 
@@ -33,12 +33,12 @@ class OsMesaRenderer final : public Renderer {
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr)
-      throw std::runtime_error("renderer: OSMesa could not create an OpenGL 3.3 core context");
+      throw RunError("renderer: OSMesa could not create an OpenGL 3.3 core context");
     // Drawing goes to an off-screen framebuffer object; the context buffer only has to exist.
     buffer_.resize(kBufferSide * kBufferSide * 4);
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide, kBufferSide)) {
       OSMesaDestroyContext(context_);
-      throw std::runtime_error("renderer: OSMesaMakeCurrent failed");
+      throw RunError("renderer: OSMesaMakeCurrent failed");
     }
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     description_ = std::string("OSMesa, ") + (renderer != nullptr ? renderer : "unknown renderer");

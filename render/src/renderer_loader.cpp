@@ -4,9 +4,10 @@
 
 #include <filesystem>
 #include <mutex>
-#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "graspscope/core/error.hpp"
 #include "graspscope/render/renderer.hpp"
 
 namespace graspscope::render {
@@ -31,12 +32,13 @@ Factory load_osmesa_module() {
   for (const std::string& path : candidates) {
     if (void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) {
       if (auto* factory = reinterpret_cast<Factory>(dlsym(handle, kEntry))) return factory;
-      tried += "\n  " + path + ": no " + kEntry;
+      tried += "; " + path + ": no " + kEntry;
       continue;
     }
-    tried += "\n  " + path + ": " + dlerror();
+    // dlerror() names the path and says why: no such file, no libOSMesa, another architecture.
+    tried += std::string("; ") + dlerror();
   }
-  throw std::runtime_error("renderer: cannot load the OSMesa back end; tried" + tried);
+  throw RunError("renderer: cannot load the OSMesa back end (" + tried.substr(2) + ")");
 }
 
 }  // namespace
@@ -50,7 +52,7 @@ std::unique_ptr<Renderer> make_renderer(RenderBackend backend) {
       return std::unique_ptr<Renderer>(factory());
     }
   }
-  throw std::runtime_error("renderer: unknown back end");
+  fail_invariant(__FILE__, __LINE__, "backend is a RenderBackend", "unknown renderer back end");
 }
 
 }  // namespace graspscope::render
