@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(graspscope VERSION 0.1.0 DESCRIPTION "Headless grasp-quality visualisation and labelling"
         LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# C++20 is a usage requirement of the libraries (graspscope_add_library), so that it reaches the
+# code of the labs that link them; -std=c++20, not gnu++20.
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -21,7 +21,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# Warnings and sanitizers apply to the project's own targets only.
+# Warnings and sanitizers apply to the project's own targets only: never installed or exported.
 add_library(graspscope_build_flags INTERFACE)
 target_compile_options(graspscope_build_flags INTERFACE -Wall -Wextra
                        $<$<BOOL:${GRASPSCOPE_WERROR}>:-Werror>)
@@ -33,7 +33,6 @@ if(GRASPSCOPE_SANITIZE)
                          -fno-omit-frame-pointer)
   target_link_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
-install(TARGETS graspscope_build_flags EXPORT graspscopeTargets)
 
 # Every dependency is a Debian 12 package (scripts/install-deps).
 find_package(PkgConfig REQUIRED)

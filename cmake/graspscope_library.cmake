@@ -9,7 +9,9 @@ function(graspscope_add_library room)
   target_include_directories(${target} PUBLIC
                              $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(${target} PRIVATE graspscope_build_flags)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  # A static library's private links are exported too; the build flags stay in this build.
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:graspscope_build_flags>)
   install(TARGETS ${target} EXPORT graspscopeTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

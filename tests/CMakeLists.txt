@@ -73,6 +73,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_function_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
+add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
 
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp

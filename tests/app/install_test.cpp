@@ -21,14 +21,17 @@ TEST(Install, ConsumerProjectBuildsAndRuns) {
   std::filesystem::create_directories(dir / "consumer");
   testing::write_text(dir / "consumer/CMakeLists.txt", R"(cmake_minimum_required(VERSION 3.25)
 project(consumer CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(graspscope 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE graspscope::sessions)
 )");
+  // The consumer asks for no standard: linking graspscope::sessions must bring C++20 (the public
+  // headers use std::span), as target_compile_features(PUBLIC) does.
   testing::write_text(dir / "consumer/main.cpp", R"(#include <cstdio>
 #include "graspscope/render/mass_properties.hpp"
 #include "graspscope/render/primitives.hpp"
+#include "graspscope/sessions/quality_bins.hpp"
+static_assert(__cplusplus >= 202002L, "graspscope's targets carry C++20");
 int main() {
   const auto m = graspscope::render::mass_properties(graspscope::render::make_box({0.1, 0.2, 0.3}));
   std::printf("%.6f\n", m.volume);
