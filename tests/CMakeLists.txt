@@ -101,6 +101,7 @@ graspscope_add_test_suite(app
   app/run_command_test.cpp
   app/figure_command_test.cpp
   app/install_test.cpp
+  app/cli_doc_test.cpp
   app/run_failure_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
