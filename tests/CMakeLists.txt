@@ -21,6 +21,7 @@ function(graspscope_add_test_suite room)
 endfunction()
 
 graspscope_add_test_suite(core
+  core/error_test.cpp
   core/npy_test.cpp
   core/atomic_file_test.cpp
   core/json_file_test.cpp
@@ -78,6 +79,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_function_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
+add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
 
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
@@ -111,6 +113,8 @@ graspscope_add_test_suite(app
   app/confusion_command_test.cpp
   app/run_command_test.cpp
   app/figure_command_test.cpp
-  app/install_test.cpp)
+  app/install_test.cpp
+  app/cli_doc_test.cpp
+  app/run_failure_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
-add_dependencies(tests_app graspscope)
+add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
