@@ -10,6 +10,7 @@
 #include "graspscope/export/audit_report.hpp"
 #include "graspscope/sessions/dataset_audit.hpp"
 #include "scene_options.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -95,13 +96,14 @@ void add_audit_command(CLI::App& app, Action& action) {
   cmd->add_option("--samples", a.samples_per_class, "Random samples shown per class")
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
-  cmd->add_option("--seed", a.seed, "Seed of the resamples and samples")->capture_default_str();
+  add_seed_option(*cmd, a.seed, "Seed of the resamples and samples");
   cmd->add_flag("--strict", a.strict, "A damaged shard is an error (exit 2), not skipped");
-  cmd->add_option("--out", options->out, "Write audit.json, figures and report.html here");
+  add_out_option(*cmd, options->out, "Write audit.json, figures and report.html here")
+      ->required(false);
   cmd->add_flag("--write-labels", options->write_labels,
                 "Write label shards of --method beside the dataset: "
                 "tensors/binned_<method>_NNNNN.npz (int32 arr_0, -1 for non-finite)");
-  cmd->add_flag("--json", options->json, "Print audit.json");
+  add_json_flag(*cmd, options->json, "Print audit.json");
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run(*options, *cmd); }; });
 }

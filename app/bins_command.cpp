@@ -11,6 +11,7 @@
 #include "graspscope/core/numeric_file.hpp"
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/sessions/quality_bins.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -132,8 +133,8 @@ void add_bins_command(CLI::App& app, Action& action) {
   cmd->add_option("--bootstraps", options->bootstraps, "Resamples for --stability")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--seed", options->seed, "Seed of the resamples")->capture_default_str();
-  cmd->add_flag("--json", options->json,
+  add_seed_option(*cmd, options->seed, "Seed of the resamples");
+  add_json_flag(*cmd, options->json,
                 "Print {method, classes, edges, counts, means, wss, gvf, ...} as JSON");
   cmd->callback([options, &action] { action = [options] { return run(*options); }; });
 }

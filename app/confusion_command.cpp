@@ -12,6 +12,7 @@
 #include "graspscope/export/confusion_report.hpp"
 #include "graspscope/sessions/confusion_metrics.hpp"
 #include "scene_options.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -112,15 +113,16 @@ void add_confusion_command(CLI::App& app, Action& action) {
   cmd->add_option("--dataset", options->dataset,
                   "The Dex-Net tensor dataset the samples come from: --out shows each cell's "
                   "samples");
-  cmd->add_option("--out", options->out,
-                  "Write metrics.json, confusion and differences figures and report.html here");
+  add_out_option(*cmd, options->out,
+                 "Write metrics.json, confusion and differences figures and report.html here")
+      ->required(false);
   cmd->add_option("--format", options->format, "Figure format")
       ->capture_default_str()
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->add_option("--dpi", options->dpi, "Resolution of PNG figures")
       ->capture_default_str()
       ->check(CLI::Range(10.0, 1200.0));
-  cmd->add_flag("--json", options->json, "Print the metrics as JSON");
+  add_json_flag(*cmd, options->json, "Print the metrics as JSON");
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run(*options, *cmd); }; });
 }

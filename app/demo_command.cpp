@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "scene_options.hpp"
 #include "session_run.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -25,10 +26,9 @@ void add_demo_command(CLI::App& app, Action& action) {
       "Run the demo session assets/sessions/demo.yaml (six objects on a table, 200 antipodal "
       "seeds, robust analytic scoring, three CEM iterations, the grasp function) and print the "
       "path of its report.html");
-  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Seed (default: the session's, 0)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", o->json, "Print a machine-readable summary on stdout");
+  add_out_option(*cmd, o->out, "Output folder")->required(false)->capture_default_str();
+  add_seed_option(*cmd, o->seed, "Seed (default: the session's, 0)");
+  add_json_flag(*cmd, o->json);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       const auto file = asset_dir() / "sessions" / "demo.yaml";

@@ -7,6 +7,7 @@
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -84,7 +85,7 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_option("--in", o->inputs,
                   "A session's results.json (compare: one that compared scorers, or several)")
       ->required();
-  cmd->add_option("--out", o->out, "The figure file: .png, .svg or .pdf")->required();
+  add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
       ->delimiter(',');
   cmd->add_option("--size", o->style.size,

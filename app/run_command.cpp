@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "scene_options.hpp"
 #include "session_run.hpp"
+#include "shared_options.hpp"
 
 namespace graspscope::app {
 namespace {
@@ -27,10 +28,9 @@ void add_run_command(CLI::App& app, Action& action) {
       "figures (grasps, cem, heatmap, sampling, crops), report.html, timings.json and "
       "manifest.json into --out, and prints the report's path.");
   cmd->add_option("session", o->session, "The session .yaml")->required();
-  cmd->add_option("--out", o->out, "Output folder (created if missing)")->required();
-  cmd->add_option("--seed", o->seed, "Seed of every random draw (default: the file's `seed`)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", o->json, "Print a machine-readable summary on stdout");
+  add_out_option(*cmd, o->out);
+  add_seed_option(*cmd, o->seed, "Seed of every random draw (default: the file's `seed`)");
+  add_json_flag(*cmd, o->json);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       return run_session_folder(sessions::read_session_file(o->session), o->seed, o->out, o->json,

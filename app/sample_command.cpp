@@ -19,6 +19,7 @@ struct SampleOptions {
   std::string out;
   std::string dataset;
   SceneOptions scene;
+  std::string sampler = "antipodal";
   exporting::SampleJob job;
   bool json = false;
 };
@@ -111,14 +112,35 @@ void add_sample_command(CLI::App& app, Action& action) {
                 {"min_distance_from_border", "--border"},
             });
   schema->declare([&](sessions::OptionVisitor& v) { visit_sample(v, spec); });
+  cmd->add_option("--sampler", options->sampler,
+                  "antipodal: gqcnn's sampler, the options above; uniform: grasps spread over the "
+                  "image, on and off the objects, on a grid or at --grasps random centres "
+                  "(the --uniform-* options)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"antipodal", "uniform"}));
+  auto uniform = std::make_shared<SchemaOptions>(
+      *cmd,
+      std::map<std::string, std::string>{{"grid", "--uniform-grid"},
+                                         {"step", "--uniform-step"},
+                                         {"angles", "--uniform-angles"},
+                                         {"min_distance_from_border", "--uniform-border"},
+                                         {"depth_offset", "--uniform-depth-offset"},
+                                         {"depth_window", "--uniform-depth-window"}},
+      "Uniform: ");
+  uniform->declare(
+      [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
   cmd->add_flag("!--anywhere", spec.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
   cmd->add_option("--dataset", options->dataset,
                   "Also write the grasps as a Dex-Net 2.0 tensor dataset into this folder");
   add_seed_option(*cmd, spec.seed, "Seed of the sampler");
   add_json_flag(*cmd, options->json);
-  cmd->callback([options, schema, cmd, &action] {
-    schema->apply([&](sessions::OptionVisitor& v) { visit_sample(v, options->job.spec); });
+  cmd->callback([options, schema, uniform, cmd, &action] {
+    sessions::SampleSpec& spec = options->job.spec;
+    schema->apply([&](sessions::OptionVisitor& v) { visit_sample(v, spec); });
+    uniform->apply(
+        [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
+    spec.kind = sessions::parse_sampler_kind(options->sampler, "--sampler");
     action = [options, cmd] { return run(*options, *cmd); };
   });
 }

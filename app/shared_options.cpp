@@ -14,4 +14,9 @@ CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::
   return command.add_option("--seed", seed, help)->capture_default_str();
 }
 
+CLI::Option* add_seed_option(CLI::App& command, std::optional<std::uint64_t>& seed,
+                             const std::string& help) {
+  return command.add_option("--seed", seed, help);
+}
+
 }  // namespace graspscope::app

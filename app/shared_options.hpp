@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace graspscope::app {
@@ -15,5 +16,8 @@ CLI::Option* add_json_flag(CLI::App& command, bool& json,
                            const std::string& help = "Print a machine-readable summary on stdout");
 // help says what the seed draws ("Seed of the sampler").
 CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help);
+// A seed that overrides another (a session file's) only when given.
+CLI::Option* add_seed_option(CLI::App& command, std::optional<std::uint64_t>& seed,
+                             const std::string& help);
 
 }  // namespace graspscope::app

@@ -13,6 +13,7 @@
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
+#include "graspscope/sessions/gripper.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 4) {
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
     const auto t0 = clock::now();
     for (int r = 0; r < repeats; ++r) {
       RandomStream random(static_cast<std::uint64_t>(r));
-      last = sessions::sample_antipodal_grasps(depth, k, grasps, {}, random);
+      last = sessions::sample_antipodal_grasps(depth, k, grasps, {},
+                                               sessions::Gripper().max_opening, random);
       sampled += last.grasps.size();
       edges = last.diagnostics.edge_pixels;
     }

@@ -30,10 +30,12 @@ SampleSummary write_sample(const sessions::SampleRun& run, const SampleJob& job,
   const sessions::GraspFile file = run.grasp_file();
   sessions::write_grasps_file(file, out / "grasps.json");
   manifest.add("grasps.json", "antipodal grasps with the sampler's diagnostics and collisions");
-  overlays::write_sampling_figure(run.frame.depth, run.sample, run.in_collision,
-                                  run.built.scene.intrinsics, run.gripper, {},
-                                  out / "sampling.png");
-  manifest.add("sampling.png", "sampling stages: edges, edge normals, grasps (Figure 5.1)");
+  if (!run.uniform) {  // the uniform sampler has no stages to draw
+    overlays::write_sampling_figure(run.frame.depth, run.sample, run.in_collision,
+                                    run.built.scene.intrinsics, run.gripper, {},
+                                    out / "sampling.png");
+    manifest.add("sampling.png", "sampling stages: edges, edge normals, grasps (Figure 5.1)");
+  }
   std::vector<cv::Mat> crops;
   std::vector<std::string> captions;
   for (std::size_t i = 0; i < run.crops.size() && i < kMontageCrops; ++i) {

@@ -98,7 +98,7 @@ nlohmann::json session_results_json(const sessions::SessionResults& r,
                        {"mass", o.mass.mass},
                        {"vertices", o.vertex_count},
                        {"triangles", o.triangle_count}});
-  nlohmann::json sampler = r.sample.diagnostics.to_json();
+  nlohmann::json sampler = r.uniform ? r.uniform->to_json() : r.sample.diagnostics.to_json();
   sampler["edges"] = files.contains("sampler_edges") ? files["sampler_edges"] : nlohmann::json();
   return {{"schema", "graspscope.results/1"},
           {"seed", r.spec.seed},

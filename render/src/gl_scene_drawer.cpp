@@ -8,11 +8,11 @@
 #include <array>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "gl_projection.hpp"
+#include "graspscope/core/error.hpp"
 
 namespace graspscope::render {
 namespace {
@@ -56,7 +56,7 @@ unsigned compile(GLenum kind, const char* source) {
   if (!ok) {
     char log[1024];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("renderer: shader compilation failed: ") + log);
+    throw RunError(std::string("renderer: shader compilation failed: ") + log);
   }
   return shader;
 }
@@ -91,7 +91,7 @@ GlSceneDrawer::GlSceneDrawer() : table_(unit_table()) {
   glDeleteShader(fs);
   int ok = 0;
   glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("renderer: shader program failed to link");
+  if (!ok) throw RunError("renderer: shader program failed to link");
   model_view_location_ = glGetUniformLocation(program_, "model_view");
   projection_location_ = glGetUniformLocation(program_, "projection");
   albedo_location_ = glGetUniformLocation(program_, "albedo");
@@ -174,7 +174,7 @@ void GlSceneDrawer::ensure_framebuffer(int width, int height) {
   attach(&id_target_, GL_R16UI, GL_COLOR_ATTACHMENT2);
   attach(&z_buffer_, GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("renderer: the off-screen framebuffer is incomplete");
+    throw RunError("renderer: the off-screen framebuffer is incomplete");
 }
 
 Frame GlSceneDrawer::draw(const Scene& scene, const RenderRequest& request) {

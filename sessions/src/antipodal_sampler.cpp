@@ -111,6 +111,7 @@ struct SamplerImages {
   const cv::Mat& smoothed;
   const cv::Mat& mask;
   const render::CameraIntrinsics& k;
+  double max_opening;  // metres
 };
 
 // scipy.ndimage.gaussian_filter: reflect border, kernel radius 4 sigma.
@@ -170,7 +171,7 @@ std::vector<EdgePoint> find_edges(const cv::Mat& smoothed, const cv::Mat& mask,
 
 // The gripper's opening in pixels at the nearest depth on the mask (at 1 m without any): no
 // grasp is wider.
-double max_width_px(const SamplerImages& images, double gripper_width) {
+double max_width_px(const SamplerImages& images) {
   double nearest = std::numeric_limits<double>::infinity();
   for (int r = 0; r < images.smoothed.rows; ++r) {
     for (int c = 0; c < images.smoothed.cols; ++c) {
@@ -180,7 +181,7 @@ double max_width_px(const SamplerImages& images, double gripper_width) {
   }
   Grasp2D widest;
   widest.depth = std::isfinite(nearest) ? nearest : 1.0;
-  widest.width = gripper_width;
+  widest.width = images.max_opening;
   return widest.width_px(images.k);
 }
 
@@ -264,7 +265,7 @@ std::optional<Grasp2D> grasp_on_contacts(const Eigen::Vector2d& p1, const Eigen:
       images.k.deproject(p1, depth.at<float>(static_cast<int>(p1.y()), static_cast<int>(p1.x())));
   const Eigen::Vector3d x2 =
       images.k.deproject(p2, depth.at<float>(static_cast<int>(p2.y()), static_cast<int>(p2.x())));
-  if ((x2 - x1).norm() > o.gripper_width) {
+  if ((x2 - x1).norm() > images.max_opening) {
     ++diag.rejected_width;
     return std::nullopt;
   }
@@ -272,7 +273,7 @@ std::optional<Grasp2D> grasp_on_contacts(const Eigen::Vector2d& p1, const Eigen:
   g.center = (p1 + p2) / 2;
   const Eigen::Vector2d d = p2 - p1;
   g.angle = std::atan2(d.y(), d.x());
-  g.width = o.gripper_width;
+  g.width = images.max_opening;
   g.contacts = std::array<Eigen::Vector2d, 2>{p1, p2};
   const int border = o.min_distance_from_border;
   if (g.center.x() < border || g.center.x() >= depth.cols - border || g.center.y() < border ||
@@ -340,8 +341,6 @@ void AntipodalSamplerOptions::validate(const std::string& source) const {
   require(std::isfinite(min_depth_offset) && std::isfinite(max_depth_offset) &&
               min_depth_offset <= max_depth_offset,
           "depth offsets need min_depth_offset <= max_depth_offset");
-  require(std::isfinite(gripper_width) && gripper_width > 0,
-          "gripper_width must be positive metres");
   require(min_grasp_distance >= 0 && angle_distance_weight >= 0,
           "min_grasp_distance and angle_distance_weight must be >= 0");
   require(depth_window >= 1, "depth_window must be >= 1 pixel");
@@ -399,8 +398,11 @@ nlohmann::json SamplerDiagnostics::to_json() const {
 
 AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
                                         int num_grasps, const AntipodalSamplerOptions& o,
-                                        RandomStream& random, const cv::Mat& mask) {
+                                        double max_opening, RandomStream& random,
+                                        const cv::Mat& mask) {
   o.validate("sampler");
+  if (!std::isfinite(max_opening) || max_opening <= 0)
+    throw Error("gripper.max_opening must be positive metres, got " + std::to_string(max_opening));
   GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
   GS_CHECK(mask.empty() || mask.size() == depth.size(), "mask must match the depth image");
   AntipodalSample result;
@@ -412,9 +414,9 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   diag.edge_pixels = result.edges.size();
 
   // 2. Candidate contact pairs.
-  const SamplerImages images{depth, smoothed, mask, k};
-  std::vector<std::pair<int, int>> antipodal = antipodal_pairs(
-      result.edges, max_width_px(images, o.gripper_width), o.friction, depth.size(), diag);
+  const SamplerImages images{depth, smoothed, mask, k, max_opening};
+  std::vector<std::pair<int, int>> antipodal =
+      antipodal_pairs(result.edges, max_width_px(images), o.friction, depth.size(), diag);
   if (antipodal.empty() || num_grasps <= 0) return result;
 
   // 3. Rejection sampling of grasps from the antipodal pairs.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 
 #include "graspscope/core/error.hpp"
 
@@ -163,9 +162,9 @@ CemResult run_cem(const std::vector<Grasp2D>& seeds, const std::vector<std::uint
   result.iterations.push_back(std::move(current));
   const CemIteration& last = result.iterations.back();
   if (last.candidates.empty())
-    throw std::runtime_error("iteration " + std::to_string(last.index) +
-                             " has no candidate: every draw of the previous mixture fell off "
-                             "the image or the objects' mask");
+    throw RunError("iteration " + std::to_string(last.index) +
+                   " has no candidate: every draw of the previous mixture fell off the image or "
+                   "the objects' mask");
   result.best_iteration = result.iterations.size() - 1;
   result.best_index = ranked(last.candidates).front();
   return result;

@@ -86,10 +86,16 @@ void sample_frame(SampleRun& run, const SampleSpec& spec) {
   run.gripper = spec.gripper;
   RandomStream random(spec.seed);
   const bool on_mask = spec.use_mask && !run.built.scene.objects.empty();
-  AntipodalSamplerOptions sampler = spec.sampler;
-  sampler.gripper_width = spec.gripper.max_opening;
-  run.sample = sample_antipodal_grasps(run.frame.depth, run.built.scene.intrinsics, spec.num_grasps,
-                                       sampler, random, on_mask ? run.frame.mask : cv::Mat());
+  const cv::Mat mask = on_mask ? run.frame.mask : cv::Mat();
+  if (spec.kind == SamplerKind::kUniform) {
+    run.uniform = sample_uniform_grasps(run.frame.depth, spec.uniform, spec.num_grasps,
+                                        spec.gripper.max_opening, random, mask);
+    run.sample.grasps = run.uniform->grasps;
+  } else {
+    run.sample =
+        sample_antipodal_grasps(run.frame.depth, run.built.scene.intrinsics, spec.num_grasps,
+                                spec.sampler, spec.gripper.max_opening, random, mask);
+  }
   check_collisions(run, spec);
   crop_grasps(run, spec);
   if (spec.datapoints && run.metric_names.empty())
@@ -102,6 +108,7 @@ void sample_frame(SampleRun& run, const SampleSpec& spec) {
 void SampleSpec::validate() const {
   if (num_grasps < 1) throw Error("grasps: expected at least 1, got " + std::to_string(num_grasps));
   sampler.validate("sampler");
+  uniform.validate("uniform sampler");
   gripper.validate("gripper");
 }
 
@@ -115,7 +122,7 @@ GraspFile SampleRun::grasp_file() const {
   file.gripper = gripper;
   file.collision_check = collision_check_name(collision_check);
   file.in_collision = in_collision;
-  file.diagnostics = sample.diagnostics.to_json();
+  file.diagnostics = uniform ? uniform->to_json() : sample.diagnostics.to_json();
   return file;
 }
 

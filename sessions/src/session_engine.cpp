@@ -68,13 +68,21 @@ SessionResults run_session(const SessionSpec& spec) {
   } else {
     RandomStream sampler = RandomStream(spec.seed).substream(kSamplerStream);
     const cv::Mat mask = spec.sampler.on_mask ? r.frame.mask : cv::Mat();
-    r.sample = sample_antipodal_grasps(r.frame.depth, k, spec.cem.seeds, spec.sampler.antipodal,
-                                       sampler, mask);
-    seeds = r.sample.grasps;
+    if (spec.sampler.kind == SamplerKind::kUniform) {
+      r.uniform = sample_uniform_grasps(r.frame.depth, spec.sampler.uniform, spec.cem.seeds,
+                                        spec.gripper.max_opening, sampler, mask);
+      seeds = r.uniform->grasps;
+    } else {
+      r.sample = sample_antipodal_grasps(r.frame.depth, k, spec.cem.seeds, spec.sampler.antipodal,
+                                         spec.gripper.max_opening, sampler, mask);
+      seeds = r.sample.grasps;
+    }
     for (std::size_t i = 0; i < seeds.size(); ++i) seed_ids.push_back(i);
   }
   if (seeds.empty())
-    throw SessionFailure("sample", "no antipodal grasps: " + r.sample.diagnostics.summary());
+    throw SessionFailure("sample", r.uniform
+                                       ? "no uniform grasps: " + r.uniform->summary()
+                                       : "no antipodal grasps: " + r.sample.diagnostics.summary());
   stage("sample", start);
 
   const cv::Mat& mask = r.frame.mask;

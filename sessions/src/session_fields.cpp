@@ -121,7 +121,14 @@ void visit_sampler(SessionSpec& s, OptionVisitor& v) {
   v.path("grasps", s.sampler.grasps, false,
          "seeds from this grasps.json (as `sample` writes it) instead of sampling");
   v.flag("on_mask", s.sampler.on_mask, "sample only edges on the objects' mask");
+  std::string kind = sampler_kind_name(s.sampler.kind);
+  v.choice("kind", kind, {"antipodal", "uniform"},
+           "antipodal: gqcnn's sampler, the keys below; uniform: grasps spread over the image, "
+           "on and off the objects (sampler.uniform)");
+  s.sampler.kind = parse_sampler_kind(kind, "sampler.kind");
   visit_antipodal_sampler(v, s.sampler.antipodal);
+  v.section("uniform", "the uniform sampler: a grid of centres, or cem.seeds random ones",
+            [&] { visit_uniform_sampler(v, s.sampler.uniform); });
 }
 
 void visit_scorer(ScorerSpec& sc, OptionVisitor& v) {
@@ -250,6 +257,18 @@ void visit_antipodal_sampler(OptionVisitor& v, AntipodalSamplerOptions& a) {
            {"the Gaussian of the smoothed and curvature normals", "px", 0, 100, true});
 }
 
+void visit_uniform_sampler(OptionVisitor& v, UniformSamplerOptions& u) {
+  v.flag("grid", u.grid, "a grid of centres, `angles` jaw angles each (false: random ones)");
+  v.integer("step", u.step, {"pixels between grid centres", "px", 1, 1024});
+  v.integer("angles", u.angles, {"jaw angles k x 180 / angles per grid centre", "", 1, 180});
+  v.integer("min_distance_from_border", u.min_distance_from_border,
+            {"least distance of a grasp centre from the image border", "px", 0, 4096});
+  v.number("depth_offset", u.depth_offset,
+           {"grasp depth below the surface at the centre", "m", -1, 1});
+  v.integer("depth_window", u.depth_window,
+            {"half-size of the window for the centre depth", "px", 0, 64});
+}
+
 void visit_ferrari_canny(OptionVisitor& v, FerrariCannyParams& m) {
   v.number("friction", m.friction, {"Coulomb friction coefficient", "", 0, 10});
   v.integer("cone_facets", m.cone_facets, {"edges of each friction cone", "", 3, 30});
@@ -326,7 +345,6 @@ void visit_session(SessionSpec& s, OptionVisitor& v) {
   v.seed("seed", s.seed, "seed of every random draw (`run --seed` overrides it)");
   v.section("scene", "objects on a table seen by a camera (required)", [&] { visit_scene(s, v); });
   v.section("gripper", "the parallel-jaw gripper", [&] { visit_gripper(v, s.gripper); });
-  s.sampler.antipodal.gripper_width = s.gripper.max_opening;
   v.section("sampler", "gqcnn's antipodal depth-image sampler (Dex-Net 2.0 settings)",
             [&] { visit_sampler(s, v); });
   v.section("scorer", "what gives each grasp its quality distribution",

@@ -9,23 +9,47 @@
 
 namespace graspscope::sessions {
 
+const char* sampler_kind_name(SamplerKind kind) {
+  return kind == SamplerKind::kUniform ? "uniform" : "antipodal";
+}
+
+SamplerKind parse_sampler_kind(const std::string& text, const std::string& source) {
+  if (text == "antipodal") return SamplerKind::kAntipodal;
+  if (text == "uniform") return SamplerKind::kUniform;
+  throw Error(source + ": expected antipodal or uniform, got '" + text + "'");
+}
+
 void UniformSamplerOptions::validate(const std::string& source) const {
   auto require = [&](bool ok, const std::string& what) {
     if (!ok) throw Error(source + ": uniform_sampler." + what);
   };
   require(step >= 1, "step must be >= 1 pixel");
   require(angles >= 1, "angles must be >= 1");
-  require(count >= 0, "count must be >= 0");
   require(min_distance_from_border >= 0, "min_distance_from_border must be >= 0 pixels");
   require(std::isfinite(depth_offset), "depth_offset must be a finite number of metres");
-  require(std::isfinite(gripper_width) && gripper_width > 0,
-          "gripper_width must be positive metres");
   require(depth_window >= 0, "depth_window must be >= 0 pixels");
 }
 
-UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& o,
-                                    RandomStream& random, const cv::Mat& mask) {
+std::string UniformSample::summary() const {
+  const auto on = std::count(on_object.begin(), on_object.end(), true);
+  return std::to_string(grasps.size()) + " grasps (" + std::to_string(on) + " on the objects), " +
+         std::to_string(rejected_depth) + " centres without depth";
+}
+
+nlohmann::json UniformSample::to_json() const {
+  return {{"sampler", "uniform"},
+          {"grasps", grasps.size()},
+          {"on_object", std::count(on_object.begin(), on_object.end(), true)},
+          {"rejected_depth", rejected_depth},
+          {"summary", summary()}};
+}
+
+UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& o, int count,
+                                    double max_opening, RandomStream& random, const cv::Mat& mask) {
   o.validate("uniform sampler");
+  if (count < 0) throw Error("uniform sampler: count must be >= 0, got " + std::to_string(count));
+  if (!std::isfinite(max_opening) || max_opening <= 0)
+    throw Error("gripper.max_opening must be positive metres, got " + std::to_string(max_opening));
   GS_CHECK(depth.type() == CV_32FC1, "depth must be float32");
   GS_CHECK(mask.empty() || mask.size() == depth.size(), "mask must match the depth image");
   UniformSample result;
@@ -40,7 +64,7 @@ UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOp
     g.center = centre;
     g.angle = angle;
     g.depth = surface + o.depth_offset;
-    g.width = o.gripper_width;
+    g.width = max_opening;
     result.grasps.push_back(g);
     result.on_object.push_back(on_mask(mask, static_cast<int>(std::lround(centre.y())),
                                        static_cast<int>(std::lround(centre.x()))));
@@ -54,7 +78,7 @@ UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOp
     return result;
   }
   if (depth.cols - 2 * b <= 0 || depth.rows - 2 * b <= 0) return result;
-  for (int i = 0; i < o.count; ++i) {
+  for (int i = 0; i < count; ++i) {
     const Eigen::Vector2d centre(random.uniform(b, depth.cols - b),
                                  random.uniform(b, depth.rows - b));
     add(centre, random.uniform(0.0, std::numbers::pi));

@@ -97,6 +97,31 @@ print("ok")
   EXPECT_NE(report.find("Best grasp"), std::string::npos);
 }
 
+// Seeds from the uniform sampler: cem.seeds random centres, counted on and off the objects, and
+// the report drawn without a sampling figure.
+TEST(RunCommand, UniformSeedsRunTheCem) {
+  ScratchDir dir;
+  write_scene(dir, small_session("sampler: {kind: uniform, uniform: {grid: false}}\n"));
+  const auto run =
+      run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/sampling.png"));
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+d = sys.argv[1]
+r = json.load(open(d + "/results.json"))
+seeds = r["iterations"][0]["candidates"]
+mask = np.load(d + "/mask.npy")
+on = sum(mask[int(round(c["grasp"]["center"][1])), int(round(c["grasp"]["center"][0]))] > 0 for c in seeds)
+assert r["sampler"]["sampler"] == "uniform" and r["sampler"]["grasps"] == 40 == len(seeds)
+assert r["sampler"]["on_object"] == on, (r["sampler"], on)
+assert r["session"]["sampler"]["kind"] == "uniform"
+print("ok")
+)",
+                                         quoted(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
 TEST(RunCommand, TheSameSessionAndSeedGiveTheSameResultsBytes) {
   ScratchDir dir;
   write_scene(dir, small_session());

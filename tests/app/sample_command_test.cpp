@@ -123,5 +123,39 @@ TEST(SampleCommand, NoGraspsSaysWhy) {
       << result.err;
 }
 
+// The uniform sampler spreads grasps on and off the object; which lie on it is checked against
+// the mask numpy reads, and every grasp's depth against the surface under its centre.
+TEST(SampleCommand, UniformSamplerCoversTheImageOnAndOffTheObject) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.06, 0.08, 0.04}), dir / "box.stl");
+  const auto result = run_graspscope("sample " + quoted(dir / "box.stl") +
+                                     " --sampler uniform --uniform-step 16 --uniform-angles 2 "
+                                     "--uniform-depth-offset 0.01 --gripper-width 0.07 --out " +
+                                     quoted(dir / "out") + " --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_FALSE(fs::exists(dir / "out/sampling.png"));
+  const auto check = testing::run_python(R"(
+import json, sys, numpy as np
+out = sys.argv[1]
+g = json.load(open(out + "/grasps.json"))
+mask = np.load(out + "/mask.npy"); depth = np.load(out + "/depth.npy")
+c = np.array([q["center"] for q in g["grasps"]])
+xs, ys = np.arange(45, 640 - 45, 16), np.arange(45, 480 - 45, 16)
+assert len(c) == len(xs) * len(ys) * 2, len(c)
+on = mask[c[:, 1].astype(int), c[:, 0].astype(int)] > 0
+d = g["diagnostics"]
+assert d["sampler"] == "uniform" and d["on_object"] == on.sum() and 0 < on.sum() < len(c), d
+surface = depth[c[:, 1].astype(int), c[:, 0].astype(int)]
+want = np.array([q["depth"] for q in g["grasps"]]) - 0.01
+inner = np.array([abs(depth[int(y)-1:int(y)+2, int(x)-1:int(x)+2] - depth[int(y), int(x)]).max() < 1e-6 for x, y in c])
+assert np.allclose(want[inner], surface[inner], atol=1e-6)
+assert all(abs(q["width"] - 0.07) < 1e-12 for q in g["grasps"])
+assert sorted({q["angle"] for q in g["grasps"]}) == [0.0, np.pi / 2]
+print("ok")
+)",
+                                         quoted(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
 }  // namespace
 }  // namespace graspscope

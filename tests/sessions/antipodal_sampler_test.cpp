@@ -14,6 +14,8 @@
 namespace graspscope::sessions {
 namespace {
 
+constexpr double kOpening = 0.05;  // metres: the default gripper's
+
 // A box of the given size on the table, rotated by yaw, seen straight down from 0.7 m.
 render::Frame render_box(const Eigen::Vector3d& size, double yaw) {
   static std::unique_ptr<render::Renderer> renderer = render::make_renderer();
@@ -34,7 +36,7 @@ TEST(AntipodalSampler, GraspsOnABoxSpanItsNarrowSide) {
   const render::Frame frame = render_box(size, yaw);
   const auto k = render::primesense_intrinsics();
   RandomStream random(1);
-  const AntipodalSample s = sample_antipodal_grasps(frame.depth, k, 50, {}, random);
+  const AntipodalSample s = sample_antipodal_grasps(frame.depth, k, 50, {}, kOpening, random);
   ASSERT_GE(s.grasps.size(), 20u) << s.diagnostics.summary();
   EXPECT_EQ(s.diagnostics.accepted, s.grasps.size());
   // The box's x axis (its 0.03 m side) in the image: world x -> image x, world y -> image -y.
@@ -64,9 +66,9 @@ TEST(AntipodalSampler, SameSeedSameGrasps) {
   const render::Frame frame = render_box({0.03, 0.05, 0.04}, 0.0);
   const auto k = render::primesense_intrinsics();
   RandomStream a(3), b(3), c(4);
-  const auto sa = sample_antipodal_grasps(frame.depth, k, 30, {}, a);
-  const auto sb = sample_antipodal_grasps(frame.depth, k, 30, {}, b);
-  const auto sc = sample_antipodal_grasps(frame.depth, k, 30, {}, c);
+  const auto sa = sample_antipodal_grasps(frame.depth, k, 30, {}, kOpening, a);
+  const auto sb = sample_antipodal_grasps(frame.depth, k, 30, {}, kOpening, b);
+  const auto sc = sample_antipodal_grasps(frame.depth, k, 30, {}, kOpening, c);
   ASSERT_FALSE(sa.grasps.empty()) << sa.diagnostics.summary();
   ASSERT_FALSE(sc.grasps.empty());
   ASSERT_EQ(sa.grasps.size(), sb.grasps.size());
@@ -81,8 +83,8 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
   const auto k = render::primesense_intrinsics();
   RandomStream random(1);
   // A box wider than the gripper on every side.
-  const auto wide =
-      sample_antipodal_grasps(render_box({0.08, 0.09, 0.04}, 0.0).depth, k, 10, {}, random);
+  const auto wide = sample_antipodal_grasps(render_box({0.08, 0.09, 0.04}, 0.0).depth, k, 10, {},
+                                            kOpening, random);
   EXPECT_TRUE(wide.grasps.empty());
   EXPECT_GT(wide.diagnostics.edge_pixels, 0u);
   EXPECT_GT(wide.diagnostics.pairs_within_width, 0u);  // neighbours along one side
@@ -92,17 +94,17 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
       << wide.diagnostics.summary();
   // A flat table: no edges at all.
   cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(0.7));
-  const auto none = sample_antipodal_grasps(flat, k, 10, {}, random);
+  const auto none = sample_antipodal_grasps(flat, k, 10, {}, kOpening, random);
   EXPECT_EQ(none.diagnostics.edge_pixels, 0u);
   EXPECT_NE(none.diagnostics.summary().find("no edges"), std::string::npos);
   // The whole box outside the mask: its edges are dropped, not silently ignored.
   const render::Frame frame = render_box({0.03, 0.05, 0.04}, 0.0);
   const cv::Mat empty_mask = cv::Mat::zeros(480, 640, CV_8UC1);
-  const auto masked = sample_antipodal_grasps(frame.depth, k, 10, {}, random, empty_mask);
+  const auto masked = sample_antipodal_grasps(frame.depth, k, 10, {}, kOpening, random, empty_mask);
   EXPECT_EQ(masked.diagnostics.edge_pixels, 0u);
   EXPECT_GT(masked.diagnostics.edge_pixels_off_mask, 0u);
   // Stage counts never grow down the pipeline.
-  const auto s = sample_antipodal_grasps(frame.depth, k, 10, {}, random, frame.mask);
+  const auto s = sample_antipodal_grasps(frame.depth, k, 10, {}, kOpening, random, frame.mask);
   const auto& d = s.diagnostics;
   EXPECT_GE(d.pairs, d.pairs_within_width);
   EXPECT_GE(d.pairs_within_width, d.pairs_opposed);
@@ -117,8 +119,8 @@ TEST(AntipodalSampler, BorderDistanceIsEnforced) {
   AntipodalSamplerOptions o;
   o.min_distance_from_border = 300;  // nothing in a 640 x 480 image is that far from a border
   RandomStream random(1);
-  const auto s =
-      sample_antipodal_grasps(render_box({0.03, 0.05, 0.04}, 0.0).depth, k, 10, o, random);
+  const auto s = sample_antipodal_grasps(render_box({0.03, 0.05, 0.04}, 0.0).depth, k, 10, o,
+                                         kOpening, random);
   EXPECT_TRUE(s.grasps.empty());
   EXPECT_GT(s.diagnostics.rejected_border, 0u);
   EXPECT_EQ(s.diagnostics.rejected_border + s.diagnostics.rejected_width, s.diagnostics.draws);
@@ -155,9 +157,9 @@ TEST(AntipodalSampler, SmoothedNormalsAreMoreRobustToDepthNoise) {
   smoothed.normals = NormalEstimate::kSmoothedGradient;
   curvature.normals = NormalEstimate::kCurvature;
   RandomStream a(1), b(1), c2(1);
-  const auto s1 = sample_antipodal_grasps(depth, k, 20, first_order, a);
-  const auto s2 = sample_antipodal_grasps(depth, k, 20, smoothed, b);
-  const auto s3 = sample_antipodal_grasps(depth, k, 20, curvature, c2);
+  const auto s1 = sample_antipodal_grasps(depth, k, 20, first_order, kOpening, a);
+  const auto s2 = sample_antipodal_grasps(depth, k, 20, smoothed, kOpening, b);
+  const auto s3 = sample_antipodal_grasps(depth, k, 20, curvature, kOpening, c2);
   ASSERT_GT(s1.edges.size(), 100u);
   ASSERT_EQ(s1.edges.size() + s1.diagnostics.edge_pixels_without_normal,
             s2.edges.size() + s2.diagnostics.edge_pixels_without_normal);  // the same edge pixels
@@ -174,9 +176,9 @@ TEST(AntipodalSampler, SmoothedNormalsAreMoreRobustToDepthNoise) {
   clean(cv::Rect(270, 210, 100, 60)).setTo(0.66f);
   for (const auto& options : {smoothed, curvature}) {
     RandomStream c(1);
-    EXPECT_LT(
-        mean_normal_error(sample_antipodal_grasps(clean, k, 1, options, c), 270, 370, 210, 270),
-        0.2);
+    EXPECT_LT(mean_normal_error(sample_antipodal_grasps(clean, k, 1, options, kOpening, c), 270,
+                                370, 210, 270),
+              0.2);
   }
 }
 

@@ -48,7 +48,6 @@ TEST(SessionSpec, AFileWithOnlyASceneTakesEveryDefault) {
   EXPECT_EQ(spec.scorer.kind, ScorerKind::kAnalytic);
   EXPECT_EQ(spec.scene.objects.at(0).mesh, dir / "box.stl");  // relative to the file
   EXPECT_EQ(spec.scene.camera.intrinsics.width, 640);
-  EXPECT_DOUBLE_EQ(spec.sampler.antipodal.gripper_width, spec.gripper.max_opening);
 }
 
 TEST(SessionSpec, ReadsEveryKindOfValue) {
@@ -74,7 +73,7 @@ TEST(SessionSpec, ReadsEveryKindOfValue) {
   EXPECT_DOUBLE_EQ(s.scene.objects[0].offset.y(), -0.2);
   EXPECT_TRUE(s.noise);
   EXPECT_DOUBLE_EQ(s.depth_noise.gp_sigma, 0.002);
-  EXPECT_DOUBLE_EQ(s.sampler.antipodal.gripper_width, 0.08);
+  EXPECT_DOUBLE_EQ(s.gripper.max_opening, 0.08);
   EXPECT_DOUBLE_EQ(s.scorer.analytic.gripper.max_opening, 0.08);
   EXPECT_EQ(s.sampler.antipodal.normals, NormalEstimate::kCurvature);
   EXPECT_EQ(s.scorer.analytic.bins.edges, (std::vector<double>{0.001, 0.002}));

@@ -10,6 +10,9 @@
 namespace graspscope::sessions {
 namespace {
 
+constexpr double kOpening = 0.05;  // metres: the default gripper's
+constexpr int kCount = 1000;       // random centres, unused by a grid
+
 // A 640 x 480 table at 0.7 m with a raised 100 x 60 pixel block (0.66 m) on the mask.
 struct Scene {
   cv::Mat depth{480, 640, CV_32FC1, cv::Scalar(0.7)};
@@ -26,7 +29,8 @@ TEST(UniformSampler, GridCoversTheImageOnAndOffTheObject) {
   o.step = 10;
   o.angles = 4;
   RandomStream random(0);
-  const UniformSample s = sample_uniform_grasps(scene.depth, o, random, scene.mask);
+  const UniformSample s =
+      sample_uniform_grasps(scene.depth, o, kCount, kOpening, random, scene.mask);
   // Centres 45, 55, ... < 595 (55 columns) by 45, ..., < 435 (39 rows), four angles each.
   EXPECT_EQ(s.grasps.size(), 55u * 39u * 4u);
   ASSERT_EQ(s.on_object.size(), s.grasps.size());
@@ -52,10 +56,9 @@ TEST(UniformSampler, RandomCentresStayInsideTheBorderAndRepeat) {
   const Scene scene;
   UniformSamplerOptions o;
   o.grid = false;
-  o.count = 500;
   RandomStream a(5), b(5);
-  const auto sa = sample_uniform_grasps(scene.depth, o, a);
-  const auto sb = sample_uniform_grasps(scene.depth, o, b);
+  const auto sa = sample_uniform_grasps(scene.depth, o, 500, kOpening, a);
+  const auto sb = sample_uniform_grasps(scene.depth, o, 500, kOpening, b);
   ASSERT_EQ(sa.grasps.size(), 500u);
   for (std::size_t i = 0; i < sa.grasps.size(); ++i) {
     const Grasp2D& g = sa.grasps[i];
@@ -74,13 +77,13 @@ TEST(UniformSampler, CentresWithoutDepthAreCounted) {
   o.step = 20;
   o.angles = 1;
   RandomStream random(0);
-  const auto s = sample_uniform_grasps(scene.depth, o, random);
+  const auto s = sample_uniform_grasps(scene.depth, o, kCount, kOpening, random);
   EXPECT_GT(s.rejected_depth, 0u);
   for (const auto& g : s.grasps) {
     EXPECT_GE(g.center.x(), 319);
   }
   o.step = 0;
-  EXPECT_THROW(sample_uniform_grasps(scene.depth, o, random), Error);
+  EXPECT_THROW(sample_uniform_grasps(scene.depth, o, kCount, kOpening, random), Error);
 }
 
 TEST(DepthWindow, NearestReturnOnTheMask) {

@@ -34,7 +34,7 @@ class Renderer {
 
 enum class RenderBackend { kOsMesa };
 
-// Throws std::runtime_error when no off-screen context can be created.
+// Throws RunError when no off-screen context can be created or the back end does not load.
 std::unique_ptr<Renderer> make_renderer(RenderBackend backend = RenderBackend::kOsMesa);
 
 }  // namespace graspscope::render

@@ -37,7 +37,6 @@ struct AntipodalSamplerOptions {
   int min_distance_from_border = 45;         // pixels between the grasp centre and the image border
   double min_depth_offset = 0.005;           // metres below the nearest depth at the centre
   double max_depth_offset = 0.04;
-  double gripper_width = 0.05;      // metres: the opening, and the widest grasp
   double min_grasp_distance = 2.5;  // pixels + angle_distance_weight * radians between grasps
   double angle_distance_weight = 5.0;
   int depth_window = 1;  // half-size in pixels of the window for the centre depth
@@ -78,8 +77,10 @@ struct AntipodalSample {
 
 // depth: H x W float32 metres (0 = no return); mask: optional H x W uint8/uint16, non-zero =
 // object.
+// max_opening: the gripper's, metres; the widest grasp, and every grasp's width.
 AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
                                         int num_grasps, const AntipodalSamplerOptions& options,
-                                        RandomStream& random, const cv::Mat& mask = cv::Mat());
+                                        double max_opening, RandomStream& random,
+                                        const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions

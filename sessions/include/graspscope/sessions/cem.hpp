@@ -87,7 +87,7 @@ using CemScorer = std::function<std::vector<Quality>(const std::vector<Grasp2D>&
 using CemAcceptance = std::function<bool(const Grasp2D& grasp)>;
 
 // seeds and seed_ids of equal, non-zero length. The best grasp is the final iteration's argmax
-// of E (ties to the lower id). std::runtime_error when the final iteration has no candidate.
+// of E (ties to the lower id). RunError when the final iteration has no candidate.
 CemResult run_cem(const std::vector<Grasp2D>& seeds, const std::vector<std::uint64_t>& seed_ids,
                   const CemOptions& options, const render::CameraIntrinsics& k,
                   double gripper_width, const CemScorer& score, const CemAcceptance& accept,

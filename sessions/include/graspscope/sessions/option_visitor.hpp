@@ -17,6 +17,7 @@
 #include "graspscope/sessions/network_scorer.hpp"
 #include "graspscope/sessions/robust_epsilon.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
+#include "graspscope/sessions/uniform_sampler.hpp"
 
 namespace graspscope::sessions {
 
@@ -63,6 +64,7 @@ class OptionVisitor {
 void visit_gripper(OptionVisitor& visitor, Gripper& gripper);
 // Every antipodal sampler key but the opening, which is the gripper's.
 void visit_antipodal_sampler(OptionVisitor& visitor, AntipodalSamplerOptions& options);
+void visit_uniform_sampler(OptionVisitor& visitor, UniformSamplerOptions& options);
 void visit_ferrari_canny(OptionVisitor& visitor, FerrariCannyParams& params);
 void visit_pose_uncertainty(OptionVisitor& visitor, PoseUncertainty& uncertainty);
 // The network's inputs, normalisation, batch and outputs (not the model file).

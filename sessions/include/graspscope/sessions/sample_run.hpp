@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,12 +19,15 @@
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
 #include "graspscope/sessions/tensor_dataset.hpp"
+#include "graspscope/sessions/uniform_sampler.hpp"
 
 namespace graspscope::sessions {
 
 struct SampleSpec {
-  int num_grasps = 100;
-  AntipodalSamplerOptions sampler;  // its opening is the gripper's
+  int num_grasps = 100;  // antipodal, or uniform at random centres: how many
+  SamplerKind kind = SamplerKind::kAntipodal;
+  AntipodalSamplerOptions sampler;  // the opening is the gripper's
+  UniformSamplerOptions uniform;
   Gripper gripper;
   std::uint64_t seed = 0;
   bool use_mask = true;              // with meshes: sample only on the objects' mask
@@ -37,7 +41,8 @@ struct SampleRun {
   BuiltScene built;  // the scene sampled; for a depth image, its camera alone
   render::Frame frame;
   Gripper gripper;
-  AntipodalSample sample;  // grasps, edges, per-stage diagnostics
+  AntipodalSample sample;  // grasps; from the antipodal sampler also edges and stage counts
+  std::optional<UniformSample> uniform;  // from the uniform sampler: on the objects or not
   CollisionCheck collision_check = CollisionCheck::kMesh;
   std::vector<bool> in_collision;  // per grasp
   std::vector<GraspCrop> crops;    // per grasp: the aligned 32 x 32 crop, with the mask's

@@ -4,10 +4,10 @@
 #pragma once
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "graspscope/core/error.hpp"
 #include "graspscope/render/depth_noise.hpp"
 #include "graspscope/render/renderer.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
@@ -15,14 +15,15 @@
 #include "graspscope/sessions/grasp_function.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
 #include "graspscope/sessions/session_spec.hpp"
+#include "graspscope/sessions/uniform_sampler.hpp"
 
 namespace graspscope::sessions {
 
 // "stage: reason", for a run that failed on good input (the CLI exits 1).
-class SessionFailure : public std::runtime_error {
+class SessionFailure : public RunError {
  public:
   SessionFailure(const std::string& stage, const std::string& reason)
-      : std::runtime_error(std::string(stage).append(": ").append(reason)), stage_(stage) {}
+      : RunError(std::string(stage).append(": ").append(reason)), stage_(stage) {}
   const std::string& stage() const { return stage_; }
 
  private:
@@ -47,7 +48,8 @@ struct SessionResults {
   render::Frame frame;  // noise applied when the session asks for it
   render::DepthNoiseApplied noise;
   AntipodalSample sample;  // the sampler's grasps, edges and diagnostics (empty with seed files)
-  int classes = 0;         // of the scorer's distributions
+  std::optional<UniformSample> uniform;  // the seeds, when sampler.kind is uniform
+  int classes = 0;                       // of the scorer's distributions
   CemResult cem;
   std::optional<ComparedRun> comparison;  // when the session compares scorers
   std::optional<GraspFunction> grasp_function;

@@ -16,11 +16,14 @@
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
 #include "graspscope/sessions/scorer_spec.hpp"
+#include "graspscope/sessions/uniform_sampler.hpp"
 
 namespace graspscope::sessions {
 
 struct SamplerSpec {
-  AntipodalSamplerOptions antipodal;  // its gripper_width is the gripper's max_opening
+  SamplerKind kind = SamplerKind::kAntipodal;
+  AntipodalSamplerOptions antipodal;  // its opening is the gripper's max_opening
+  UniformSamplerOptions uniform;      // cem.seeds random centres when not on a grid
   bool on_mask = true;                // sample only edges on the objects' mask
   // Seeds from a grasps.json (as `sample` writes it) instead of sampling; empty: sample.
   std::filesystem::path grasps;

@@ -1,0 +1,14 @@
+// Which sampler proposes grasps: gqcnn's antipodal sampler (grasps on edges with opposed normals),
+// or grasps spread uniformly over the image, on and off the objects (uniform_sampler.hpp).
+#pragma once
+
+#include <string>
+
+namespace graspscope::sessions {
+
+enum class SamplerKind { kAntipodal, kUniform };
+const char* sampler_kind_name(SamplerKind kind);  // "antipodal", "uniform"
+// Error naming source unless text is one of the names.
+SamplerKind parse_sampler_kind(const std::string& text, const std::string& source);
+
+}  // namespace graspscope::sessions
