@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/render/flying_pixels.hpp"
 #include "graspscope/render/occupancy_map.hpp"
 #include "graspscope/render/point_cloud.hpp"
 
@@ -26,8 +27,14 @@ void check_collisions(SampleRun& run, const SampleSpec& spec) {
   // Exactly against the meshes when the scene has them, else against the depth's occupancy.
   std::optional<render::OccupancyMap> occupancy;
   if (scene.objects.empty()) {
+    // A real sensor's mixed pixels at depth steps float in free space: obstacles that are not.
+    cv::Mat depth = run.frame.depth.clone();
+    if (const std::size_t flying = render::remove_flying_pixels(depth); flying > 0)
+      run.warnings.push_back(std::to_string(flying) +
+                             " flying pixels (depths between the two sides of a step) left out "
+                             "of the occupancy map that checks collisions");
     const auto points =
-        render::transform_points(render::deproject_depth(run.frame.depth, k), scene.camera_pose);
+        render::transform_points(render::deproject_depth(depth, k), scene.camera_pose);
     occupancy.emplace(points, scene.camera_pose.translation.cast<float>(), spec.octree_resolution);
   }
   run.collision_check = occupancy ? CollisionCheck::kOccupancy : CollisionCheck::kMesh;

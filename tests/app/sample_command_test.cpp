@@ -83,6 +83,22 @@ np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["collision_check"], "occupancy");
   EXPECT_EQ(summary["grasps"], 10);
+  EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << "a clean step has no flying pixels";
+  // A sensor's mixed pixels: a column either side of the bar at the mean of its two depths.
+  const auto mixed = testing::run_python(R"(
+import sys, numpy as np
+d = np.load(sys.argv[1])
+d[200:280, 299] = d[200:280, 335] = 0.68
+np.save(sys.argv[2], d)
+)",
+                                         quoted(dir / "depth.npy") + " " + quoted(dir / "mixed.npy"));
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.err;
+  const auto flying = run_graspscope("sample " + quoted(dir / "mixed.npy") +
+                                     " --grasps 10 --json --out " + quoted(dir / "mixed"));
+  ASSERT_EQ(flying.exit_code, 0) << flying.err;
+  EXPECT_EQ(nlohmann::json::parse(flying.out)["warnings"],
+            nlohmann::json::array({"160 flying pixels (depths between the two sides of a step) "
+                                   "left out of the occupancy map that checks collisions"}));
   const auto bad =
       run_graspscope("sample " + quoted(dir / "wrong.npy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(bad.exit_code, 2);
