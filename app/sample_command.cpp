@@ -38,9 +38,8 @@ sessions::SceneSpec scene_spec(const SampleOptions& o, const CLI::App& command) 
       throw Error(std::string(flag) + " places a mesh; " + o.input +
                   " is a scene file, which places its objects itself");
   sessions::SceneSpec spec = sessions::read_scene_file(o.input);
-  spec.camera.intrinsics = o.scene.intrinsics();
-  spec.camera.pose = o.scene.camera_pose(spec.camera.intrinsics);
-  if (command.count("--camera-height") > 0) spec.camera.height = o.scene.camera_height;
+  o.scene.apply_camera(spec.camera);
+  if (const auto pose = o.scene.camera_pose(spec.camera.intrinsics)) spec.camera.pose = pose;
   return spec;
 }
 
@@ -62,7 +61,7 @@ int run(SampleOptions& o, const CLI::App& command) {
     const cv::Mat depth =
         render::read_depth_image(o.input, k, "give --intrinsics or --width/--height");
     const auto pose = o.scene.camera_pose(k);
-    render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height);
+    render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height());
     camera.from_frame = k.frame;
     summary = exporting::run_sample_job(depth, k, camera, o.job, o.out, manifest);
   } else {

@@ -4,17 +4,22 @@
 
 namespace graspscope::app {
 
+void SceneOptions::apply_camera(sessions::CameraSpec& c) const {
+  if (!intrinsics_file.empty()) c.intrinsics = render::read_intrinsics(intrinsics_file);
+  camera->apply([&](sessions::OptionVisitor& v) { sessions::visit_camera(v, c); });
+  c.intrinsics.validate("camera intrinsics");
+}
+
 render::CameraIntrinsics SceneOptions::intrinsics() const {
-  render::CameraIntrinsics k;
-  if (!intrinsics_file.empty()) k = render::read_intrinsics(intrinsics_file);
-  if (width) k.width = *width;
-  if (height) k.height = *height;
-  if (fx) k.fx = *fx;
-  if (fy) k.fy = *fy;
-  if (cx) k.cx = *cx;
-  if (cy) k.cy = *cy;
-  k.validate("camera intrinsics");
-  return k;
+  sessions::CameraSpec c;
+  apply_camera(c);
+  return c.intrinsics;
+}
+
+double SceneOptions::camera_height() const {
+  sessions::CameraSpec c;
+  apply_camera(c);
+  return c.height;
 }
 
 std::optional<render::RigidTransform> SceneOptions::camera_pose(
@@ -38,8 +43,7 @@ sessions::SceneSpec SceneOptions::scene_spec(const std::string& mesh) const {
   sessions::SceneSpec spec;
   spec.objects = {object};
   spec.table = !no_table;
-  spec.camera.intrinsics = intrinsics();
-  spec.camera.height = camera_height;
+  apply_camera(spec.camera);
   spec.camera.pose = camera_pose(spec.camera.intrinsics);
   return spec;
 }
@@ -68,22 +72,21 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
          "Index of the stable pose, 0 = the most probable (poses with p >= 0.01, by probability)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  o.camera_height_option = cmd.add_option("--camera-height", o.camera_height,
-                                          "Height of the top-down camera above the table, metres")
-                               ->capture_default_str()
-                               ->check(CLI::PositiveNumber);
   cmd.add_option(
       "--intrinsics", o.intrinsics_file,
-      "Camera intrinsics, autolab_core .intr JSON (the flags below override its values)");
+      "Camera intrinsics, autolab_core .intr JSON (the camera flags override its values)");
   o.camera_pose_option =
       cmd.add_option("--camera-pose", o.camera_pose_file,
                      "Camera pose T_camera_world, autolab_core .tf (replaces the top-down camera)");
-  cmd.add_option("--width", o.width, "Image width, pixels [640]");
-  cmd.add_option("--height", o.height, "Image height, pixels [480]");
-  cmd.add_option("--fx", o.fx, "Focal length x, pixels [525]");
-  cmd.add_option("--fy", o.fy, "Focal length y, pixels [525]");
-  cmd.add_option("--cx", o.cx, "Optical centre x, pixels [319.5]");
-  cmd.add_option("--cy", o.cy, "Optical centre y, pixels [239.5]");
+  // The session file's scene.camera keys; their defaults are gqcnn's Primesense camera.
+  o.camera = std::make_shared<SchemaOptions>(
+      cmd,
+      std::map<std::string, std::string>{
+          {"height", "--camera-height"}, {"image_width", "--width"}, {"image_height", "--height"}},
+      "Camera: ");
+  sessions::CameraSpec defaults;
+  o.camera->declare([&](sessions::OptionVisitor& v) { sessions::visit_camera(v, defaults); });
+  o.camera_height_option = o.camera->option("height");
   cmd.add_flag("--no-table", o.no_table, "Render the object alone, without the table plane");
   cmd.add_option("--formats", o.formats, exporting::RenderFormats::help())->capture_default_str();
   cmd.add_option("--cloud-frame", o.cloud_frame,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/render/rigid_transform.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
+#include "schema_options.hpp"
 
 namespace graspscope::app {
 
@@ -18,10 +20,8 @@ struct SceneOptions {
   double scale = 1.0;
   double fit_size = 0.0;
   int stable_pose = 0;
-  double camera_height = 0.7;
   std::string intrinsics_file, camera_pose_file;
-  std::optional<int> width, height;
-  std::optional<double> fx, fy, cx, cy;
+  std::shared_ptr<SchemaOptions> camera;  // the height and intrinsics flags
   bool no_table = false;
   std::string formats = "default";
   std::string cloud_frame = "world";
@@ -30,7 +30,10 @@ struct SceneOptions {
   CLI::Option* camera_height_option = nullptr;
   CLI::Option* camera_pose_option = nullptr;
 
-  render::CameraIntrinsics intrinsics() const;  // the file, then the flags; validated
+  // The camera flags given, applied to camera: the --intrinsics file, then each flag; validated.
+  void apply_camera(sessions::CameraSpec& camera) const;
+  render::CameraIntrinsics intrinsics() const;  // applied to the default camera
+  double camera_height() const;
   // The pose file, checked to go from the intrinsics' frame to the world.
   std::optional<render::RigidTransform> camera_pose(const render::CameraIntrinsics& k) const;
   sessions::SceneSpec scene_spec(const std::string& mesh) const;  // one object on the table

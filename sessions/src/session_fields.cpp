@@ -91,17 +91,8 @@ void visit_scene(SessionSpec& s, OptionVisitor& v) {
   v.objects("objects", s.scene.objects, "the objects on the table (at least one)",
             [&v](ObjectSpec& o) { visit_object(v, o); });
   v.flag("table", s.scene.table, "a table plane under the objects");
-  v.section("camera", "a pinhole camera looking straight down at the table", [&] {
-    auto& c = s.scene.camera;
-    auto& k = c.intrinsics;
-    v.number("height", c.height, {"camera above the table", "m", 0, 100, true});
-    v.integer("image_width", k.width, {"image width", "px", 8, 8192});
-    v.integer("image_height", k.height, {"image height", "px", 8, 8192});
-    v.number("fx", k.fx, {"focal length along x", "px", 0, 1e6, true});
-    v.number("fy", k.fy, {"focal length along y", "px", 0, 1e6, true});
-    v.number("cx", k.cx, {"principal point x", "px", -1e6, 1e6});
-    v.number("cy", k.cy, {"principal point y", "px", -1e6, 1e6});
-  });
+  v.section("camera", "a pinhole camera looking straight down at the table",
+            [&] { visit_camera(v, s.scene.camera); });
   v.section("noise", "Dex-Net 2.0's depth-camera noise on the rendered depth", [&] {
     auto& n = s.depth_noise;
     v.flag("enabled", s.noise, "apply the noise");
@@ -218,6 +209,17 @@ void visit_outputs(SessionSpec& s, OptionVisitor& v) {
 }
 
 }  // namespace
+
+void visit_camera(OptionVisitor& v, CameraSpec& c) {
+  auto& k = c.intrinsics;
+  v.number("height", c.height, {"camera above the table", "m", 0, 100, true});
+  v.integer("image_width", k.width, {"image width", "px", 8, 8192});
+  v.integer("image_height", k.height, {"image height", "px", 8, 8192});
+  v.number("fx", k.fx, {"focal length along x", "px", 0, 1e6, true});
+  v.number("fy", k.fy, {"focal length along y", "px", 0, 1e6, true});
+  v.number("cx", k.cx, {"principal point x", "px", -1e6, 1e6});
+  v.number("cy", k.cy, {"principal point y", "px", -1e6, 1e6});
+}
 
 void visit_gripper(OptionVisitor& v, Gripper& g) {
   v.number("max_opening", g.max_opening,

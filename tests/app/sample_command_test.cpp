@@ -72,7 +72,7 @@ d[0:5, :] = np.nan
 np.save(sys.argv[1], d)
 np.save(sys.argv[2], d.astype(np.float64))
 np.save(sys.argv[3], -d)
-np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
+np.save(sys.argv[4], np.full((8, 8), 0.7, dtype=np.float32))
 )",
                           quoted(dir / "depth.npy") + " " + quoted(dir / "wrong.npy") + " " +
                               quoted(dir / "negative.npy") + " " + quoted(dir / "tiny.npy"));
@@ -85,13 +85,14 @@ np.save(sys.argv[4], np.full((2, 2), 0.7, dtype=np.float32))
   EXPECT_EQ(summary["grasps"], 10);
   EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << "a clean step has no flying pixels";
   // A sensor's mixed pixels: a column either side of the bar at the mean of its two depths.
-  const auto mixed = testing::run_python(R"(
+  const auto mixed =
+      testing::run_python(R"(
 import sys, numpy as np
 d = np.load(sys.argv[1])
 d[200:280, 299] = d[200:280, 335] = 0.68
 np.save(sys.argv[2], d)
 )",
-                                         quoted(dir / "depth.npy") + " " + quoted(dir / "mixed.npy"));
+                          quoted(dir / "depth.npy") + " " + quoted(dir / "mixed.npy"));
   ASSERT_EQ(mixed.exit_code, 0) << mixed.err;
   const auto flying = run_graspscope("sample " + quoted(dir / "mixed.npy") +
                                      " --grasps 10 --json --out " + quoted(dir / "mixed"));
@@ -112,9 +113,9 @@ np.save(sys.argv[2], d)
   EXPECT_EQ(negative.exit_code, 2);
   EXPECT_NE(negative.err.find("depth values must be metres >= 0"), std::string::npos)
       << negative.err;
-  const auto tiny =
-      run_graspscope("sample " + quoted(dir / "tiny.npy") +
-                     " --width 2 --height 2 --cx 0.5 --cy 0.5 --out " + quoted(dir / "bad"));
+  const auto tiny = run_graspscope(
+      "sample " + quoted(dir / "tiny.npy") +
+      " --width 8 --height 8 --cx 3.5 --cy 3.5 --downsample 16 --out " + quoted(dir / "bad"));
   EXPECT_EQ(tiny.exit_code, 2);
   EXPECT_NE(tiny.err.find("too small for --downsample"), std::string::npos) << tiny.err;
   fs::create_directories(dir / "busy");
@@ -170,6 +171,33 @@ assert sorted({q["angle"] for q in g["grasps"]}) == [0.0, np.pi / 2]
 print("ok")
 )",
                                          quoted(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
+// A scene file keeps its own camera; a camera flag changes only its own key.
+TEST(SampleCommand, SceneFilesKeepTheirCameraUnlessAFlagSaysOtherwise) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.05, 0.04}), dir / "box.stl");
+  testing::write_text(dir / "scene.yaml",
+                      "scene:\n  objects:\n    - {mesh: box.stl}\n"
+                      "  camera: {image_width: 320, image_height: 240, cx: 159.5, cy: 119.5, "
+                      "height: 0.5}\n");
+  const auto kept = run_graspscope("sample " + quoted(dir / "scene.yaml") +
+                                   " --grasps 5 --formats npy --out " + quoted(dir / "kept"));
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  const auto wider = run_graspscope("sample " + quoted(dir / "scene.yaml") +
+                                    " --grasps 5 --formats npy --width 400 --cx 199.5 --out " +
+                                    quoted(dir / "wider"));
+  ASSERT_EQ(wider.exit_code, 0) << wider.err;
+  const auto check = testing::run_python(R"(
+import sys, json, numpy as np
+for folder, shape in ((sys.argv[1], (240, 320)), (sys.argv[2], (240, 400))):
+    assert np.load(folder + "/depth.npy").shape == shape, folder
+    g = json.load(open(folder + "/grasps.json"))["camera"]
+    assert abs(g["pose_camera_to_world"][2][3] - 0.5) < 1e-12, g
+print("ok")
+)",
+                                         quoted(dir / "kept") + " " + quoted(dir / "wider"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 

@@ -61,6 +61,8 @@ class OptionVisitor {
 };
 
 // The walks of the option groups that the session file and the command line share.
+// The camera's height (when no pose is given) and its intrinsics.
+void visit_camera(OptionVisitor& visitor, CameraSpec& camera);
 void visit_gripper(OptionVisitor& visitor, Gripper& gripper);
 // Every antipodal sampler key but the opening, which is the gripper's.
 void visit_antipodal_sampler(OptionVisitor& visitor, AntipodalSamplerOptions& options);
