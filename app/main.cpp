@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "graspscope: %s (see graspscope --help)\n", e.what());
     return 2;
+  } catch (const graspscope::Error& e) {  // an option's value that its rule refuses
+    std::fprintf(stderr, "graspscope: error: %s\n", e.what());
+    return 2;
   }
   try {
     return action();

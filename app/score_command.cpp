@@ -18,7 +18,6 @@ namespace {
 struct ScoreOptions {
   std::string grasps, out;
   std::string scene, model, predictions, depth;
-  std::vector<double> bins;
   std::string bins_file;
   sessions::ScoreSpec spec;
   bool json = false;
@@ -28,6 +27,7 @@ struct ScoreOptions {
 void visit_analytic(sessions::OptionVisitor& v, sessions::ScorerSpec& s) {
   sessions::visit_ferrari_canny(v, s.analytic.metric);
   sessions::visit_pose_uncertainty(v, s.analytic.uncertainty);
+  sessions::visit_metric_bins(v, s.analytic.bins);
 }
 
 int run(ScoreOptions& o, const CLI::App& command) {
@@ -43,7 +43,6 @@ int run(ScoreOptions& o, const CLI::App& command) {
   scorer.predictions = o.predictions;
   scorer.prediction_outputs = scorer.network.output;  // --outputs says it for both
   spec.depth = o.depth;
-  if (!o.bins.empty()) scorer.analytic.bins.edges = o.bins;
   if (!o.bins_file.empty()) scorer.analytic.bins = exporting::read_metric_bins(o.bins_file);
   Manifest manifest("score", recorded_options(command), spec.seed);
   const exporting::ScoreSummary summary = exporting::run_score_job(o.grasps, spec, o.out, manifest);
@@ -87,13 +86,9 @@ void add_score_command(CLI::App& app, Action& action) {
   auto schema =
       std::make_shared<SchemaOptions>(*cmd, std::map<std::string, std::string>{}, "Analytic: ");
   schema->declare([&](sessions::OptionVisitor& v) { visit_analytic(v, options->spec.scorer); });
-  cmd->add_option("--bins", options->bins,
-                  "Analytic: ascending epsilon edges of classes 1..K-1 (K - 2 values; default "
-                  "0.0005,0.001,0.0015,0.002 for six classes: the top one is Dex-Net's positive)")
-      ->delimiter(',');
   cmd->add_option("--bins-file", options->bins_file,
                   "Analytic: the edges of a saved binning: `bins --json` output or an audit.json")
-      ->excludes("--bins");
+      ->excludes(schema->option("bins"));
   add_seed_option(*cmd, options->spec.seed, "Analytic: seed of the perturbations");
   cmd->add_option("--depth", options->depth,
                   "Network: the depth image the grasps were sampled on (default: depth.npy "

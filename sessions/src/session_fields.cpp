@@ -132,8 +132,7 @@ void visit_scorer(ScorerSpec& sc, OptionVisitor& v) {
   v.section("analytic", "the robust Ferrari-Canny metric binned into classes", [&] {
     visit_ferrari_canny(v, sc.analytic.metric);
     visit_pose_uncertainty(v, sc.analytic.uncertainty);
-    v.numbers("bins", sc.analytic.bins.edges, 0, true,
-              {"ascending epsilon edges of classes 1..K-1: K - 2 values", "", 0, kInf, true});
+    visit_metric_bins(v, sc.analytic.bins);
   });
   v.section("onnx", "a network on 32 x 32 aligned depth crops", [&] {
     v.path("model", sc.model, false, "the .onnx file (required for kind onnx)");
@@ -291,6 +290,13 @@ void visit_pose_uncertainty(OptionVisitor& v, PoseUncertainty& u) {
            {"object translation deviation", "m", 0, 1});
   v.number("object_sigma_r", u.object_rotation_sigma, {"object rotation deviation", "rad", 0, 3.2});
   v.number("friction_sigma", u.friction_sigma, {"friction deviation", "", 0, 10});
+}
+
+void visit_metric_bins(OptionVisitor& v, MetricBins& bins) {
+  v.numbers("bins", bins.edges, 0, true,
+            {"ascending epsilon edges of classes 1..K-1: K - 2 values (the top class is Dex-Net's "
+             "positive)",
+             "", 0, kInf, true});
 }
 
 void visit_network(OptionVisitor& v, NetworkOptions& n) {

@@ -170,5 +170,21 @@ print("ok")
   EXPECT_FALSE(fs::exists(path("bad")));
 }
 
+// --bins is the session file's scorer.analytic.bins: positive and ascending, refused as the file
+// refuses them, before anything is read or written.
+TEST(ScoreOptions, BinsFollowTheSessionFilesRule) {
+  testing::ScratchDir dir;
+  for (const auto& [bins, words] : std::vector<std::pair<std::string, std::string>>{
+           {"0.002,0.001", "graspscope: error: --bins: expected ascending values\n"},
+           {"0,0.001", "expected a number > 0, got 0"}}) {
+    const auto r = run_graspscope("score " + quoted(dir / "grasps.json") + " --scene " +
+                                  quoted(dir / "box.obj") + " --bins " + bins + " --out " +
+                                  quoted(dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << bins;
+    EXPECT_NE(r.err.find(words), std::string::npos) << bins << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
 }  // namespace
 }  // namespace graspscope

@@ -13,6 +13,7 @@
 
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
+#include "graspscope/sessions/grasp_quality.hpp"
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/network_scorer.hpp"
 #include "graspscope/sessions/robust_epsilon.hpp"
@@ -69,6 +70,8 @@ void visit_antipodal_sampler(OptionVisitor& visitor, AntipodalSamplerOptions& op
 void visit_uniform_sampler(OptionVisitor& visitor, UniformSamplerOptions& options);
 void visit_ferrari_canny(OptionVisitor& visitor, FerrariCannyParams& params);
 void visit_pose_uncertainty(OptionVisitor& visitor, PoseUncertainty& uncertainty);
+// The edges that bin the robust epsilon into quality classes.
+void visit_metric_bins(OptionVisitor& visitor, MetricBins& bins);
 // The network's inputs, normalisation, batch and outputs (not the model file).
 void visit_network(OptionVisitor& visitor, NetworkOptions& options);
 
