@@ -6,6 +6,7 @@ graspscope_add_library(sessions
   src/depth_window.cpp
   src/antipodal_sampler.cpp
   src/uniform_sampler.cpp
+  src/sampler_kind.cpp
   src/grasp_crop.cpp
   src/tensor_dataset.cpp
   src/tensor_dataset_reader.cpp

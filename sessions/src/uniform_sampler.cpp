@@ -9,16 +9,6 @@
 
 namespace graspscope::sessions {
 
-const char* sampler_kind_name(SamplerKind kind) {
-  return kind == SamplerKind::kUniform ? "uniform" : "antipodal";
-}
-
-SamplerKind parse_sampler_kind(const std::string& text, const std::string& source) {
-  if (text == "antipodal") return SamplerKind::kAntipodal;
-  if (text == "uniform") return SamplerKind::kUniform;
-  throw Error(source + ": expected antipodal or uniform, got '" + text + "'");
-}
-
 void UniformSamplerOptions::validate(const std::string& source) const {
   auto require = [&](bool ok, const std::string& what) {
     if (!ok) throw Error(source + ": uniform_sampler." + what);
