@@ -20,6 +20,7 @@ struct SampleOptions {
   std::string dataset;
   SceneOptions scene;
   std::string sampler = "antipodal";
+  double depth_scale = render::kUint16DepthScale;
   exporting::SampleJob job;
   bool json = false;
 };
@@ -58,8 +59,8 @@ int run(SampleOptions& o, const CLI::App& command) {
   // Everything that can be wrong with the input fails before the first file is written.
   if (is_depth_image(o.input)) {
     const render::CameraIntrinsics k = o.scene.intrinsics();
-    const cv::Mat depth =
-        render::read_depth_image(o.input, k, "give --intrinsics or --width/--height");
+    const cv::Mat depth = render::read_depth_image(
+        o.input, k, "give --intrinsics or --width/--height", o.depth_scale);
     const auto pose = o.scene.camera_pose(k);
     render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height());
     camera.from_frame = k.frame;
@@ -130,6 +131,10 @@ void add_sample_command(CLI::App& app, Action& action) {
       [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
   cmd->add_flag("!--anywhere", spec.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
+  cmd->add_option("--depth-scale", options->depth_scale,
+                  "Depth image input: metres per unit of a uint16 image (0.001: millimetres)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--dataset", options->dataset,
                   "Also write the grasps as a Dex-Net 2.0 tensor dataset into this folder");
   add_seed_option(*cmd, spec.seed, "Seed of the sampler");

@@ -93,6 +93,10 @@ void add_score_command(CLI::App& app, Action& action) {
   cmd->add_option("--depth", options->depth,
                   "Network: the depth image the grasps were sampled on (default: depth.npy "
                   "beside GRASPS.json)");
+  cmd->add_option("--depth-scale", options->spec.depth_scale,
+                  "Metres per unit of a uint16 depth image (0.001: millimetres)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   auto network =
       std::make_shared<SchemaOptions>(*cmd, std::map<std::string, std::string>{}, "Network: ");
   network->declare([&](sessions::OptionVisitor& v) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/render/depth_inpaint.hpp"
 #include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
@@ -138,8 +139,9 @@ bool borders_a_return(const cv::Mat& image, int r, int c) {
 
 // The edges of the downsampled smoothed depth at full resolution, with their normals; those off
 // the mask or without a normal are counted and dropped.
-std::vector<EdgePoint> find_edges(const cv::Mat& smoothed, const cv::Mat& mask,
-                                  const AntipodalSamplerOptions& o, SamplerDiagnostics& diag) {
+std::vector<EdgePoint> find_edges(const cv::Mat& depth, const cv::Mat& smoothed,
+                                  const cv::Mat& mask, const AntipodalSamplerOptions& o,
+                                  SamplerDiagnostics& diag) {
   cv::Mat small;
   cv::resize(smoothed, small, cv::Size(smoothed.cols / o.downsample, smoothed.rows / o.downsample),
              0, 0, cv::INTER_LINEAR);
@@ -158,6 +160,10 @@ std::vector<EdgePoint> find_edges(const cv::Mat& smoothed, const cv::Mat& mask,
         ++diag.edge_pixels_off_mask;
         continue;
       }
+      if (!(depth.at<float>(fr, fc) > 0)) {  // no return: a contact needs the surface's depth
+        ++diag.edge_pixels_without_return;
+        continue;
+      }
       const Eigen::Vector2d normal = normals.at(fr, fc);
       if (!(normal.norm() > 0)) {
         ++diag.edge_pixels_without_normal;
@@ -173,9 +179,9 @@ std::vector<EdgePoint> find_edges(const cv::Mat& smoothed, const cv::Mat& mask,
 // grasp is wider.
 double max_width_px(const SamplerImages& images) {
   double nearest = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < images.smoothed.rows; ++r) {
-    for (int c = 0; c < images.smoothed.cols; ++c) {
-      const float d = images.smoothed.at<float>(r, c);
+  for (int r = 0; r < images.depth.rows; ++r) {
+    for (int c = 0; c < images.depth.cols; ++c) {
+      const float d = images.depth.at<float>(r, c);
       if (d > 0 && on_mask(images.mask, r, c)) nearest = std::min<double>(nearest, d);
     }
   }
@@ -307,9 +313,12 @@ std::vector<Grasp2D> draw_grasps(std::vector<std::pair<int, int>>& antipodal,
     const auto [i, j] = antipodal[draw];
     std::optional<Grasp2D> g = grasp_on_contacts(edges[i].pixel, edges[j].pixel, images, o, diag);
     if (!g) continue;
-    // The nearest (smoothed) depth on the mask in a small window at the centre.
+    // The nearest (smoothed) depth on the mask in a small window at the centre, where the
+    // camera has a return there.
     const double centre_depth =
-        nearest_depth(images.smoothed, g->center, o.depth_window, images.mask);
+        nearest_depth(images.depth, g->center, o.depth_window, images.mask) > 0
+            ? nearest_depth(images.smoothed, g->center, o.depth_window, images.mask)
+            : 0.0;
     if (!(centre_depth > 0)) {
       ++diag.rejected_depth;
       continue;
@@ -354,6 +363,8 @@ std::string SamplerDiagnostics::summary() const {
   if (edge_pixels_off_mask > 0) out << " (" << edge_pixels_off_mask << " off the mask dropped)";
   if (edge_pixels_without_normal > 0)
     out << " (" << edge_pixels_without_normal << " without a gradient direction dropped)";
+  if (edge_pixels_without_return > 0)
+    out << " (" << edge_pixels_without_return << " without a return dropped)";
   out << ", " << pairs_within_width << " of " << pairs << " pairs within the opening, "
       << pairs_opposed << " with opposed normals, " << pairs_antipodal << " antipodal; " << draws
       << " drawn: " << rejected_width << " too wide in 3-D, " << rejected_border
@@ -383,6 +394,8 @@ nlohmann::json SamplerDiagnostics::to_json() const {
   return {{"edge_pixels", edge_pixels},
           {"edge_pixels_off_mask", edge_pixels_off_mask},
           {"edge_pixels_without_normal", edge_pixels_without_normal},
+          {"edge_pixels_without_return", edge_pixels_without_return},
+          {"pixels_without_return", pixels_without_return},
           {"pairs", pairs},
           {"pairs_opposed", pairs_opposed},
           {"pairs_within_width", pairs_within_width},
@@ -408,9 +421,12 @@ AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::Came
   AntipodalSample result;
   SamplerDiagnostics& diag = result.diagnostics;
 
-  // 1. Smooth and find edges on the downsampled image.
-  const cv::Mat smoothed = smooth_depth(depth, o.gaussian_sigma);
-  result.edges = find_edges(smoothed, mask, o, diag);
+  // 1. Fill the holes (when asked), smooth and find edges on the downsampled image.
+  diag.pixels_without_return = render::count_no_return(depth);
+  if (o.inpaint && diag.pixels_without_return > 0) result.inpainted = render::inpaint_depth(depth);
+  const cv::Mat smoothed =
+      smooth_depth(result.inpainted.empty() ? depth : result.inpainted, o.gaussian_sigma);
+  result.edges = find_edges(depth, smoothed, mask, o, diag);
   diag.edge_pixels = result.edges.size();
 
   // 2. Candidate contact pairs.

@@ -60,7 +60,9 @@ void crop_grasps(SampleRun& run, const SampleSpec& spec) {
   const RandomStream metric_random(spec.seed);  // as `score --seed` draws them, grasp by grasp
   for (std::size_t i = 0; i < run.sample.grasps.size(); ++i) {
     const Grasp2D& g = run.sample.grasps[i];
-    run.crops.push_back(crop_grasp(run.frame.depth, g, {}, run.frame.mask));
+    // Crops of the inpainted image where holes were filled, as gqcnn's are.
+    const cv::Mat& image = run.sample.inpainted.empty() ? run.frame.depth : run.sample.inpainted;
+    run.crops.push_back(crop_grasp(image, g, {}, run.frame.mask));
     if (!spec.datapoints) continue;
     const GraspCrop& crop = run.crops.back();
     GraspDatapoint d;
@@ -103,6 +105,14 @@ void sample_frame(SampleRun& run, const SampleSpec& spec) {
         sample_antipodal_grasps(run.frame.depth, run.built.scene.intrinsics, spec.num_grasps,
                                 spec.sampler, spec.gripper.max_opening, random, mask);
   }
+  if (const std::size_t holes = run.sample.diagnostics.pixels_without_return; holes > 0)
+    run.warnings.push_back(
+        std::to_string(holes) + " of " + std::to_string(run.frame.depth.total()) +
+        " pixels have no return" +
+        (run.sample.inpainted.empty()
+             ? std::string(": no contact or grasp depth comes from them")
+             : std::string(": inpainted for edges, normals and crops; no contact or grasp depth "
+                           "comes from them")));
   check_collisions(run, spec);
   crop_grasps(run, spec);
   if (spec.datapoints && run.metric_names.empty())

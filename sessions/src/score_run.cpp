@@ -35,7 +35,8 @@ ScoreRun run_score(const fs::path& grasps_file, const ScoreSpec& spec) {
   const fs::path beside = grasps_file.parent_path() / "depth.npy";
   const fs::path depth = spec.depth.empty() ? beside : spec.depth;
   if (spec.scorer.kind == ScorerKind::kOnnx || !spec.depth.empty() || fs::exists(beside)) {
-    run.depth = render::read_depth_image(depth, run.grasps.intrinsics, "the grasp file's camera");
+    run.depth = render::read_depth_image(depth, run.grasps.intrinsics, "the grasp file's camera",
+                                         spec.depth_scale);
     run.depth_file = depth;
   }
   ScorerSpec scorer = spec.scorer;

@@ -256,6 +256,9 @@ void visit_antipodal_sampler(OptionVisitor& v, AntipodalSamplerOptions& a) {
   a.normals = parse_normals(normals);
   v.number("normal_sigma", a.normal_sigma,
            {"the Gaussian of the smoothed and curvature normals", "px", 0, 100, true});
+  v.flag("inpaint", a.inpaint,
+         "fill pixels without a return before edges and normals are found (as gqcnn); contacts "
+         "and grasp depths still come from returns only");
 }
 
 void visit_uniform_sampler(OptionVisitor& v, UniformSamplerOptions& u) {

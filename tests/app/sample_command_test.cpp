@@ -70,7 +70,7 @@ d = np.full((480, 640), 0.7, dtype=np.float32)
 d[200:280, 300:335] = 0.66
 d[0:5, :] = np.nan
 np.save(sys.argv[1], d)
-np.save(sys.argv[2], d.astype(np.float64))
+np.save(sys.argv[2], np.nan_to_num(d * 1000).astype(np.int32))
 np.save(sys.argv[3], -d)
 np.save(sys.argv[4], np.full((8, 8), 0.7, dtype=np.float32))
 )",
@@ -83,7 +83,11 @@ np.save(sys.argv[4], np.full((8, 8), 0.7, dtype=np.float32))
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["collision_check"], "occupancy");
   EXPECT_EQ(summary["grasps"], 10);
-  EXPECT_EQ(summary["warnings"], nlohmann::json::array()) << "a clean step has no flying pixels";
+  // The five NaN rows are no returns; a clean step has no flying pixels.
+  const std::string no_return =
+      "3200 of 307200 pixels have no return: inpainted for edges, normals and crops; no contact "
+      "or grasp depth comes from them";
+  EXPECT_EQ(summary["warnings"], nlohmann::json::array({no_return}));
   // A sensor's mixed pixels: a column either side of the bar at the mean of its two depths.
   const auto mixed =
       testing::run_python(R"(
@@ -98,12 +102,15 @@ np.save(sys.argv[2], d)
                                      " --grasps 10 --json --out " + quoted(dir / "mixed"));
   ASSERT_EQ(flying.exit_code, 0) << flying.err;
   EXPECT_EQ(nlohmann::json::parse(flying.out)["warnings"],
-            nlohmann::json::array({"160 flying pixels (depths between the two sides of a step) "
+            nlohmann::json::array({no_return,
+                                   "160 flying pixels (depths between the two sides of a step) "
                                    "left out of the occupancy map that checks collisions"}));
   const auto bad =
       run_graspscope("sample " + quoted(dir / "wrong.npy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("expected a float32 H x W depth image"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("expected a depth image of H x W, H x W x 1 or 1 x H x W"),
+            std::string::npos)
+      << bad.err;
   const auto size = run_graspscope("sample " + quoted(dir / "depth.npy") + " --width 320 --out " +
                                    quoted(dir / "bad"));
   EXPECT_EQ(size.exit_code, 2);

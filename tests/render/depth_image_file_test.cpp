@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "graspscope/core/error.hpp"
 #include "graspscope/core/npy.hpp"
 #include "test_support.hpp"
 
@@ -42,10 +46,15 @@ TEST(DepthImageFile, ReadsMetresWithNanAsNoReturn) {
 
 TEST(DepthImageFile, WrongTypeSizeOrValuesAreErrorsNamingTheFile) {
   testing::ScratchDir dir;
-  const std::vector<double> doubles(6, 0.5);
-  write_npy(dir / "f64.npy", make_npy(NpyType::kFloat64, {2, 3}, doubles.data()));
-  testing::expect_file_error([&] { read_depth_image(dir / "f64.npy", camera(3, 2), "h"); },
-                             dir / "f64.npy", "expected a float32 H x W depth image in metres");
+  const std::vector<std::int32_t> ints(6, 500);
+  write_npy(dir / "i32.npy", make_npy(NpyType::kInt32, {2, 3}, ints.data()));
+  testing::expect_file_error([&] { read_depth_image(dir / "i32.npy", camera(3, 2), "h"); },
+                             dir / "i32.npy",
+                             "expected a depth image of H x W, H x W x 1 or 1 x H x W float32 or "
+                             "float64 metres, or uint16 in units of --depth-scale");
+  const std::vector<float> rgb(18, 0.5f);
+  write_npy(dir / "rgb.npy", make_npy(NpyType::kFloat32, {2, 3, 3}, rgb.data()));
+  EXPECT_THROW(read_depth_image(dir / "rgb.npy", camera(3, 2), "h"), Error);
   write_depth(dir / "small.npy", std::vector<float>(6, 0.5f), 3, 2);
   testing::expect_file_error(
       [&] { read_depth_image(dir / "small.npy", camera(4, 2), "give --width"); }, dir / "small.npy",
@@ -55,6 +64,37 @@ TEST(DepthImageFile, WrongTypeSizeOrValuesAreErrorsNamingTheFile) {
     testing::expect_file_error([&] { read_depth_image(dir / "bad.npy", camera(3, 2), "h"); },
                                dir / "bad.npy", "depth values must be metres >= 0");
   }
+}
+
+// autolab_core's DepthImage.save writes H x W x 1; other tools 1 x H x W, float64, or uint16
+// millimetres: numpy writes each, and every one reads back as the same metres.
+TEST(DepthImageFile, ReadsTheLayoutsAndTypesTheFieldStores) {
+  testing::ScratchDir dir;
+  const auto make = testing::run_python(R"(
+import sys, numpy as np
+d = np.array([[0.5, np.nan, 0.0], [0.75, 1.0, 2.5]], dtype=np.float32)
+out = sys.argv[1]
+np.save(out + "/hw1.npy", d[:, :, None])
+np.save(out + "/1hw.npy", d[None, :, :])
+np.save(out + "/f64.npy", d.astype(np.float64))
+np.save(out + "/u16.npy", np.nan_to_num(d * 1000).astype(np.uint16))
+np.save(out + "/u16_tenth.npy", np.nan_to_num(d * 10000).astype(np.uint16))
+)",
+                                        testing::quoted(dir.path()));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const std::vector<float> metres = {0.5f, 0.0f, 0.0f, 0.75f, 1.0f, 2.5f};
+  for (const auto& [file, scale] :
+       std::vector<std::pair<std::string, double>>{{"hw1.npy", kUint16DepthScale},
+                                                   {"1hw.npy", kUint16DepthScale},
+                                                   {"f64.npy", kUint16DepthScale},
+                                                   {"u16.npy", kUint16DepthScale},
+                                                   {"u16_tenth.npy", 0.0001}}) {
+    const cv::Mat depth = read_depth_image(dir / file, camera(3, 2), "h", scale);
+    ASSERT_EQ(depth.type(), CV_32FC1) << file;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(depth.at<float>(i / 3, i % 3), metres[i], 1e-6) << file << " " << i;
+  }
+  EXPECT_THROW(read_depth_image(dir / "u16.npy", camera(3, 2), "h", 0.0), Error);
 }
 
 }  // namespace

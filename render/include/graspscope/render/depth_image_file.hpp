@@ -1,5 +1,6 @@
-// depth.npy files as the toolkit writes and reads them: float32 H x W metres, 0 or NaN where the
-// camera has no return.
+// Depth images as the field stores them in .npy files: H x W, H x W x 1 (autolab_core's
+// DepthImage) or 1 x H x W; float32 or float64 metres, or uint16 in units of a scale (millimetres
+// by default, as PrimeSense-style sensors store them); 0 or NaN where the camera has no return.
 #pragma once
 
 #include <filesystem>
@@ -10,10 +11,14 @@
 
 namespace graspscope::render {
 
-// The depth image of a camera k: CV_32FC1, k.height x k.width, NaN read as 0. Error naming the
-// file for another dtype or shape (its message ending in size_hint, what sets the size: "give
-// --intrinsics or --width/--height"), or for a negative or infinite depth.
+// Metres per unit of a uint16 depth image: millimetres.
+inline constexpr double kUint16DepthScale = 0.001;
+
+// The depth image of a camera k: CV_32FC1, k.height x k.width metres, NaN read as 0; uint16
+// values times uint16_scale. Error naming the file for another dtype or shape (its message ending
+// in size_hint, what sets the size: "give --intrinsics or --width/--height"), or for a negative or
+// infinite depth.
 cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsics& k,
-                         std::string_view size_hint);
+                         std::string_view size_hint, double uint16_scale = kUint16DepthScale);
 
 }  // namespace graspscope::render

@@ -42,6 +42,9 @@ struct AntipodalSamplerOptions {
   int depth_window = 1;  // half-size in pixels of the window for the centre depth
   NormalEstimate normals = NormalEstimate::kImageGradient;
   double normal_sigma = 3.0;  // pixels, the Gaussian of kSmoothedGradient and kCurvature
+  // Fill pixels without a return (render::inpaint_depth) before edges and normals are found, as
+  // gqcnn does; contacts and centre depths still come from returns only.
+  bool inpaint = true;
   void validate(const std::string& source) const;
 };
 
@@ -49,6 +52,8 @@ struct SamplerDiagnostics {
   std::size_t edge_pixels = 0;                 // steep-gradient or missing-depth pixels kept
   std::size_t edge_pixels_off_mask = 0;        // dropped because outside the object mask
   std::size_t edge_pixels_without_normal = 0;  // dropped: the smoothed depth is flat there
+  std::size_t edge_pixels_without_return = 0;  // dropped: the camera has no depth there
+  std::size_t pixels_without_return = 0;       // of the whole image (holes, background)
   std::size_t pairs = 0;                       // ordered pairs of distinct edge pixels
   std::size_t pairs_within_width = 0;          // closer than the gripper opening in pixels
   std::size_t pairs_opposed = 0;       // ... with normals opposed within the friction cone's angle
@@ -73,6 +78,7 @@ struct AntipodalSample {
   std::vector<Grasp2D> grasps;
   SamplerDiagnostics diagnostics;
   std::vector<EdgePoint> edges;  // the sampler's edge points with their normals (thesis Figure 5.1)
+  cv::Mat inpainted;  // the depth its edges were found on, when holes were filled; else empty
 };
 
 // depth: H x W float32 metres (0 = no return); mask: optional H x W uint8/uint16, non-zero =

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/render/depth_image_file.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
 #include "graspscope/sessions/grasp_scorer.hpp"
 #include "graspscope/sessions/scorer_spec.hpp"
@@ -23,6 +24,7 @@ struct ScoreSpec {
   // The depth image: the network's input, and the figure's background. Empty: depth.npy beside
   // the grasp file, which the network needs and the other scorers use when it is there.
   std::filesystem::path depth;
+  double depth_scale = render::kUint16DepthScale;  // metres per unit of a uint16 depth image
   std::uint64_t seed = 0;  // grasp id i's perturbations come from RandomStream(seed).substream(i)
 };
 
