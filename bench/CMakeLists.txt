@@ -28,9 +28,11 @@ if(TARGET graspscope::sessions)
   set_target_properties(bench_epsilon PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
-# The in-process exact Jenks timing of bench/jenks.sh.
+# The in-process exact Jenks timing of bench/jenks.sh; exact_jenks is the sessions room's own (not
+# in its public headers).
 if(TARGET graspscope::sessions)
   add_executable(bench_jenks jenks_bench.cpp)
+  target_include_directories(bench_jenks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sessions/src)
   target_link_libraries(bench_jenks PRIVATE graspscope::sessions graspscope_build_flags)
   set_target_properties(bench_jenks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

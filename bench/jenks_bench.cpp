@@ -10,7 +10,7 @@
 #include <cstdlib>
 
 #include "graspscope/core/npy.hpp"
-#include "graspscope/sessions/jenks.hpp"
+#include "jenks.hpp"
 
 using Clock = std::chrono::steady_clock;
 

@@ -53,6 +53,8 @@ target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES
                       ${OCTOMAP_LIBRARIES})
 add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+# Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
+target_include_directories(tests_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp
@@ -79,6 +81,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_function_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
+target_include_directories(tests_sessions PRIVATE ${PROJECT_SOURCE_DIR}/sessions/src)
 add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
 
 graspscope_add_test_suite(overlays
@@ -94,12 +97,14 @@ graspscope_add_test_suite(overlays
   overlays/png_file_test.cpp
   overlays/figure_size_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
+target_include_directories(tests_overlays PRIVATE ${PROJECT_SOURCE_DIR}/overlays/src)
 
 graspscope_add_test_suite(export
   export/confusion_json_test.cpp
   export/binning_json_test.cpp
   export/qualities_file_test.cpp)
 target_link_libraries(tests_export PRIVATE graspscope::export)
+target_include_directories(tests_export PRIVATE ${PROJECT_SOURCE_DIR}/export/src)
 
 graspscope_add_test_suite(app
   app/render_command_test.cpp

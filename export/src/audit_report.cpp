@@ -9,9 +9,9 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
-#include "graspscope/export/html_page.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/label_figures.hpp"
+#include "html_page.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "graspscope/export/confusion_json.hpp"
+#include "confusion_json.hpp"
 
 #include <cstdio>
 

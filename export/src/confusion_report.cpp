@@ -5,10 +5,10 @@
 #include <map>
 #include <sstream>
 
+#include "confusion_json.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
-#include "graspscope/export/confusion_json.hpp"
 #include "graspscope/overlays/confusion_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"

@@ -1,4 +1,4 @@
-#include "graspscope/export/html_page.hpp"
+#include "html_page.hpp"
 
 #include "graspscope/core/atomic_file.hpp"
 

@@ -10,8 +10,8 @@
 #include "graspscope/core/npy.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/export/session_figures.hpp"
-#include "graspscope/export/session_report.hpp"
-#include "graspscope/export/session_results_json.hpp"
+#include "session_report.hpp"
+#include "session_results_json.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;

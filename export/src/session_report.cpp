@@ -1,9 +1,9 @@
-#include "graspscope/export/session_report.hpp"
+#include "session_report.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "graspscope/export/html_page.hpp"
+#include "html_page.hpp"
 
 namespace graspscope::exporting {
 namespace {

@@ -1,4 +1,4 @@
-#include "graspscope/export/session_results_json.hpp"
+#include "session_results_json.hpp"
 
 #include "graspscope/render/camera_json.hpp"
 #include "graspscope/sessions/grasp_json.hpp"

@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "cairo_image.hpp"
+#include "chart.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/overlays/chart.hpp"
 
 namespace graspscope::overlays {
 namespace {

@@ -1,6 +1,6 @@
 #include <algorithm>
 
-#include "graspscope/overlays/chart.hpp"
+#include "chart.hpp"
 
 namespace graspscope::overlays {
 

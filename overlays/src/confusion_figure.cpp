@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "chart.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
-#include "graspscope/overlays/chart.hpp"
 #include "graspscope/overlays/colormap.hpp"
 
 namespace graspscope::overlays {

@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "cairo_image.hpp"
+#include "chart.hpp"
 #include "figure_parts.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/overlays/chart.hpp"
 #include "graspscope/overlays/colormap.hpp"
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {

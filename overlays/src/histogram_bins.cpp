@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "chart.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/overlays/chart.hpp"
 
 namespace graspscope::overlays {
 

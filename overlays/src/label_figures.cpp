@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "chart.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
-#include "graspscope/overlays/chart.hpp"
 
 namespace graspscope::overlays {
 namespace {

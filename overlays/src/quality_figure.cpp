@@ -7,12 +7,12 @@
 #include <numeric>
 
 #include "cairo_image.hpp"
+#include "chart.hpp"
 #include "figure_parts.hpp"
 #include "grasp_glyph.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
-#include "graspscope/overlays/chart.hpp"
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {

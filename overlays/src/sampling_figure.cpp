@@ -13,7 +13,7 @@
 #include "grasp_glyph.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/colormap.hpp"
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 
 namespace graspscope::overlays {
 namespace {

@@ -1,4 +1,4 @@
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 
 #include <cairo.h>
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <string>
 
+#include "chart.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/overlays/chart.hpp"
 
 namespace graspscope::overlays {
 namespace {

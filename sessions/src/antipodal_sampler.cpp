@@ -7,8 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
 namespace {

@@ -1,4 +1,4 @@
-#include "graspscope/sessions/depth_window.hpp"
+#include "depth_window.hpp"
 
 #include <algorithm>
 #include <cmath>

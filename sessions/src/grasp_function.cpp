@@ -6,8 +6,8 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
 namespace {

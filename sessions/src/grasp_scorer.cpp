@@ -4,7 +4,7 @@
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
-#include "graspscope/sessions/predictions_file.hpp"
+#include "predictions_file.hpp"
 
 namespace graspscope::sessions {
 namespace {

@@ -1,4 +1,4 @@
-#include "graspscope/sessions/jenks.hpp"
+#include "jenks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "graspscope/sessions/predictions_file.hpp"
+#include "predictions_file.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/jenks.hpp"
+#include "jenks.hpp"
 
 namespace graspscope::sessions {
 namespace {

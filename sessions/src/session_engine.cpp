@@ -4,8 +4,8 @@
 #include <cmath>
 #include <memory>
 
+#include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/depth_window.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
 #include "graspscope/sessions/grasp_scorer.hpp"
 #include "session_fields.hpp"

@@ -16,6 +16,8 @@ TEST(Install, ConsumerProjectBuildsAndRuns) {
   ASSERT_EQ(install.exit_code, 0) << install.err;
   EXPECT_TRUE(std::filesystem::exists(prefix / "bin" / "graspscope"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/scene_spec.hpp"));
+  // A header that only its own room uses (ROOM/src/) is not part of the package.
+  EXPECT_FALSE(std::filesystem::exists(prefix / "include/graspscope/sessions/jenks.hpp"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "share/graspscope/assets/sessions/demo.yaml"));
 
   std::filesystem::create_directories(dir / "consumer");

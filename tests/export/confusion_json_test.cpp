@@ -1,7 +1,7 @@
 // metrics.json as confusion_json writes it, read back by Python's json and compared key by key
 // with scikit-learn's metrics of the same samples (tests/sessions/confusion_reference.py): with
 // probabilities (the calibration table) and with class ids only, a class never predicted.
-#include "graspscope/export/confusion_json.hpp"
+#include "confusion_json.hpp"
 
 #include <gtest/gtest.h>
 

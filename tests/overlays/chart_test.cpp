@@ -2,7 +2,7 @@
 // bars and lines at the pixels their values map to, stacked panels, the threshold line of the
 // metric histogram found in the written PNG, grouped bars in proportion, nothing drawn against the
 // figure's edge, and the errors.
-#include "graspscope/overlays/chart.hpp"
+#include "chart.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::overlays {

@@ -1,7 +1,7 @@
 // The scale bar: a round length (1, 2, 5 x 10^n m) near a fifth of the panel's width, fx * L / Z
 // image pixels long at Z the median depth of the returns in the crop, drawn dark in the panel's
 // bottom-right corner where the pixels show it that long; nothing without returns.
-#include "graspscope/overlays/scale_bar.hpp"
+#include "scale_bar.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Exact Jenks against a plain O(k n^2) dynamic programme over the raw values (no collapsing of
 // ties, no divide and conquer) on many random small cases, with ties, constant arrays and more
 // classes than distinct values.
-#include "graspscope/sessions/jenks.hpp"
+#include "jenks.hpp"
 
 #include <gtest/gtest.h>
 

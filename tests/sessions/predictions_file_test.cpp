@@ -1,6 +1,6 @@
 // Predictions files: .npy and .csv matched by grasp id, logits and probabilities, and every bad
 // file named with its problem.
-#include "graspscope/sessions/predictions_file.hpp"
+#include "predictions_file.hpp"
 
 #include <gtest/gtest.h>
 

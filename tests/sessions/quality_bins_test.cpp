@@ -11,7 +11,7 @@
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/npy.hpp"
-#include "graspscope/sessions/jenks.hpp"
+#include "jenks.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::sessions {

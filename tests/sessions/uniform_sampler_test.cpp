@@ -4,8 +4,8 @@
 
 #include <numbers>
 
+#include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
 namespace {
