@@ -35,5 +35,8 @@ add_library(graspscope_osmesa MODULE
   src/gl_projection.cpp)
 target_link_libraries(graspscope_osmesa PRIVATE graspscope::render PkgConfig::OSMESA opencv_core
                       graspscope_build_flags)
-set_target_properties(graspscope_osmesa PROPERTIES PREFIX "lib" OUTPUT_NAME graspscope_osmesa)
+# Only its entry point, graspscope_make_osmesa_renderer (renderer_loader.cpp), is exported.
+set_target_properties(graspscope_osmesa PROPERTIES PREFIX "lib" OUTPUT_NAME graspscope_osmesa
+                                                   CXX_VISIBILITY_PRESET hidden
+                                                   VISIBILITY_INLINES_HIDDEN ON)
 install(TARGETS graspscope_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

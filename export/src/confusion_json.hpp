@@ -8,10 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "graspscope/export/export.hpp"
 #include "graspscope/sessions/confusion_metrics.hpp"
 
 namespace graspscope::exporting {
 
-nlohmann::json confusion_json(const sessions::ConfusionMetrics& metrics);
+GRASPSCOPE_EXPORT_INTERNAL nlohmann::json confusion_json(const sessions::ConfusionMetrics& metrics);
 
 }  // namespace graspscope::exporting

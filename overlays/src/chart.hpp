@@ -11,6 +11,7 @@
 
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/export.hpp"
 
 namespace graspscope::overlays {
 
@@ -58,20 +59,24 @@ struct Tick {
 // Ticks at 1, 2 or 5 times a power of ten inside [lo, hi], at most max_ticks of them (at least
 // two where the range allows), labelled compactly: "0.002", "−3", "12,000", "2e-05"; no step
 // below min_step (a 1-2-5 step itself: 1 for counts).
-std::vector<Tick> linear_ticks(double lo, double hi, int max_ticks, double min_step = 0);
+GRASPSCOPE_OVERLAYS_INTERNAL std::vector<Tick> linear_ticks(double lo, double hi, int max_ticks,
+                                                            double min_step = 0);
 // Labelled ticks at powers of ten (every n-th decade over wide ranges, 2 and 5 times them over
 // narrow ones) labelled like %g ("1e-05", "0.001", "100"), and unlabelled minor ticks; 0 < lo.
-std::vector<Tick> log_ticks(double lo, double hi, int max_ticks);
+GRASPSCOPE_OVERLAYS_INTERNAL std::vector<Tick> log_ticks(double lo, double hi, int max_ticks);
 // "1,234,567".
-std::string format_count(std::int64_t count);
+GRASPSCOPE_OVERLAYS_INTERNAL std::string format_count(std::int64_t count);
 
 // numpy.histogram's bins: value v is in bin i when edges[i] <= v < edges[i + 1], the last bin
 // closed; values outside the edges (and NaN) are in none.
-std::vector<double> histogram_counts(std::span<const double> values, std::span<const double> edges);
-std::vector<double> linear_edges(double lo, double hi, int bins);  // bins + 1 edges
-std::vector<double> log_edges(double lo, double hi, int bins);     // geometric; 0 < lo
+GRASPSCOPE_OVERLAYS_INTERNAL std::vector<double> histogram_counts(std::span<const double> values,
+                                                                  std::span<const double> edges);
+// bins + 1 edges
+GRASPSCOPE_OVERLAYS_INTERNAL std::vector<double> linear_edges(double lo, double hi, int bins);
+// Geometric; 0 < lo.
+GRASPSCOPE_OVERLAYS_INTERNAL std::vector<double> log_edges(double lo, double hi, int bins);
 
-class Axes {
+class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
  public:
   // The axes may use frame, its labels included (default: the whole canvas). The canvas must
   // outlive the axes.
@@ -162,7 +167,8 @@ void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double 
 // Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
 // areas share one left and right edge and have heights in proportion to weights (empty: equal).
 // Call after adding the panels' content.
-void stack_vertically(std::span<Axes* const> panels, Rect area, double gap_pt = 0,
-                      std::span<const double> weights = {});
+GRASPSCOPE_OVERLAYS_INTERNAL void stack_vertically(std::span<Axes* const> panels, Rect area,
+                                                   double gap_pt = 0,
+                                                   std::span<const double> weights = {});
 
 }  // namespace graspscope::overlays

@@ -8,9 +8,11 @@
 #include <cstddef>
 #include <string>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 // The zlib stream of data[0, size); any bytes, any size (empty gives a valid empty stream).
-std::string run_deflate(const unsigned char* data, std::size_t size);
+GRASPSCOPE_OVERLAYS_INTERNAL std::string run_deflate(const unsigned char* data, std::size_t size);
 
 }  // namespace graspscope::overlays

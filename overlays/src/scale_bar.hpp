@@ -9,6 +9,7 @@
 #include <string>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 
 namespace graspscope::overlays {
@@ -21,19 +22,20 @@ struct ScaleBar {
 
 // The median of the returns (finite depth > 0) in crop of depth (H x W float32 metres); empty
 // when the crop holds none.
-std::optional<double> median_return_depth(const cv::Mat& depth, const cv::Rect& crop);
+GRASPSCOPE_OVERLAYS_INTERNAL std::optional<double> median_return_depth(const cv::Mat& depth,
+                                                                       const cv::Rect& crop);
 
 // The round length whose bar, at points_per_metre, comes nearest 20% of width_pt (on a log
 // scale), and its label.
-ScaleBar round_scale_bar(double points_per_metre, double width_pt);
+GRASPSCOPE_OVERLAYS_INTERNAL ScaleBar round_scale_bar(double points_per_metre, double width_pt);
 
 // Draws the bar in panel (canvas points), which shows crop of depth at scale points per image
 // pixel, and returns where. A metre spans fx / median image pixels: the pinhole's fx * L / Z at
 // Z the median depth of the returns in the crop (a bar for that depth; nearer and farther
 // surfaces are larger and smaller). Nothing drawn (empty) without returns in the crop, or where
 // the panel is too small to hold the bar and its label.
-std::optional<ScaleBar> draw_scale_bar(Canvas& canvas, const Rect& panel, const cv::Mat& depth,
-                                       const cv::Rect& crop, double scale,
-                                       const render::CameraIntrinsics& k);
+GRASPSCOPE_OVERLAYS_INTERNAL std::optional<ScaleBar> draw_scale_bar(
+    Canvas& canvas, const Rect& panel, const cv::Mat& depth, const cv::Rect& crop, double scale,
+    const render::CameraIntrinsics& k);
 
 }  // namespace graspscope::overlays

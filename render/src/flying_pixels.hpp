@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <opencv2/core/mat.hpp>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
 // The default step, as a share of a pixel's depth, above which two adjacent pixels are not one
@@ -20,6 +22,7 @@ inline constexpr double kFlyingPixelStep = 0.02;
 // result does not depend on the scan order; pixels outside the image count as no return.
 // depth: H x W float32 metres, changed in place: flying pixels become 0 (no return, which
 // deproject_depth skips). Returns how many pixels were removed. Error when step is not positive.
-std::size_t remove_flying_pixels(cv::Mat& depth, double step = kFlyingPixelStep);
+GRASPSCOPE_RENDER_INTERNAL std::size_t remove_flying_pixels(cv::Mat& depth,
+                                                            double step = kFlyingPixelStep);
 
 }  // namespace graspscope::render

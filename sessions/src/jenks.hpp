@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
+
 namespace graspscope::sessions {
 
 // Sorted distinct values with their multiplicities.
@@ -19,10 +21,10 @@ struct WeightedValues {
 };
 // Sorts finite values ascending: an LSD radix sort on the values' bits (six passes of 11 bits),
 // linear in n and 3-4x faster than std::sort on the millions of values of a dataset.
-void sort_values(std::vector<double>& values);
+GRASPSCOPE_SESSIONS_INTERNAL void sort_values(std::vector<double>& values);
 
 // values must be sorted ascending and finite.
-WeightedValues collapse_sorted(std::span<const double> sorted);
+GRASPSCOPE_SESSIONS_INTERNAL WeightedValues collapse_sorted(std::span<const double> sorted);
 
 struct JenksPartition {
   // Index into the distinct values where each class starts; min(k, distinct values) classes,
@@ -32,6 +34,6 @@ struct JenksPartition {
 };
 
 // k >= 1 (GS_CHECK); no values gives no classes.
-JenksPartition exact_jenks(const WeightedValues& values, int k);
+GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const WeightedValues& values, int k);
 
 }  // namespace graspscope::sessions

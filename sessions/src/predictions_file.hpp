@@ -7,14 +7,15 @@
 #include <filesystem>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
 
 namespace graspscope::sessions {
 
 // One quality per requested grasp id, in that order. Errors name the file and the problem: an
 // unknown format, a value that is not a number, a repeated id, an id with no row, ragged rows.
-std::vector<Quality> read_predictions(const std::filesystem::path& path,
-                                      const std::vector<std::int64_t>& grasp_ids,
-                                      ModelOutputs outputs);
+GRASPSCOPE_SESSIONS_INTERNAL std::vector<Quality> read_predictions(
+    const std::filesystem::path& path, const std::vector<std::int64_t>& grasp_ids,
+    ModelOutputs outputs);
 
 }  // namespace graspscope::sessions

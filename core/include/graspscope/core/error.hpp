@@ -8,21 +8,24 @@
 #include <string>
 #include <string_view>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
 // Bad input: a file, a key or a value. The CLI prints what() on one line and exits 2.
-class Error : public std::runtime_error {
+class GRASPSCOPE_CORE_API Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 // "PATH: what" - the form every file-related message takes.
-[[noreturn]] void throw_file_error(const std::filesystem::path& path, std::string_view what);
+[[noreturn]] GRASPSCOPE_CORE_API void throw_file_error(const std::filesystem::path& path,
+                                                       std::string_view what);
 
 // The run failed although its input was good: no off-screen OpenGL context, a renderer module that
 // does not load, a disk that fills up. The CLI prints what() and exits 1. Not an Error, so that
 // code which lets bad input through (catch (const Error&)) never mistakes one for the other.
-class RunError : public std::runtime_error {
+class GRASPSCOPE_CORE_API RunError : public std::runtime_error {
  public:
   // The lines of what are joined with "; " (each trimmed, empty ones dropped): the CLI's report
   // is one line, whatever a library or the system said.
@@ -33,16 +36,18 @@ class RunError : public std::runtime_error {
 };
 
 // "PATH: what" for a file the run could not write or read back (disk full, I/O error).
-[[noreturn]] void throw_file_run_error(const std::filesystem::path& path, std::string_view what);
+[[noreturn]] GRASPSCOPE_CORE_API void throw_file_run_error(const std::filesystem::path& path,
+                                                           std::string_view what);
 
 // A broken invariant inside the toolkit: not a user message.
-class InvariantError : public std::logic_error {
+class GRASPSCOPE_CORE_API InvariantError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
 };
 
-[[noreturn]] void fail_invariant(const char* file, int line, const char* condition,
-                                 std::string_view detail);
+[[noreturn]] GRASPSCOPE_CORE_API void fail_invariant(const char* file, int line,
+                                                     const char* condition,
+                                                     std::string_view detail);
 
 }  // namespace graspscope
 

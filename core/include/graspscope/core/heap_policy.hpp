@@ -4,8 +4,10 @@
 // blocks up to 64 MiB in the heap. Process-wide and idempotent.
 #pragma once
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-void keep_large_buffers_in_heap();
+GRASPSCOPE_CORE_API void keep_large_buffers_in_heap();
 
 }  // namespace graspscope

@@ -5,9 +5,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-nlohmann::json read_json_file(const std::filesystem::path& path);
-void write_json_file(const std::filesystem::path& path, const nlohmann::json& value);
+GRASPSCOPE_CORE_API nlohmann::json read_json_file(const std::filesystem::path& path);
+GRASPSCOPE_CORE_API void write_json_file(const std::filesystem::path& path,
+                                         const nlohmann::json& value);
 
 }  // namespace graspscope

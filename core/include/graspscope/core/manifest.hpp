@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-class Manifest {
+class GRASPSCOPE_CORE_API Manifest {
  public:
   Manifest(std::string subcommand, nlohmann::json options, std::optional<std::uint64_t> seed);
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "graspscope/core/export.hpp"
 #include "graspscope/core/npy.hpp"
 
 namespace graspscope {
@@ -16,11 +17,11 @@ using NpzEntries = std::vector<std::pair<std::string, NpyArray>>;  // name (with
 
 // Atomically; compressed = deflate (savez_compressed), else stored (savez). RunError naming the
 // file when minizip cannot write a member or finish the archive.
-void write_npz(const std::filesystem::path& path, const NpzEntries& entries,
-               bool compressed = true);
+GRASPSCOPE_CORE_API void write_npz(const std::filesystem::path& path, const NpzEntries& entries,
+                                   bool compressed = true);
 
 // Error naming the file (and the member) when it is not a zip, a member is not a valid NPY, or a
 // member's size does not match its header.
-NpzEntries read_npz(const std::filesystem::path& path);
+GRASPSCOPE_CORE_API NpzEntries read_npz(const std::filesystem::path& path);
 
 }  // namespace graspscope

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
 // The numbers in path, chosen by key, by the file's extension (case-insensitive):
@@ -24,8 +26,8 @@ namespace graspscope {
 // Error ("PATH: why", naming the line and cell where there is one) for a missing or unreadable
 // file, an unknown extension, a key that matches nothing (the message lists the choices), rows of
 // unequal length and a cell that is not a number.
-std::vector<double> read_numeric_values(const std::filesystem::path& path,
-                                        const std::string& key = "");
+GRASPSCOPE_CORE_API std::vector<double> read_numeric_values(const std::filesystem::path& path,
+                                                            const std::string& key = "");
 
 // Every column at once, for per-sample rows (class probabilities, logits): a .npy or .npz member
 // (key) vector is one column, N x K is K columns; a .csv or .txt file's columns (names from its
@@ -37,6 +39,7 @@ struct NumericTable {
   std::vector<std::string> names;  // a CSV header's, else empty
   double at(std::size_t row, std::size_t column) const { return values[row * columns + column]; }
 };
-NumericTable read_numeric_table(const std::filesystem::path& path, const std::string& key = "");
+GRASPSCOPE_CORE_API NumericTable read_numeric_table(const std::filesystem::path& path,
+                                                    const std::string& key = "");
 
 }  // namespace graspscope

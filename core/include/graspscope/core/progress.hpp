@@ -5,9 +5,11 @@
 #include <cstddef>
 #include <string>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-class Progress {
+class GRASPSCOPE_CORE_API Progress {
  public:
   // Draws only when enabled; pass stderr_is_terminal() (or false) for the usual behaviour.
   Progress(std::string label, std::size_t total, bool enabled);

@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <random>
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-class RandomStream {
+class GRASPSCOPE_CORE_API RandomStream {
  public:
   explicit RandomStream(std::uint64_t seed, std::uint64_t stream = 0);
 

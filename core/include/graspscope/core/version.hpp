@@ -1,8 +1,10 @@
 // The toolkit's version, as recorded in every manifest.json.
 #pragma once
 
+#include "graspscope/core/export.hpp"
+
 namespace graspscope {
 
-const char* version();
+GRASPSCOPE_CORE_API const char* version();
 
 }  // namespace graspscope

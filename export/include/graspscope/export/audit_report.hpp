@@ -11,25 +11,28 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/sessions/dataset_audit.hpp"
 
 namespace graspscope::exporting {
 
-nlohmann::json audit_json(const sessions::AuditResult& audit, const sessions::AuditOptions& options,
-                          const std::filesystem::path& dataset);
+GRASPSCOPE_EXPORT_API nlohmann::json audit_json(const sessions::AuditResult& audit,
+                                                const sessions::AuditOptions& options,
+                                                const std::filesystem::path& dataset);
 
 // Writes label shards of options.bins.method for every good shard; returns their paths.
-std::vector<std::filesystem::path> write_label_shards(const sessions::AuditResult& audit,
-                                                      const sessions::AuditOptions& options,
-                                                      const std::filesystem::path& dataset);
+GRASPSCOPE_EXPORT_API std::vector<std::filesystem::path> write_label_shards(
+    const sessions::AuditResult& audit, const sessions::AuditOptions& options,
+    const std::filesystem::path& dataset);
 
 // audit.json, the figures and report.html into out; labels lists written label shards.
-void write_audit_folder(const sessions::AuditResult& audit, const sessions::AuditOptions& options,
-                        const std::filesystem::path& dataset,
-                        const std::vector<std::filesystem::path>& labels,
-                        const std::filesystem::path& out, Manifest& manifest);
+GRASPSCOPE_EXPORT_API void write_audit_folder(const sessions::AuditResult& audit,
+                                              const sessions::AuditOptions& options,
+                                              const std::filesystem::path& dataset,
+                                              const std::vector<std::filesystem::path>& labels,
+                                              const std::filesystem::path& out, Manifest& manifest);
 
 // The file name of a method's label shards: binned_jenks_normalised for jenks-normalised.
-std::string label_field(sessions::BinMethod method);
+GRASPSCOPE_EXPORT_API std::string label_field(sessions::BinMethod method);
 
 }  // namespace graspscope::exporting

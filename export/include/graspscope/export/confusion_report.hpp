@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/sessions/confusion_metrics.hpp"
 
 namespace graspscope::exporting {
@@ -31,11 +32,13 @@ struct ConfusionReportOptions {
 };
 
 // One model: its metrics; two or more: {"models": [{"name", ...}]}.
-nlohmann::json confusion_report_json(const std::vector<EvaluatedModel>& models);
+GRASPSCOPE_EXPORT_API nlohmann::json confusion_report_json(
+    const std::vector<EvaluatedModel>& models);
 
 // Errors name the dataset when ids point past it or it lacks the image field.
-void write_confusion_folder(const std::vector<EvaluatedModel>& models,
-                            const ConfusionReportOptions& options, const std::filesystem::path& out,
-                            Manifest& manifest);
+GRASPSCOPE_EXPORT_API void write_confusion_folder(const std::vector<EvaluatedModel>& models,
+                                                  const ConfusionReportOptions& options,
+                                                  const std::filesystem::path& out,
+                                                  Manifest& manifest);
 
 }  // namespace graspscope::exporting

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/render/renderer.hpp"
 #include "graspscope/render/viewsphere.hpp"
 
@@ -15,7 +16,7 @@
 namespace graspscope::exporting {
 
 // Which files each view writes.
-struct RenderFormats {
+struct GRASPSCOPE_EXPORT_API RenderFormats {
   bool depth_npy = true;   // depth.npy, float32 H x W metres
   bool depth_png = true;   // depth.png, colour-mapped with a colour bar
   bool color = true;       // color.png
@@ -35,7 +36,7 @@ struct RenderFormats {
 
 enum class CloudFrame { kCamera, kWorld };
 
-struct FrameFileOptions {
+struct GRASPSCOPE_EXPORT_API FrameFileOptions {
   RenderFormats formats;
   CloudFrame cloud_frame = CloudFrame::kWorld;
   double octree_resolution = 0.005;  // metres
@@ -45,8 +46,9 @@ struct FrameFileOptions {
 };
 
 // Writes the chosen files of frame into out / prefix ("" or "views/00003/").
-void write_frame_files(const render::Frame& frame, const render::Scene& scene,
-                       const std::filesystem::path& out, const std::string& prefix,
-                       const FrameFileOptions& options, Manifest& manifest);
+GRASPSCOPE_EXPORT_API void write_frame_files(const render::Frame& frame, const render::Scene& scene,
+                                             const std::filesystem::path& out,
+                                             const std::string& prefix,
+                                             const FrameFileOptions& options, Manifest& manifest);
 
 }  // namespace graspscope::exporting

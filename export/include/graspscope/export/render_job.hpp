@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/sessions/render_run.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
@@ -21,7 +22,7 @@ struct RenderJob {
   sessions::RenderSpec spec;  // N views go into views/NNNNN/; the request follows the formats
 };
 
-struct RenderSummary {
+struct GRASPSCOPE_EXPORT_API RenderSummary {
   std::string renderer;
   int frames = 0;
   double seconds = 0.0;
@@ -30,7 +31,9 @@ struct RenderSummary {
 };
 
 // Writes into out (created if missing); every file atomically; manifest.json last.
-RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob& job,
-                             const std::filesystem::path& out, Manifest& manifest);
+GRASPSCOPE_EXPORT_API RenderSummary run_render_job(const sessions::BuiltScene& built,
+                                                   const RenderJob& job,
+                                                   const std::filesystem::path& out,
+                                                   Manifest& manifest);
 
 }  // namespace graspscope::exporting

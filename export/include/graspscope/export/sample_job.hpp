@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/sessions/sample_run.hpp"
 
@@ -21,7 +22,7 @@ struct SampleJob {
   std::optional<std::filesystem::path> dataset;  // a Dex-Net tensor dataset of the grasps
 };
 
-struct SampleSummary {
+struct GRASPSCOPE_EXPORT_API SampleSummary {
   std::size_t grasps = 0;
   std::size_t in_collision = 0;
   std::string collision_check;
@@ -31,12 +32,17 @@ struct SampleSummary {
 };
 
 // Builds the scene, renders it from its camera and samples it; writes the scene as scene.yaml.
-SampleSummary run_sample_job(const sessions::SceneSpec& scene, const SampleJob& job,
-                             const std::filesystem::path& out, Manifest& manifest);
+GRASPSCOPE_EXPORT_API SampleSummary run_sample_job(const sessions::SceneSpec& scene,
+                                                   const SampleJob& job,
+                                                   const std::filesystem::path& out,
+                                                   Manifest& manifest);
 
 // Samples a given depth image (H x W float32 metres) seen by a camera with no meshes known.
-SampleSummary run_sample_job(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
-                             const render::RigidTransform& camera_pose, const SampleJob& job,
-                             const std::filesystem::path& out, Manifest& manifest);
+GRASPSCOPE_EXPORT_API SampleSummary run_sample_job(const cv::Mat& depth,
+                                                   const render::CameraIntrinsics& intrinsics,
+                                                   const render::RigidTransform& camera_pose,
+                                                   const SampleJob& job,
+                                                   const std::filesystem::path& out,
+                                                   Manifest& manifest);
 
 }  // namespace graspscope::exporting

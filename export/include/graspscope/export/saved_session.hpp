@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "graspscope/export/export.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
 #include "graspscope/sessions/grasp_function.hpp"
@@ -33,6 +34,6 @@ struct SavedSession {
 
 // Error naming the file (and the key) when it is not a graspscope.results/1 file or a file it
 // names is missing or of the wrong shape.
-SavedSession read_saved_session(const std::filesystem::path& results_json);
+GRASPSCOPE_EXPORT_API SavedSession read_saved_session(const std::filesystem::path& results_json);
 
 }  // namespace graspscope::exporting

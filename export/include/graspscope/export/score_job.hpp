@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/export/qualities_file.hpp"
 #include "graspscope/sessions/score_run.hpp"
 
@@ -18,10 +19,12 @@ struct ScoreSummary {
 };
 
 // The scorer's kind ("analytic", "network", "predictions") and the parameters it ran with.
-nlohmann::json scorer_json(const sessions::ScoreSpec& spec, const sessions::ScoreRun& run);
+GRASPSCOPE_EXPORT_API nlohmann::json scorer_json(const sessions::ScoreSpec& spec,
+                                                 const sessions::ScoreRun& run);
 
-ScoreSummary run_score_job(const std::filesystem::path& grasps_file,
-                           const sessions::ScoreSpec& spec, const std::filesystem::path& out,
-                           Manifest& manifest);
+GRASPSCOPE_EXPORT_API ScoreSummary run_score_job(const std::filesystem::path& grasps_file,
+                                                 const sessions::ScoreSpec& spec,
+                                                 const std::filesystem::path& out,
+                                                 Manifest& manifest);
 
 }  // namespace graspscope::exporting

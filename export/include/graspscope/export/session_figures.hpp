@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/export/export.hpp"
 #include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
@@ -17,8 +18,8 @@ namespace graspscope::exporting {
 
 enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops };
 // "grasps", "sampling", "cem", "heatmap", "crops"; parse: Error listing them.
-const char* session_figure_name(SessionFigure figure);
-SessionFigure parse_session_figure(const std::string& name);
+GRASPSCOPE_EXPORT_API const char* session_figure_name(SessionFigure figure);
+GRASPSCOPE_EXPORT_API SessionFigure parse_session_figure(const std::string& name);
 
 struct SessionFigureData {
   cv::Mat depth;  // H x W float32 metres
@@ -47,12 +48,14 @@ struct FigureStyle {
 
 // Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another
 // extension or missing data (a session without a grasp function, without sampled seeds).
-void write_session_figure(SessionFigure figure, const SessionFigureData& data,
-                          const FigureStyle& style, const std::filesystem::path& out);
+GRASPSCOPE_EXPORT_API void write_session_figure(SessionFigure figure, const SessionFigureData& data,
+                                                const FigureStyle& style,
+                                                const std::filesystem::path& out);
 
 // Sessions on one scene through the CEM side by side (Figures 5.7, 5.8), one row per run.
-void write_comparison_figure(const SessionFigureData& data, const std::vector<std::string>& names,
-                             const std::vector<const sessions::CemResult*>& runs,
-                             const FigureStyle& style, const std::filesystem::path& out);
+GRASPSCOPE_EXPORT_API void write_comparison_figure(
+    const SessionFigureData& data, const std::vector<std::string>& names,
+    const std::vector<const sessions::CemResult*>& runs, const FigureStyle& style,
+    const std::filesystem::path& out);
 
 }  // namespace graspscope::exporting

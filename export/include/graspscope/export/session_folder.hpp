@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/sessions/session_engine.hpp"
 
 namespace graspscope::exporting {
@@ -19,7 +20,8 @@ struct SessionFolder {
 };
 
 // results.timings are the engine's; writing adds its own stages to timings.json.
-SessionFolder write_session_folder(const sessions::SessionResults& results,
-                                   const std::filesystem::path& out, Manifest& manifest);
+GRASPSCOPE_EXPORT_API SessionFolder write_session_folder(const sessions::SessionResults& results,
+                                                         const std::filesystem::path& out,
+                                                         Manifest& manifest);
 
 }  // namespace graspscope::exporting

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/export.hpp"
 
 // cairo's own declarations, so that this header does not need cairo's include path.
 typedef struct _cairo cairo_t;
@@ -47,16 +48,16 @@ struct TextSize {
 };
 
 // Text in DejaVu Sans, unrotated, as any canvas draws it; alignment and angle are ignored.
-TextSize measure_text(std::string_view utf8, const TextStyle& style);
+GRASPSCOPE_OVERLAYS_API TextSize measure_text(std::string_view utf8, const TextStyle& style);
 
 // A page side of `inches` in a PNG at dpi: round(inches * dpi) pixels, as a Canvas makes it.
-int png_pixels(double inches, double dpi);
+GRASPSCOPE_OVERLAYS_API int png_pixels(double inches, double dpi);
 
 // A figure file being drawn: a page of W x H inches in points, drawn straight onto the file's
 // own surface, chosen by the extension (case-insensitive): .png (raster at the DPI, recorded in
 // its pHYs chunk), .svg or .pdf (vector, fonts embedded). save() writes it; the same drawing
 // gives the same bytes.
-class Canvas {
+class GRASPSCOPE_OVERLAYS_API Canvas {
  public:
   // matplotlib's default figure: 6.4 x 4.8 in at 100 dpi (640 x 480 px). Error naming the file
   // for another extension; Error when a size or the DPI is not positive and finite, or the raster
@@ -108,6 +109,6 @@ struct PngImage {
   Rgb at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
 };
 // Error naming the file when it is missing or not a PNG. Transparent pixels read as on white.
-PngImage read_png_image(const std::filesystem::path& path);
+GRASPSCOPE_OVERLAYS_API PngImage read_png_image(const std::filesystem::path& path);
 
 }  // namespace graspscope::overlays

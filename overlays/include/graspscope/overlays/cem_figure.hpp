@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/cem.hpp"
 #include "graspscope/sessions/gripper.hpp"
@@ -28,7 +29,7 @@ struct CemFigureOptions {
 };
 
 // Where a CEM figure draws. Every panel shows the same crop of the image at the same scale.
-struct CemFigureLayout {
+struct GRASPSCOPE_OVERLAYS_API CemFigureLayout {
   // Image pixels: where the glyphs of all iterations (and runs) lie, padded by 20 px and widened
   // to an aspect of at least 0.6, within the image.
   cv::Rect crop;
@@ -45,15 +46,15 @@ struct CemFigureLayout {
 };
 
 // The layouts the writers below use, for callers that place things on them (and for tests).
-CemFigureLayout cem_figure_layout(const cv::Mat& depth, const sessions::CemResult& cem,
-                                  const render::CameraIntrinsics& k,
-                                  const sessions::Gripper& gripper,
-                                  const CemFigureOptions& options);
-CemFigureLayout cem_comparison_layout(const cv::Mat& depth,
-                                      const std::vector<const sessions::CemResult*>& runs,
-                                      const render::CameraIntrinsics& k,
-                                      const sessions::Gripper& gripper,
-                                      const CemFigureOptions& options);
+GRASPSCOPE_OVERLAYS_API CemFigureLayout cem_figure_layout(const cv::Mat& depth,
+                                                          const sessions::CemResult& cem,
+                                                          const render::CameraIntrinsics& k,
+                                                          const sessions::Gripper& gripper,
+                                                          const CemFigureOptions& options);
+GRASPSCOPE_OVERLAYS_API CemFigureLayout
+cem_comparison_layout(const cv::Mat& depth, const std::vector<const sessions::CemResult*>& runs,
+                      const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
+                      const CemFigureOptions& options);
 
 // The snapshot grid of one run: a panel per iteration (index 0 the seeds), at most four in a row,
 // titled "(A) seeds: 200 candidates, best E 0.43"; candidates in ascending E (the best on top),
@@ -62,18 +63,20 @@ CemFigureLayout cem_comparison_layout(const cv::Mat& depth,
 // "expected quality" [0, 1]; a legend line.
 // depth: H x W float32 metres (0 or NaN: no return). PNG, SVG or PDF by out's extension. Error
 // naming out for an unknown extension, a depth that is not float32, or a run without iterations.
-void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
-                      const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
-                      const CemFigureOptions& options, const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
+                                              const render::CameraIntrinsics& k,
+                                              const sessions::Gripper& gripper,
+                                              const CemFigureOptions& options,
+                                              const std::filesystem::path& out);
 
 // Runs of the CEM on one scene (e.g. two scorers) side by side: a row per run labelled by its
 // name, a column per iteration and a last column with the run's final grasp in red; one crop,
 // one colour scale and one scale bar (in the last panel) for all. Error naming out as above, and
 // when names and runs differ in number, are empty, or a run is null.
-void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::string>& names,
-                                 const std::vector<const sessions::CemResult*>& runs,
-                                 const render::CameraIntrinsics& k,
-                                 const sessions::Gripper& gripper, const CemFigureOptions& options,
-                                 const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_cem_comparison_figure(
+    const cv::Mat& depth, const std::vector<std::string>& names,
+    const std::vector<const sessions::CemResult*>& runs, const render::CameraIntrinsics& k,
+    const sessions::Gripper& gripper, const CemFigureOptions& options,
+    const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

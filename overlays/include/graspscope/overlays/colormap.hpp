@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 struct Rgb {
@@ -15,7 +17,7 @@ struct Rgb {
   friend bool operator==(const Rgb&, const Rgb&) = default;
 };
 
-class Colormap {
+class GRASPSCOPE_OVERLAYS_API Colormap {
  public:
   // One of names(): gray, viridis, magma, turbo, RdYlBu, RdYlGn and each reversed with the suffix
   // _r. viridis is the default for grasp qualities; gray_r for depth (near is light). Any other
@@ -39,10 +41,10 @@ class Colormap {
 constexpr Rgb kNoReturnColor{214, 96, 77};
 
 // matplotlib's tab10 colours (C0 blue, C1 orange, C2 green, ...); the index wraps around.
-Rgb tab10(std::size_t index);
+GRASPSCOPE_OVERLAYS_API Rgb tab10(std::size_t index);
 
 // Distinguishable colours for segmentation ids: tab10 from id 1; id 0 (table, background) is
 // black.
-Rgb id_color(std::uint16_t id);
+GRASPSCOPE_OVERLAYS_API Rgb id_color(std::uint16_t id);
 
 }  // namespace graspscope::overlays

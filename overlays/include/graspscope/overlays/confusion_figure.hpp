@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 struct ConfusionPanel {
@@ -26,16 +28,17 @@ struct ConfusionFigureOptions {
 };
 
 // Error naming out for an unknown extension, panels of other sizes, or no panel.
-void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
-                            const ConfusionFigureOptions& options,
-                            const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
+                                                    const ConfusionFigureOptions& options,
+                                                    const std::filesystem::path& out);
 
 struct DifferenceSeries {
   std::string name;
   std::vector<double> counts;  // samples by predicted - true, from -(K-1) to K-1
 };
 
-void write_difference_figure(const std::vector<DifferenceSeries>& series,
-                             const std::filesystem::path& out, double dpi = 100);
+GRASPSCOPE_OVERLAYS_API void write_difference_figure(const std::vector<DifferenceSeries>& series,
+                                                     const std::filesystem::path& out,
+                                                     double dpi = 100);
 
 }  // namespace graspscope::overlays

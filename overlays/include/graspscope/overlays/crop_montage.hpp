@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 
 namespace graspscope::overlays {
 
@@ -24,17 +25,19 @@ struct CropMontageLayout {
   std::vector<Rect> cells;             // one per crop, row-major, options.columns a row at most
 };
 
-CropMontageLayout crop_montage_layout(const std::vector<cv::Mat>& crops,
-                                      const std::vector<std::string>& captions,
-                                      const std::string& title, const CropMontageOptions& options);
+GRASPSCOPE_OVERLAYS_API CropMontageLayout
+crop_montage_layout(const std::vector<cv::Mat>& crops, const std::vector<std::string>& captions,
+                    const std::string& title, const CropMontageOptions& options);
 
 // crops: float32 square depth crops (metres) of one size, one caption each in 8 pt ('\n' breaks
 // it into lines; a line too long for the cell is set smaller, to 6.5 pt, then wrapped at its
 // spaces), under the title (10 pt, to 8 pt to fit the grid's width; the figure widens beyond).
 // At most options.columns a row; an empty crop leaves its cell blank (a row that has fewer).
 // Error naming out for an unknown extension or options that are not positive.
-void write_crop_montage(const std::vector<cv::Mat>& crops, const std::vector<std::string>& captions,
-                        const std::string& title, const CropMontageOptions& options,
-                        const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_crop_montage(const std::vector<cv::Mat>& crops,
+                                                const std::vector<std::string>& captions,
+                                                const std::string& title,
+                                                const CropMontageOptions& options,
+                                                const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

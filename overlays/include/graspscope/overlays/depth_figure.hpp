@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 struct DepthFigureOptions {
@@ -15,7 +17,8 @@ struct DepthFigureOptions {
 };
 
 // depth: H x W float32 metres; 0 or NaN = no return. Written atomically.
-void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
-                        const DepthFigureOptions& options = {});
+GRASPSCOPE_OVERLAYS_API void write_depth_figure(const cv::Mat& depth,
+                                                const std::filesystem::path& png,
+                                                const DepthFigureOptions& options = {});
 
 }  // namespace graspscope::overlays

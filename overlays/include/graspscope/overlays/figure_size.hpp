@@ -5,6 +5,8 @@
 #include <functional>
 #include <span>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 struct PageSize {  // points
@@ -20,7 +22,7 @@ using MeasurePage = std::function<PageSize(double knob)>;
 // would be taller than H; knob: the figure's own, where the search starts. Error "size: ..." for a
 // size that is not one or two positive numbers, or where no knob fits (the text and margins, in
 // points whatever the knob, are larger than the size).
-double fit_to_size(const MeasurePage& measure, double knob, std::span<const double> size,
-                   double dpi);
+GRASPSCOPE_OVERLAYS_API double fit_to_size(const MeasurePage& measure, double knob,
+                                           std::span<const double> size, double dpi);
 
 }  // namespace graspscope::overlays

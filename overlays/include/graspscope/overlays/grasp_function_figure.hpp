@@ -12,6 +12,7 @@
 #include <string>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/grasp_function.hpp"
 
@@ -29,7 +30,7 @@ struct GraspFunctionFigureOptions {
 };
 
 // Where the figure draws: both panels show the same crop of the image at the same scale.
-struct GraspFunctionFigureLayout {
+struct GRASPSCOPE_OVERLAYS_API GraspFunctionFigureLayout {
   cv::Rect crop;     // image pixels: the cells with a value and half a cell around
   double scale = 0;  // points per image pixel
   double width_pt = 0, height_pt = 0;  // the canvas
@@ -39,9 +40,9 @@ struct GraspFunctionFigureLayout {
   Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
 };
 
-GraspFunctionFigureLayout grasp_function_figure_layout(const cv::Mat& depth,
-                                                       const sessions::GraspFunction& f,
-                                                       const GraspFunctionFigureOptions& options);
+GRASPSCOPE_OVERLAYS_API GraspFunctionFigureLayout
+grasp_function_figure_layout(const cv::Mat& depth, const sessions::GraspFunction& f,
+                             const GraspFunctionFigureOptions& options);
 
 // depth: H x W float32 metres (0 or NaN: no return, drawn in kNoReturnColor); f.raw and
 // f.smoothed: rows x cols float64 E (NaN: no value, left transparent), cell (r, c) a square of
@@ -50,9 +51,10 @@ GraspFunctionFigureLayout grasp_function_figure_layout(const cv::Mat& depth,
 // (the grid itself is in pixels): a scale bar in (B) spans fx * L / Z pixels for L metres at Z
 // the median depth shown. Error naming out for an unknown extension, a depth that is not
 // float32, or grids that are not float64 of one size.
-void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunction& f,
-                                 const render::CameraIntrinsics& k,
-                                 const GraspFunctionFigureOptions& options,
-                                 const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_grasp_function_figure(const cv::Mat& depth,
+                                                         const sessions::GraspFunction& f,
+                                                         const render::CameraIntrinsics& k,
+                                                         const GraspFunctionFigureOptions& options,
+                                                         const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 // Colours: the histogram is tab10 C0 (blue); method i of either figure is tab10 C(i + 1), so a
@@ -40,7 +42,8 @@ struct MetricHistogram {
 
 // Error naming out when values is empty or holds a non-finite value, bins < 1, an edge set has a
 // non-finite or descending edge, or the extension is not .png, .svg or .pdf.
-void write_metric_histogram(const MetricHistogram& histogram, const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_metric_histogram(const MetricHistogram& histogram,
+                                                    const std::filesystem::path& out);
 
 struct MethodCounts {
   std::string method;                 // the legend entry
@@ -59,10 +62,11 @@ struct ClassCounts {
 };
 
 // "0.0 (collision)", "0.2", ..., "1.0": class k of K as its value k / (K - 1).
-std::vector<std::string> class_value_labels(int classes);
+GRASPSCOPE_OVERLAYS_API std::vector<std::string> class_value_labels(int classes);
 
 // Error naming out when there are no methods, a method's counts do not have one entry per class,
 // or the extension is not .png, .svg or .pdf.
-void write_class_counts(const ClassCounts& counts, const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_class_counts(const ClassCounts& counts,
+                                                const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

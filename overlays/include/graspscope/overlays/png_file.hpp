@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <opencv2/core/mat.hpp>
 
+#include "graspscope/overlays/export.hpp"
+
 namespace graspscope::overlays {
 
 // image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1); written atomically.
-void write_png(const cv::Mat& image, const std::filesystem::path& path);
+GRASPSCOPE_OVERLAYS_API void write_png(const cv::Mat& image, const std::filesystem::path& path);
 
 }  // namespace graspscope::overlays

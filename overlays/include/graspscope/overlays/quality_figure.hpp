@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 #include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
@@ -41,16 +42,18 @@ struct QualityFigureLayout {
   Rect colorbar;                       // right of the panel, its ticks and label right of it
 };
 
-QualityFigureLayout quality_figure_layout(const cv::Mat& depth,
-                                          const std::vector<sessions::Grasp2D>& grasps,
-                                          const render::CameraIntrinsics& k,
-                                          const QualityFigureOptions& options);
+GRASPSCOPE_OVERLAYS_API QualityFigureLayout
+quality_figure_layout(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
+                      const render::CameraIntrinsics& k, const QualityFigureOptions& options);
 
 // depth: H x W float32 metres (0 or NaN: no return); one E in [0, 1] per grasp. Error naming out
 // for an unknown extension, a count mismatch, or a colour image of another size or type.
-void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
-                          const std::vector<double>& expected, const render::CameraIntrinsics& k,
-                          const sessions::Gripper& gripper, const QualityFigureOptions& options,
-                          const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_quality_figure(const cv::Mat& depth,
+                                                  const std::vector<sessions::Grasp2D>& grasps,
+                                                  const std::vector<double>& expected,
+                                                  const render::CameraIntrinsics& k,
+                                                  const sessions::Gripper& gripper,
+                                                  const QualityFigureOptions& options,
+                                                  const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "graspscope/overlays/canvas.hpp"
+#include "graspscope/overlays/export.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/gripper.hpp"
@@ -24,7 +25,7 @@ struct SamplingFigureOptions {
 };
 
 // Where the figure draws: the three panels show the same crop of the image at the same scale.
-struct SamplingFigureLayout {
+struct GRASPSCOPE_OVERLAYS_API SamplingFigureLayout {
   // Image pixels: the edges' bounding box with 25 px around it, square where the image allows,
   // at least 120 px a side; the whole image without edges.
   cv::Rect crop;
@@ -36,10 +37,9 @@ struct SamplingFigureLayout {
 };
 
 // in_collision: one flag per grasp, or empty (then whether a grasp collides is not shown).
-SamplingFigureLayout sampling_figure_layout(const cv::Mat& depth,
-                                            const sessions::AntipodalSample& sample,
-                                            const std::vector<bool>& in_collision,
-                                            const SamplingFigureOptions& options);
+GRASPSCOPE_OVERLAYS_API SamplingFigureLayout
+sampling_figure_layout(const cv::Mat& depth, const sessions::AntipodalSample& sample,
+                       const std::vector<bool>& in_collision, const SamplingFigureOptions& options);
 
 // depth: H x W float32 metres (0 or NaN: no return). (A) the edge pixels in white on black;
 // (B) at most about 300 edge points with their normals (6 px long, pointing off the object)
@@ -47,9 +47,12 @@ SamplingFigureLayout sampling_figure_layout(const cv::Mat& depth,
 // on top of those in collision in red, with a legend counting both, or all orange without
 // in_collision. Error naming out for an unknown extension, a depth that is not float32, a
 // width too small for the panels, or in_collision flags that do not match the grasps.
-void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample& sample,
-                           const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
-                           const sessions::Gripper& gripper, const SamplingFigureOptions& options,
-                           const std::filesystem::path& out);
+GRASPSCOPE_OVERLAYS_API void write_sampling_figure(const cv::Mat& depth,
+                                                   const sessions::AntipodalSample& sample,
+                                                   const std::vector<bool>& in_collision,
+                                                   const render::CameraIntrinsics& k,
+                                                   const sessions::Gripper& gripper,
+                                                   const SamplingFigureOptions& options,
+                                                   const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays

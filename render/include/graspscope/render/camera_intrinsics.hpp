@@ -8,9 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
-struct CameraIntrinsics {
+struct GRASPSCOPE_RENDER_API CameraIntrinsics {
   std::string frame = "camera";
   double fx = 525.0;  // pixels
   double fy = 525.0;
@@ -30,14 +32,16 @@ struct CameraIntrinsics {
 };
 
 // gqcnn's Primesense default: 640 x 480, fx = fy = 525, cx = 319.5, cy = 239.5.
-CameraIntrinsics primesense_intrinsics();
+GRASPSCOPE_RENDER_API CameraIntrinsics primesense_intrinsics();
 
 // autolab_core .intr JSON: {"_fx", "_fy", "_cx", "_cy", "_skew", "_height", "_width", "_frame",
 // "_K"}.
-CameraIntrinsics read_intrinsics(const std::filesystem::path& path);
+GRASPSCOPE_RENDER_API CameraIntrinsics read_intrinsics(const std::filesystem::path& path);
 // The same object inside another file; source names where it is in errors.
-CameraIntrinsics intrinsics_from_json(const nlohmann::json& j, const std::string& source);
-nlohmann::json intrinsics_json(const CameraIntrinsics& intrinsics);
-void write_intrinsics(const CameraIntrinsics& intrinsics, const std::filesystem::path& path);
+GRASPSCOPE_RENDER_API CameraIntrinsics intrinsics_from_json(const nlohmann::json& j,
+                                                            const std::string& source);
+GRASPSCOPE_RENDER_API nlohmann::json intrinsics_json(const CameraIntrinsics& intrinsics);
+GRASPSCOPE_RENDER_API void write_intrinsics(const CameraIntrinsics& intrinsics,
+                                            const std::filesystem::path& path);
 
 }  // namespace graspscope::render

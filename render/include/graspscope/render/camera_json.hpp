@@ -9,25 +9,29 @@
 #include <string>
 
 #include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/rigid_transform.hpp"
 
 namespace graspscope::render {
 
-nlohmann::json transform_json(const Eigen::Isometry3d& transform);
-nlohmann::json transform_json(const RigidTransform& transform);
+GRASPSCOPE_RENDER_API nlohmann::json transform_json(const Eigen::Isometry3d& transform);
+GRASPSCOPE_RENDER_API nlohmann::json transform_json(const RigidTransform& transform);
 // Error naming source unless j is 4 x 4 rows of finite numbers whose rotation is proper; the
 // frames are from_frame -> to_frame.
-RigidTransform transform_from_json(const nlohmann::json& j, const std::string& source,
-                                   const std::string& from_frame = "camera",
-                                   const std::string& to_frame = "world");
+GRASPSCOPE_RENDER_API RigidTransform transform_from_json(const nlohmann::json& j,
+                                                         const std::string& source,
+                                                         const std::string& from_frame = "camera",
+                                                         const std::string& to_frame = "world");
 
 struct CameraView {
   CameraIntrinsics intrinsics;
   RigidTransform pose;  // camera -> world, from the intrinsics' frame
 };
 
-nlohmann::json camera_json(const CameraIntrinsics& intrinsics, const RigidTransform& pose);
+GRASPSCOPE_RENDER_API nlohmann::json camera_json(const CameraIntrinsics& intrinsics,
+                                                 const RigidTransform& pose);
 // Error naming source (and the key) when the block is missing a part or a part is malformed.
-CameraView camera_from_json(const nlohmann::json& j, const std::string& source);
+GRASPSCOPE_RENDER_API CameraView camera_from_json(const nlohmann::json& j,
+                                                  const std::string& source);
 
 }  // namespace graspscope::render

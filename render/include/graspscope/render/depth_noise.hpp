@@ -8,10 +8,11 @@
 #include <string>
 
 #include "graspscope/core/random_stream.hpp"
+#include "graspscope/render/export.hpp"
 
 namespace graspscope::render {
 
-struct DepthNoise {
+struct GRASPSCOPE_RENDER_API DepthNoise {
   double gamma_shape = 1000.0;
   double gamma_scale = 0.001;   // mean factor = shape * scale = 1
   double gp_sigma = 0.005;      // metres
@@ -26,6 +27,7 @@ struct DepthNoiseApplied {
 };
 
 // depth: H x W float32 metres, changed in place.
-DepthNoiseApplied apply_depth_noise(cv::Mat& depth, const DepthNoise& noise, RandomStream& random);
+GRASPSCOPE_RENDER_API DepthNoiseApplied apply_depth_noise(cv::Mat& depth, const DepthNoise& noise,
+                                                          RandomStream& random);
 
 }  // namespace graspscope::render

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
 
 namespace graspscope::render {
@@ -31,9 +32,10 @@ struct EdgeReport {
   }
 };
 
-EdgeReport edge_report(const TriangleMesh& mesh);
+GRASPSCOPE_RENDER_API EdgeReport edge_report(const TriangleMesh& mesh);
 
 // density in kg/m^3 for closed meshes (kg/m^2 for the surface fallback).
-MassProperties mass_properties(const TriangleMesh& mesh, double density = 1000.0);
+GRASPSCOPE_RENDER_API MassProperties mass_properties(const TriangleMesh& mesh,
+                                                     double density = 1000.0);
 
 }  // namespace graspscope::render

@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
 
 namespace graspscope::render {
 
-struct MeshLoadOptions {
+struct GRASPSCOPE_RENDER_API MeshLoadOptions {
   double scale = 1.0;              // multiply coordinates by this (e.g. 0.001 for millimetres)
   std::optional<double> fit_size;  // metres: scale so the largest bounding-box extent is this
   // Error naming `source` when a value is out of range or both settings are given.
@@ -28,11 +29,12 @@ struct LoadedMesh {
 // folder, empty or truncated file, unreadable format, no triangles, non-finite vertices, or a PLY,
 // OFF or binary STL header that claims more elements than the file holds (checked before the
 // importer allocates anything).
-LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
+GRASPSCOPE_RENDER_API LoadedMesh load_mesh(const std::filesystem::path& path,
+                                           const MeshLoadOptions& options = {});
 
 // Writes OFF natively and OBJ, STL (binary), PLY (binary), DAE and GLB through assimp's
 // exporters, chosen by extension; atomically. (.gltf is left out: its side-car .bin could not be
 // written atomically.)
-void write_mesh(const TriangleMesh& mesh, const std::filesystem::path& path);
+GRASPSCOPE_RENDER_API void write_mesh(const TriangleMesh& mesh, const std::filesystem::path& path);
 
 }  // namespace graspscope::render

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
 
 namespace graspscope::render {
@@ -18,7 +19,7 @@ struct RayHit {
   int triangle = -1;
 };
 
-class MeshRayCaster {
+class GRASPSCOPE_RENDER_API MeshRayCaster {
  public:
   // Keeps a copy of what it needs; the mesh may go afterwards. Error for a mesh without
   // triangles.

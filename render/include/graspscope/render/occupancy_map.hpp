@@ -8,9 +8,11 @@
 #include <memory>
 #include <vector>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
-class OccupancyMap {
+class GRASPSCOPE_RENDER_API OccupancyMap {
  public:
   // points and origin in one frame (usually world), metres; resolution is the leaf size; points
   // beyond max_range (when >= 0) only free space up to it. Error when the tree cannot reach

@@ -24,7 +24,7 @@ struct RenderRequest {
   bool table = true;  // false: render the objects alone, as if the table were transparent
 };
 
-class Renderer {
+class GRASPSCOPE_RENDER_API Renderer {
  public:
   virtual ~Renderer() = default;
   virtual Frame render(const Scene& scene, const RenderRequest& request = {}) = 0;
@@ -35,6 +35,6 @@ class Renderer {
 enum class RenderBackend { kOsMesa };
 
 // Throws std::runtime_error when no off-screen context can be created.
-std::unique_ptr<Renderer> make_renderer(RenderBackend backend = RenderBackend::kOsMesa);
+GRASPSCOPE_RENDER_API std::unique_ptr<Renderer> make_renderer(RenderBackend backend = RenderBackend::kOsMesa);
 
 }  // namespace graspscope::render

@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <string>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
-struct RigidTransform {
+struct GRASPSCOPE_RENDER_API RigidTransform {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // metres
   std::string from_frame = "camera";
@@ -23,11 +25,13 @@ struct RigidTransform {
 
 // The camera at eye looking at target, camera y pointing as close to -up as possible (image rows
 // run "down" the world); from "camera" to "world".
-RigidTransform look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                       const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
+GRASPSCOPE_RENDER_API RigidTransform look_at(const Eigen::Vector3d& eye,
+                                             const Eigen::Vector3d& target,
+                                             const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
 // autolab_core .tf text: from_frame, to_frame, translation, then the rotation's three rows.
-RigidTransform read_transform(const std::filesystem::path& path);
-void write_transform(const RigidTransform& transform, const std::filesystem::path& path);
+GRASPSCOPE_RENDER_API RigidTransform read_transform(const std::filesystem::path& path);
+GRASPSCOPE_RENDER_API void write_transform(const RigidTransform& transform,
+                                           const std::filesystem::path& path);
 
 }  // namespace graspscope::render

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/rigid_transform.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
 #include "graspscope/render/viewsphere.hpp"
@@ -36,15 +37,16 @@ struct Scene {
 
 // A camera at height metres above the origin looking straight down, image x along world +x and
 // image y along world -y.
-RigidTransform top_down_camera(double height);
+GRASPSCOPE_RENDER_API RigidTransform top_down_camera(double height);
 
 // How far from the world origin the table (when `table`), the objects and the camera (or, with
 // view ranges, any viewsphere camera about the objects) reach, along any axis; metres.
-double scene_reach(const Scene& scene, bool table, const ViewsphereRanges* views = nullptr);
+GRASPSCOPE_RENDER_API double scene_reach(const Scene& scene, bool table,
+                                         const ViewsphereRanges* views = nullptr);
 
 // Error (naming --octree-resolution) when an OctoMap of leaves of `resolution` metres cannot
 // reach every point within `reach` metres of the origin: its 16-bit keys span 32767 leaves each
 // way.
-void check_octree_resolution(double resolution, double reach);
+GRASPSCOPE_RENDER_API void check_octree_resolution(double resolution, double reach);
 
 }  // namespace graspscope::render

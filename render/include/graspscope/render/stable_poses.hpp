@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
 
 namespace graspscope::render {
@@ -21,8 +22,8 @@ struct StablePose {
 
 // Sorted by probability, highest first; poses below min_probability are dropped (Dex-Net keeps
 // p >= 0.01). The probabilities of all poses before the cut sum to 1.
-std::vector<StablePose> stable_poses(const TriangleMesh& mesh,
-                                     const Eigen::Vector3d& center_of_mass,
-                                     double min_probability = 0.01);
+GRASPSCOPE_RENDER_API std::vector<StablePose> stable_poses(const TriangleMesh& mesh,
+                                                           const Eigen::Vector3d& center_of_mass,
+                                                           double min_probability = 0.01);
 
 }  // namespace graspscope::render

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
 struct TriangleMesh {
@@ -13,11 +15,12 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> triangles;  // indices into vertices, counter-clockwise = outward
 };
 
-Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh);
-TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& transform);
-void scale_in_place(TriangleMesh& mesh, double factor);
-double surface_area(const TriangleMesh& mesh);
+GRASPSCOPE_RENDER_API Eigen::AlignedBox3d bounding_box(const TriangleMesh& mesh);
+GRASPSCOPE_RENDER_API TriangleMesh transformed(const TriangleMesh& mesh,
+                                               const Eigen::Isometry3d& transform);
+GRASPSCOPE_RENDER_API void scale_in_place(TriangleMesh& mesh, double factor);
+GRASPSCOPE_RENDER_API double surface_area(const TriangleMesh& mesh);
 // Appends other's triangles (a scene made of several closed parts stays closed).
-void append(TriangleMesh& mesh, const TriangleMesh& other);
+GRASPSCOPE_RENDER_API void append(TriangleMesh& mesh, const TriangleMesh& other);
 
 }  // namespace graspscope::render

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "graspscope/core/random_stream.hpp"
+#include "graspscope/render/export.hpp"
 #include "graspscope/render/rigid_transform.hpp"
 
 namespace graspscope::render {
 
-struct ViewsphereRanges {
+struct GRASPSCOPE_RENDER_API ViewsphereRanges {
   double min_radius = 0.65, max_radius = 0.75;                              // metres
   double min_elevation = 0.1 * M_PI / 180, max_elevation = 5 * M_PI / 180;  // from +z
   double min_azimuth = 0.0, max_azimuth = 2 * M_PI;
@@ -27,10 +28,12 @@ struct ViewSample {
 };
 
 // The pose for one set of viewsphere coordinates, looking at object_xy + (x, y).
-RigidTransform viewsphere_pose(double radius, double elevation, double azimuth, double roll,
-                               double x, double y, const Eigen::Vector2d& object_xy);
+GRASPSCOPE_RENDER_API RigidTransform viewsphere_pose(double radius, double elevation,
+                                                     double azimuth, double roll, double x,
+                                                     double y, const Eigen::Vector2d& object_xy);
 
-ViewSample sample_view(const ViewsphereRanges& ranges, const Eigen::Vector2d& object_xy,
-                       RandomStream& random);
+GRASPSCOPE_RENDER_API ViewSample sample_view(const ViewsphereRanges& ranges,
+                                             const Eigen::Vector2d& object_xy,
+                                             RandomStream& random);
 
 }  // namespace graspscope::render

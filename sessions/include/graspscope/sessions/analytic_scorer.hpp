@@ -11,6 +11,7 @@
 
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/render/scene.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
@@ -19,7 +20,7 @@
 
 namespace graspscope::sessions {
 
-struct AnalyticScorerOptions {
+struct GRASPSCOPE_SESSIONS_API AnalyticScorerOptions {
   FerrariCannyParams metric;
   PoseUncertainty uncertainty;
   MetricBins bins = default_epsilon_bins();
@@ -39,7 +40,7 @@ struct AnalyticScore {
   std::vector<bool> sample_collisions;
 };
 
-class AnalyticScorer {
+class GRASPSCOPE_SESSIONS_API AnalyticScorer {
  public:
   // Error when the scene has no objects or the options are out of range.
   AnalyticScorer(const render::Scene& scene, const AnalyticScorerOptions& options);

@@ -28,7 +28,7 @@ enum class NormalEstimate {
 };
 
 // Defaults: gqcnn's Dex-Net 2.0 replication configuration.
-struct AntipodalSamplerOptions {
+struct GRASPSCOPE_SESSIONS_API AntipodalSamplerOptions {
   double friction = 0.8;                     // friction coefficient mu of the cone test
   double depth_gradient_threshold = 0.0025;  // metres per (downsampled) pixel
   double gaussian_sigma = 1.0;               // pixels, smoothing before the gradient
@@ -46,7 +46,7 @@ struct AntipodalSamplerOptions {
   void validate(const std::string& source) const;
 };
 
-struct SamplerDiagnostics {
+struct GRASPSCOPE_SESSIONS_API SamplerDiagnostics {
   std::size_t edge_pixels = 0;                 // steep-gradient or missing-depth pixels kept
   std::size_t edge_pixels_off_mask = 0;        // dropped because outside the object mask
   std::size_t edge_pixels_without_normal = 0;  // dropped: the smoothed depth is flat there
@@ -78,7 +78,7 @@ struct AntipodalSample {
 
 // depth: H x W float32 metres (0 = no return); mask: optional H x W uint8/uint16, non-zero =
 // object.
-AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
+GRASPSCOPE_SESSIONS_API AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
                                         int num_grasps, const AntipodalSamplerOptions& options,
                                         RandomStream& random, const cv::Mat& mask = cv::Mat());
 

@@ -13,6 +13,7 @@
 
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/gaussian_mixture.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
@@ -30,7 +31,7 @@ struct OutlierGuard {
 
 // Defaults: the thesis's configuration (grasp_ucl's cfg/grasp.yaml, after gqcnn's
 // CrossEntropyRobustGraspingPolicy).
-struct CemOptions {
+struct GRASPSCOPE_SESSIONS_API CemOptions {
   int seeds = 200;                  // M antipodal seeds
   int samples = 50;                 // candidates drawn from the mixture per iteration
   int iterations = 3;               // I
@@ -52,7 +53,7 @@ struct CemCandidate {
 
 // The CEM's ranking of candidates (its elites, its final pick): higher E first, ties to the
 // lower id.
-bool ranks_above(const CemCandidate& a, const CemCandidate& b);
+GRASPSCOPE_SESSIONS_API bool ranks_above(const CemCandidate& a, const CemCandidate& b);
 
 // The mixture an iteration's elites fitted, in feature units: [p1x, p1y, p2x, p2y] pixels and
 // depth metres (EM ran on the features standardised by feature_mean and feature_std).
@@ -88,9 +89,11 @@ using CemAcceptance = std::function<bool(const Grasp2D& grasp)>;
 
 // seeds and seed_ids of equal, non-zero length. The best grasp is the final iteration's argmax
 // of E (ties to the lower id). std::runtime_error when the final iteration has no candidate.
-CemResult run_cem(const std::vector<Grasp2D>& seeds, const std::vector<std::uint64_t>& seed_ids,
-                  const CemOptions& options, const render::CameraIntrinsics& k,
-                  double gripper_width, const CemScorer& score, const CemAcceptance& accept,
-                  RandomStream& random);
+GRASPSCOPE_SESSIONS_API CemResult run_cem(const std::vector<Grasp2D>& seeds,
+                                          const std::vector<std::uint64_t>& seed_ids,
+                                          const CemOptions& options,
+                                          const render::CameraIntrinsics& k, double gripper_width,
+                                          const CemScorer& score, const CemAcceptance& accept,
+                                          RandomStream& random);
 
 }  // namespace graspscope::sessions

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
+
 namespace graspscope::sessions {
 
 struct ClassPredictions {
@@ -48,6 +50,6 @@ struct ConfusionMetrics {
   double calibration_error = 0.0;           // count-weighted mean |mean E - mean z|
 };
 
-ConfusionMetrics confusion_metrics(const ClassPredictions& predictions);
+GRASPSCOPE_SESSIONS_API ConfusionMetrics confusion_metrics(const ClassPredictions& predictions);
 
 }  // namespace graspscope::sessions

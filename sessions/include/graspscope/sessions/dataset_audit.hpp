@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/quality_bins.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
 
@@ -64,7 +65,7 @@ struct ClassSamples {
   std::vector<std::size_t> rows;  // datapoint index in the audited order
 };
 
-struct AuditResult {
+struct GRASPSCOPE_SESSIONS_API AuditResult {
   std::size_t count = 0;                            // datapoints in good shards
   std::vector<std::pair<int, std::size_t>> shards;  // good shards: number, rows
   std::size_t collisions = 0, positives = 0, nonfinite = 0;
@@ -81,6 +82,7 @@ struct AuditResult {
 
 // Error naming the dataset when the metric field is missing (listing the fields), no shard is
 // left, or (strict) at the first damaged shard.
-AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& options);
+GRASPSCOPE_SESSIONS_API AuditResult audit_dataset(TensorDatasetReader& reader,
+                                                  const AuditOptions& options);
 
 }  // namespace graspscope::sessions

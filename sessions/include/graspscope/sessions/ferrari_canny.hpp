@@ -14,11 +14,12 @@
 
 #include "graspscope/render/mesh_ray_caster.hpp"
 #include "graspscope/render/triangle_mesh.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/wrench_hull.hpp"
 
 namespace graspscope::sessions {
 
-struct FerrariCannyParams {
+struct GRASPSCOPE_SESSIONS_API FerrariCannyParams {
   double friction = 0.5;         // Coulomb coefficient mu
   int cone_facets = 8;           // edges of each discretised friction cone
   bool soft_fingers = true;      // torsion about each contact normal
@@ -50,7 +51,8 @@ enum class ContactFailure {
   kMissed,     // a jaw closes on nothing within the opening
   kJawInside,  // a jaw starts inside the object (the opening is too narrow there)
 };
-const char* contact_failure_name(ContactFailure failure);  // "none", "missed", "jaw_inside"
+// "none", "missed", "jaw_inside"
+GRASPSCOPE_SESSIONS_API const char* contact_failure_name(ContactFailure failure);
 
 struct JawContacts {
   std::optional<std::array<Contact, 2>> contacts;
@@ -58,7 +60,7 @@ struct JawContacts {
 };
 
 // A mesh ready to be grasped: its ray caster, centre of mass and default torque scale.
-class GraspableObject {
+class GRASPSCOPE_SESSIONS_API GraspableObject {
  public:
   // Error when the mesh has no triangles; an open mesh gets a thin-shell centre of mass and a
   // warning.
@@ -77,12 +79,13 @@ class GraspableObject {
 
 // The wrench columns of two contacts: F cone edges each, plus two torsions each with soft
 // fingers. Appends to out (cleared first).
-void grasp_wrenches(const std::array<Contact, 2>& contacts, const Eigen::Vector3d& center_of_mass,
-                    double torque_scale, const FerrariCannyParams& params,
-                    std::vector<Wrench>& out);
+GRASPSCOPE_SESSIONS_API void grasp_wrenches(const std::array<Contact, 2>& contacts,
+                                            const Eigen::Vector3d& center_of_mass,
+                                            double torque_scale, const FerrariCannyParams& params,
+                                            std::vector<Wrench>& out);
 
 // The cheap two-contact test: the line between the contacts lies inside both friction cones.
-bool force_closure(const std::array<Contact, 2>& contacts, double friction);
+GRASPSCOPE_SESSIONS_API bool force_closure(const std::array<Contact, 2>& contacts, double friction);
 
 struct EpsilonResult {
   double epsilon = 0.0;
@@ -90,7 +93,8 @@ struct EpsilonResult {
   JawContacts contacts;
 };
 
-EpsilonResult ferrari_canny(const GraspableObject& object, const JawGrasp& grasp,
-                            const FerrariCannyParams& params);
+GRASPSCOPE_SESSIONS_API EpsilonResult ferrari_canny(const GraspableObject& object,
+                                                    const JawGrasp& grasp,
+                                                    const FerrariCannyParams& params);
 
 }  // namespace graspscope::sessions

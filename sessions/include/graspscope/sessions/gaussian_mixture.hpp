@@ -9,10 +9,11 @@
 #include <vector>
 
 #include "graspscope/core/random_stream.hpp"
+#include "graspscope/sessions/export.hpp"
 
 namespace graspscope::sessions {
 
-struct GaussianMixtureOptions {
+struct GRASPSCOPE_SESSIONS_API GaussianMixtureOptions {
   int components = 1;
   double reg_covar = 0.01;  // added to each covariance's diagonal (scikit-learn's reg_covar)
   int max_iterations = 100;
@@ -20,7 +21,7 @@ struct GaussianMixtureOptions {
   void validate(const std::string& source) const;
 };
 
-struct GaussianMixture {
+struct GRASPSCOPE_SESSIONS_API GaussianMixture {
   std::vector<double> weights;               // P, summing to 1
   std::vector<Eigen::VectorXd> means;        // P x D
   std::vector<Eigen::MatrixXd> covariances;  // P x D x D, symmetric positive definite
@@ -39,7 +40,8 @@ struct GaussianMixture {
 // points: N x D rows (N >= 1). Fewer distinct points than components fit one component per
 // distinct point.
 // Error when points have different dimensions or non-finite values.
-GaussianMixture fit_gaussian_mixture(const std::vector<Eigen::VectorXd>& points,
-                                     const GaussianMixtureOptions& options, RandomStream& random);
+GRASPSCOPE_SESSIONS_API GaussianMixture
+fit_gaussian_mixture(const std::vector<Eigen::VectorXd>& points,
+                     const GaussianMixtureOptions& options, RandomStream& random);
 
 }  // namespace graspscope::sessions

@@ -10,10 +10,11 @@
 
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/render/rigid_transform.hpp"
+#include "graspscope/sessions/export.hpp"
 
 namespace graspscope::sessions {
 
-struct Grasp2D {
+struct GRASPSCOPE_SESSIONS_API Grasp2D {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  // pixels (x, y), sub-pixel
   double angle = 0.0;                                // radians, jaw axis from +x towards +y
   double depth = 0.0;                                // metres, camera z of the grasp centre

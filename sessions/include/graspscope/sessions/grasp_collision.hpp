@@ -13,6 +13,7 @@
 #include "graspscope/render/occupancy_map.hpp"
 #include "graspscope/render/rigid_transform.hpp"
 #include "graspscope/render/scene.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/gripper.hpp"
 
@@ -26,15 +27,19 @@ struct JawBox {
 // The swept boxes in the world frame: [0], [1] the jaws (inner faces width / 2 either side of
 // the centre along the jaw axis, jaw_width thick, jaw_length across, from the camera to the grasp
 // depth) and [2] the palm (spanning both jaws, from the camera to jaw_depth above the tips).
-std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp, const render::CameraIntrinsics& k,
-                                 const render::RigidTransform& camera_pose, const Gripper& gripper);
+GRASPSCOPE_SESSIONS_API std::array<JawBox, 3> swept_jaws(const Grasp2D& grasp,
+                                                         const render::CameraIntrinsics& k,
+                                                         const render::RigidTransform& camera_pose,
+                                                         const Gripper& gripper);
 // The same for a gripper pose in the world (grasp frame: x approach, y jaw axis, origin at the
 // centre), swept over reach metres along the approach up to the centre.
-std::array<JawBox, 3> swept_jaws(const Eigen::Isometry3d& grasp_in_world, double reach,
-                                 double width, const Gripper& gripper);
+GRASPSCOPE_SESSIONS_API std::array<JawBox, 3> swept_jaws(const Eigen::Isometry3d& grasp_in_world,
+                                                         double reach, double width,
+                                                         const Gripper& gripper);
 
 enum class CollisionCheck { kOccupancy, kMesh };
-const char* collision_check_name(CollisionCheck check);  // "occupancy", "mesh"
+// "occupancy", "mesh"
+GRASPSCOPE_SESSIONS_API const char* collision_check_name(CollisionCheck check);
 
 struct CollisionResult {
   bool in_collision = false;
@@ -42,16 +47,21 @@ struct CollisionResult {
   int jaw = -1;  // the first box found in collision (0, 1 jaws, 2 palm), -1 when free
 };
 
-CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrinsics& k,
-                                const render::RigidTransform& camera_pose, const Gripper& gripper,
-                                const render::OccupancyMap& occupancy);
+GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const Grasp2D& grasp,
+                                                        const render::CameraIntrinsics& k,
+                                                        const render::RigidTransform& camera_pose,
+                                                        const Gripper& gripper,
+                                                        const render::OccupancyMap& occupancy);
 // Exact: every object's triangles (separating-axis test) and the table plane z = 0.
-CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
-                                const Gripper& gripper);
-CollisionResult check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene);
+GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const Grasp2D& grasp,
+                                                        const render::Scene& scene,
+                                                        const Gripper& gripper);
+GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const std::array<JawBox, 3>& jaws,
+                                                        const render::Scene& scene);
 
 // Separating-axis test of a triangle (world frame) against a box.
-bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                             const Eigen::Vector3d& c, const JawBox& box);
+GRASPSCOPE_SESSIONS_API bool triangle_intersects_box(const Eigen::Vector3d& a,
+                                                     const Eigen::Vector3d& b,
+                                                     const Eigen::Vector3d& c, const JawBox& box);
 
 }  // namespace graspscope::sessions

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 
 namespace graspscope::sessions {
@@ -21,7 +22,7 @@ struct CropOptions {
   CropMode mode = CropMode::kDataset;
 };
 
-struct CropTransform {
+struct GRASPSCOPE_SESSIONS_API CropTransform {
   // Crop pixel (x, y) -> image pixel (x, y), and back.
   Eigen::Matrix<double, 2, 3> crop_to_image;
   Eigen::Matrix<double, 2, 3> image_to_crop;
@@ -35,7 +36,8 @@ struct GraspCrop {
   CropTransform transform;
 };
 
-GraspCrop crop_grasp(const cv::Mat& depth, const Grasp2D& grasp, const CropOptions& options = {},
-                     const cv::Mat& mask = cv::Mat());
+GRASPSCOPE_SESSIONS_API GraspCrop crop_grasp(const cv::Mat& depth, const Grasp2D& grasp,
+                                             const CropOptions& options = {},
+                                             const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions

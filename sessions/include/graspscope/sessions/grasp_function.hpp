@@ -10,6 +10,7 @@
 
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 
 namespace graspscope::sessions {
@@ -27,7 +28,7 @@ struct GraspFunctionOptions {
   bool include_off_object = true;  // smooth over off-object grasps too (the thesis's hindsight)
 };
 
-struct GraspFunction {
+struct GRASPSCOPE_SESSIONS_API GraspFunction {
   int step = 0;            // pixels between grid centres
   Eigen::Vector2d origin;  // pixel (x, y) of grid cell (0, 0); cell (r, c) at origin + step (c, r)
   cv::Mat raw;             // rows x cols float64 E of the best angle; NaN: no depth there
@@ -51,10 +52,9 @@ using GraspFunctionScorer = std::function<std::vector<double>(const std::vector<
 // object). The grid reads the image as the sampler does: centres at least its
 // min_distance_from_border from the image border, each centre's depth the nearest return in its
 // depth_window.
-GraspFunction compute_grasp_function(const cv::Mat& depth, const cv::Mat& mask,
-                                     const render::CameraIntrinsics& k,
-                                     const GraspFunctionOptions& options, double gripper_width,
-                                     const AntipodalSamplerOptions& sampler,
-                                     const GraspFunctionScorer& score);
+GRASPSCOPE_SESSIONS_API GraspFunction
+compute_grasp_function(const cv::Mat& depth, const cv::Mat& mask, const render::CameraIntrinsics& k,
+                       const GraspFunctionOptions& options, double gripper_width,
+                       const AntipodalSamplerOptions& sampler, const GraspFunctionScorer& score);
 
 }  // namespace graspscope::sessions

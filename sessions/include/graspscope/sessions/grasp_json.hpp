@@ -10,20 +10,24 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/gripper.hpp"
 
 namespace graspscope::sessions {
 
-nlohmann::json grasp_json(const Grasp2D& grasp, const render::CameraIntrinsics& k);
+GRASPSCOPE_SESSIONS_API nlohmann::json grasp_json(const Grasp2D& grasp,
+                                                  const render::CameraIntrinsics& k);
 // where names the grasp in errors ("FILE: grasps[3]"), which also give the key.
-Grasp2D grasp_from_json(const nlohmann::json& j, const std::string& where);
+GRASPSCOPE_SESSIONS_API Grasp2D grasp_from_json(const nlohmann::json& j, const std::string& where);
 
 // ids[i] is grasp i's id; the list index where ids is empty.
-nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps, const render::CameraIntrinsics& k,
-                              const std::vector<std::int64_t>& ids = {});
+GRASPSCOPE_SESSIONS_API nlohmann::json grasps_to_json(const std::vector<Grasp2D>& grasps,
+                                                      const render::CameraIntrinsics& k,
+                                                      const std::vector<std::int64_t>& ids = {});
 // source names the file in errors, which also give the grasp index and key.
-std::vector<Grasp2D> grasps_from_json(const nlohmann::json& list, const std::string& source);
+GRASPSCOPE_SESSIONS_API std::vector<Grasp2D> grasps_from_json(const nlohmann::json& list,
+                                                              const std::string& source);
 
 // A grasps.json file (schema graspscope.grasps/1) as `sample` writes it: the grasps with their
 // ids (unique integers >= 0; the list index where a grasp has none), the camera, the gripper,
@@ -38,8 +42,9 @@ struct GraspFile {
   std::vector<bool> in_collision;  // per grasp, when checked
   nlohmann::json diagnostics;      // the sampler's per-stage counts, null when not known
 };
-nlohmann::json grasp_file_json(const GraspFile& file);
-void write_grasps_file(const GraspFile& file, const std::filesystem::path& path);
-GraspFile read_grasps_file(const std::filesystem::path& path);
+GRASPSCOPE_SESSIONS_API nlohmann::json grasp_file_json(const GraspFile& file);
+GRASPSCOPE_SESSIONS_API void write_grasps_file(const GraspFile& file,
+                                               const std::filesystem::path& path);
+GRASPSCOPE_SESSIONS_API GraspFile read_grasps_file(const std::filesystem::path& path);
 
 }  // namespace graspscope::sessions

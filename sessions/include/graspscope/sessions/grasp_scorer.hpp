@@ -12,6 +12,7 @@
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/render/scene.hpp"
 #include "graspscope/sessions/analytic_scorer.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp2d.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
 #include "graspscope/sessions/network_scorer.hpp"
@@ -24,7 +25,7 @@ struct GraspScore {
   std::optional<AnalyticScore> analytic;  // the analytic scorer's epsilons and perturbations
 };
 
-class GraspScorer {
+class GRASPSCOPE_SESSIONS_API GraspScorer {
  public:
   // scene: the meshes of the analytic scorer; depth: H x W float32 metres, the image the
   // network's crops are cut from. The perturbations of grasp id are drawn from

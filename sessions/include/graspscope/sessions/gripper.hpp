@@ -5,9 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "graspscope/sessions/export.hpp"
+
 namespace graspscope::sessions {
 
-struct Gripper {
+struct GRASPSCOPE_SESSIONS_API Gripper {
   double max_opening = 0.05;  // metres between the jaws' inner faces, fully open
   double jaw_width = 0.005;   // metres: each jaw's thickness along the jaw axis
   double jaw_length = 0.02;   // metres: each jaw's extent across the jaw axis
@@ -17,8 +19,9 @@ struct Gripper {
 };
 
 // The "gripper" block of grasps.json and results.json; a missing key keeps its default.
-nlohmann::json gripper_json(const Gripper& gripper);
+GRASPSCOPE_SESSIONS_API nlohmann::json gripper_json(const Gripper& gripper);
 // Error naming source and the key when a value is not a positive number of metres.
-Gripper gripper_from_json(const nlohmann::json& j, const std::string& source);
+GRASPSCOPE_SESSIONS_API Gripper gripper_from_json(const nlohmann::json& j,
+                                                  const std::string& source);
 
 }  // namespace graspscope::sessions

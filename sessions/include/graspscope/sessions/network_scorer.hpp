@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
 
 namespace graspscope::sessions {
@@ -22,7 +23,7 @@ enum class ImageLayout {
   kNhwc,  // image input [N, 32, 32, 1], as TensorFlow-trained GQ-CNNs take it
 };
 
-struct NetworkOptions {
+struct GRASPSCOPE_SESSIONS_API NetworkOptions {
   std::string image_input = "depth_image";  // the model's depth-crop input
   std::string pose_input = "grasp_depth";   // its [N, 1] grasp-depth input; empty: none
   ImageLayout layout = ImageLayout::kNchw;
@@ -45,7 +46,7 @@ struct NetworkOptions {
 // match the options (input names, input shapes, output shape) fails here with an Error naming
 // the model file, not in the middle of a run. score() may be called from several threads; the
 // calls take turns on the one network.
-class NetworkScorer {
+class GRASPSCOPE_SESSIONS_API NetworkScorer {
  public:
   NetworkScorer(std::filesystem::path model_path, NetworkOptions options = {});
   ~NetworkScorer();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "graspscope/sessions/antipodal_sampler.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/network_scorer.hpp"
@@ -21,7 +22,7 @@
 namespace graspscope::sessions {
 
 // What a number may be: its unit ("m", "px", "deg", "rad", "" for none) and its range.
-struct NumberRule {
+struct GRASPSCOPE_SESSIONS_API NumberRule {
   const char* help = "";
   const char* unit = "";
   double lo = -std::numeric_limits<double>::infinity();
@@ -32,7 +33,7 @@ struct NumberRule {
   bool admits(double value) const;
 };
 
-class OptionVisitor {
+class GRASPSCOPE_SESSIONS_API OptionVisitor {
  public:
   virtual ~OptionVisitor() = default;
   // A mapping under key, whose fields body visits.
@@ -60,12 +61,15 @@ class OptionVisitor {
 };
 
 // The walks of the option groups that the session file and the command line share.
-void visit_gripper(OptionVisitor& visitor, Gripper& gripper);
+GRASPSCOPE_SESSIONS_API void visit_gripper(OptionVisitor& visitor, Gripper& gripper);
 // Every antipodal sampler key but the opening, which is the gripper's.
-void visit_antipodal_sampler(OptionVisitor& visitor, AntipodalSamplerOptions& options);
-void visit_ferrari_canny(OptionVisitor& visitor, FerrariCannyParams& params);
-void visit_pose_uncertainty(OptionVisitor& visitor, PoseUncertainty& uncertainty);
+GRASPSCOPE_SESSIONS_API void visit_antipodal_sampler(OptionVisitor& visitor,
+                                                     AntipodalSamplerOptions& options);
+GRASPSCOPE_SESSIONS_API void visit_ferrari_canny(OptionVisitor& visitor,
+                                                 FerrariCannyParams& params);
+GRASPSCOPE_SESSIONS_API void visit_pose_uncertainty(OptionVisitor& visitor,
+                                                    PoseUncertainty& uncertainty);
 // The network's inputs, normalisation, batch and outputs (not the model file).
-void visit_network(OptionVisitor& visitor, NetworkOptions& options);
+GRASPSCOPE_SESSIONS_API void visit_network(OptionVisitor& visitor, NetworkOptions& options);
 
 }  // namespace graspscope::sessions

@@ -15,16 +15,19 @@
 #include <vector>
 
 #include "graspscope/core/random_stream.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
 
 namespace graspscope::sessions {
 
 enum class BinMethod { kPercentile, kLog, kJenks, kJenksNormalised, kThreshold };
-const char* bin_method_name(BinMethod method);  // "percentile", "log", "jenks", ...
-BinMethod parse_bin_method(const std::string& text, const std::string& source);
-std::vector<BinMethod> all_bin_methods();
+// "percentile", "log", "jenks", ...
+GRASPSCOPE_SESSIONS_API const char* bin_method_name(BinMethod method);
+GRASPSCOPE_SESSIONS_API BinMethod parse_bin_method(const std::string& text,
+                                                   const std::string& source);
+GRASPSCOPE_SESSIONS_API std::vector<BinMethod> all_bin_methods();
 
-struct BinOptions {
+struct GRASPSCOPE_SESSIONS_API BinOptions {
   BinMethod method = BinMethod::kJenksNormalised;
   int classes = kQualityClasses;  // K, with class 0; the threshold method always gives 2
   double threshold = 0.002;       // Dex-Net's success threshold
@@ -41,7 +44,7 @@ struct MetricColumn {
   }
 };
 
-struct Binning {
+struct GRASPSCOPE_SESSIONS_API Binning {
   BinMethod method = BinMethod::kJenksNormalised;
   int classes = 0;
   std::vector<double> edges;         // classes - 2 ascending edges (threshold: {T}, open)
@@ -57,9 +60,10 @@ struct Binning {
 };
 
 // Error naming source when there are no finite values to bin.
-Binning bin_metric(const MetricColumn& column, const BinOptions& options,
-                   const std::string& source);
-std::vector<std::int32_t> label_values(const Binning& binning, const MetricColumn& column);
+GRASPSCOPE_SESSIONS_API Binning bin_metric(const MetricColumn& column, const BinOptions& options,
+                                           const std::string& source);
+GRASPSCOPE_SESSIONS_API std::vector<std::int32_t> label_values(const Binning& binning,
+                                                               const MetricColumn& column);
 
 // How fragile the edges are (thesis Figure 4.7): the share of binned values within tolerance
 // (relative to the binned values' range) of an edge, and the share of labels that change when
@@ -73,8 +77,11 @@ struct EdgeStability {
   double label_change = 0.0;  // mean over the resamples
   double label_change_max = 0.0;
 };
-EdgeStability edge_stability(const MetricColumn& column, const BinOptions& options,
-                             const Binning& binning, RandomStream& random, int bootstraps = 10,
-                             std::size_t sample_size = 200000, double tolerance = 0.01);
+GRASPSCOPE_SESSIONS_API EdgeStability edge_stability(const MetricColumn& column,
+                                                     const BinOptions& options,
+                                                     const Binning& binning, RandomStream& random,
+                                                     int bootstraps = 10,
+                                                     std::size_t sample_size = 200000,
+                                                     double tolerance = 0.01);
 
 }  // namespace graspscope::sessions

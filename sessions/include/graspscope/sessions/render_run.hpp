@@ -11,11 +11,12 @@
 #include "graspscope/render/depth_noise.hpp"
 #include "graspscope/render/renderer.hpp"
 #include "graspscope/render/viewsphere.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
 
 namespace graspscope::sessions {
 
-struct RenderSpec {
+struct GRASPSCOPE_SESSIONS_API RenderSpec {
   int views = 0;  // 0: the scene's own camera; N: N viewsphere views about the first object
   render::ViewsphereRanges view_ranges;
   std::optional<render::DepthNoise> noise;
@@ -34,7 +35,8 @@ struct RenderedView {
 };
 
 // Calls each(view) once per frame, in order; returns the renderer's description.
-std::string render_views(const BuiltScene& built, const RenderSpec& spec,
-                         const std::function<void(const RenderedView&)>& each);
+GRASPSCOPE_SESSIONS_API std::string render_views(
+    const BuiltScene& built, const RenderSpec& spec,
+    const std::function<void(const RenderedView&)>& each);
 
 }  // namespace graspscope::sessions

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "graspscope/core/random_stream.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
 
 namespace graspscope::sessions {
 
-struct PoseUncertainty {
+struct GRASPSCOPE_SESSIONS_API PoseUncertainty {
   int samples = 25;
   double grasp_translation_sigma = 0.001;   // metres
   double grasp_rotation_sigma = 0.001;      // radians
@@ -32,20 +33,21 @@ struct Perturbation {
   double friction = 0.5;
 };
 
-std::vector<Perturbation> sample_perturbations(const PoseUncertainty& uncertainty, double friction,
-                                               RandomStream& random);
+GRASPSCOPE_SESSIONS_API std::vector<Perturbation> sample_perturbations(
+    const PoseUncertainty& uncertainty, double friction, RandomStream& random);
 
 // The grasp after a perturbation, in the (perturbed) object's own frame.
-JawGrasp perturbed_grasp(const JawGrasp& grasp, const Perturbation& perturbation,
-                         const Eigen::Vector3d& center_of_mass);
+GRASPSCOPE_SESSIONS_API JawGrasp perturbed_grasp(const JawGrasp& grasp,
+                                                 const Perturbation& perturbation,
+                                                 const Eigen::Vector3d& center_of_mass);
 
 struct RobustEpsilon {
   double mean = 0.0;            // the robust epsilon
   std::vector<double> samples;  // epsilon of each perturbation (0 for a failed contact)
 };
 
-RobustEpsilon robust_ferrari_canny(const GraspableObject& object, const JawGrasp& grasp,
-                                   const FerrariCannyParams& params,
-                                   const std::vector<Perturbation>& perturbations);
+GRASPSCOPE_SESSIONS_API RobustEpsilon robust_ferrari_canny(
+    const GraspableObject& object, const JawGrasp& grasp, const FerrariCannyParams& params,
+    const std::vector<Perturbation>& perturbations);
 
 }  // namespace graspscope::sessions

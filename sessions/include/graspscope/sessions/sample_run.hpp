@@ -21,7 +21,7 @@
 
 namespace graspscope::sessions {
 
-struct SampleSpec {
+struct GRASPSCOPE_SESSIONS_API SampleSpec {
   int num_grasps = 100;
   AntipodalSamplerOptions sampler;  // its opening is the gripper's
   Gripper gripper;
@@ -33,7 +33,7 @@ struct SampleSpec {
   void validate() const;             // Error naming the option out of range
 };
 
-struct SampleRun {
+struct GRASPSCOPE_SESSIONS_API SampleRun {
   BuiltScene built;  // the scene sampled; for a depth image, its camera alone
   render::Frame frame;
   Gripper gripper;
@@ -51,11 +51,11 @@ struct SampleRun {
 };
 
 // Builds the scene, renders it from its camera and samples it. Error for a bad scene or spec.
-SampleRun run_sample(const SceneSpec& scene, const SampleSpec& spec);
+GRASPSCOPE_SESSIONS_API SampleRun run_sample(const SceneSpec& scene, const SampleSpec& spec);
 
 // Samples a given depth image (H x W float32 metres, 0 = no return) seen by a camera, with no
 // meshes known.
-SampleRun run_sample(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
+GRASPSCOPE_SESSIONS_API SampleRun run_sample(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
                      const render::RigidTransform& camera_pose, const SampleSpec& spec);
 
 }  // namespace graspscope::sessions

@@ -13,6 +13,7 @@
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/render/scene.hpp"
 #include "graspscope/render/stable_poses.hpp"
+#include "graspscope/sessions/export.hpp"
 
 namespace graspscope::sessions {
 
@@ -62,13 +63,14 @@ struct BuiltScene {
 // Loads every mesh, computes its mass properties and stable poses and places it; Error naming the
 // mesh file (or the object's place in the scene file) when it cannot be analysed or its
 // stable-pose index does not exist.
-BuiltScene build_scene(const SceneSpec& spec);
+GRASPSCOPE_SESSIONS_API BuiltScene build_scene(const SceneSpec& spec);
 
 // Reads the `scene:` section of a session file (session_spec.hpp); paths are relative to the
 // file's folder. Errors name the file, line and key.
-SceneSpec read_scene_file(const std::filesystem::path& path);
+GRASPSCOPE_SESSIONS_API SceneSpec read_scene_file(const std::filesystem::path& path);
 // Writes spec as such a file, mesh paths made absolute (the camera pose, if any, is left out:
 // the files beside it carry it).
-void write_scene_file(const SceneSpec& spec, const std::filesystem::path& path);
+GRASPSCOPE_SESSIONS_API void write_scene_file(const SceneSpec& spec,
+                                              const std::filesystem::path& path);
 
 }  // namespace graspscope::sessions

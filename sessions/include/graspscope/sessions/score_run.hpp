@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
 #include "graspscope/sessions/grasp_scorer.hpp"
 #include "graspscope/sessions/scorer_spec.hpp"
@@ -36,6 +37,7 @@ struct ScoreRun {
 };
 
 // Error (exit 2) for a bad grasp file, scene, model, predictions file or depth image.
-ScoreRun run_score(const std::filesystem::path& grasps_file, const ScoreSpec& spec);
+GRASPSCOPE_SESSIONS_API ScoreRun run_score(const std::filesystem::path& grasps_file,
+                                           const ScoreSpec& spec);
 
 }  // namespace graspscope::sessions

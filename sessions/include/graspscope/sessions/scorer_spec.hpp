@@ -7,14 +7,16 @@
 #include <string>
 
 #include "graspscope/sessions/analytic_scorer.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/network_scorer.hpp"
 
 namespace graspscope::sessions {
 
 enum class ScorerKind { kAnalytic, kOnnx, kPredictions };
-const char* scorer_kind_name(ScorerKind kind);  // "analytic", "onnx", "predictions"
+// "analytic", "onnx", "predictions"
+GRASPSCOPE_SESSIONS_API const char* scorer_kind_name(ScorerKind kind);
 
-struct ScorerSpec {
+struct GRASPSCOPE_SESSIONS_API ScorerSpec {
   std::string name;  // in figures and reports; empty: the kind
   ScorerKind kind = ScorerKind::kAnalytic;
   AnalyticScorerOptions analytic;  // its gripper is the session's

@@ -19,7 +19,7 @@
 namespace graspscope::sessions {
 
 // "stage: reason", for a run that failed on good input (the CLI exits 1).
-class SessionFailure : public std::runtime_error {
+class GRASPSCOPE_SESSIONS_API SessionFailure : public std::runtime_error {
  public:
   SessionFailure(const std::string& stage, const std::string& reason)
       : std::runtime_error(std::string(stage).append(": ").append(reason)), stage_(stage) {}
@@ -55,6 +55,6 @@ struct SessionResults {
   std::vector<std::string> warnings;
 };
 
-SessionResults run_session(const SessionSpec& spec);
+GRASPSCOPE_SESSIONS_API SessionResults run_session(const SessionSpec& spec);
 
 }  // namespace graspscope::sessions

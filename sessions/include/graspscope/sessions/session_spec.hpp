@@ -12,6 +12,7 @@
 #include "graspscope/render/depth_noise.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
+#include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_function.hpp"
 #include "graspscope/sessions/gripper.hpp"
 #include "graspscope/sessions/scene_spec.hpp"
@@ -54,15 +55,15 @@ struct SessionSpec {
 // Reads and validates a session file; paths in it are relative to its folder. The scene section
 // is required, every other key has its default. Error: "FILE:LINE: key.path: what was found and
 // what was expected".
-SessionSpec read_session_file(const std::filesystem::path& path);
+GRASPSCOPE_SESSIONS_API SessionSpec read_session_file(const std::filesystem::path& path);
 
 // A complete commented session file of every key at its default (`graspscope session
 // --defaults`).
-std::string session_defaults_yaml();
+GRASPSCOPE_SESSIONS_API std::string session_defaults_yaml();
 
 // The resolved session (every key, paths absolute) as YAML, or only its `scene:` section.
-std::string session_yaml(const SessionSpec& spec, bool scene_only = false);
+GRASPSCOPE_SESSIONS_API std::string session_yaml(const SessionSpec& spec, bool scene_only = false);
 // ... and as JSON, for results.json.
-nlohmann::json session_json(const SessionSpec& spec);
+GRASPSCOPE_SESSIONS_API nlohmann::json session_json(const SessionSpec& spec);
 
 }  // namespace graspscope::sessions

@@ -14,6 +14,7 @@
 
 #include "graspscope/render/camera_intrinsics.hpp"
 #include "graspscope/render/rigid_transform.hpp"
+#include "graspscope/sessions/export.hpp"
 
 namespace graspscope::sessions {
 
@@ -33,7 +34,7 @@ struct GraspDatapoint {
   std::map<std::string, double> metrics;
 };
 
-class TensorDatasetWriter {
+class GRASPSCOPE_SESSIONS_API TensorDatasetWriter {
  public:
   // metric_names: the metric fields every datapoint carries (e.g. "robust_ferrari_canny").
   TensorDatasetWriter(std::filesystem::path dir, std::vector<std::string> metric_names,

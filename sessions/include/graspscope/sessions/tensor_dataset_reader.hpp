@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "graspscope/core/npy.hpp"
+#include "graspscope/sessions/export.hpp"
 
 namespace graspscope::sessions {
 
@@ -24,7 +25,7 @@ struct DatasetShard {
   std::map<std::string, std::filesystem::path> files;  // field -> file
 };
 
-class TensorDatasetReader {
+class GRASPSCOPE_SESSIONS_API TensorDatasetReader {
  public:
   // Error naming dir when it has no tensors/ folder or no shard files.
   explicit TensorDatasetReader(std::filesystem::path dir);

@@ -12,7 +12,7 @@
 
 namespace graspscope::sessions {
 
-struct UniformSamplerOptions {
+struct GRASPSCOPE_SESSIONS_API UniformSamplerOptions {
   bool grid = true;                   // true: a grid of centres; false: `count` random centres
   int step = 8;                       // pixels between grid centres
   int angles = 8;                     // grid: angles k * pi / angles, k = 0 .. angles - 1
@@ -31,7 +31,7 @@ struct UniformSample {
 };
 
 // depth: H x W float32 metres; mask: optional H x W uint8/uint16, non-zero = object.
-UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& options,
+GRASPSCOPE_SESSIONS_API UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& options,
                                     RandomStream& random, const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions

@@ -13,6 +13,8 @@
 #include <Eigen/Core>
 #include <span>
 
+#include "graspscope/sessions/export.hpp"
+
 namespace graspscope::sessions {
 
 using Wrench = Eigen::Matrix<double, 6, 1>;
@@ -27,6 +29,6 @@ struct WrenchHullResult {
 };
 
 // At most kMaxHullWrenches wrenches (GS_CHECK).
-WrenchHullResult origin_ball_in_hull(std::span<const Wrench> wrenches);
+GRASPSCOPE_SESSIONS_API WrenchHullResult origin_ball_in_hull(std::span<const Wrench> wrenches);
 
 }  // namespace graspscope::sessions
