@@ -18,6 +18,8 @@ TEST(Install, ConsumerProjectBuildsAndRuns) {
   EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/scene_spec.hpp"));
   // A header that only its own room uses (ROOM/src/) is not part of the package.
   EXPECT_FALSE(std::filesystem::exists(prefix / "include/graspscope/sessions/jenks.hpp"));
+  // The generated export header that every public header of the room includes.
+  EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/export.hpp"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "share/graspscope/assets/sessions/demo.yaml"));
 
   std::filesystem::create_directories(dir / "consumer");
