@@ -53,8 +53,6 @@ target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES
                       ${OCTOMAP_LIBRARIES})
 add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-# Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
-target_include_directories(tests_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 
 graspscope_add_test_suite(sessions
   sessions/scene_spec_test.cpp
@@ -81,6 +79,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_function_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
+# Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
 target_include_directories(tests_sessions PRIVATE ${PROJECT_SOURCE_DIR}/sessions/src)
 add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
 

@@ -1,4 +1,4 @@
-#include "flying_pixels.hpp"
+#include "graspscope/render/flying_pixels.hpp"
 
 #include <gtest/gtest.h>
 

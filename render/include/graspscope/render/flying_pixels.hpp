@@ -22,7 +22,7 @@ inline constexpr double kFlyingPixelStep = 0.02;
 // result does not depend on the scan order; pixels outside the image count as no return.
 // depth: H x W float32 metres, changed in place: flying pixels become 0 (no return, which
 // deproject_depth skips). Returns how many pixels were removed. Error when step is not positive.
-GRASPSCOPE_RENDER_INTERNAL std::size_t remove_flying_pixels(cv::Mat& depth,
-                                                            double step = kFlyingPixelStep);
+GRASPSCOPE_RENDER_API std::size_t remove_flying_pixels(cv::Mat& depth,
+                                                       double step = kFlyingPixelStep);
 
 }  // namespace graspscope::render
