@@ -7,9 +7,9 @@
 #include <optional>
 #include <sstream>
 
+#include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/render/depth_inpaint.hpp"
-#include "graspscope/sessions/depth_window.hpp"
 
 namespace graspscope::sessions {
 namespace {

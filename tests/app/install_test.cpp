@@ -20,6 +20,10 @@ TEST(Install, ConsumerProjectBuildsAndRuns) {
   ASSERT_EQ(install.exit_code, 0) << install.err;
   EXPECT_TRUE(std::filesystem::exists(prefix / "bin" / "graspscope"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/scene_spec.hpp"));
+  // A header that only its own room uses (ROOM/src/) is not part of the package.
+  EXPECT_FALSE(std::filesystem::exists(prefix / "include/graspscope/sessions/jenks.hpp"));
+  // The generated export header that every public header of the room includes.
+  EXPECT_TRUE(std::filesystem::exists(prefix / "include/graspscope/sessions/export.hpp"));
   EXPECT_TRUE(std::filesystem::exists(prefix / "share/graspscope/assets/sessions/demo.yaml"));
 
   std::filesystem::create_directories(dir / "consumer");
@@ -71,19 +75,20 @@ int main(int argc, char** argv) {
                                           shell_quote((dir / "cbuild").string()));
   ASSERT_EQ(build.exit_code, 0) << build.out << build.err;
   const std::string mesh = (prefix / "share/graspscope/assets/meshes/cylinder.ply").string();
-  const auto run = testing::run_command(shell_quote((dir / "cbuild/consumer").string()) + " " +
-                                        shell_quote(mesh) + " " +
-                                        shell_quote((dir / "grasps.json").string()));
+  const auto run =
+      testing::run_command(shell_quote((dir / "cbuild/consumer").string()) + " " +
+                           shell_quote(mesh) + " " + shell_quote((dir / "grasps.json").string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // The executable's sample and score, with the same options, give the same grasps and qualities.
   const auto exe = shell_quote((prefix / "bin/graspscope").string());
-  const auto sampled = testing::run_command(exe + " sample " + shell_quote(mesh) +
-                                            " --grasps 20 --seed 3 --out " +
-                                            shell_quote((dir / "s").string()));
+  const auto sampled =
+      testing::run_command(exe + " sample " + shell_quote(mesh) + " --grasps 20 --seed 3 --out " +
+                           shell_quote((dir / "s").string()));
   ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
-  const auto scored = testing::run_command(
-      exe + " score " + shell_quote((dir / "s/grasps.json").string()) + " --scene " +
-      shell_quote(mesh) + " --samples 5 --seed 3 --json --out " + shell_quote((dir / "q").string()));
+  const auto scored =
+      testing::run_command(exe + " score " + shell_quote((dir / "s/grasps.json").string()) +
+                           " --scene " + shell_quote(mesh) + " --samples 5 --seed 3 --json --out " +
+                           shell_quote((dir / "q").string()));
   ASSERT_EQ(scored.exit_code, 0) << scored.err;
   const auto summary = nlohmann::json::parse(scored.out);
   char expected[64];

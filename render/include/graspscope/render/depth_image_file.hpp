@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/render/export.hpp"
 
 namespace graspscope::render {
 
@@ -18,7 +19,9 @@ inline constexpr double kUint16DepthScale = 0.001;
 // values times uint16_scale. Error naming the file for another dtype or shape (its message ending
 // in size_hint, what sets the size: "give --intrinsics or --width/--height"), or for a negative or
 // infinite depth.
-cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsics& k,
-                         std::string_view size_hint, double uint16_scale = kUint16DepthScale);
+GRASPSCOPE_RENDER_API cv::Mat read_depth_image(const std::filesystem::path& path,
+                                               const CameraIntrinsics& k,
+                                               std::string_view size_hint,
+                                               double uint16_scale = kUint16DepthScale);
 
 }  // namespace graspscope::render

@@ -6,14 +6,15 @@
 #include <cstddef>
 #include <opencv2/core/mat.hpp>
 
+#include "graspscope/render/export.hpp"
 namespace graspscope::render {
 
 // Pixels of an H x W float32 depth image without a return (0, or NaN).
-std::size_t count_no_return(const cv::Mat& depth);
+GRASPSCOPE_RENDER_API std::size_t count_no_return(const cv::Mat& depth);
 
 // A copy of depth (H x W float32 metres) with every pixel without a return filled by OpenCV's
 // Telea inpainting (radius 3 px) of the image at half resolution, as autolab_core does; pixels
 // with a return keep their depth exactly. An image without any return comes back unchanged.
-cv::Mat inpaint_depth(const cv::Mat& depth);
+GRASPSCOPE_RENDER_API cv::Mat inpaint_depth(const cv::Mat& depth);
 
 }  // namespace graspscope::render

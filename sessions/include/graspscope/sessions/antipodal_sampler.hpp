@@ -28,7 +28,7 @@ enum class NormalEstimate {
 };
 
 // Defaults: gqcnn's Dex-Net 2.0 replication configuration.
-struct AntipodalSamplerOptions {
+struct GRASPSCOPE_SESSIONS_API AntipodalSamplerOptions {
   double friction = 0.8;                     // friction coefficient mu of the cone test
   double depth_gradient_threshold = 0.0025;  // metres per (downsampled) pixel
   double gaussian_sigma = 1.0;               // pixels, smoothing before the gradient
@@ -48,7 +48,7 @@ struct AntipodalSamplerOptions {
   void validate(const std::string& source) const;
 };
 
-struct SamplerDiagnostics {
+struct GRASPSCOPE_SESSIONS_API SamplerDiagnostics {
   std::size_t edge_pixels = 0;                 // steep-gradient or missing-depth pixels kept
   std::size_t edge_pixels_off_mask = 0;        // dropped because outside the object mask
   std::size_t edge_pixels_without_normal = 0;  // dropped: the smoothed depth is flat there
@@ -84,9 +84,9 @@ struct AntipodalSample {
 // depth: H x W float32 metres (0 = no return); mask: optional H x W uint8/uint16, non-zero =
 // object.
 // max_opening: the gripper's, metres; the widest grasp, and every grasp's width.
-AntipodalSample sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k,
-                                        int num_grasps, const AntipodalSamplerOptions& options,
-                                        double max_opening, RandomStream& random,
-                                        const cv::Mat& mask = cv::Mat());
+GRASPSCOPE_SESSIONS_API AntipodalSample
+sample_antipodal_grasps(const cv::Mat& depth, const render::CameraIntrinsics& k, int num_grasps,
+                        const AntipodalSamplerOptions& options, double max_opening,
+                        RandomStream& random, const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions

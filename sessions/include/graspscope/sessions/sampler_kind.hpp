@@ -4,11 +4,13 @@
 
 #include <string>
 
+#include "graspscope/sessions/export.hpp"
 namespace graspscope::sessions {
 
 enum class SamplerKind { kAntipodal, kUniform };
-const char* sampler_kind_name(SamplerKind kind);  // "antipodal", "uniform"
+GRASPSCOPE_SESSIONS_API const char* sampler_kind_name(SamplerKind kind);  // "antipodal", "uniform"
 // Error naming source unless text is one of the names.
-SamplerKind parse_sampler_kind(const std::string& text, const std::string& source);
+GRASPSCOPE_SESSIONS_API SamplerKind parse_sampler_kind(const std::string& text,
+                                                       const std::string& source);
 
 }  // namespace graspscope::sessions

@@ -20,7 +20,7 @@
 namespace graspscope::sessions {
 
 // "stage: reason", for a run that failed on good input (the CLI exits 1).
-class SessionFailure : public RunError {
+class GRASPSCOPE_SESSIONS_API SessionFailure : public RunError {
  public:
   SessionFailure(const std::string& stage, const std::string& reason)
       : RunError(std::string(stage).append(": ").append(reason)), stage_(stage) {}
@@ -57,6 +57,6 @@ struct SessionResults {
   std::vector<std::string> warnings;
 };
 
-SessionResults run_session(const SessionSpec& spec);
+GRASPSCOPE_SESSIONS_API SessionResults run_session(const SessionSpec& spec);
 
 }  // namespace graspscope::sessions

@@ -14,7 +14,7 @@
 
 namespace graspscope::sessions {
 
-struct UniformSamplerOptions {
+struct GRASPSCOPE_SESSIONS_API UniformSamplerOptions {
   bool grid = true;                   // true: a grid of centres; false: `count` random centres
   int step = 8;                       // pixels between grid centres
   int angles = 8;                     // grid: angles k * pi / angles, k = 0 .. angles - 1
@@ -24,7 +24,7 @@ struct UniformSamplerOptions {
   void validate(const std::string& source) const;
 };
 
-struct UniformSample {
+struct GRASPSCOPE_SESSIONS_API UniformSample {
   std::vector<Grasp2D> grasps;
   std::vector<bool> on_object;     // per grasp: the centre lies on the mask (all true without one)
   std::size_t rejected_depth = 0;  // centres without depth
@@ -37,8 +37,10 @@ struct UniformSample {
 // depth: H x W float32 metres; mask: optional H x W uint8/uint16, non-zero = object. count: the
 // number of random centres (angle uniform in [0, pi)) when the options ask for no grid;
 // max_opening: the gripper's, every grasp's width, metres.
-UniformSample sample_uniform_grasps(const cv::Mat& depth, const UniformSamplerOptions& options,
-                                    int count, double max_opening, RandomStream& random,
-                                    const cv::Mat& mask = cv::Mat());
+GRASPSCOPE_SESSIONS_API UniformSample sample_uniform_grasps(const cv::Mat& depth,
+                                                            const UniformSamplerOptions& options,
+                                                            int count, double max_opening,
+                                                            RandomStream& random,
+                                                            const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions
