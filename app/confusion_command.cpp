@@ -3,6 +3,8 @@
 // per-class precision, recall and F1, and with probabilities the calibration of E.
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
@@ -26,6 +28,14 @@ struct ConfusionOptions {
   bool json = false;
 };
 
+// An undefined (0/0) metric prints "undefined", not a number that looks measured.
+std::string shown(const std::optional<double>& v) {
+  if (!v) return "undefined";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", *v);
+  return text;
+}
+
 int run(ConfusionOptions& o, const CLI::App& command) {
   std::vector<std::string> preds = {o.pred};
   if (!o.pred2.empty()) preds.push_back(o.pred2);
@@ -44,6 +54,8 @@ int run(ConfusionOptions& o, const CLI::App& command) {
                                      " classes, the first model " +
                                      std::to_string(models.front().predictions.classes));
     m.metrics = sessions::confusion_metrics(m.predictions);
+    for (const std::string& w : m.metrics.warnings)
+      std::cerr << "graspscope: warning: " << (m.name.empty() ? "" : m.name + ": ") << w << "\n";
     models.push_back(std::move(m));
   }
   const nlohmann::json j = exporting::confusion_report_json(models);
@@ -65,9 +77,10 @@ int run(ConfusionOptions& o, const CLI::App& command) {
     const sessions::ConfusionMetrics& m = model.metrics;
     if (!model.name.empty()) std::printf("%s:\n", model.name.c_str());
     std::printf(
-        "%zu samples, %d classes: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, "
-        "QWK %.4f, linear kappa %.4f\n",
-        m.samples, m.classes, m.accuracy, m.mae, m.off_by_one, m.qwk, m.kappa_linear);
+        "%zu samples, %d classes: accuracy %s, MAE %s bins, off-by-one %s, QWK %s, linear kappa "
+        "%s\n",
+        m.samples, m.classes, shown(m.accuracy).c_str(), shown(m.mae).c_str(),
+        shown(m.off_by_one).c_str(), shown(m.qwk).c_str(), shown(m.kappa_linear).c_str());
     std::printf("  true \\ predicted");
     for (int c = 0; c < m.classes; ++c) std::printf(" %7d", c);
     std::printf("   recall\n");

@@ -1,10 +1,19 @@
 #include "graspscope/export/confusion_json.hpp"
 
 #include <cstdio>
+#include <optional>
 
 #include "graspscope/sessions/grasp_quality.hpp"
 
 namespace graspscope::exporting {
+namespace {
+
+// An undefined metric is null, as NaN has no JSON form; its warning says why.
+nlohmann::json value_or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
 
 nlohmann::json confusion_json(const sessions::ConfusionMetrics& m) {
   nlohmann::json names = nlohmann::json::array();
@@ -23,13 +32,14 @@ nlohmann::json confusion_json(const sessions::ConfusionMetrics& m) {
                       {"matrix", m.counts},
                       {"row_normalised", m.row_normalised},
                       {"column_normalised", m.column_normalised},
-                      {"accuracy", m.accuracy},
-                      {"mae", m.mae},
-                      {"off_by_one", m.off_by_one},
-                      {"qwk", m.qwk},
-                      {"kappa_linear", m.kappa_linear},
+                      {"accuracy", value_or_null(m.accuracy)},
+                      {"mae", value_or_null(m.mae)},
+                      {"off_by_one", value_or_null(m.off_by_one)},
+                      {"qwk", value_or_null(m.qwk)},
+                      {"kappa_linear", value_or_null(m.kappa_linear)},
                       {"per_class", per_class},
-                      {"difference_counts", m.difference_counts}};
+                      {"difference_counts", m.difference_counts},
+                      {"warnings", m.warnings}};
   if (!m.calibration.empty()) {
     nlohmann::json bins = nlohmann::json::array();
     for (const sessions::CalibrationBin& b : m.calibration)

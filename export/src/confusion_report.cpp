@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -57,6 +58,14 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
   return images;
 }
 
+// An undefined (0/0) metric reads "undefined", not a number that looks measured.
+std::string shown(const std::optional<double>& v) {
+  if (!v) return "undefined";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", *v);
+  return text;
+}
+
 std::string report_html(const std::vector<EvaluatedModel>& models, const std::string& figure,
                         const std::string& differences, bool cells) {
   std::ostringstream h;
@@ -68,11 +77,15 @@ std::string report_html(const std::vector<EvaluatedModel>& models, const std::st
   for (const EvaluatedModel& m : models) {
     const sessions::ConfusionMetrics& c = m.metrics;
     char line[256];
-    std::snprintf(line, sizeof line,
-                  "%zu samples: accuracy %.4f, MAE %.4f bins, off-by-one %.4f, QWK %.4f, linear "
-                  "kappa %.4f",
-                  c.samples, c.accuracy, c.mae, c.off_by_one, c.qwk, c.kappa_linear);
-    h << "<h2>" << (m.name.empty() ? "Model" : m.name) << "</h2>\n<p>" << line << "</p>\n";
+    h << "<h2>" << (m.name.empty() ? "Model" : m.name) << "</h2>\n<p>" << c.samples
+      << " samples: accuracy " << shown(c.accuracy) << ", MAE " << shown(c.mae)
+      << " bins, off-by-one " << shown(c.off_by_one) << ", QWK " << shown(c.qwk)
+      << ", linear kappa " << shown(c.kappa_linear) << "</p>\n";
+    if (!c.warnings.empty()) {
+      h << "<p>Warnings:</p>\n<ul>";
+      for (const std::string& w : c.warnings) h << "<li>" << w << "</li>";
+      h << "</ul>\n";
+    }
     h << "<table><tr><th>true \\ predicted</th>";
     for (int q = 0; q < c.classes; ++q) h << "<th>" << q << "</th>";
     h << "<th>recall</th></tr>\n";

@@ -61,9 +61,12 @@ void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
     title.bold = true;
     title.h_align = HAlign::kCenter;
     title.v_align = VAlign::kBottom;
+    const auto shown = [](const std::optional<double>& v) {
+      return v ? format("%.3f", *v) : std::string("undefined");
+    };
     std::string metrics = "accuracy ";
-    metrics.append(format("%.3f", p.accuracy)).append(", MAE ").append(format("%.3f", p.mae));
-    metrics.append(" bins, QWK ").append(format("%.3f", p.qwk));
+    metrics.append(shown(p.accuracy)).append(", MAE ").append(shown(p.mae));
+    metrics.append(" bins, QWK ").append(shown(p.qwk));
     if (!p.name.empty()) {
       canvas.draw_text(x0 + grid / 2, y0 - 20, p.name, title);
       title.bold = false;

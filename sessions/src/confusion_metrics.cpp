@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <string>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
@@ -12,10 +14,11 @@ namespace {
 constexpr int kCalibrationBins = 10;
 
 // Cohen's kappa with weights w(i, j) over all K classes: 1 - sum w O / sum w E, E the outer
-// product of the marginals over N.
+// product of the marginals over N. With w 0 on the diagonal, sum w E is 0 only where both raters
+// give one and the same class to every sample: then kappa is 0/0 (scikit-learn: NaN), nullopt.
 template <typename Weight>
-double weighted_kappa(const std::vector<std::vector<std::size_t>>& counts, double n,
-                      Weight weight) {
+std::optional<double> weighted_kappa(const std::vector<std::vector<std::size_t>>& counts, double n,
+                                     Weight weight) {
   const std::size_t k = counts.size();
   std::vector<double> rows(k, 0.0), cols(k, 0.0);
   for (std::size_t i = 0; i < k; ++i)
@@ -30,9 +33,11 @@ double weighted_kappa(const std::vector<std::vector<std::size_t>>& counts, doubl
       observed += w * counts[i][j];
       expected += w * rows[i] * cols[j] / n;
     }
-  return expected > 0 ? 1.0 - observed / expected : 0.0;
+  if (expected > 0) return 1.0 - observed / expected;
+  return std::nullopt;
 }
 
+// 0 where b is 0, as scikit-learn's zero_division=0 and confusion_matrix's normalize give.
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
 }  // namespace
@@ -57,9 +62,14 @@ ConfusionMetrics confusion_metrics(const ClassPredictions& p) {
     m.difference_counts[q - t + p.classes - 1] += 1.0;
   }
   const double n = static_cast<double>(m.samples);
-  m.accuracy = ratio(correct, n);
-  m.mae = ratio(abs_error, n);
-  m.off_by_one = ratio(near, n);
+  if (n > 0) {
+    m.accuracy = correct / n;
+    m.mae = abs_error / n;
+    m.off_by_one = near / n;
+  } else {
+    m.warnings.push_back(
+        "no samples: accuracy, mae, off_by_one, qwk and kappa_linear are undefined (0/0)");
+  }
   m.row_normalised.assign(k, std::vector<double>(k, 0.0));
   m.column_normalised.assign(k, std::vector<double>(k, 0.0));
   std::vector<double> rows(k, 0.0), cols(k, 0.0);
@@ -85,6 +95,9 @@ ConfusionMetrics confusion_metrics(const ClassPredictions& p) {
     m.qwk = weighted_kappa(m.counts, n, [](double i, double j) { return (i - j) * (i - j); });
     m.kappa_linear =
         weighted_kappa(m.counts, n, [](double i, double j) { return std::abs(i - j); });
+    if (!m.qwk || !m.kappa_linear)
+      m.warnings.push_back("truth and predictions are class " + std::to_string(p.truth.front()) +
+                           " for every sample: qwk and kappa_linear are undefined (0/0)");
   }
   if (p.probabilities) {
     GS_CHECK(p.probabilities->size() == m.samples, "one probability row per sample");

@@ -1,6 +1,7 @@
 // metrics.json as confusion_json writes it, read back by Python's json and compared key by key
 // with scikit-learn's metrics of the same samples (tests/sessions/confusion_reference.py): with
-// probabilities (the calibration table) and with class ids only, a class never predicted.
+// probabilities (the calibration table) and with class ids only, a class never predicted;
+// constant raters, whose kappas are null where they agree.
 #include "graspscope/export/confusion_json.hpp"
 
 #include <gtest/gtest.h>
@@ -55,6 +56,33 @@ TEST(ConfusionJson, ClassIdsOnlyHaveNoCalibration) {
       read_class_predictions(dir / "truth.npy", dir / "pred.npy", 4);
   write_json_file(dir / "metrics.json", confusion_json(sessions::confusion_metrics(p)));
   EXPECT_EQ(check_metrics_json(dir.path(), 4, false), "ok\n");
+}
+
+// Two raters constant at class 1: scikit-learn's kappas are NaN, metrics.json's null, and its
+// warnings name them.
+TEST(ConfusionJson, ConstantRatersThatAgreeHaveNullKappasAndAWarning) {
+  testing::ScratchDir dir;
+  run_reference(dir.path(), "c.make_samples(d, 4, 100, 5, only_true=1, only_predicted=1)\n");
+  const sessions::ClassPredictions p =
+      read_class_predictions(dir / "truth.npy", dir / "pred.npy", 4);
+  const nlohmann::json j = confusion_json(sessions::confusion_metrics(p));
+  EXPECT_TRUE(j["qwk"].is_null());
+  EXPECT_TRUE(j["kappa_linear"].is_null());
+  write_json_file(dir / "metrics.json", j);
+  EXPECT_EQ(check_metrics_json(dir.path(), 4, false), "ok\n");
+}
+
+// Only the truth constant: the kappas are 0, defined, and there is no warning.
+TEST(ConfusionJson, OneConstantRaterHasKappasOfZero) {
+  testing::ScratchDir dir;
+  run_reference(dir.path(), "c.make_samples(d, 4, 100, 5, only_true=2)\n");
+  const sessions::ClassPredictions p =
+      read_class_predictions(dir / "truth.npy", dir / "probs.npy", std::nullopt);
+  const nlohmann::json j = confusion_json(sessions::confusion_metrics(p));
+  EXPECT_TRUE(j["qwk"].is_number());
+  EXPECT_TRUE(j["warnings"].empty());
+  write_json_file(dir / "metrics.json", j);
+  EXPECT_EQ(check_metrics_json(dir.path(), 4, true), "ok\n");
 }
 
 }  // namespace

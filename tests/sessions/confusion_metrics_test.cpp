@@ -1,7 +1,8 @@
 // Confusion metrics against scikit-learn (Debian's python3-sklearn, through
 // confusion_reference.py) on the same samples: the matrix and its normalisations, accuracy,
 // per-class precision/recall/F1/support, both weighted kappas, MAE, off-by-one, the spread and
-// the calibration table; classes never true or never predicted; a perfect model's analytic truths.
+// the calibration table; classes never true or never predicted; constant raters (kappa NaN where
+// both agree); no samples; a perfect model's analytic truths.
 #include "graspscope/sessions/confusion_metrics.hpp"
 
 #include <gtest/gtest.h>
@@ -68,6 +69,17 @@ void expect_near(const std::vector<std::vector<double>>& found, const nlohmann::
   }
 }
 
+// A metric scikit-learn gives as NaN is null in the reference, and must be undefined here.
+void expect_metric(const std::optional<double>& found, const nlohmann::json& expected,
+                   const std::string& what) {
+  if (expected.is_null()) {
+    EXPECT_FALSE(found.has_value()) << what << " = " << found.value_or(0.0);
+    return;
+  }
+  ASSERT_TRUE(found.has_value()) << what;
+  EXPECT_NEAR(*found, expected.get<double>(), kTolerance) << what;
+}
+
 void expect_equals_reference(const ConfusionMetrics& m, const nlohmann::json& r) {
   ASSERT_FALSE(r.is_null());
   EXPECT_EQ(m.samples, r["samples"].get<std::size_t>());
@@ -75,11 +87,19 @@ void expect_equals_reference(const ConfusionMetrics& m, const nlohmann::json& r)
   EXPECT_EQ(nlohmann::json(m.counts), r["matrix"]);
   expect_near(m.row_normalised, r["row_normalised"], "row_normalised");
   expect_near(m.column_normalised, r["column_normalised"], "column_normalised");
-  EXPECT_NEAR(m.accuracy, r["accuracy"].get<double>(), kTolerance);
-  EXPECT_NEAR(m.mae, r["mae"].get<double>(), kTolerance);
-  EXPECT_NEAR(m.off_by_one, r["off_by_one"].get<double>(), kTolerance);
-  EXPECT_NEAR(m.qwk, r["qwk"].get<double>(), kTolerance);
-  EXPECT_NEAR(m.kappa_linear, r["kappa_linear"].get<double>(), kTolerance);
+  expect_metric(m.accuracy, r["accuracy"], "accuracy");
+  expect_metric(m.mae, r["mae"], "mae");
+  expect_metric(m.off_by_one, r["off_by_one"], "off_by_one");
+  expect_metric(m.qwk, r["qwk"], "qwk");
+  expect_metric(m.kappa_linear, r["kappa_linear"], "kappa_linear");
+  // A warning names each undefined metric; none where all are defined.
+  EXPECT_EQ(m.warnings.empty(), r["warnings"].empty()) << nlohmann::json(m.warnings);
+  for (const auto& key : r["warnings"]) {
+    bool named = false;
+    for (const std::string& w : m.warnings)
+      named = named || w.find(key.get<std::string>()) != w.npos;
+    EXPECT_TRUE(named) << key << " in " << nlohmann::json(m.warnings);
+  }
   ASSERT_EQ(m.per_class.size(), r["per_class"].size());
   for (std::size_t c = 0; c < m.per_class.size(); ++c) {
     const nlohmann::json& s = r["per_class"][c];
@@ -123,6 +143,45 @@ TEST(ConfusionMetrics, ClassesNeverTrueOrNeverPredictedEqualScikitLearn) {
   EXPECT_EQ(m.per_class[3].recall, 0.0);
 }
 
+// Both raters give every sample class 2: the kappas are 0/0, NaN in scikit-learn (which warns),
+// undefined here with a warning. Accuracy, MAE and the rest stay defined.
+TEST(ConfusionMetrics, ConstantRatersThatAgreeHaveUndefinedKappasAsScikitLearn) {
+  testing::ScratchDir dir;
+  const auto reference =
+      make_samples_and_reference(dir.path(), "200, 5, only_true=2, only_predicted=2", 6, true);
+  ASSERT_TRUE(reference["qwk"].is_null());
+  ASSERT_TRUE(reference["kappa_linear"].is_null());
+  const ConfusionMetrics m = confusion_metrics(read_samples(dir.path(), 6, true));
+  expect_equals_reference(m, reference);
+  EXPECT_EQ(m.accuracy, 1.0);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("undefined"), std::string::npos) << m.warnings[0];
+}
+
+// One constant rater: the observed disagreement equals the expected one, so both kappas are 0,
+// defined, as in scikit-learn; no warning.
+TEST(ConfusionMetrics, OneConstantRaterHasKappasOfZeroAsScikitLearn) {
+  for (const std::string constant : {"only_true=3", "only_predicted=1"}) {
+    testing::ScratchDir dir;
+    const auto reference = make_samples_and_reference(dir.path(), "200, 7, " + constant, 6, false);
+    const ConfusionMetrics m = confusion_metrics(read_samples(dir.path(), 6, false));
+    expect_equals_reference(m, reference);
+    ASSERT_TRUE(m.qwk.has_value()) << constant;
+    EXPECT_NEAR(*m.qwk, 0.0, kTolerance) << constant;
+    EXPECT_TRUE(m.warnings.empty()) << constant;
+  }
+}
+
+// No samples: every mean is 0/0 (numpy's mean and scikit-learn's accuracy_score give NaN).
+TEST(ConfusionMetrics, NoSamplesLeaveTheMeansAndKappasUndefined) {
+  ClassPredictions p;
+  p.classes = 3;
+  const ConfusionMetrics m = confusion_metrics(p);
+  EXPECT_FALSE(m.accuracy || m.mae || m.off_by_one || m.qwk || m.kappa_linear);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("no samples"), std::string::npos) << m.warnings[0];
+}
+
 TEST(ConfusionMetrics, PerfectModelAgreesCompletely) {
   ClassPredictions p;
   p.classes = 3;
@@ -138,8 +197,8 @@ TEST(ConfusionMetrics, PerfectModelAgreesCompletely) {
   EXPECT_EQ(m.accuracy, 1.0);
   EXPECT_EQ(m.mae, 0.0);
   EXPECT_EQ(m.off_by_one, 1.0);
-  EXPECT_DOUBLE_EQ(m.qwk, 1.0);
-  EXPECT_DOUBLE_EQ(m.kappa_linear, 1.0);
+  EXPECT_DOUBLE_EQ(m.qwk.value_or(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(m.kappa_linear.value_or(0.0), 1.0);
   EXPECT_EQ(m.difference_counts, (std::vector<double>{0, 0, 7, 0, 0}));
   for (const ClassScores& s : m.per_class) EXPECT_EQ(s.f1, 1.0);
   EXPECT_EQ(m.calibration_error, 0.0);  // E is the true class's value z

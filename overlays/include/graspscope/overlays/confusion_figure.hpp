@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,11 @@ namespace graspscope::overlays {
 struct ConfusionPanel {
   std::string name;                              // the model's name; may be empty
   std::vector<std::vector<std::size_t>> counts;  // [true][predicted], K x K
-  double accuracy = 0.0, mae = 0.0, qwk = 0.0;
+  // nullopt where the metric is 0/0 (e.g. QWK of two raters constant at one class): the title
+  // says "undefined" rather than a number that looks measured.
+  std::optional<double> accuracy;
+  std::optional<double> mae;
+  std::optional<double> qwk;
 };
 
 struct ConfusionFigureOptions {

@@ -2,6 +2,9 @@
 // 4.11): for ordered quality bins, predicting bin 2 as 6 is much worse than as 3. Every number
 // follows scikit-learn's definitions (confusion_matrix with normalize, precision_recall_fscore_
 // support with zero_division=0, cohen_kappa_score over all K classes) and the tests compare them.
+// A metric that is 0/0 is nullopt where scikit-learn gives NaN (the kappas of two raters that are
+// constant and agree, every mean of no samples), with a warning; where scikit-learn defines 0/0
+// as 0 (precision, recall, F1 with zero_division=0, the normalised matrices) it is 0 here too.
 #pragma once
 
 #include <cstddef>
@@ -37,15 +40,17 @@ struct ConfusionMetrics {
   std::size_t samples = 0;
   std::vector<std::vector<std::size_t>> counts;                        // [true][predicted]
   std::vector<std::vector<double>> row_normalised, column_normalised;  // 0 where a sum is 0
-  double accuracy = 0.0;
-  double mae = 0.0;         // mean |true - predicted| in bins
-  double off_by_one = 0.0;  // share with |true - predicted| <= 1
-  double qwk = 0.0;         // quadratic-weighted Cohen's kappa
-  double kappa_linear = 0.0;
+  // nullopt where undefined (see above), each such metric named in warnings.
+  std::optional<double> accuracy;
+  std::optional<double> mae;         // mean |true - predicted| in bins
+  std::optional<double> off_by_one;  // share with |true - predicted| <= 1
+  std::optional<double> qwk;         // quadratic-weighted Cohen's kappa
+  std::optional<double> kappa_linear;
   std::vector<ClassScores> per_class;
   std::vector<double> difference_counts;    // samples by predicted - true, from -(K-1) to K-1
   std::vector<CalibrationBin> calibration;  // with probabilities: 10 bins of E over [0, 1]
   double calibration_error = 0.0;           // count-weighted mean |mean E - mean z|
+  std::vector<std::string> warnings;        // one line per undefined metric
 };
 
 ConfusionMetrics confusion_metrics(const ClassPredictions& predictions);
