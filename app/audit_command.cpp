@@ -27,6 +27,9 @@ int run(AuditCommandOptions& o, const CLI::App& command) {
   o.audit.bins.method = sessions::parse_bin_method(o.method, "--method");
   sessions::TensorDatasetReader reader(o.dataset);
   const sessions::AuditResult audit = sessions::audit_dataset(reader, o.audit);
+  for (const auto& m : audit.methods)
+    for (const std::string& w : m.binning.warnings)
+      std::cerr << "graspscope: warning: " << w << "\n";
   std::vector<std::filesystem::path> labels;
   if (o.write_labels) labels = exporting::write_label_shards(audit, o.audit, o.dataset);
   if (!o.out.empty()) {

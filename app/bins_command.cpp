@@ -57,6 +57,7 @@ int run(BinsOptions& o) {
   }
   const sessions::MetricColumn column{values, collided};
   const sessions::Binning binning = sessions::bin_metric(column, o.bins, o.values);
+  for (const std::string& w : binning.warnings) std::cerr << "graspscope: warning: " << w << "\n";
   nlohmann::json report = exporting::binning_json(binning);
   report["values"] = values.size();
   if (o.stability) {
@@ -135,7 +136,8 @@ void add_bins_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 1000));
   add_seed_option(*cmd, options->seed, "Seed of the resamples");
   add_json_flag(*cmd, options->json,
-                "Print {method, classes, edges, counts, means, wss, gvf, ...} as JSON");
+                "Print {method, classes, edges, counts, means, wss, gvf, classes_possible, "
+                "warnings, ...} as JSON");
   cmd->callback([options, &action] { action = [options] { return run(*options); }; });
 }
 

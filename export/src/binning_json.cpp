@@ -18,7 +18,9 @@ nlohmann::json binning_json(const sessions::Binning& b) {
           {"wss", b.within_ss},
           {"gvf", b.gvf},
           {"class_values", b.class_values},
-          {"nonfinite", b.nonfinite}};
+          {"nonfinite", b.nonfinite},
+          {"classes_possible", b.classes_possible},
+          {"warnings", b.warnings}};
 }
 
 nlohmann::json edge_stability_json(const sessions::EdgeStability& s) {

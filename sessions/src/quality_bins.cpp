@@ -42,6 +42,19 @@ std::vector<double> log_edges(const std::vector<double>& x, int bins) {
   return edges;
 }
 
+// Distinct values of f(x) for a non-decreasing f (x sorted).
+template <typename Transform>
+std::size_t distinct(const std::vector<double>& x, Transform f) {
+  std::size_t count = 0;
+  double last = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = f(x[i]);
+    count += i == 0 || t != last;
+    last = t;
+  }
+  return count;
+}
+
 // Jenks over f(x) for a non-decreasing f (x sorted). Each edge lies midway between the largest
 // raw value of one class and the smallest of the next, so that labels from the edges equal the
 // partition's exactly.
@@ -120,6 +133,8 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   b.classes = options.method == BinMethod::kThreshold ? 2 : options.classes;
   const std::vector<double> x = sorted_binnable(column);
   const int bins = b.classes - 1;  // classes 1 .. K-1
+  const auto identity = [](double v) { return v; };
+  std::size_t binnable_distinct = distinct(x, identity);
   switch (options.method) {
     case BinMethod::kPercentile:
       b.edges = percentile_edges(x, bins);
@@ -128,7 +143,7 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       b.edges = log_edges(x, bins);
       break;
     case BinMethod::kJenks:
-      b.edges = jenks_edges(x, bins, [](double v) { return v; });
+      b.edges = jenks_edges(x, bins, identity);
       break;
     case BinMethod::kJenksNormalised: {
       double mean = 0.0, var = 0.0;
@@ -137,9 +152,12 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       for (double v : x) var += (v - mean) * (v - mean);
       const double sigma = std::sqrt(var / std::max<std::size_t>(x.size(), 1));
       const double clip = options.clip_sigma;
-      b.edges = jenks_edges(x, bins, [&](double v) {
+      const auto z = [&](double v) {
         return sigma > 0 ? std::clamp((v - mean) / sigma, -clip, clip) : 0.0;
-      });
+      };
+      b.edges = jenks_edges(x, bins, z);
+      // Clipping merges the values beyond the clip: Jenks sees fewer distinct values.
+      binnable_distinct = distinct(x, z);
       break;
     }
     case BinMethod::kThreshold:
@@ -189,6 +207,26 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
     }
   b.gvf = sdam > 0 ? 1.0 - within / sdam : 1.0;
   b.class_values = class_values(b.classes);
+
+  // The threshold splits every finite value, the other methods the binnable ones beside class 0.
+  std::size_t possible = 1 + binnable_distinct;
+  if (options.method == BinMethod::kThreshold) {
+    std::vector<double> finite;
+    for (double v : column.values)
+      if (std::isfinite(v)) finite.push_back(v);
+    sort_values(finite);
+    possible = distinct(finite, identity);
+  }
+  b.classes_possible = static_cast<int>(std::min<std::size_t>(possible, k));
+  if (b.classes_possible < b.classes)
+    b.warnings.push_back(
+        source + ": " + bin_method_name(b.method) + " asked for " + std::to_string(b.classes) +
+        " classes, but the values can fill only " + std::to_string(b.classes_possible) + " (" +
+        (options.method == BinMethod::kThreshold
+             ? std::to_string(possible) + " distinct finite values"
+             : "class 0 and " + std::to_string(possible - 1) + " distinct values" +
+                   (options.method == BinMethod::kJenksNormalised ? " after clipping" : "")) +
+        "); the other classes are empty");
   return b;
 }
 

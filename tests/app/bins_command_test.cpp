@@ -1,7 +1,9 @@
 // graspscope bins end to end: metrics written by numpy in .npy and .csv, labels read back and
-// checked against numpy.digitize on the printed edges, collision flags, and bad files.
+// checked against numpy.digitize on the printed edges, collision flags, more classes than
+// distinct values (the warning and numpy's count of what is possible), and bad files.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -46,6 +48,8 @@ TEST_F(BinsCommand, LabelsFollowTheEdgesForEveryMethod) {
     ASSERT_FALSE(report.is_null());
     EXPECT_EQ(report["method"], method);
     EXPECT_EQ(report["nonfinite"], 2);
+    EXPECT_EQ(report["classes_possible"], report["classes"]);  // thousands of distinct values
+    EXPECT_TRUE(report["warnings"].empty()) << report["warnings"];
     testing::write_text(dir_ / "report.json", report.dump());
     const auto check = testing::run_python(
         R"(
@@ -89,6 +93,44 @@ print(int(((free == 0) & np.isfinite(x)).sum()))
   const auto stability = bins(quoted(dir_ / "metric.npy") + " --stability --bootstraps 3");
   EXPECT_EQ(stability["stability"]["bootstraps"], 3);
   EXPECT_GE(stability["stability"]["label_change"].get<double>(), 0.0);
+}
+
+// Three distinct values (0 the collisions) asked for 6 classes: every method but the threshold
+// (whose 2 classes they fill) warns on stderr and in "warnings", and classes_possible is numpy's
+// count of distinct values; the command still succeeds.
+TEST_F(BinsCommand, MoreClassesThanDistinctValuesWarnWithTheClassesPossible) {
+  const auto made = testing::run_python(R"(
+import sys, numpy as np
+rng = np.random.default_rng(8)
+x = rng.choice([0.0, 0.0015, 0.004], 400)
+x[3] = np.nan
+np.save(sys.argv[1] + "/three.npy", x)
+f = x[np.isfinite(x)]
+print(len(np.unique(f)), 1 + len(np.unique(f[f != 0])), min(2, len(np.unique(f))))
+)",
+                                        quoted(dir_.path()));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  int distinct = 0, binned = 0, threshold = 0;
+  ASSERT_EQ(std::sscanf(made.out.c_str(), "%d %d %d", &distinct, &binned, &threshold), 3);
+  EXPECT_EQ(distinct, 3);
+  EXPECT_EQ(binned, 3);
+  for (const std::string method : {"percentile", "log", "jenks", "jenks-normalised", "threshold"}) {
+    const auto r = run_graspscope("bins " + quoted(dir_ / "three.npy") + " --classes 6 --method " +
+                                  method + " --json");
+    ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
+    const nlohmann::json report = nlohmann::json::parse(r.out);
+    if (method == "threshold") {
+      EXPECT_EQ(report["classes_possible"], threshold);
+      EXPECT_TRUE(report["warnings"].empty()) << report["warnings"];
+      EXPECT_EQ(r.err, "");
+      continue;
+    }
+    EXPECT_EQ(report["classes"], 6) << method;
+    EXPECT_EQ(report["classes_possible"], binned) << method;
+    ASSERT_EQ(report["warnings"].size(), 1u) << method;
+    EXPECT_EQ(r.err, "graspscope: warning: " + report["warnings"][0].get<std::string>() + "\n");
+    EXPECT_NE(r.err.find("6 classes"), std::string::npos) << r.err;
+  }
 }
 
 TEST_F(BinsCommand, BadFilesAreOneLineErrors) {

@@ -1,6 +1,7 @@
 // Binnings written as JSON and read back with read_metric_bins, in both forms it reads: a
 // binning (`bins --json`) and an audit.json (the edges of its labels method, not another's);
-// what is not a scorer's bins is an error naming the file.
+// each method's classes_possible and warnings in audit.json; what is not a scorer's bins is an
+// error naming the file.
 #include "graspscope/export/binning_json.hpp"
 
 #include <gtest/gtest.h>
@@ -49,18 +50,26 @@ TEST(BinningJson, BinningReadsBackWithItsEdges) {
   }
 }
 
-TEST(BinningJson, AuditJsonReadsBackWithItsLabelsMethodsEdges) {
-  testing::ScratchDir dir;
+// A Dex-Net dataset in dir/dataset: two shards of robust_ferrari_canny, each the values of seed
+// 10 + shard, passed through f.
+template <typename Transform>
+fs::path write_dataset(const fs::path& dir, Transform f) {
   const fs::path dataset = dir / "dataset";
   fs::create_directories(dataset / "tensors");
   for (int shard = 0; shard < 2; ++shard) {
-    const std::vector<double> values = metric_values(500, 10 + shard);
-    const std::vector<float> metric(values.begin(), values.end());
+    std::vector<float> metric;
+    for (double v : metric_values(500, 10 + shard)) metric.push_back(static_cast<float>(f(v)));
     char name[64];
     std::snprintf(name, sizeof name, "robust_ferrari_canny_%05d.npz", shard);
     write_npz(dataset / "tensors" / name,
               {{"arr_0", make_npy(NpyType::kFloat32, {metric.size()}, metric.data())}});
   }
+  return dataset;
+}
+
+TEST(BinningJson, AuditJsonReadsBackWithItsLabelsMethodsEdges) {
+  testing::ScratchDir dir;
+  const fs::path dataset = write_dataset(dir.path(), [](double v) { return v; });
   sessions::AuditOptions options;
   options.bootstraps = 1;
   options.bins.method = sessions::BinMethod::kLog;
@@ -70,6 +79,29 @@ TEST(BinningJson, AuditJsonReadsBackWithItsLabelsMethodsEdges) {
   const std::vector<double> edges = read_metric_bins(dir / "audit.json").edges;
   EXPECT_EQ(edges, audit.method(sessions::BinMethod::kLog).binning.edges);
   EXPECT_NE(edges, audit.method(sessions::BinMethod::kJenksNormalised).binning.edges);
+  const nlohmann::json j = read_json_file(dir / "audit.json");
+  for (const auto& [name, method] : j["methods"].items()) {
+    EXPECT_EQ(method["classes_possible"], method["classes"]) << name;
+    EXPECT_TRUE(method["warnings"].empty()) << name;
+  }
+}
+
+// A metric of three values (0, 0.001, 0.002) audited for 6 classes: each method's entry in
+// audit.json says 3 classes are possible and warns; the threshold's two classes are filled.
+TEST(BinningJson, AuditJsonSaysHowManyClassesEachMethodCanFill) {
+  testing::ScratchDir dir;
+  const fs::path dataset = write_dataset(dir.path(), [](double v) {
+    return v == 0 ? 0.0 : v < 0.0015 ? 0.001 : 0.002;
+  });
+  sessions::AuditOptions options;
+  options.bootstraps = 1;
+  sessions::TensorDatasetReader reader(dataset);
+  const nlohmann::json j = audit_json(sessions::audit_dataset(reader, options), options, dataset);
+  for (const auto& [name, method] : j["methods"].items()) {
+    const bool threshold = name == "threshold";
+    EXPECT_EQ(method["classes_possible"], threshold ? 2 : 3) << name;
+    EXPECT_EQ(method["warnings"].size(), threshold ? 0u : 1u) << name;
+  }
 }
 
 TEST(BinningJson, WhatIsNotAScorersBinsNamesTheFile) {

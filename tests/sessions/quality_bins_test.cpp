@@ -148,6 +148,34 @@ TEST(QualityBins, MoreClassesThanDistinctValuesLeaveUpperClassesEmpty) {
   EXPECT_EQ(b.edges, (std::vector<double>{0.002}));  // midway between the two classes
   EXPECT_EQ(b.counts, (std::vector<std::size_t>{1, 2, 1, 0, 0, 0}));
   EXPECT_TRUE(std::isnan(b.means[5]));
+  EXPECT_EQ(b.classes_possible, 3);  // class 0 and the two distinct values
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_NE(b.warnings[0].find("only 3"), std::string::npos) << b.warnings[0];
+}
+
+// Every method says how many classes its values can fill, and warns only where that is fewer
+// than asked: 3 distinct values (class 0 and two) for 6 classes; the threshold's 2 are possible.
+TEST(QualityBins, EveryMethodSaysHowManyClassesArePossible) {
+  const std::vector<double> x{0.0, 0.001, 0.004, 0.001, 0.0, 0.004, NAN};
+  for (BinMethod method : all_bin_methods()) {
+    const Binning b = bin(x, method);
+    const bool threshold = method == BinMethod::kThreshold;
+    EXPECT_EQ(b.classes_possible, threshold ? 2 : 3) << bin_method_name(method);
+    EXPECT_EQ(b.warnings.size(), threshold ? 0u : 1u) << bin_method_name(method);
+    EXPECT_TRUE(bin(x, method, 3).warnings.empty()) << bin_method_name(method);
+  }
+  // z-scores -0.69 (four times), 0.96 and 1.79: clipped at 0.9 sigma the last two are one.
+  const std::vector<double> y{0.001, 0.001, 0.001, 0.001, 0.003, 0.004};
+  BinOptions clipped;
+  EXPECT_EQ(bin_metric({y, {}}, clipped, "test").classes_possible, 4);
+  clipped.clip_sigma = 0.9;
+  EXPECT_EQ(bin_metric({y, {}}, clipped, "test").classes_possible, 3);
+  // One distinct value cannot fill the threshold's two classes.
+  const std::vector<double> same{0.003, 0.003};
+  const Binning t = bin(same, BinMethod::kThreshold);
+  EXPECT_EQ(t.classes_possible, 1);
+  EXPECT_EQ(t.warnings.size(), 1u);
+  EXPECT_EQ(bin(skewed_metric(1000, 5), BinMethod::kJenks).classes_possible, 6);
 }
 
 TEST(QualityBins, EdgeStabilityTellsSeparatedFromSmearedData) {

@@ -1,5 +1,6 @@
 // A binning as JSON, for `bins --json` and audit.json: {"method", "classes", "edges",
-// "counts", "means" (null for an empty class), "wss", "gvf", "class_values", "nonfinite"}, and
+// "counts", "means" (null for an empty class), "wss", "gvf", "class_values", "nonfinite",
+// "classes_possible", "warnings"}, and
 // edge stability as {"tolerance", "share_near_edges", "bootstraps", "sample_size",
 // "label_change", "label_change_max"}.
 #pragma once

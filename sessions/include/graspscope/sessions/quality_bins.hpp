@@ -51,6 +51,11 @@ struct Binning {
   double gvf = 0.0;                  // goodness of variance fit over classes >= 1 (or all)
   std::vector<double> class_values;  // z_k = k / (K - 1)
   std::size_t nonfinite = 0;
+  // How many of the classes the values can fill, at most classes: 1 (the collisions) + the
+  // distinct binned values (normalised Jenks: distinct clipped z-scores); threshold: the distinct
+  // finite values, at most 2. Fewer than classes leaves classes empty, and warns.
+  int classes_possible = 0;
+  std::vector<std::string> warnings;  // e.g. more classes asked than possible
 
   // -1 for a non-finite value.
   int label_of(double value, bool collided) const;
