@@ -4,6 +4,7 @@ graspscope_add_library(render
   src/mesh_header_check.cpp
   src/mesh_io.cpp
   src/mesh_edges.cpp
+  src/mesh_orientation.cpp
   src/mass_properties.cpp
   src/convex_hull.cpp
   src/stable_poses.cpp

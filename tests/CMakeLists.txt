@@ -34,6 +34,7 @@ graspscope_add_test_suite(core
 graspscope_add_test_suite(render
   render/primitives_test.cpp
   render/mass_properties_test.cpp
+  render/mesh_orientation_test.cpp
   render/stable_poses_test.cpp
   render/mesh_io_test.cpp
   render/camera_intrinsics_test.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/render/mesh_orientation.hpp"
 #include "mesh_edges.hpp"
 
 namespace graspscope::render {
@@ -55,9 +56,13 @@ EdgeReport edge_report(const TriangleMesh& mesh) {
   return report;
 }
 
-MassProperties mass_properties(const TriangleMesh& mesh, double density) {
+MassProperties mass_properties(const TriangleMesh& input, double density) {
   GS_CHECK(density > 0, "density must be positive");
+  // Oriented first (a loaded mesh already is) so that inside-out and mixed-winding copies
+  // integrate to the same solid as the original.
+  TriangleMesh mesh = input;
   MassProperties out;
+  out.warnings = orientation_warnings(orient_outward(mesh));
   out.bounding_box = bounding_box(mesh);
   out.area = surface_area(mesh);
   const EdgeReport edges = edge_report(mesh);
@@ -74,12 +79,6 @@ MassProperties mass_properties(const TriangleMesh& mesh, double density) {
       const double volume =
           (corners[1] - ref).dot((corners[2] - ref).cross(corners[3] - ref)) / 6.0;
       accumulate(m, volume, corners, 4);
-    }
-    if (m.measure < 0) {
-      out.warnings.push_back("faces wind inward; the volume was taken with the opposite sign");
-      m.measure = -m.measure;
-      m.first = -m.first;
-      m.second = -m.second;
     }
     if (m.measure > 1e-18) {
       out.volume = m.measure;

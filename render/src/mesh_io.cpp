@@ -14,6 +14,7 @@
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/render/mesh_orientation.hpp"
 #include "mesh_header_check.hpp"
 
 namespace graspscope::render {
@@ -131,6 +132,10 @@ LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
     loaded.warnings.push_back(path.string() + ": dropped " + std::to_string(dropped) +
                               " degenerate triangles");
   }
+  // Inside-out and mixed-winding files are common (Dex-Net's spray.obj, meshrender's pawn.obj);
+  // every later stage trusts counter-clockwise = outward.
+  for (const std::string& w : orientation_warnings(orient_outward(loaded.mesh)))
+    loaded.warnings.push_back(path.string() + ": " + w);
   double factor = options.scale;
   if (options.fit_size) {
     const double extent = bounding_box(loaded.mesh).sizes().maxCoeff();

@@ -100,5 +100,29 @@ TEST(MassProperties, InwardWoundMeshIsFlippedWithAWarning) {
   EXPECT_NE(m.warnings[0].find("inward"), std::string::npos);
 }
 
+TEST(MassProperties, MisorientedCopiesHaveTheOriginalsProperties) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(Eigen::Vector3d(0.3, 0.1, -0.2));
+  pose.rotate(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, -1, 2).normalized()));
+  for (const TriangleMesh& original :
+       {transformed(make_l_shape(0.08, 0.06, 0.02, 0.025), pose), make_cylinder(0.02, 0.07, 24)}) {
+    const MassProperties expected = mass_properties(original);
+    ASSERT_TRUE(expected.warnings.empty());
+    TriangleMesh inside_out = original, half = original;
+    for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+    for (std::size_t t = 0; t < half.triangles.size(); t += 2)
+      std::swap(half.triangles[t][1], half.triangles[t][2]);
+    for (const TriangleMesh* copy : {&inside_out, &half}) {
+      const MassProperties m = mass_properties(*copy);
+      EXPECT_TRUE(m.closed);
+      EXPECT_FALSE(m.from_surface);
+      EXPECT_FALSE(m.warnings.empty());  // the repair is reported
+      EXPECT_NEAR(m.mass, expected.mass, 1e-12 * expected.mass);
+      EXPECT_LT((m.center_of_mass - expected.center_of_mass).norm(), 1e-12);
+      EXPECT_LT((m.inertia - expected.inertia).norm(), 1e-12 * expected.inertia.norm());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace graspscope::render

@@ -85,6 +85,31 @@ std::string random_bytes(std::size_t n, unsigned seed) {
   return bytes;
 }
 
+TEST(MeshIo, InsideOutAndMixedWindingFilesAreOrientedWithAWarning) {
+  ScratchDir dir;
+  const TriangleMesh cylinder = make_cylinder(0.025, 0.08, 32);
+  TriangleMesh inside_out = cylinder, mixed = cylinder;
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  for (std::size_t t = 0; t < mixed.triangles.size(); t += 3)
+    std::swap(mixed.triangles[t][1], mixed.triangles[t][2]);
+  write_mesh(inside_out, dir / "inside_out.obj");
+  write_mesh(mixed, dir / "mixed.stl");
+  const double volume = signed_volume(cylinder);
+  struct Case {
+    fs::path file;
+    std::string warning;
+  };
+  for (const Case& c : {Case{dir / "inside_out.obj", "wound inward"},
+                        Case{dir / "mixed.stl", "flipped to agree"}}) {
+    const LoadedMesh loaded = load_mesh(c.file);
+    ASSERT_EQ(loaded.warnings.size(), 1u) << c.file;
+    EXPECT_NE(loaded.warnings[0].find(c.file.string()), std::string::npos) << loaded.warnings[0];
+    EXPECT_NE(loaded.warnings[0].find(c.warning), std::string::npos) << loaded.warnings[0];
+    EXPECT_TRUE(edge_report(loaded.mesh).closed()) << c.file;
+    EXPECT_NEAR(signed_volume(loaded.mesh), volume, 1e-6 * volume) << c.file;  // float32 files
+  }
+}
+
 TEST(MeshIo, BadInputsAreErrorsNamingTheFile) {
   ScratchDir dir;
   expect_bad(dir / "missing.obj", "no such file");

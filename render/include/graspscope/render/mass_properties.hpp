@@ -11,7 +11,7 @@
 namespace graspscope::render {
 
 struct MassProperties {
-  bool closed = false;        // every edge shared by exactly two consistently wound faces
+  bool closed = false;  // every edge shared by exactly two faces, wound consistently once oriented
   bool from_surface = false;  // true: the open-mesh fallback (thin shell) was used
   double volume = 0.0;        // m^3 (0 for open meshes)
   double area = 0.0;          // m^2
@@ -33,7 +33,8 @@ struct EdgeReport {
 
 EdgeReport edge_report(const TriangleMesh& mesh);
 
-// density in kg/m^3 for closed meshes (kg/m^2 for the surface fallback).
+// density in kg/m^3 for closed meshes (kg/m^2 for the surface fallback). Computed on a copy
+// oriented by orient_outward, whose repairs are the first warnings.
 MassProperties mass_properties(const TriangleMesh& mesh, double density = 1000.0);
 
 }  // namespace graspscope::render

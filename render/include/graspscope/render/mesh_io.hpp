@@ -20,14 +20,15 @@ struct MeshLoadOptions {
 
 struct LoadedMesh {
   TriangleMesh mesh;
-  std::vector<std::string> warnings;  // e.g. degenerate triangles dropped
+  std::vector<std::string> warnings;  // e.g. degenerate triangles dropped, faces reoriented
   double applied_scale = 1.0;
 };
 
 // Throws graspscope::Error naming the file and the reason for every bad input: missing path,
 // folder, empty or truncated file, unreadable format, no triangles, non-finite vertices, or a PLY,
 // OFF or binary STL header that claims more elements than the file holds (checked before the
-// importer allocates anything).
+// importer allocates anything). Faces are wound consistently and outward (orient_outward), with
+// a warning for each kind of repair.
 LoadedMesh load_mesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
 
 // Writes OFF natively and OBJ, STL (binary), PLY (binary), DAE and GLB through assimp's
