@@ -7,6 +7,7 @@
 
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/render/primitives.hpp"
+#include "graspscope/sessions/ferrari_canny.hpp"
 #include "test_support.hpp"
 
 namespace graspscope {
@@ -114,6 +115,59 @@ TEST(EpsilonCommand, RobustIsTheMeanOfItsSamplesAndSeeded) {
   const auto text =
       run_graspscope("epsilon " + shell_quote((dir / "box.obj").string()) + " " + grasp);
   EXPECT_NE(text.out.find("robust_epsilon"), std::string::npos) << text.out;
+}
+
+render::TriangleMesh inside_out(render::TriangleMesh mesh) {
+  for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  return mesh;
+}
+
+// An inside-out file must not read as a jaw starting inside the object (epsilon 0 everywhere).
+TEST(EpsilonCommand, InsideOutMeshesAreTurnedOutwardWithAWarning) {
+  testing::ScratchDir dir;
+  const render::TriangleMesh box = render::make_box({0.06, 0.04, 0.03});
+  render::write_mesh(box, dir / "box.obj");
+  render::write_mesh(inside_out(box), dir / "inside_out.obj");
+  const std::string grasp = "--center 0,0.004,0.002 --axis 1,0,0 --width 0.08";
+  const auto original = epsilon(dir / "box.obj", grasp);
+  const auto repaired = epsilon(dir / "inside_out.obj", grasp);
+  ASSERT_GT(original["epsilon"].get<double>(), 0.0);
+  EXPECT_EQ(repaired["epsilon"], original["epsilon"]);
+  EXPECT_EQ(repaired["contacts"], original["contacts"]);
+  ASSERT_TRUE(repaired["warnings"].is_array());
+  EXPECT_NE(repaired["warnings"].dump().find("wound inward"), std::string::npos)
+      << repaired["warnings"];
+  const auto text =
+      run_graspscope("epsilon " + shell_quote((dir / "inside_out.obj").string()) + " " + grasp);
+  EXPECT_EQ(text.exit_code, 0);
+  EXPECT_NE(text.err.find("warning: "), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("wound inward"), std::string::npos) << text.err;
+}
+
+// The library path: a flipped file, loaded, gives the grasps the original gives.
+TEST(EpsilonCommand, FerrariCannyOnLoadedFlippedCopiesEqualsTheOriginal) {
+  testing::ScratchDir dir;
+  const sessions::FerrariCannyParams params;
+  struct Case {
+    render::TriangleMesh mesh;
+    sessions::JawGrasp grasp;
+  };
+  const std::vector<Case> cases = {
+      {render::make_box({0.06, 0.04, 0.03}), {{0.01, 0.0, 0.003}, {1, 0, 0}, 0.08}},
+      {render::make_cylinder(0.025, 0.08, 48), {{0.004, 0.003, -0.02}, {1, 0, 0}, 0.07}},
+  };
+  for (const Case& c : cases) {
+    render::write_mesh(inside_out(c.mesh), dir / "flipped.ply");
+    render::write_mesh(c.mesh, dir / "original.ply");  // the same float32 rounding
+    const sessions::GraspableObject original(render::load_mesh(dir / "original.ply").mesh);
+    const sessions::GraspableObject flipped(render::load_mesh(dir / "flipped.ply").mesh);
+    const auto expected = sessions::ferrari_canny(original, c.grasp, params);
+    const auto got = sessions::ferrari_canny(flipped, c.grasp, params);
+    ASSERT_GT(expected.epsilon, 0.0);
+    EXPECT_EQ(got.contacts.failure, sessions::ContactFailure::kNone);
+    EXPECT_NEAR(got.epsilon, expected.epsilon, 1e-12);
+    EXPECT_EQ(got.force_closure, expected.force_closure);
+  }
 }
 
 }  // namespace
