@@ -40,6 +40,17 @@ struct HullFace {
   int topples_to = -1;  // -1: stable
 };
 
+// The smallest rotation taking unit n onto unit t. Eigen's FromTwoVectors takes 1 + cos from a
+// dot product, which loses half the digits for nearly opposite vectors (an upward face tilted by
+// 0.04 degrees rested 2e-10 off the table); |n + t|^2 / 2 keeps them.
+Eigen::Matrix3d rotation_onto(const Eigen::Vector3d& n, const Eigen::Vector3d& t) {
+  const Eigen::Vector3d axis = n.cross(t);
+  if (axis.squaredNorm() == 0 && n.dot(t) < 0)  // exactly opposite: any half turn will do
+    return Eigen::Quaterniond::FromTwoVectors(n, t).toRotationMatrix();
+  Eigen::Quaterniond q((n + t).squaredNorm() / 2, axis.x(), axis.y(), axis.z());
+  return q.normalized().toRotationMatrix();
+}
+
 class UnionFind {
  public:
   explicit UnionFind(int n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
@@ -159,18 +170,36 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
     StablePose pose;
     pose.probability = probability;
     pose.face_normal = faces[f].normal;
-    const Eigen::Matrix3d rotation =
-        Eigen::Quaterniond::FromTwoVectors(faces[f].normal, -Eigen::Vector3d::UnitZ())
-            .toRotationMatrix();
+    const Eigen::Matrix3d rotation = rotation_onto(faces[f].normal, -Eigen::Vector3d::UnitZ());
     const Eigen::Vector3d rotated_com = rotation * com;
     const double floor = (rotation * points[tris[faces[f].triangles[0]][0]]).z();
     pose.pose.linear() = rotation;
     pose.pose.translation() = Eigen::Vector3d(-rotated_com.x(), -rotated_com.y(), -floor);
     poses.push_back(pose);
   }
-  std::stable_sort(poses.begin(), poses.end(), [](const StablePose& a, const StablePose& b) {
+  const auto more_probable = [](const StablePose& a, const StablePose& b) {
     return a.probability > b.probability;
-  });
+  };
+  std::stable_sort(poses.begin(), poses.end(), more_probable);
+  // Nearly coplanar hull facets (a face that is not quite flat in the file) are one resting pose:
+  // each pose, most probable first, absorbs the less probable ones whose face normals lie within
+  // the merge angle of its own. Absorbing is not chained, so finely tessellated curved surfaces
+  // merge no more than one merge angle around each representative.
+  const double merge_cos = std::cos(kStablePoseMergeAngle);
+  std::vector<StablePose> merged;
+  std::vector<bool> absorbed(poses.size(), false);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (absorbed[i]) continue;
+    StablePose representative = poses[i];
+    for (std::size_t j = i + 1; j < poses.size(); ++j) {
+      if (absorbed[j] || poses[i].face_normal.dot(poses[j].face_normal) < merge_cos) continue;
+      absorbed[j] = true;
+      representative.probability += poses[j].probability;
+    }
+    merged.push_back(representative);
+  }
+  poses = std::move(merged);
+  std::stable_sort(poses.begin(), poses.end(), more_probable);
   std::erase_if(poses, [&](const StablePose& p) { return p.probability < min_probability; });
   GS_CHECK(!poses.empty() || min_probability > 0, "no stable pose on a closed hull");
   return poses;

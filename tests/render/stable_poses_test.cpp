@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include "graspscope/render/mass_properties.hpp"
@@ -103,6 +105,63 @@ TEST(StablePoses, CutAndOrder) {
   for (const auto& p : poses) EXPECT_GE(p.probability, 0.01);
   EXPECT_EQ(poses.size(), 2u + 48u);  // caps plus every side facet (0.894 / 48 = 0.019 each)
   EXPECT_TRUE(stable_poses(make_sphere(0.05, 3), Eigen::Vector3d::Zero(), 0.01).empty());
+}
+
+// A box whose +z face is four triangles fanned around its centre, raised by `rise`: the hull has
+// four slightly tilted facets there instead of one flat face.
+TriangleMesh box_with_tented_top(const Eigen::Vector3d& size, double rise) {
+  TriangleMesh box = make_box(size);
+  const double top = size.z() / 2;
+  const auto on_top = [&](const Eigen::Vector3i& t) {
+    return box.vertices[t[0]].z() == top && box.vertices[t[1]].z() == top &&
+           box.vertices[t[2]].z() == top;
+  };
+  std::vector<Eigen::Vector3i> lid;
+  std::copy_if(box.triangles.begin(), box.triangles.end(), std::back_inserter(lid), on_top);
+  std::erase_if(box.triangles, on_top);
+  const int apex = static_cast<int>(box.vertices.size());
+  box.vertices.emplace_back(0, 0, top + rise);
+  // The lid's rim: edges of its two triangles not shared between them, kept in their direction so
+  // the new triangles wind outward as the lid did.
+  for (const auto& t : lid) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const bool shared = std::any_of(lid.begin(), lid.end(), [&](const Eigen::Vector3i& u) {
+        for (int m = 0; m < 3; ++m)
+          if (u[m] == b && u[(m + 1) % 3] == a) return true;
+        return false;
+      });
+      if (!shared) box.triangles.emplace_back(a, b, apex);
+    }
+  }
+  return box;
+}
+
+TEST(StablePoses, NearlyCoplanarFacetsAreOnePose) {
+  const Eigen::Vector3d s(0.03, 0.045, 0.06);
+  // A rise of 1e-5 m tilts the four facets by 0.025 and 0.038 degrees (like Dex-Net's box.obj).
+  const TriangleMesh tented = box_with_tented_top(s, 1e-5);
+  ASSERT_EQ(tented.triangles.size(), 14u);
+  const auto poses = stable_poses(tented, Eigen::Vector3d::Zero(), 0.0);
+  ASSERT_EQ(poses.size(), 6u);
+  // The four facets share the flat lid's rim, so together they subtend its solid angle exactly.
+  const double pz = rectangle_solid_angle(s.x(), s.y(), s.z() / 2) / (4 * std::numbers::pi);
+  double total = 0;
+  int tops = 0;
+  for (const auto& p : poses) {
+    total += p.probability;
+    if (p.face_normal.z() < 0.99) continue;
+    ++tops;
+    EXPECT_NEAR(p.probability, pz, 1e-12);
+    EXPECT_GT(p.face_normal.z(), std::cos(kStablePoseMergeAngle));
+    EXPECT_LT(p.face_normal.z(), 1.0 - 1e-12) << "the representative is one of the facets";
+    expect_resting(tented, Eigen::Vector3d::Zero(), p);
+  }
+  EXPECT_EQ(tops, 1);
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // Tilted by 2 and 3 degrees, the facets are poses of their own.
+  const double rise = std::tan(2 * std::numbers::pi / 180) * s.y() / 2;
+  EXPECT_EQ(stable_poses(box_with_tented_top(s, rise), Eigen::Vector3d::Zero(), 0.0).size(), 9u);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <numbers>
 #include <vector>
 
 #include "graspscope/render/triangle_mesh.hpp"
@@ -19,8 +20,16 @@ struct StablePose {
   Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();  // outward, mesh frame
 };
 
-// Sorted by probability, highest first; poses below min_probability are dropped (Dex-Net keeps
-// p >= 0.01). The probabilities of all poses before the cut sum to 1.
+// Poses whose face normals are within this angle are one pose (0.5 degrees, radians). Files with
+// faces that are not quite flat (Dex-Net's box.obj) give hull facets a few hundredths of a degree
+// apart; 0.5 degrees tilts a 10 cm object's top by 0.9 mm, below the millimetre depth noise of the
+// structured-light sensors Dex-Net models, and stays under the facet spacing of any tessellated
+// cylinder with fewer than 720 sides.
+inline constexpr double kStablePoseMergeAngle = 0.5 * std::numbers::pi / 180;
+
+// Sorted by probability, highest first; poses within kStablePoseMergeAngle are merged first, their
+// probabilities summed, the most probable one's pose kept; poses below min_probability are dropped
+// (Dex-Net keeps p >= 0.01). The probabilities of all poses before the cut sum to 1.
 std::vector<StablePose> stable_poses(const TriangleMesh& mesh,
                                      const Eigen::Vector3d& center_of_mass,
                                      double min_probability = 0.01);
