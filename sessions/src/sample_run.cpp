@@ -72,6 +72,8 @@ void crop_grasps(SampleRun& run, const SampleSpec& spec) {
     d.hand_pose = g.hand_pose(scene.intrinsics);
     d.collision_free = !run.in_collision[i];
     const std::uint16_t object = object_at(run.frame.mask, g.center);
+    // The mask's id, 1 for the first object: 0 must stay free for grasps on no object, so the
+    // labels start at 1, not at Dex-Net's 0 (docs/formats.md).
     d.object_label = object;
     d.pose_label = object > 0 && object <= run.built.objects.size()
                        ? static_cast<std::uint32_t>(run.built.objects[object - 1].stable_pose)
