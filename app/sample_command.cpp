@@ -21,6 +21,7 @@ struct SampleOptions {
   SceneOptions scene;
   std::string sampler = "antipodal";
   double depth_scale = render::kUint16DepthScale;
+  std::string unknown_space = "occupied";
   exporting::SampleJob job;
   bool json = false;
 };
@@ -76,8 +77,9 @@ int run(SampleOptions& o, const CLI::App& command) {
   }
   for (const auto& w : summary.warnings) std::cerr << "graspscope: warning: " << w << "\n";
   std::cerr << "graspscope: " << summary.grasps << " grasps (" << summary.in_collision
-            << " in collision, " << summary.collision_check << " check) from " << o.input
-            << " into " << o.out
+            << " in collision, " << summary.collision_check << " check"
+            << (summary.unknown_space.empty() ? "" : ", unseen space " + summary.unknown_space)
+            << ") from " << o.input << " into " << o.out
             << "\n  sampler: " << summary.diagnostics["summary"].get<std::string>() << "\n";
   return 0;
 }
@@ -131,6 +133,11 @@ void add_sample_command(CLI::App& app, Action& action) {
       [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
   cmd->add_flag("!--anywhere", spec.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
+  cmd->add_option("--unknown-space", options->unknown_space,
+                  "Depth image input: space the camera did not see (behind surfaces, under pixels "
+                  "without a return) collides (occupied) or not (free)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"occupied", "free"}));
   cmd->add_option("--depth-scale", options->depth_scale,
                   "Depth image input: metres per unit of a uint16 image (0.001: millimetres)")
       ->capture_default_str()
@@ -145,6 +152,7 @@ void add_sample_command(CLI::App& app, Action& action) {
     uniform->apply(
         [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
     spec.kind = sessions::parse_sampler_kind(options->sampler, "--sampler");
+    spec.unknown_occupied = options->unknown_space == "occupied";
     action = [options, cmd] { return run(*options, *cmd); };
   });
 }

@@ -56,6 +56,7 @@ SampleSummary write_sample(const sessions::SampleRun& run, const SampleJob& job,
   summary.in_collision =
       static_cast<std::size_t>(std::count(run.in_collision.begin(), run.in_collision.end(), true));
   summary.collision_check = file.collision_check;
+  summary.unknown_space = file.unknown_space;
   summary.diagnostics = file.diagnostics;
   summary.warnings = run.warnings;
   return summary;
@@ -83,11 +84,13 @@ sessions::SampleSpec spec_of(const SampleJob& job) {
 }  // namespace
 
 nlohmann::json SampleSummary::to_json() const {
-  return {{"grasps", grasps},
-          {"in_collision", in_collision},
-          {"collision_check", collision_check},
-          {"diagnostics", diagnostics},
-          {"warnings", warnings}};
+  return {
+      {"grasps", grasps},
+      {"in_collision", in_collision},
+      {"collision_check", collision_check},
+      {"unknown_space", unknown_space.empty() ? nlohmann::json() : nlohmann::json(unknown_space)},
+      {"diagnostics", diagnostics},
+      {"warnings", warnings}};
 }
 
 SampleSummary run_sample_job(const sessions::SceneSpec& scene, const SampleJob& job,

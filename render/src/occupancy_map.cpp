@@ -136,8 +136,9 @@ OccupancyMap::Cell OccupancyMap::query(const Eigen::Vector3d& p) const {
   return tree_->octree.isNodeOccupied(node) ? Cell::kOccupied : Cell::kFree;
 }
 
-bool OccupancyMap::occupied_in_box(const Eigen::Isometry3d& box_pose,
-                                   const Eigen::Vector3d& half_extents) const {
+bool OccupancyMap::occupied_in_box(
+    const Eigen::Isometry3d& box_pose, const Eigen::Vector3d& half_extents,
+    const std::function<bool(const Eigen::Vector3d&)>& in_view) const {
   // The box's axis-aligned bounds in the map frame limit the leaves visited.
   Eigen::AlignedBox3d bounds;
   for (int corner = 0; corner < 8; ++corner) {
@@ -150,11 +151,29 @@ bool OccupancyMap::occupied_in_box(const Eigen::Isometry3d& box_pose,
   octomap::OcTree& tree = tree_->octree;
   const octomap::point3d lo(bounds.min().x(), bounds.min().y(), bounds.min().z());
   const octomap::point3d hi(bounds.max().x(), bounds.max().y(), bounds.max().z());
-  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
-    const octomap::point3d c = it.getCoordinate();
+  auto inside = [&](const octomap::point3d& c) {
     const Eigen::Vector3d local = to_box * Eigen::Vector3d(c.x(), c.y(), c.z());
-    if ((local.cwiseAbs().array() <= half_extents.array()).all()) return true;
+    return (local.cwiseAbs().array() <= half_extents.array()).all();
+  };
+  if (in_view) {
+    // Every leaf of the bounds, by key: the tree stores no node for unknown space.
+    octomap::OcTreeKey k_lo, k_hi;
+    if (!tree.coordToKeyChecked(lo, k_lo) || !tree.coordToKeyChecked(hi, k_hi)) return true;
+    for (unsigned x = k_lo[0]; x <= k_hi[0]; ++x)
+      for (unsigned y = k_lo[1]; y <= k_hi[1]; ++y)
+        for (unsigned z = k_lo[2]; z <= k_hi[2]; ++z) {
+          const octomap::OcTreeKey key(x, y, z);
+          const octomap::point3d c = tree.keyToCoord(key);
+          if (!inside(c)) continue;
+          const octomap::OcTreeNode* node = tree.search(key);
+          if (node != nullptr ? tree.isNodeOccupied(node)
+                              : in_view(Eigen::Vector3d(c.x(), c.y(), c.z())))
+            return true;
+        }
+    return false;
+  }
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    if (tree.isNodeOccupied(*it) && inside(it.getCoordinate())) return true;
   }
   return false;
 }

@@ -45,13 +45,23 @@ const char* collision_check_name(CollisionCheck check) {
 
 CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrinsics& k,
                                 const render::RigidTransform& camera_pose, const Gripper& gripper,
-                                const render::OccupancyMap& occupancy) {
+                                const render::OccupancyMap& occupancy, bool unknown_occupied) {
   CollisionResult result;
   result.check = CollisionCheck::kOccupancy;
   const auto jaws = swept_jaws(grasp, k, camera_pose, gripper);
+  const render::RigidTransform world_to_camera = camera_pose.inverse();
+  // Unseen space counts only inside the image's view: beside the camera the sweep is outside it.
+  const auto in_view = [&](const Eigen::Vector3d& world) {
+    const Eigen::Vector3d p = world_to_camera.apply(world);
+    if (!(p.z() > 0)) return false;
+    const Eigen::Vector2d px = k.project(p);
+    return px.x() >= -0.5 && px.y() >= -0.5 && px.x() < k.width - 0.5 && px.y() < k.height - 0.5;
+  };
   for (int j = 0; j < 3; ++j) {
     if (jaws[j].half_extents.x() <= 0) continue;  // no palm sweep above the scene
-    if (occupancy.occupied_in_box(jaws[j].pose, jaws[j].half_extents)) {
+    if (occupancy.occupied_in_box(
+            jaws[j].pose, jaws[j].half_extents,
+            unknown_occupied ? in_view : std::function<bool(const Eigen::Vector3d&)>())) {
       result.in_collision = true;
       result.jaw = j;
       return result;

@@ -101,6 +101,7 @@ nlohmann::json grasp_file_json(const GraspFile& file) {
                       {"camera", render::camera_json(file.intrinsics, file.camera_pose)},
                       {"gripper", gripper_json(file.gripper)}};
   if (!file.collision_check.empty()) j["collision_check"] = file.collision_check;
+  if (!file.unknown_space.empty()) j["unknown_space"] = file.unknown_space;
   if (!file.diagnostics.is_null()) j["diagnostics"] = file.diagnostics;
   j["grasps"] = std::move(grasps);
   return j;
@@ -127,6 +128,10 @@ GraspFile read_grasps_file(const std::filesystem::path& path) {
     if (!j["collision_check"].is_string())
       throw_file_error(path, "collision_check must be a string");
     file.collision_check = j["collision_check"].get<std::string>();
+  }
+  if (j.contains("unknown_space")) {
+    if (!j["unknown_space"].is_string()) throw_file_error(path, "unknown_space must be a string");
+    file.unknown_space = j["unknown_space"].get<std::string>();
   }
   if (j.contains("diagnostics")) file.diagnostics = j["diagnostics"];
   std::set<std::int64_t> seen;

@@ -38,10 +38,12 @@ void check_collisions(SampleRun& run, const SampleSpec& spec) {
     occupancy.emplace(points, scene.camera_pose.translation.cast<float>(), spec.octree_resolution);
   }
   run.collision_check = occupancy ? CollisionCheck::kOccupancy : CollisionCheck::kMesh;
+  run.unknown_occupied = spec.unknown_occupied;
   for (const Grasp2D& g : run.sample.grasps) {
-    const CollisionResult result =
-        occupancy ? check_collision(g, k, scene.camera_pose, spec.gripper, *occupancy)
-                  : check_collision(g, scene, spec.gripper);
+    const CollisionResult result = occupancy
+                                       ? check_collision(g, k, scene.camera_pose, spec.gripper,
+                                                         *occupancy, spec.unknown_occupied)
+                                       : check_collision(g, scene, spec.gripper);
     run.in_collision.push_back(result.in_collision);
   }
 }
@@ -140,6 +142,8 @@ GraspFile SampleRun::grasp_file() const {
   file.camera_pose = built.scene.camera_pose;
   file.gripper = gripper;
   file.collision_check = collision_check_name(collision_check);
+  if (collision_check == CollisionCheck::kOccupancy)
+    file.unknown_space = unknown_occupied ? "occupied" : "free";
   file.in_collision = in_collision;
   file.diagnostics = uniform ? uniform->to_json() : sample.diagnostics.to_json();
   return file;

@@ -208,5 +208,49 @@ print("ok")
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
+// A depth image's unseen space (here a hole the camera returned nothing for) collides by
+// default; on an image without holes the assumption changes nothing.
+TEST(SampleCommand, UnseenSpaceOfADepthImageCollidesUnlessSaidFree) {
+  ScratchDir dir;
+  const auto make = testing::run_python(R"(
+import sys, numpy as np
+d = np.full((480, 640), 0.7, dtype=np.float32)
+d[200:280, 300:335] = 0.66
+np.save(sys.argv[1], d)
+d[230:250, 250:300] = 0
+np.save(sys.argv[2], d)
+)",
+                                        quoted(dir / "clean.npy") + " " + quoted(dir / "hole.npy"));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  for (const std::string image : {"clean", "hole"}) {
+    for (const std::string space : {"occupied", "free"}) {
+      const auto r = run_graspscope("sample " + quoted(dir / (image + ".npy")) +
+                                    " --grasps 50 --unknown-space " + space + " --json --out " +
+                                    quoted(dir / (image + "_" + space)));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(nlohmann::json::parse(r.out)["unknown_space"], space);
+    }
+  }
+  const auto check = testing::run_python(R"(
+import sys, json
+d = sys.argv[1]
+def flags(name):
+    g = json.load(open(d + "/" + name + "/grasps.json"))
+    assert g["unknown_space"] == name.split("_")[1]
+    return [(q["center"], q["angle"], q["collision"]) for q in g["grasps"]]
+assert flags("clean_occupied") == [(c, a, f) for c, a, f in flags("clean_free")]
+occ, free = flags("hole_occupied"), flags("hole_free")
+assert [(c, a) for c, a, _ in occ] == [(c, a) for c, a, _ in free]
+new = [c for (c, _, o), (_, _, f) in zip(occ, free) if o and not f]
+assert all(o for (_, _, o), (_, _, f) in zip(occ, free) if f), "unseen space only adds collisions"
+assert new, "a grasp over the hole collides"
+# Each newly colliding grasp is near the hole (jaws up to 0.05 m / 2 + 0.02 m away: 35 px).
+assert all(250 - 35 <= c[0] <= 300 + 35 and 230 - 35 <= c[1] <= 250 + 35 for c in new), new
+print("ok")
+)",
+                                         quoted(dir.path()));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+}
+
 }  // namespace
 }  // namespace graspscope

@@ -26,6 +26,7 @@ struct GRASPSCOPE_EXPORT_API SampleSummary {
   std::size_t grasps = 0;
   std::size_t in_collision = 0;
   std::string collision_check;
+  std::string unknown_space;  // an occupancy check's unseen space: "occupied" or "free"
   nlohmann::json diagnostics;
   std::vector<std::string> warnings;
   nlohmann::json to_json() const;

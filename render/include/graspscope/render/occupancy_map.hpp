@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,9 +31,11 @@ class GRASPSCOPE_RENDER_API OccupancyMap {
   enum class Cell { kFree, kOccupied, kUnknown };
   Cell query(const Eigen::Vector3d& point) const;
   // Whether the centre of any occupied leaf lies inside the box (box frame -> map frame, centred,
-  // half extents in metres).
-  bool occupied_in_box(const Eigen::Isometry3d& box_pose,
-                       const Eigen::Vector3d& half_extents) const;
+  // half extents in metres); with in_view, also of any leaf no ray has crossed whose centre
+  // in_view admits: space inside the camera's view that it did not see (behind surfaces, under
+  // pixels without a return), as opposed to space outside the view.
+  bool occupied_in_box(const Eigen::Isometry3d& box_pose, const Eigen::Vector3d& half_extents,
+                       const std::function<bool(const Eigen::Vector3d&)>& in_view = {}) const;
   void write_bt(const std::filesystem::path& path) const;
 
  private:

@@ -47,11 +47,13 @@ struct CollisionResult {
   int jaw = -1;  // the first box found in collision (0, 1 jaws, 2 palm), -1 when free
 };
 
+// Against an occupancy map; space no ray crossed collides when unknown_occupied.
 GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const Grasp2D& grasp,
                                                         const render::CameraIntrinsics& k,
                                                         const render::RigidTransform& camera_pose,
                                                         const Gripper& gripper,
-                                                        const render::OccupancyMap& occupancy);
+                                                        const render::OccupancyMap& occupancy,
+                                                        bool unknown_occupied = false);
 // Exact: every object's triangles (separating-axis test) and the table plane z = 0.
 GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const Grasp2D& grasp,
                                                         const render::Scene& scene,

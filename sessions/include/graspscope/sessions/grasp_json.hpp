@@ -39,6 +39,7 @@ struct GraspFile {
   render::RigidTransform camera_pose;  // camera -> world
   Gripper gripper;
   std::string collision_check;     // "mesh" or "occupancy"; empty when not checked
+  std::string unknown_space;       // an occupancy check's unseen space: "occupied" or "free"
   std::vector<bool> in_collision;  // per grasp, when checked
   nlohmann::json diagnostics;      // the sampler's per-stage counts, null when not known
 };

@@ -32,9 +32,12 @@ struct GRASPSCOPE_SESSIONS_API SampleSpec {
   std::uint64_t seed = 0;
   bool use_mask = true;              // with meshes: sample only on the objects' mask
   double octree_resolution = 0.005;  // metres: the occupancy map that checks a depth image's grasps
-  bool datapoints = false;           // make each grasp's Dex-Net datapoint
-  AnalyticScorerOptions metric;      // their metrics, meshes known; the gripper is the spec's
-  void validate() const;             // Error naming the option out of range
+  // Depth image input: space the camera did not see (behind surfaces, under pixels without a
+  // return) collides, as a careful check assumes; false: it is free.
+  bool unknown_occupied = true;
+  bool datapoints = false;       // make each grasp's Dex-Net datapoint
+  AnalyticScorerOptions metric;  // their metrics, meshes known; the gripper is the spec's
+  void validate() const;         // Error naming the option out of range
 };
 
 struct GRASPSCOPE_SESSIONS_API SampleRun {
@@ -44,6 +47,7 @@ struct GRASPSCOPE_SESSIONS_API SampleRun {
   AntipodalSample sample;  // grasps; from the antipodal sampler also edges and stage counts
   std::optional<UniformSample> uniform;  // from the uniform sampler: on the objects or not
   CollisionCheck collision_check = CollisionCheck::kMesh;
+  bool unknown_occupied = true;    // of an occupancy check
   std::vector<bool> in_collision;  // per grasp
   std::vector<GraspCrop> crops;    // per grasp: the aligned 32 x 32 crop, with the mask's
   // Per grasp when asked; their metrics are "ferrari_canny" and "robust_ferrari_canny" when the
