@@ -37,7 +37,7 @@ endif()
 # Every dependency is a Debian 12 package (scripts/install-deps).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc photo dnn)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo dnn)
 find_package(PCL REQUIRED COMPONENTS common filters io)
 find_package(assimp REQUIRED)
 find_package(octomap REQUIRED)

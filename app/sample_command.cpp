@@ -22,6 +22,7 @@ struct SampleOptions {
   std::string sampler = "antipodal";
   double depth_scale = render::kUint16DepthScale;
   std::string unknown_space = "occupied";
+  std::string mask;
   exporting::SampleJob job;
   bool json = false;
 };
@@ -65,8 +66,12 @@ int run(SampleOptions& o, const CLI::App& command) {
     const auto pose = o.scene.camera_pose(k);
     render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height());
     camera.from_frame = k.frame;
-    summary = exporting::run_sample_job(depth, k, camera, o.job, o.out, manifest);
+    const cv::Mat mask = o.mask.empty() ? cv::Mat() : render::read_mask_image(o.mask, k);
+    summary = exporting::run_sample_job(depth, k, camera, o.job, o.out, manifest, mask);
   } else {
+    if (!o.mask.empty())
+      throw Error("--mask is for a depth image input; " + o.input +
+                  " is rendered with its own object mask");
     summary = exporting::run_sample_job(scene_spec(o, command), o.job, o.out, manifest);
   }
   if (o.json) {
@@ -133,6 +138,9 @@ void add_sample_command(CLI::App& app, Action& action) {
       [&](sessions::OptionVisitor& v) { sessions::visit_uniform_sampler(v, spec.uniform); });
   cmd->add_flag("!--anywhere", spec.use_mask,
                 "Sample edges anywhere, not only on the objects' mask (mesh input)");
+  cmd->add_option("--mask", options->mask,
+                  "Depth image input: a segmentation mask (gqcnn's segmask), .png or .npy, "
+                  "non-zero = object; grasps are sampled on it only (not with --anywhere)");
   cmd->add_option("--unknown-space", options->unknown_space,
                   "Depth image input: space the camera did not see (behind surfaces, under pixels "
                   "without a return) collides (occupied) or not (free)")

@@ -106,10 +106,10 @@ SampleSummary run_sample_job(const sessions::SceneSpec& scene, const SampleJob& 
 
 SampleSummary run_sample_job(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
                              const render::RigidTransform& camera_pose, const SampleJob& job,
-                             const fs::path& out, Manifest& manifest) {
+                             const fs::path& out, Manifest& manifest, const cv::Mat& mask) {
   check_dataset_folder(job.dataset);
   const sessions::SampleRun run =
-      sessions::run_sample(depth, intrinsics, camera_pose, spec_of(job));
+      sessions::run_sample(depth, intrinsics, camera_pose, spec_of(job), mask);
   FrameFileOptions files = job.files;
   files.formats.color = files.formats.mask = false;  // a depth image has neither
   write_frame_files(run.frame, run.built.scene, out, "", files, manifest);

@@ -1,10 +1,13 @@
 #include "graspscope/render/depth_image_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/npy.hpp"
 
@@ -17,6 +20,11 @@ std::pair<std::size_t, std::size_t> image_size(const std::vector<std::size_t>& s
   if (shape.size() == 3 && shape[2] == 1) return {shape[0], shape[1]};
   if (shape.size() == 3 && shape[0] == 1) return {shape[1], shape[2]};
   return {0, 0};
+}
+
+std::string size_error(std::size_t cols, std::size_t rows, const CameraIntrinsics& k) {
+  return "the image is " + std::to_string(cols) + " x " + std::to_string(rows) +
+         " pixels, the camera's " + std::to_string(k.width) + " x " + std::to_string(k.height);
 }
 
 }  // namespace
@@ -35,17 +43,7 @@ cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsi
                      "expected a depth image of H x W, H x W x 1 or 1 x H x W float32 or float64 "
                      "metres, or uint16 in units of --depth-scale");
   if (rows != static_cast<std::size_t>(k.height) || cols != static_cast<std::size_t>(k.width))
-    throw_file_error(path, std::string("the image is ")
-                               .append(std::to_string(cols))
-                               .append(" x ")
-                               .append(std::to_string(rows))
-                               .append(" pixels, the camera's ")
-                               .append(std::to_string(k.width))
-                               .append(" x ")
-                               .append(std::to_string(k.height))
-                               .append(" (")
-                               .append(size_hint)
-                               .append(")"));
+    throw_file_error(path, size_error(cols, rows, k) + " (" + std::string(size_hint) + ")");
   const double scale = array.type == NpyType::kUint16 ? uint16_scale : 1.0;
   const std::vector<double> values = npy_as_doubles(array);
   cv::Mat depth(k.height, k.width, CV_32FC1);
@@ -57,6 +55,38 @@ cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsi
     out[i] = std::isnan(d) ? 0.0f : static_cast<float>(d);
   }
   return depth;
+}
+
+cv::Mat read_mask_image(const std::filesystem::path& path, const CameraIntrinsics& k) {
+  cv::Mat mask;
+  if (path.extension() == ".png") {
+    require_readable_file(path);
+    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (image.empty() || image.channels() != 1 ||
+        (image.depth() != CV_8U && image.depth() != CV_16U))
+      throw_file_error(path, "expected an 8- or 16-bit grey PNG mask (non-zero = object)");
+    image.convertTo(mask, CV_16U);
+  } else {
+    const NpyArray array = read_npy(path);
+    const auto [rows, cols] = image_size(array.shape);
+    const bool known_type = array.type == NpyType::kBool || array.type == NpyType::kUint8 ||
+                            array.type == NpyType::kUint16 || array.type == NpyType::kInt32;
+    if (!known_type || rows == 0)
+      throw_file_error(path,
+                       "expected a mask of H x W bool, uint8, uint16 or int32 object ids (.npy) "
+                       "or a grey .png");
+    mask = cv::Mat(static_cast<int>(rows), static_cast<int>(cols), CV_16UC1);
+    const std::vector<double> ids = npy_as_doubles(array);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] < 0 || ids[i] > 65535)
+        throw_file_error(path, "mask ids must be 0..65535 (0 = no object), found " +
+                                   std::to_string(static_cast<long long>(ids[i])));
+      mask.ptr<std::uint16_t>()[i] = static_cast<std::uint16_t>(ids[i]);
+    }
+  }
+  if (mask.rows != k.height || mask.cols != k.width)
+    throw_file_error(path, size_error(mask.cols, mask.rows, k));
+  return mask;
 }
 
 }  // namespace graspscope::render

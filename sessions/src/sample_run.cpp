@@ -98,7 +98,7 @@ void crop_grasps(SampleRun& run, const SampleSpec& spec) {
 void sample_frame(SampleRun& run, const SampleSpec& spec) {
   run.gripper = spec.gripper;
   RandomStream random(spec.seed);
-  const bool on_mask = spec.use_mask && !run.built.scene.objects.empty();
+  const bool on_mask = spec.use_mask && !run.frame.mask.empty();
   const cv::Mat mask = on_mask ? run.frame.mask : cv::Mat();
   if (spec.kind == SamplerKind::kUniform) {
     run.uniform = sample_uniform_grasps(run.frame.depth, spec.uniform, spec.num_grasps,
@@ -161,7 +161,8 @@ SampleRun run_sample(const SceneSpec& scene, const SampleSpec& spec) {
 }
 
 SampleRun run_sample(const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
-                     const render::RigidTransform& camera_pose, const SampleSpec& spec) {
+                     const render::RigidTransform& camera_pose, const SampleSpec& spec,
+                     const cv::Mat& mask) {
   spec.validate();
   const int least = 2 * spec.sampler.downsample;
   if (depth.cols < least || depth.rows < least)
@@ -177,7 +178,10 @@ SampleRun run_sample(const cv::Mat& depth, const render::CameraIntrinsics& intri
   cv::minMaxLoc(depth, nullptr, &deepest);
   render::check_octree_resolution(spec.octree_resolution,
                                   render::scene_reach(scene, false) + deepest);
+  if (!mask.empty() && (mask.type() != CV_16UC1 || mask.size() != depth.size()))
+    throw Error("the mask must be uint16 object ids of the depth image's size");
   run.frame.depth = depth;
+  run.frame.mask = mask;
   sample_frame(run, spec);
   return run;
 }

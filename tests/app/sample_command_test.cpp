@@ -252,5 +252,61 @@ print("ok")
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
+// An image made to look like a real structured-light sensor's: H x W x 1 float32 as autolab_core
+// saves it, shadows without a return beside the object's edges, speckle holes, and a distractor
+// (the robot's own finger) outside the segmask. Every grasp's contacts lie on returns, within the
+// gripper's opening in 3-D, and its centre on the mask.
+TEST(SampleCommand, ARealSensorsImageWithHolesAndAMask) {
+  ScratchDir dir;
+  const auto make = testing::run_python(R"(
+import sys, numpy as np
+rng = np.random.default_rng(7)
+d = np.full((480, 640), 0.7, dtype=np.float32)
+d[200:280, 300:335] = 0.66                 # the object
+d[200:280, 335:341] = 0                     # its shadow: the projector cannot see there
+d[100:140, 450:470] = 0.6                   # a finger of the robot's gripper
+d[rng.random(d.shape) < 0.05] = np.nan      # speckle
+np.save(sys.argv[1], d[:, :, None])
+m = np.zeros((480, 640), np.uint8); m[195:285, 295:345] = 255
+np.save(sys.argv[2], m)
+)",
+                                        quoted(dir / "depth.npy") + " " + quoted(dir / "mask.npy"));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const auto r =
+      run_graspscope("sample " + quoted(dir / "depth.npy") + " --mask " + quoted(dir / "mask.npy") +
+                     " --grasps 30 --gripper-width 0.05 --json --out " + quoted(dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_GT(summary["grasps"].get<int>(), 0) << r.out;
+  EXPECT_EQ(summary["unknown_space"], "occupied");
+  const auto check = testing::run_python(
+      R"(
+import sys, json, numpy as np
+d = np.nan_to_num(np.load(sys.argv[1])[:, :, 0]); m = np.load(sys.argv[2])
+g = json.load(open(sys.argv[3] + "/grasps.json"))
+fx = fy = 525.0; cx, cy = 319.5, 239.5
+def point(p):
+    x, y = int(p[0]), int(p[1]); z = d[y, x]
+    assert z > 0, ("a contact without a return", p)
+    return np.array([(x - cx) * z / fx, (y - cy) * z / fy, z])
+for q in g["grasps"]:
+    c1, c2 = q["contacts"]
+    assert np.linalg.norm(point(c1) - point(c2)) <= 0.05 + 1e-9, q
+    x, y = np.round(q["center"]).astype(int)
+    assert m[y, x] > 0, ("a grasp off the mask", q["center"])
+    assert 0.6 < q["depth"] < 0.75, q["depth"]
+assert g["diagnostics"]["pixels_without_return"] == int((d <= 0).sum())
+print("ok")
+)",
+      quoted(dir / "depth.npy") + " " + quoted(dir / "mask.npy") + " " + quoted(dir / "out"));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+  const auto mesh_with_mask =
+      run_graspscope("sample " + quoted(testing::source_dir() / "assets/meshes/box.obj") +
+                     " --mask " + quoted(dir / "mask.npy") + " --out " + quoted(dir / "bad"));
+  EXPECT_EQ(mesh_with_mask.exit_code, 2);
+  EXPECT_NE(mesh_with_mask.err.find("--mask is for a depth image input"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 }  // namespace
 }  // namespace graspscope

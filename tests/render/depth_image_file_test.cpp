@@ -97,5 +97,36 @@ np.save(out + "/u16_tenth.npy", np.nan_to_num(d * 10000).astype(np.uint16))
   EXPECT_THROW(read_depth_image(dir / "u16.npy", camera(3, 2), "h", 0.0), Error);
 }
 
+// gqcnn's segmasks: a grey PNG (written here with Python's zlib alone) or ids in a .npy.
+TEST(DepthImageFile, MasksFromPngAndNpy) {
+  testing::ScratchDir dir;
+  const auto make = testing::run_python(R"(
+import sys, struct, zlib, numpy as np
+out = sys.argv[1]
+rows = [bytes([0, 0, 255, 0]), bytes([0, 255, 255, 0])]  # filter byte 0, then 3 pixels
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 3, 2, 8, 0, 0, 0, 0))
+png += chunk(b"IDAT", zlib.compress(b"".join(rows))) + chunk(b"IEND", b"")
+open(out + "/m.png", "wb").write(png)
+np.save(out + "/m.npy", np.array([[0, 3, 0], [7, 0, 2]], dtype=np.int32))
+np.save(out + "/neg.npy", np.array([[0, -1, 0], [0, 0, 0]], dtype=np.int32))
+)",
+                                        testing::quoted(dir.path()));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const cv::Mat png = read_mask_image(dir / "m.png", camera(3, 2));
+  ASSERT_EQ(png.type(), CV_16UC1);
+  EXPECT_EQ(png.at<std::uint16_t>(0, 1), 255);
+  EXPECT_EQ(png.at<std::uint16_t>(0, 0), 0);
+  EXPECT_EQ(png.at<std::uint16_t>(1, 2), 0);
+  const cv::Mat ids = read_mask_image(dir / "m.npy", camera(3, 2));
+  EXPECT_EQ(ids.at<std::uint16_t>(1, 0), 7);
+  EXPECT_EQ(ids.at<std::uint16_t>(1, 2), 2);
+  testing::expect_file_error([&] { read_mask_image(dir / "m.npy", camera(4, 2)); }, dir / "m.npy",
+                             "the image is 3 x 2 pixels, the camera's 4 x 2");
+  testing::expect_file_error([&] { read_mask_image(dir / "neg.npy", camera(3, 2)); },
+                             dir / "neg.npy", "mask ids must be 0..65535");
+}
+
 }  // namespace
 }  // namespace graspscope::render

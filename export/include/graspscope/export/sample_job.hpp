@@ -38,12 +38,11 @@ GRASPSCOPE_EXPORT_API SampleSummary run_sample_job(const sessions::SceneSpec& sc
                                                    const std::filesystem::path& out,
                                                    Manifest& manifest);
 
-// Samples a given depth image (H x W float32 metres) seen by a camera with no meshes known.
-GRASPSCOPE_EXPORT_API SampleSummary run_sample_job(const cv::Mat& depth,
-                                                   const render::CameraIntrinsics& intrinsics,
-                                                   const render::RigidTransform& camera_pose,
-                                                   const SampleJob& job,
-                                                   const std::filesystem::path& out,
-                                                   Manifest& manifest);
+// Samples a given depth image (H x W float32 metres) seen by a camera with no meshes known, on
+// its segmentation mask (H x W uint16, non-zero = object) when one is given.
+GRASPSCOPE_EXPORT_API SampleSummary run_sample_job(
+    const cv::Mat& depth, const render::CameraIntrinsics& intrinsics,
+    const render::RigidTransform& camera_pose, const SampleJob& job,
+    const std::filesystem::path& out, Manifest& manifest, const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::exporting

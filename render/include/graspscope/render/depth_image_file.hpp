@@ -1,6 +1,7 @@
-// Depth images as the field stores them in .npy files: H x W, H x W x 1 (autolab_core's
-// DepthImage) or 1 x H x W; float32 or float64 metres, or uint16 in units of a scale (millimetres
-// by default, as PrimeSense-style sensors store them); 0 or NaN where the camera has no return.
+// Depth images and their segmentation masks as the field stores them in .npy files: H x W, H x W x
+// 1 (autolab_core's DepthImage) or 1 x H x W; float32 or float64 metres, or uint16 in units of a
+// scale (millimetres by default, as PrimeSense-style sensors store them); 0 or NaN where the camera
+// has no return.
 #pragma once
 
 #include <filesystem>
@@ -23,5 +24,12 @@ GRASPSCOPE_RENDER_API cv::Mat read_depth_image(const std::filesystem::path& path
                                                const CameraIntrinsics& k,
                                                std::string_view size_hint,
                                                double uint16_scale = kUint16DepthScale);
+
+// A segmentation mask for a depth image of camera k (gqcnn's segmask): .npy of H x W (or with a
+// channel axis of 1) bool, uint8, uint16 or int32 object ids, or an 8- or 16-bit grey .png;
+// non-zero = object. CV_16UC1. Error naming the file for another type or shape, or ids outside
+// 0..65535.
+GRASPSCOPE_RENDER_API cv::Mat read_mask_image(const std::filesystem::path& path,
+                                              const CameraIntrinsics& k);
 
 }  // namespace graspscope::render

@@ -63,10 +63,11 @@ struct GRASPSCOPE_SESSIONS_API SampleRun {
 GRASPSCOPE_SESSIONS_API SampleRun run_sample(const SceneSpec& scene, const SampleSpec& spec);
 
 // Samples a given depth image (H x W float32 metres, 0 = no return) seen by a camera, with no
-// meshes known.
+// meshes known; with a segmentation mask (H x W uint16, non-zero = object), on it only.
 GRASPSCOPE_SESSIONS_API SampleRun run_sample(const cv::Mat& depth,
                                              const render::CameraIntrinsics& intrinsics,
                                              const render::RigidTransform& camera_pose,
-                                             const SampleSpec& spec);
+                                             const SampleSpec& spec,
+                                             const cv::Mat& mask = cv::Mat());
 
 }  // namespace graspscope::sessions
