@@ -6,6 +6,7 @@
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/render/mass_properties.hpp"
+#include "graspscope/render/mesh_orientation.hpp"
 
 namespace graspscope::sessions {
 namespace {
@@ -55,11 +56,23 @@ const char* contact_failure_name(ContactFailure failure) {
   return "none";
 }
 
-GraspableObject::GraspableObject(const render::TriangleMesh& mesh) : caster_(mesh) {
-  const render::MassProperties mass = render::mass_properties(mesh);
+struct GraspableObject::Oriented {
+  render::TriangleMesh mesh;
+  std::vector<std::string> warnings;
+  explicit Oriented(const render::TriangleMesh& input) : mesh(input) {
+    warnings = render::orientation_warnings(render::orient_outward(mesh));
+  }
+};
+
+GraspableObject::GraspableObject(const render::TriangleMesh& mesh)
+    : GraspableObject(Oriented(mesh)) {}
+
+GraspableObject::GraspableObject(const Oriented& oriented) : caster_(oriented.mesh) {
+  const render::MassProperties mass = render::mass_properties(oriented.mesh);
   center_of_mass_ = mass.center_of_mass;
-  warnings_ = mass.warnings;
-  default_torque_scale_ = torque_scale_of(mesh, center_of_mass_);
+  warnings_ = oriented.warnings;
+  warnings_.insert(warnings_.end(), mass.warnings.begin(), mass.warnings.end());
+  default_torque_scale_ = torque_scale_of(oriented.mesh, center_of_mass_);
 }
 
 JawContacts GraspableObject::close_jaws(const JawGrasp& grasp) const {

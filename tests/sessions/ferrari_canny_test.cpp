@@ -43,6 +43,22 @@ TEST(FerrariCanny, BoxGraspThroughTheCentreHasForceClosure) {
   EXPECT_LE(r.epsilon, 50.0 * M_PI * 0.005 * 0.005 * 0.5 + 1e-12);
 }
 
+// A mesh built in code inside out (every triangle wound inward) is turned outward: its jaws meet
+// the surface from outside, with the same epsilon as the original and a warning.
+TEST(FerrariCanny, AnInsideOutMeshInMemoryIsOrientedFirst) {
+  render::TriangleMesh inside_out = box();
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  const GraspableObject original(box()), flipped(inside_out);
+  const JawGrasp grasp{{0, 0.005, 0.002}, {1, 0, 0}, 0.08};
+  const EpsilonResult a = ferrari_canny(original, grasp, {});
+  const EpsilonResult b = ferrari_canny(flipped, grasp, {});
+  ASSERT_TRUE(b.contacts.contacts) << contact_failure_name(b.contacts.failure);
+  EXPECT_NEAR(b.epsilon, a.epsilon, 1e-15);
+  EXPECT_GT(b.epsilon, 0.0);
+  EXPECT_TRUE(original.warnings().empty());
+  EXPECT_FALSE(flipped.warnings().empty());
+}
+
 TEST(FerrariCanny, GraspsBesideOrTooNarrowScoreZero) {
   const GraspableObject object(box());
   const EpsilonResult beside = ferrari_canny(object, {{0, 0.05, 0}, {1, 0, 0}, 0.08}, {});

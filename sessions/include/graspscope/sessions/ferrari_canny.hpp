@@ -64,6 +64,8 @@ class GRASPSCOPE_SESSIONS_API GraspableObject {
  public:
   // Error when the mesh has no triangles; an open mesh gets a thin-shell centre of mass and a
   // warning.
+  // An inside-out or inconsistently wound mesh is oriented outward first (render::orient_outward),
+  // with a warning, so that its jaws meet its surface from outside.
   explicit GraspableObject(const render::TriangleMesh& mesh);
   JawContacts close_jaws(const JawGrasp& grasp) const;
   const Eigen::Vector3d& center_of_mass() const { return center_of_mass_; }
@@ -71,6 +73,9 @@ class GRASPSCOPE_SESSIONS_API GraspableObject {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  struct Oriented;  // the mesh turned outward, and what that changed
+  explicit GraspableObject(const Oriented& oriented);
+
   render::MeshRayCaster caster_;
   Eigen::Vector3d center_of_mass_;
   double default_torque_scale_ = 1.0;
