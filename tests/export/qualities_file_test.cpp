@@ -23,8 +23,8 @@ TEST(QualitiesFile, WrittenAndReadBackWithItsSummary) {
   scores[1].analytic = sessions::AnalyticScore{};
   scores[1].analytic->epsilon = 0.0021;
   Manifest manifest("score", nlohmann::json::object(), 0);
-  const QualitySummary summary = write_qualities_file(
-      ids, scores, {{"kind", "predictions"}}, {"mug"}, dir.path(), manifest);
+  const QualitySummary summary =
+      write_qualities_file(ids, scores, {{"kind", "predictions"}}, {"mug"}, dir.path(), manifest);
   // Class values of three classes are 0, 0.5, 1; E = sum p_k z_k.
   EXPECT_NEAR(summary.mean_expected_quality, (0.2 + 1.0 + 0.65) / 3, 1e-12);
   EXPECT_EQ(summary.most_likely_counts, (std::vector<std::size_t>{1, 1, 1}));
