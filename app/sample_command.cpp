@@ -60,11 +60,12 @@ int run(SampleOptions& o, const CLI::App& command) {
   exporting::SampleSummary summary;
   // Everything that can be wrong with the input fails before the first file is written.
   if (is_depth_image(o.input)) {
-    const render::CameraIntrinsics k = o.scene.intrinsics();
+    const sessions::CameraSpec view = o.scene.camera_spec();
+    const render::CameraIntrinsics& k = view.intrinsics;
     const cv::Mat depth = render::read_depth_image(
         o.input, k, "give --intrinsics or --width/--height", o.depth_scale);
     const auto pose = o.scene.camera_pose(k);
-    render::RigidTransform camera = pose ? *pose : render::top_down_camera(o.scene.camera_height());
+    render::RigidTransform camera = pose ? *pose : render::top_down_camera(view.height);
     camera.from_frame = k.frame;
     const cv::Mat mask = o.mask.empty() ? cv::Mat() : render::read_mask_image(o.mask, k);
     summary = exporting::run_sample_job(depth, k, camera, o.job, o.out, manifest, mask);

@@ -10,16 +10,10 @@ void SceneOptions::apply_camera(sessions::CameraSpec& c) const {
   c.intrinsics.validate("camera intrinsics");
 }
 
-render::CameraIntrinsics SceneOptions::intrinsics() const {
+sessions::CameraSpec SceneOptions::camera_spec() const {
   sessions::CameraSpec c;
   apply_camera(c);
-  return c.intrinsics;
-}
-
-double SceneOptions::camera_height() const {
-  sessions::CameraSpec c;
-  apply_camera(c);
-  return c.height;
+  return c;
 }
 
 std::optional<render::RigidTransform> SceneOptions::camera_pose(

@@ -32,8 +32,7 @@ struct SceneOptions {
 
   // The camera flags given, applied to camera: the --intrinsics file, then each flag; validated.
   void apply_camera(sessions::CameraSpec& camera) const;
-  render::CameraIntrinsics intrinsics() const;  // applied to the default camera
-  double camera_height() const;
+  sessions::CameraSpec camera_spec() const;  // the default camera with the file and flags applied
   // The pose file, checked to go from the intrinsics' frame to the world.
   std::optional<render::RigidTransform> camera_pose(const render::CameraIntrinsics& k) const;
   sessions::SceneSpec scene_spec(const std::string& mesh) const;  // one object on the table
