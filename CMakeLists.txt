@@ -50,6 +50,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+# Debian builds cpp-httplib as a shared library with no CMake config: its pkg-config Cflags define
+# the OpenSSL/zlib/brotli macros it was built with, which its header must see alike.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 include(cmake/graspscope_library.cmake)
 set(GRASPSCOPE_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
@@ -59,6 +62,7 @@ add_subdirectory(render)
 add_subdirectory(sessions)
 add_subdirectory(overlays)
 add_subdirectory(export)
+add_subdirectory(serve)
 add_subdirectory(app)
 add_subdirectory(assets)
 if(GRASPSCOPE_BUILD_BENCH)

@@ -1,4 +1,23 @@
+# The viewer's page (export/viewer/) is compiled into the library: `graspscope serve` serves it and
+# every report.html embeds it, so nothing is fetched or read from disk at run time.
+set(viewer_files ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css
+                 ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js)
+string(REPLACE ";" "|" viewer_file_list "${viewer_files}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_files.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_files.cpp
+          -DINCLUDE=graspscope/export/viewer_page.hpp -DNAMESPACE=graspscope::exporting -DFUNCTION=viewer_file "-DFILES=${viewer_file_list}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${viewer_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the viewer's page"
+  VERBATIM)
+
 graspscope_add_library(export
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_files.cpp
+  src/viewer_page.cpp
+  src/viewer_data.cpp
+  src/confusion_samples_file.cpp
   src/frame_files.cpp
   src/render_job.cpp
   src/sample_job.cpp

@@ -1,6 +1,8 @@
 graspscope_add_library(sessions
   src/scene_spec.cpp
   src/gripper.cpp
+  src/datapoint_image.cpp
+  src/datapoint_filter.cpp
   src/grasp2d.cpp
   src/grasp_json.cpp
   src/depth_window.cpp

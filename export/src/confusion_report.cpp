@@ -12,6 +12,8 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/overlays/confusion_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
+#include "graspscope/export/confusion_samples_file.hpp"
+#include "graspscope/sessions/datapoint_image.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
 
 namespace graspscope::exporting {
@@ -35,20 +37,8 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
     if (loaded.damaged_file) throw_file_error(*loaded.damaged_file, loaded.damage);
     const NpyArray& a = loaded.arrays.at(field);
     const std::size_t rows = loaded.rows;
-    const int h = a.shape.size() > 1 ? static_cast<int>(a.shape[1]) : 1;
-    const int w = a.shape.size() > 2 ? static_cast<int>(a.shape[2]) : 1;
-    const std::size_t size = rows ? a.element_count() / rows : 0;
-    std::vector<double> values;
-    for (std::size_t id : wanted) {
-      if (id < first || id >= first + rows) continue;
-      if (values.empty()) values = npy_as_doubles(a);
-      cv::Mat image(h, w, CV_32FC1);
-      const std::size_t channels = size / static_cast<std::size_t>(h * w);
-      for (int p = 0; p < h * w; ++p)
-        image.at<float>(p / w, p % w) =
-            static_cast<float>(values[(id - first) * size + p * channels]);
-      images[id] = image;
-    }
+    for (std::size_t id : wanted)
+      if (id >= first && id < first + rows) images[id] = sessions::datapoint_image(a, id - first, shard.files.at(field).string());
     first += rows;
   }
   for (std::size_t id : wanted)
@@ -156,6 +146,10 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
 
   write_json_file(out / "metrics.json", confusion_report_json(models));
   manifest.add("metrics.json", "confusion matrices and ordinal metrics");
+  std::vector<sessions::ClassPredictions> predictions;
+  for (const EvaluatedModel& m : models) predictions.push_back(m.predictions);
+  write_confusion_samples(confusion_samples(predictions, o.ids, o.dataset), out / "samples.npz");
+  manifest.add("samples.npz", "each sample's truth, predictions and datapoint index (the viewer's)");
   std::vector<overlays::ConfusionPanel> panels;
   std::vector<overlays::DifferenceSeries> spread;
   for (const EvaluatedModel& m : models) {

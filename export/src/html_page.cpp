@@ -22,11 +22,13 @@ std::string html_escape(const std::string& text) {
 }
 
 std::string figure_data_uri(const std::filesystem::path& figure) {
+  return data_uri(read_file(figure), figure.extension() == ".svg" ? "image/svg+xml" : "image/png");
+}
+
+std::string data_uri(const std::string& bytes, const std::string& mime) {
   static constexpr char kAlphabet[] =
       "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const std::string bytes = read_file(figure);
-  std::string out =
-      figure.extension() == ".svg" ? "data:image/svg+xml;base64," : "data:image/png;base64,";
+  std::string out = "data:" + mime + ";base64,";
   out.reserve(out.size() + (bytes.size() + 2) / 3 * 4);
   std::size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {

@@ -8,7 +8,9 @@
 namespace graspscope::exporting {
 
 std::string html_escape(const std::string& text);
-// "data:image/png;base64,..." (or svg+xml) of a figure file.
+// "data:MIME;base64,..." of bytes.
+std::string data_uri(const std::string& bytes, const std::string& mime);
+// The data URI of a figure file: image/png, or image/svg+xml for .svg.
 std::string figure_data_uri(const std::filesystem::path& figure);
 
 }  // namespace graspscope::exporting

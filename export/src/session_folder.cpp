@@ -132,7 +132,7 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
   return figures;
 }
 
-// {"stages": [{"stage", "seconds"}], "total_seconds"}: timings.json, and the report's table.
+// {"stages": [{"stage", "seconds"}], "total_seconds"}: timings.json.
 nlohmann::json timings_json(const std::vector<sessions::StageTiming>& timings) {
   nlohmann::json stages = nlohmann::json::array();
   double total = 0.0;
@@ -170,11 +170,12 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
   const std::vector<ReportFigure> figures = write_figures(r, out, manifest);
   folder.timings.push_back({"figures", seconds_since(start)});
 
-  // The report shows the stages up to here; timings.json adds the report's own.
+  // The report reads the folder back as the viewer does; its timings stay in timings.json, so
+  // that the same session gives the same report.
   start = Clock::now();
-  write_file_atomically(out / "report.html", session_report_html(results, session_text, figures,
-                                                                 timings_json(folder.timings)));
-  manifest.add("report.html", "the session's report: figures, best grasp, diagnostics");
+  write_file_atomically(out / "report.html",
+                        session_report_html(out / "results.json", session_text, figures));
+  manifest.add("report.html", "the session in the viewer, offline: slider, layers, figures");
   folder.report = out / "report.html";
   folder.timings.push_back({"report", seconds_since(start)});
   write_json_file(out / "timings.json", timings_json(folder.timings));

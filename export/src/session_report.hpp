@@ -1,10 +1,10 @@
-// report.html of a session: one self-contained page with its figures embedded, the best grasp,
-// the CEM's progress per iteration, the sampler's and the grasp function's diagnostics, the
-// warnings, the timings and the session as run.
+// report.html of a session: the viewer's page with the session's answers embedded (the depth and
+// colour images and every figure as data URIs), read-only and working from file:// with no
+// server: the iteration slider, the layers, hover and zoom, the CEM's progress per iteration,
+// the diagnostics, the warnings and the session as run. The same session gives the same bytes.
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -15,9 +15,9 @@ struct ReportFigure {
   std::string caption;
 };
 
-// results: results.json's content; session_yaml: the session as run; timings: timings.json's.
-std::string session_report_html(const nlohmann::json& results, const std::string& session_yaml,
-                                const std::vector<ReportFigure>& figures,
-                                const nlohmann::json& timings);
+// results_json: the session's results.json, written with every file it names.
+std::string session_report_html(const std::filesystem::path& results_json,
+                                const std::string& session_yaml,
+                                const std::vector<ReportFigure>& figures);
 
 }  // namespace graspscope::exporting

@@ -1,0 +1,6 @@
+// cpp-httplib, included through here only: its <resolv.h> defines the macro _res, which breaks
+// every Eigen header included after it (Eigen names parameters _res), so Eigen comes first.
+#pragma once
+
+#include <Eigen/Core>
+#include <httplib.h>

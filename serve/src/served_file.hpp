@@ -1,0 +1,21 @@
+// Which files the viewer may send: only an artifact its folder's manifest lists (or a file in a
+// folder the manifest lists), inside the folder after every symbolic link is resolved, and a
+// regular file. Anything else is answered 403 or 404 without touching the file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "run_catalogue.hpp"
+
+namespace graspscope::serve {
+
+// ApiError 403 for a path that leaves the folder or the roots (.., absolute, a link out), 404 for
+// one the manifest does not list or that is not a regular file.
+std::filesystem::path served_file(const CatalogueEntry& entry, const std::string& relative,
+                                  const RunCatalogue& catalogue);
+
+// The Content-Type of a file the viewer sends, by extension.
+std::string content_type(const std::filesystem::path& path);
+
+}  // namespace graspscope::serve

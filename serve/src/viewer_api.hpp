@@ -1,0 +1,59 @@
+// The viewer's API: GET routes under /api/ answering JSON (and PNG images) about the runs the
+// catalogue indexes. Each route's handler throws ApiError for what it cannot answer;
+// add_api_route turns that (and graspscope::Error, and anything else) into a JSON error.
+#pragma once
+
+#include "http_library.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dataset_view.hpp"
+#include "graspscope/export/saved_session.hpp"
+#include "run_catalogue.hpp"
+
+namespace graspscope::serve {
+
+using ApiHandler = std::function<void(const httplib::Request&, httplib::Response&)>;
+
+// Registers a GET route whose handler's errors are answered {"error": "..."} with their status:
+// an ApiError's, 400 for bad input (graspscope::Error), 500 for anything else.
+void add_api_route(httplib::Server& server, const std::string& pattern, ApiHandler handler);
+void answer_json(httplib::Response& response, const nlohmann::json& body);
+void answer_error(httplib::Response& response, int status, const std::string& message);
+
+class ViewerApi {
+ public:
+  explicit ViewerApi(RunCatalogue& catalogue) : catalogue_(catalogue) {}
+  void add_routes(httplib::Server& server);
+
+ private:
+  void add_index_routes(httplib::Server& server);
+  void add_session_routes(httplib::Server& server);
+  void add_dataset_routes(httplib::Server& server);
+  void add_confusion_routes(httplib::Server& server);
+
+  // The entry of the id in the route, ApiError 404 when there is none or it is of another kind.
+  CatalogueEntry entry(const httplib::Request& request, const std::string& kind);
+  // A session folder read back, kept until its results.json changes.
+  struct LoadedSession {
+    std::filesystem::file_time_type modified;
+    std::shared_ptr<const exporting::SavedSession> session;
+    std::string view;       // the session view's JSON text
+    std::string depth_png;  // its depth image
+  };
+  std::shared_ptr<const LoadedSession> session(const CatalogueEntry& entry);
+  std::shared_ptr<DatasetView> dataset(const CatalogueEntry& entry);
+
+  RunCatalogue& catalogue_;
+  std::mutex mutex_;
+  std::map<std::filesystem::path, std::shared_ptr<const LoadedSession>> sessions_;
+  std::map<std::filesystem::path, std::shared_ptr<DatasetView>> datasets_;
+};
+
+}  // namespace graspscope::serve
