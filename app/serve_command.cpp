@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -56,7 +57,9 @@ int run(const ServeCommandOptions& o) {
   if (o.token != "auto" && o.token != "none" && o.token.size() < 16)
     throw Error("--token: expected auto, none or a secret of at least 16 characters");
   // SIGINT and SIGTERM are taken by one thread that stops the server; the server's own threads
-  // inherit the mask and never see them.
+  // inherit the mask and never see them. A shell starts background jobs with SIGINT ignored,
+  // which would discard it: restored, so `kill -INT` stops a server started with & too.
+  std::signal(SIGINT, SIG_DFL);
   sigset_t signals;
   sigemptyset(&signals);
   sigaddset(&signals, SIGINT);

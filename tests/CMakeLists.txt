@@ -120,6 +120,19 @@ graspscope_add_test_suite(app
   app/figure_command_test.cpp
   app/install_test.cpp
   app/cli_doc_test.cpp
-  app/run_failure_test.cpp)
+  app/run_failure_test.cpp
+  app/serve_command_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
+
+graspscope_add_test_suite(serve
+  serve/viewer_server_test.cpp)
+target_link_libraries(tests_serve PRIVATE graspscope::serve PkgConfig::HTTPLIB opencv_imgcodecs)
+add_dependencies(tests_serve graspscope graspscope_osmesa)  # the suite makes a demo session
+
+# The viewer's page in Debian's headless Chromium (chromium-driver, python3-selenium): every view,
+# and a report.html opened from file://.
+add_test(NAME serve.ViewerInChromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/viewer_in_chromium.py
+                 $<TARGET_FILE:graspscope>)
+set_tests_properties(serve.ViewerInChromium PROPERTIES TIMEOUT 300)
