@@ -77,7 +77,8 @@ graspscope_add_test_suite(sessions
   sessions/gaussian_mixture_test.cpp
   sessions/session_spec_test.cpp
   sessions/cem_test.cpp
-  sessions/grasp_function_test.cpp)
+  sessions/grasp_function_test.cpp
+  sessions/datapoint_filter_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 # Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
@@ -102,7 +103,9 @@ target_include_directories(tests_overlays PRIVATE ${PROJECT_SOURCE_DIR}/overlays
 graspscope_add_test_suite(export
   export/confusion_json_test.cpp
   export/binning_json_test.cpp
-  export/qualities_file_test.cpp)
+  export/qualities_file_test.cpp
+  export/viewer_page_test.cpp
+  export/confusion_samples_file_test.cpp)
 target_link_libraries(tests_export PRIVATE graspscope::export)
 target_include_directories(tests_export PRIVATE ${PROJECT_SOURCE_DIR}/export/src)
 

@@ -78,6 +78,9 @@ void write_confusion_samples(const ConfusionSamples& s, const fs::path& path) {
 ConfusionSamples read_confusion_samples(const fs::path& path) {
   const NpzEntries entries = read_npz(path);
   ConfusionSamples s;
+  const NpyArray& k = member(entries, "classes", NpyType::kInt32, 1, path);
+  const int classes = k.shape[0] == 1 ? k.values<std::int32_t>()[0] : 0;  // [K]
+  if (classes < 2 || classes > 64) throw_file_error(path, "classes: expected one K in 2 .. 64");
   const NpyArray& truth = member(entries, "truth", NpyType::kInt32, 1, path);
   const NpyArray& predicted = member(entries, "predicted", NpyType::kInt32, 2, path);
   const std::size_t n = truth.shape[0], models = predicted.shape[0];
@@ -88,22 +91,19 @@ ConfusionSamples read_confusion_samples(const fs::path& path) {
   s.truth.assign(t.begin(), t.end());
   const auto p = predicted.values<std::int32_t>();
   for (std::size_t m = 0; m < models; ++m) s.predicted.emplace_back(p.begin() + m * n, p.begin() + (m + 1) * n);
-  const NpyArray& k = member(entries, "classes", NpyType::kInt32, 1, path);
-  const int classes = k.shape[0] == 1 ? k.values<std::int32_t>()[0] : 0;
-  if (classes < 2 || classes > 64) throw_file_error(path, "classes: expected one K in 2 .. 64");
   if (has_member(entries, "probabilities")) {
     const NpyArray& a = member(entries, "probabilities", NpyType::kFloat64, 3, path);
     if (a.shape[0] != models || a.shape[1] != n)
       throw_file_error(path, "probabilities: expected models x samples x classes");
-    const std::size_t k = a.shape[2];
-    if (k != static_cast<std::size_t>(classes))
+    const auto width = static_cast<std::size_t>(classes);
+    if (a.shape[2] != width)
       throw_file_error(path, "probabilities: expected " + std::to_string(classes) + " columns");
     const auto v = a.values<double>();
     s.probabilities.emplace(models);
     for (std::size_t m = 0; m < models; ++m)
       for (std::size_t i = 0; i < n; ++i) {
-        const auto row = v.begin() + (m * n + i) * k;
-        (*s.probabilities)[m].emplace_back(row, row + k);
+        const auto row = v.begin() + (m * n + i) * width;
+        (*s.probabilities)[m].emplace_back(row, row + width);
       }
   }
   s.classes = classes;

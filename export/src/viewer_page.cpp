@@ -23,15 +23,18 @@ std::string filled(std::string_view page, const std::vector<std::pair<std::strin
   return out.append(page.substr(from));
 }
 
-// JSON inside <script type="application/json">: "</" would end the element early, so it is
-// written "<\/", which JSON reads back as the same text.
+// JSON inside <script type="application/json">: every '<' (which JSON holds only inside strings)
+// is written \u003c, so that no "</script>" or "<!--" in the data can end the element or change
+// how the page is parsed; JSON reads it back as the same text.
 std::string script_safe_json(const nlohmann::json& j) {
-  std::string text = j.dump();
+  const std::string text = j.dump();
   std::string out;
   out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    out += text[i];
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+  for (const char c : text) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }

@@ -190,7 +190,7 @@ class Parser {
   std::size_t pos_ = 0;
 };
 
-bool compare(double v, const std::string& op, double number) {
+bool compare(float v, const std::string& op, float number) {
   if (op == "<") return v < number;
   if (op == "<=") return v <= number;
   if (op == ">") return v > number;
@@ -204,7 +204,8 @@ void evaluate_node(const Node& node, const std::map<std::string, std::span<const
   const std::size_t n = out.size();
   if (node.kind == Node::Kind::kCompare) {
     const std::span<const float> values = columns.at(node.field);
-    for (std::size_t i = 0; i < n; ++i) out[i] = compare(values[i], node.op, node.number);
+    const auto number = static_cast<float>(node.number);
+    for (std::size_t i = 0; i < n; ++i) out[i] = compare(values[i], node.op, number);
     return;
   }
   evaluate_node(*node.left, columns, out);

@@ -3,6 +3,8 @@
 //   not (ferrari_canny <= 1e-4) or (obj_labels == 3)
 // Comparisons (<, <=, >, >=, ==, !=) of a field with a number, either way round, joined by and,
 // or, not and parentheses; and binds tighter than or. A NaN value fails every comparison but !=.
+// Values are compared at the fields' precision, float32, as numpy compares a float32 array with a
+// Python number: `metric > 0.002` is false for a stored 0.002.
 #pragma once
 
 #include <cstdint>
