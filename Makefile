@@ -21,6 +21,8 @@ build: deps configure
 
 demo: build
 	@$(BUILD_DIR)/bin/graspscope demo --out out/demo
+	@echo "Open it in the viewer: $(BUILD_DIR)/bin/graspscope serve out/   (then the URL it prints;"
+	@echo "on a server, first: ssh -L 8765:127.0.0.1:8765 YOU@SERVER)"
 
 test: test-deps configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
