@@ -53,6 +53,7 @@ pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 # Debian builds cpp-httplib as a shared library with no CMake config: its pkg-config Cflags define
 # the OpenSSL/zlib/brotli macros it was built with, which its header must see alike.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(SQLite3 REQUIRED)
 
 include(cmake/graspscope_library.cmake)
 set(GRASPSCOPE_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)

@@ -1,6 +1,7 @@
 // graspscope serve PATH...: the local web viewer of every run and dataset under PATH, served
 // until SIGINT or SIGTERM.
 #include <pthread.h>
+#include <pwd.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -27,9 +28,18 @@ struct ServeCommandOptions {
   std::string host = "127.0.0.1";
   int port = 8765;
   std::string token = "auto";
+  std::string store;  // default: labels.sqlite in the first PATH
+  std::string user;   // default: the operating system's user name
   bool open_browser = false;
   bool json = false;
 };
+
+// The login name, as labels are by: $USER, else the password database's name for this uid.
+std::string os_user() {
+  if (const char* user = std::getenv("USER"); user && *user) return user;
+  if (const passwd* entry = getpwuid(geteuid())) return entry->pw_name;
+  return "user";
+}
 
 // xdg-open (or $BROWSER) on the URL, when this session has a display to show it on.
 void open_browser(const std::string& url) {
@@ -50,6 +60,9 @@ int run(const ServeCommandOptions& o) {
   for (const std::string& p : o.paths) options.roots.emplace_back(p);
   options.host = o.host;
   options.port = o.port;
+  options.store = o.store.empty() ? std::filesystem::path(o.paths.front()) / "labels.sqlite"
+                                  : std::filesystem::path(o.store);
+  options.user = o.user.empty() ? os_user() : o.user;
   if (o.token == "auto")
     options.token = serve::make_access_token();
   else if (o.token != "none")
@@ -99,8 +112,9 @@ void add_serve_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "serve",
       "Serve the web viewer of every graspscope output folder (sessions, sample, score and "
-      "render outputs, audits, confusions) and Dex-Net tensor dataset under PATH: print its URL "
-      "(with an access token) and serve until Ctrl-C or SIGTERM. Binds 127.0.0.1; from another "
+      "render outputs, audits, confusions) and Dex-Net tensor dataset under PATH, with labelling "
+      "of grasps and datapoints into a SQLite store: print its URL (with an access token) and "
+      "serve until Ctrl-C or SIGTERM. Binds 127.0.0.1; from another "
       "machine, forward the port over SSH (ssh -L 8765:127.0.0.1:8765 HOST).");
   cmd->add_option("PATH", options->paths, "Folders to index (searched below, links not followed)")
       ->required()
@@ -115,6 +129,11 @@ void add_serve_command(CLI::App& app, Action& action) {
                   "auto (a random token in the URL, then a cookie), none (loopback only), or "
                   "your own secret of 16 or more characters")
       ->capture_default_str();
+  cmd->add_option("--store", options->store,
+                  "The label store, a SQLite file created if missing (default: labels.sqlite in "
+                  "the first PATH)");
+  cmd->add_option("--user", options->user,
+                  "Who the page's labels are by (default: your login name)");
   cmd->add_flag("--open-browser", options->open_browser,
                 "Open the URL in this machine's browser (needs a display)");
   add_json_flag(*cmd, options->json,

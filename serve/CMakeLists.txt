@@ -7,5 +7,7 @@ graspscope_add_library(serve
   src/session_api.cpp
   src/dataset_api.cpp
   src/confusion_api.cpp
+  src/label_store.cpp
+  src/label_api.cpp
   src/viewer_server.cpp)
-target_link_libraries(graspscope_serve PUBLIC graspscope::export PRIVATE PkgConfig::HTTPLIB)
+target_link_libraries(graspscope_serve PUBLIC graspscope::export PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3)

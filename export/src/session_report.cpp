@@ -25,7 +25,9 @@ std::string session_report_html(const std::filesystem::path& results_json,
   files.session_yaml = session_yaml;
   nlohmann::json view = session_view_json(saved, files);
   view["id"] = kReportId;
+  // Not the folder's name: the same session gives the same report wherever it is written.
   view["name"] = "session";
+  view["title"] = "";
   const nlohmann::json answers = {{std::string("runs/") + kReportId + "/session", view}};
   return report_viewer_page("graspscope session", answers, std::string("session/") + kReportId);
 }

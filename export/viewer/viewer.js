@@ -82,6 +82,69 @@ function colorOf(table, t) {
   return table[i];
 }
 
+// ---- labelling ---------------------------------------------------------------------------------
+
+// The labels of one run (a session's grasps or a dataset's datapoints), as the server keeps them:
+// key ("index" for a datapoint, "part/grasp" for a grasp) -> [{user, value, note, tags, time}].
+// Keys 0-9 give a class, g/b/u good/bad/unsure, z undoes; the answer comes once the label is
+// saved in the store.
+const labelKeys = { g: "good", b: "bad", u: "unsure" };
+
+async function loadLabels(runId) {
+  const book = { runId, user: null, items: new Map(), available: !source.offline, problem: "" };
+  if (source.offline) return book;
+  try {
+    const answer = await source.get("runs/" + runId + "/labels");
+    book.user = answer.user;
+    book.problem = answer.problem;
+    for (const item of answer.labels) book.items.set(item.index !== undefined ? String(item.index) : item.part + "/" + item.grasp, item.labels);
+  } catch (error) {
+    book.available = false;
+    book.problem = error.message;
+  }
+  return book;
+}
+
+function labelValueOf(e) {
+  if (/^[0-9]$/.test(e.key)) return e.key;
+  return labelKeys[e.key] || null;
+}
+
+function banner(text) {
+  let node = document.getElementById("label-error");
+  if (!node) {
+    node = el("div", { id: "label-error", class: "error" });
+    document.getElementById("bar").after(node);
+  }
+  node.textContent = text;
+  node.hidden = !text;
+}
+
+// target: {index} or {part, grasp}; returns the target's labels after the change.
+async function postLabel(book, target, value) {
+  const body = Object.assign({ run: book.runId }, target, value === null ? {} : { value });
+  const response = await fetch(value === null ? "api/labels/undo" : "api/labels", {
+    method: "POST", credentials: "same-origin", headers: { "Content-Type": "application/json" },
+    body: JSON.stringify(body) });
+  const answer = await response.json().catch(() => ({ error: response.statusText }));
+  if (!response.ok) {
+    banner("Not saved: " + (answer.error || response.statusText));
+    throw new Error(answer.error);
+  }
+  banner("");
+  const key = target.index !== undefined ? String(target.index) : target.part + "/" + target.grasp;
+  book.items.set(key, answer.labels);
+  return answer.labels;
+}
+
+function labelSummary(book, labels) {
+  if (!labels || !labels.length) return "unlabelled";
+  const mine = labels.find((l) => l.user === book.user);
+  const values = new Set(labels.map((l) => l.value));
+  return (mine ? "you: " + mine.value : "") + (labels.length > (mine ? 1 : 0) ? (mine ? " · " : "") + labels.length + " label" + (labels.length > 1 ? "s" : "") : "") +
+    (values.size > 1 ? " · disagree" : "");
+}
+
 // Keys each view listens to; replaced when the view changes.
 let viewKeys = () => false;
 let stopView = () => {};
@@ -260,12 +323,13 @@ function sessionDetails(view) {
 
 async function showSession(id) {
   const view = await source.get("runs/" + id + "/session");
+  const book = await loadLabels(id);
   crumbs(view.name || view.title);
   const table = view.colormap.table;
   const runs = view.runs;
   const iterations = runs[0].iterations.length;
   const state = { iteration: iterations - 1, elites: true, outliers: true, heat: false, heatWhich: "smoothed",
-                  opacity: 0.6, image: "depth", pinned: null, playing: null, zoom: 1, cx: view.width / 2, cy: view.height / 2 };
+                  opacity: 0.6, image: "depth", pinned: null, hover: null, playing: null, zoom: 1, cx: view.width / 2, cy: view.height / 2 };
   const slider = el("input", { type: "range", id: "iteration", min: 0, max: iterations - 1, step: 1, value: state.iteration });
   const sliderLabel = el("span", { id: "iteration-label" });
   const play = el("button", { id: "play" }, "▶ play");
@@ -344,17 +408,23 @@ async function showSession(id) {
     const color = colorOf(table, c.E);
     const nx = -Math.sin(c.angle) * 5, ny = Math.cos(c.angle) * 5;
     const pinned = state.pinned && state.pinned.id === c.id;
-    const g = svg("g", { class: "grasp", "data-id": c.id, "data-run": r, "data-e": c.E },
+    const labels = book.items.get(r + "/" + c.id);
+    const g = svg("g", { class: "grasp" + (labels && labels.length ? " labelled" : ""), "data-id": c.id, "data-run": r, "data-e": c.E },
       svg("line", { x1, y1, x2, y2, stroke: pinned ? "#ff00ff" : best ? "#d62728" : color, "stroke-width": best || pinned ? 3 : c.elite && state.elites ? 2.2 : 1.3 }),
       svg("line", { x1: x1 - nx, y1: y1 - ny, x2: x1 + nx, y2: y1 + ny, stroke: color, "stroke-width": 1.6 }),
       svg("line", { x1: x2 - nx, y1: y2 - ny, x2: x2 + nx, y2: y2 + ny, stroke: color, "stroke-width": 1.6 }),
       svg("circle", { cx: c.x, cy: c.y, r: best ? 3 : 1.8, fill: best ? "#d62728" : color }));
     if (c.elite && state.elites) g.prepend(svg("line", { x1, y1, x2, y2, stroke: "#fff", "stroke-width": 4, "stroke-linecap": "round" }));
+    if (labels && labels.length) {
+      const mine = labels.find((l) => l.user === book.user) || labels[labels.length - 1];
+      const ring = { good: "#2ca02c", bad: "#d62728", unsure: "#7f7f7f" }[mine.value] || "#ff7f0e";
+      g.append(svg("circle", { cx: c.x, cy: c.y, r: 6, fill: "none", stroke: ring, "stroke-width": 2, class: "label-mark" }));
+    }
     if (c.outlier && state.outliers)
       g.append(svg("path", { d: `M${c.x - 5},${c.y - 5}L${c.x + 5},${c.y + 5}M${c.x - 5},${c.y + 5}L${c.x + 5},${c.y - 5}`, stroke: "#000", "stroke-width": 1.5 }));
-    g.addEventListener("mouseenter", (e) => showTooltip(e, c, r));
+    g.addEventListener("mouseenter", (e) => { state.hover = { id: c.id, run: r }; showTooltip(e, c, r); });
     g.addEventListener("mousemove", moveTooltip);
-    g.addEventListener("mouseleave", () => { tooltip.hidden = true; });
+    g.addEventListener("mouseleave", () => { state.hover = null; tooltip.hidden = true; });
     g.addEventListener("click", () => { state.pinned = state.pinned && state.pinned.id === c.id ? null : { id: c.id, run: r }; redraw(); });
     return g;
   }
@@ -378,7 +448,8 @@ async function showSession(id) {
       distributionBars(c.p, view.class_values),
       el("div", {}, "centre (" + fixed(c.x, 1) + ", " + fixed(c.y, 1) + ") px, angle " + fixed(c.angle * 180 / Math.PI, 1) + "°, depth " + fixed(c.depth, 3) + " m"),
       el("div", {}, "world (" + pose.position.map((v) => fixed(v, 3)).join(", ") + ") m"),
-      el("div", {}, "jaw axis (" + pose.axis.map((v) => fixed(v, 2)).join(", ") + ")"));
+      el("div", {}, "jaw axis (" + pose.axis.map((v) => fixed(v, 2)).join(", ") + ")"),
+      book.available ? el("div", { id: "tooltip-labels" }, labelSummary(book, book.items.get(r + "/" + c.id))) : []);
     tooltip.hidden = false;
     moveTooltip(e);
   }
@@ -419,10 +490,19 @@ async function showSession(id) {
     runs.forEach((run, r) => items.push([run.name, "best E " + fixed(best[r].E) + " (#" + best[r].id + ", iteration " + run.best.iteration + ")"]));
     runs.forEach((run) => items.push(["drawn", run.iterations[Math.min(state.iteration, run.iterations.length - 1)].candidates.length + " candidates of " + run.name]));
     const children = [el("h3", {}, "Summary"), el("dl", {}, items.flatMap(([k, v]) => [el("dt", {}, k), el("dd", {}, v)]))];
+    if (book.available) {
+      const labelled = [...book.items.values()].filter((l) => l.length).length;
+      children.push(el("h3", {}, "Labels"), el("div", { class: "note", id: "label-help" },
+        labelled + " grasps labelled; labelling as " + book.user + ". Hover or pin a grasp, then 0-9 (class), g / b / u (good, bad, unsure), z undoes; n / p walk this iteration's candidates best first."));
+    } else if (book.problem) {
+      children.push(el("h3", {}, "Labels"), el("div", { class: "note" }, book.problem));
+    }
     if (state.pinned) {
+      const pinnedLabels = book.items.get(state.pinned.run + "/" + state.pinned.id);
       const where = runs.map((run, r) => run.iterations.filter((it) => it.candidates.some((c) => c.id === state.pinned.id)).map((it) => it.index))
         .map((list, r) => runs[r].name + ": " + (list.length ? list.join(", ") : "none"));
-      children.push(el("h3", {}, "Pinned"), el("div", { id: "pinned" }, "grasp #" + state.pinned.id), el("div", { class: "note" }, "in iterations — " + where.join("; ")));
+      children.push(el("h3", {}, "Pinned"), el("div", { id: "pinned" }, "grasp #" + state.pinned.id), el("div", { class: "note" }, "in iterations — " + where.join("; ")),
+        book.available ? el("div", { id: "pinned-labels" }, labelSummary(book, pinnedLabels)) : []);
     }
     if (view.warnings && view.warnings.length) children.push(el("h3", {}, "Warnings"), el("ul", {}, view.warnings.map((w) => el("li", {}, w))));
     side.replaceChildren(...children);
@@ -450,8 +530,22 @@ async function showSession(id) {
     if (e.key === "o") { set("outliers", document.getElementById("outliers")); return true; }
     if (e.key === "+" || e.key === "=") { zoomBy(1.25); return true; }
     if (e.key === "-") { zoomBy(0.8); return true; }
-    if (e.key === "0") { zoomBy(1 / state.zoom); return true; }
+    if (e.key === "r") { zoomBy(1 / state.zoom); return true; }
     if (e.key === "Escape") { state.pinned = null; redraw(); return true; }
+    const current = state.hover || state.pinned;
+    const value = labelValueOf(e);
+    if (book.available && (value || e.key === "z") && current) {
+      postLabel(book, { part: current.run, grasp: current.id }, e.key === "z" ? null : value).then(() => redraw()).catch(() => {});
+      return true;
+    }
+    if (e.key === "n" || e.key === "p") {  // the queue: this iteration's candidates, best first
+      const run = runs[state.pinned ? state.pinned.run : 0];
+      const list = [...run.iterations[Math.min(state.iteration, run.iterations.length - 1)].candidates].sort((a, b) => b.E - a.E);
+      const at = state.pinned ? list.findIndex((c) => c.id === state.pinned.id) : -1;
+      const next = list[Math.max(0, Math.min(list.length - 1, at + (e.key === "n" ? 1 : -1)))];
+      if (next) { state.pinned = { id: next.id, run: state.pinned ? state.pinned.run : 0 }; redraw(); }
+      return true;
+    }
     return false;
   };
   redraw();
@@ -476,18 +570,65 @@ function histogramSvg(answer) {
     svg("text", { x: width - 10, y: height - bottom - 4, "text-anchor": "end", "font-size": 11 }, answer.metric + " (classes ≥ 1; edges red)"));
 }
 
+// A page of a dataset's datapoints as crops, with a cursor that labels: arrows or n / p move it
+// (past either end they turn the page through turn(step)), 0-9 / g / b / u label the datapoint
+// under it and move on (one key a label), z undoes the last label given here.
+function cropGrid(container, datasetId, book, turn) {
+  const grid = { items: [], cursor: 0, last: null };
+  grid.draw = (items, cursor) => {
+    grid.items = items;
+    grid.cursor = Math.max(0, Math.min(items.length - 1, cursor));
+    container.replaceChildren(...items.map((d, i) => {
+      const figure = el("figure", { "data-index": d.index, class: i === grid.cursor && book.available ? "cursor" : "" },
+        el("img", { src: source.url("runs/" + datasetId + "/datapoint.png?index=" + d.index), alt: "datapoint " + d.index, loading: "lazy" }),
+        el("figcaption", {}, d.caption, el("br"), d.detail,
+          book.available ? [el("br"), el("span", { class: "label-summary" }, labelSummary(book, book.items.get(String(d.index))))] : []));
+      figure.addEventListener("click", () => { grid.cursor = i; grid.draw(grid.items, i); });
+      return figure;
+    }));
+  };
+  const move = (step) => {
+    const next = grid.cursor + step;
+    if (next < 0 || next >= grid.items.length) { turn(step, step > 0 ? 0 : Infinity); return; }
+    grid.draw(grid.items, next);
+  };
+  grid.keys = (e) => {
+    if (e.key === "ArrowRight" || e.key === "n") { move(1); return true; }
+    if (e.key === "ArrowLeft" || e.key === "p") { move(-1); return true; }
+    const value = labelValueOf(e);
+    if (!book.available || !grid.items.length || !(value || e.key === "z")) return false;
+    if (e.key === "z") {
+      const at = grid.last !== null ? grid.last : grid.cursor;
+      const d = grid.items[at];
+      if (d) postLabel(book, { index: d.index }, null).then(() => grid.draw(grid.items, at)).catch(() => {});
+      grid.last = null;
+      return true;
+    }
+    const at = grid.cursor, d = grid.items[at];
+    postLabel(book, { index: d.index }, value).then(() => {
+      grid.last = at;
+      if (grid.items[at] === d) grid.draw(grid.items, at + 1 < grid.items.length ? at + 1 : at);
+    }).catch(() => {});
+    return true;
+  };
+  return grid;
+}
+
 async function showDataset(id) {
   const info = await source.get("runs/" + id + "/dataset");
+  const book = await loadLabels(id);
   crumbs(info.name);
   const scalarGuess = info.fields.filter((f) => /ferrari|epsilon|metric|quality|grasp_q/i.test(f));
   const state = { metric: scalarGuess.includes("robust_ferrari_canny") ? "robust_ferrari_canny" : scalarGuess[0] || info.fields[0],
-                  method: "jenks-normalised", classes: 6, threshold: 0.002, cls: 1, order: "index", filter: "", page: 0 };
+                  method: "jenks-normalised", classes: 6, threshold: 0.002, cls: 1, order: "index", seed: 0, filter: "", page: 0, pages: 1, cursor: 0 };
   const metric = el("select", { id: "metric" }, info.fields.map((f) => el("option", { value: f, selected: f === state.metric }, f)));
   const method = el("select", { id: "method" }, info.methods.map((m) => el("option", { value: m, selected: m === state.method }, m)));
   const classes = el("input", { type: "number", id: "classes", min: 2, max: 64, value: state.classes, style: "width:4rem" });
   const threshold = el("input", { type: "number", id: "threshold", step: "any", value: state.threshold, style: "width:6rem" });
   const filter = el("input", { type: "text", id: "filter-expression", size: 50, placeholder: "robust_ferrari_canny > 0.002 and collision_free == 1" });
-  const order = el("select", { id: "order" }, el("option", { value: "index" }, "index order"), el("option", { value: "edge" }, "nearest an edge first"));
+  const order = el("select", { id: "order" }, el("option", { value: "index" }, "index order"), el("option", { value: "edge" }, "nearest an edge first"),
+    el("option", { value: "random" }, "a random sample"));
+  const seed = el("input", { type: "number", id: "seed", min: 0, value: 0, style: "width:4rem", title: "the random sample's seed" });
   const summary = el("div", { id: "bins-summary" });
   const chips = el("div", { class: "chips", id: "classes-chips" });
   const crops = el("div", { class: "crops", id: "crops" });
@@ -496,8 +637,11 @@ async function showDataset(id) {
     el("div", { class: "toolbar" }, el("label", {}, "metric", metric), el("label", {}, "method", method),
       el("label", {}, "classes", classes), el("label", {}, "threshold", threshold)),
     summary, el("h3", {}, "Datapoints"),
-    el("div", { class: "toolbar" }, chips, order, el("label", {}, "filter", filter), el("button", { id: "apply-filter", onclick: () => { state.filter = filter.value; state.page = 0; drawPage(); } }, "apply")),
-    pager, crops);
+    el("div", { class: "toolbar" }, chips, order, el("label", {}, "seed", seed), el("label", {}, "filter", filter), el("button", { id: "apply-filter", onclick: () => { state.filter = filter.value; state.page = 0; drawPage(); } }, "apply")),
+    pager, crops,
+    book.available ? el("p", { class: "note", id: "label-help" }, "Labelling as " + book.user + ": arrows or n / p move the cursor, 0-9 a class, g / b / u good, bad, unsure (then on to the next), z undoes.")
+                   : el("p", { class: "note" }, book.problem || "Labelling needs graspscope serve."));
+  const grid = cropGrid(crops, id, book, (step, cursor) => { if (turn(step)) state.cursor = cursor; });
   const binQuery = () => query({ metric: state.metric, method: state.method, classes: state.classes, threshold: state.threshold });
   let binning = null;
   async function drawBins() {
@@ -526,28 +670,33 @@ async function showDataset(id) {
   async function drawPage() {
     for (const b of chips.children) b.className = (b.dataset.class === undefined ? state.cls === -1 : Number(b.dataset.class) === state.cls) ? "on" : "";
     try {
-      const answer = await source.get("runs/" + id + "/datapoints?" + binQuery() + "&" + query({ class: state.cls, order: state.order, filter: state.filter, page: state.page, per_page: 60 }));
+      const answer = await source.get("runs/" + id + "/datapoints?" + binQuery() + "&" + query({ class: state.cls, order: state.order, seed: state.order === "random" ? state.seed : "", filter: state.filter, page: state.page, per_page: 60 }));
+      state.pages = Math.max(1, Math.ceil(answer.total / 60));
       const pages = Math.max(1, Math.ceil(answer.total / 60));
       pager.replaceChildren(el("button", { onclick: () => turn(-1), disabled: state.page === 0 }, "◀ previous"),
         el("span", { id: "page-label" }, "page " + (state.page + 1) + " of " + pages + " (" + answer.total + " datapoints)"),
         el("button", { onclick: () => turn(1), disabled: state.page + 1 >= pages }, "next ▶"));
-      crops.replaceChildren(...answer.items.map((d) => el("figure", { "data-index": d.index },
-        el("img", { src: source.url("runs/" + id + "/datapoint.png?index=" + d.index), alt: "datapoint " + d.index, loading: "lazy" }),
-        el("figcaption", {}, "#" + d.index + " · class " + d.class, el("br"), short(d.metric)))));
+      grid.draw(answer.items.map((d) => Object.assign(d, { caption: "#" + d.index + " · class " + d.class, detail: short(d.metric) })),
+        state.cursor === Infinity ? answer.items.length - 1 : state.cursor);
+      state.cursor = 0;
     } catch (error) {
       crops.replaceChildren(el("p", { class: "error", id: "datapoints-error" }, error.message));
     }
   }
-  function turn(step) { state.page = Math.max(0, state.page + step); drawPage(); }
+  // Turns the page; false at either end.
+  function turn(step) {
+    const page = Math.max(0, Math.min((state.pages || 1) - 1, state.page + step));
+    if (page === state.page) return false;
+    state.page = page;
+    drawPage();
+    return true;
+  }
   for (const [input, key] of [[metric, "metric"], [method, "method"], [classes, "classes"], [threshold, "threshold"]])
     input.addEventListener("change", () => { state[key] = input.value; state.page = 0; drawBins(); });
   order.addEventListener("change", () => { state.order = order.value; state.page = 0; drawPage(); });
+  seed.addEventListener("change", () => { state.seed = seed.value; state.page = 0; drawPage(); });
   filter.addEventListener("keydown", (e) => { if (e.key === "Enter") { state.filter = filter.value; state.page = 0; drawPage(); } });
-  viewKeys = (e) => {
-    if (e.key === "n") { turn(1); return true; }
-    if (e.key === "p") { turn(-1); return true; }
-    return false;
-  };
+  viewKeys = (e) => grid.keys(e);
   await drawBins();
 }
 
@@ -589,18 +738,30 @@ async function showConfusion(id) {
     models.append(el("div", {}, el("h3", {}, m.name || "model", " — accuracy " + fixed(m.accuracy) + ", QWK " + fixed(m.qwk) + ", MAE " + fixed(m.mae) + " bins"), table));
     void k;
   });
+  const book = answer.dataset_id ? await loadLabels(answer.dataset_id) : { available: false, items: new Map() };
+  let grid = null;
+  viewKeys = (e) => (grid ? grid.keys(e) : false);
   async function openCell(model, t, p, td) {
     for (const c of document.querySelectorAll("table.matrix td.on")) c.classList.remove("on");
     td.classList.add("on");
     if (!answer.has_samples) { samples.replaceChildren(el("p", { class: "note" }, "This confusion folder has no samples.npz: run confusion again to list a cell's samples.")); return; }
     try {
       const cell = await source.get("runs/" + id + "/cell?" + query({ model, truth: t, pred: p, per_page: 60 }));
-      samples.replaceChildren(el("h3", {}, "true " + t + ", predicted " + p + ": " + cell.total + " samples"),
-        el("div", { class: "crops" }, cell.items.map((s) => el("figure", { "data-sample": s.sample },
-          answer.dataset_id && s.id !== undefined ? el("img", { src: source.url("runs/" + answer.dataset_id + "/datapoint.png?index=" + s.id), alt: "datapoint " + s.id }) : [],
-          el("figcaption", {}, "sample " + s.sample + (s.id !== undefined ? " · #" + s.id : ""), el("br"),
-            "true " + s.truth + ", pred " + s.pred + (s.E !== undefined ? ", E " + fixed(s.E, 2) : "")),
-          s.p ? distributionBars(s.p, null) : []))));
+      const crops = el("div", { class: "crops" });
+      samples.replaceChildren(el("h3", {}, "true " + t + ", predicted " + p + ": " + cell.total + " samples"), crops);
+      const describe = (s) => "true " + s.truth + ", pred " + s.pred + (s.E !== undefined ? ", E " + fixed(s.E, 2) : "");
+      if (answer.dataset_id && cell.items.every((s) => s.id !== undefined)) {
+        grid = cropGrid(crops, answer.dataset_id, book, () => {});
+        grid.draw(cell.items.map((s) => ({ index: s.id, sample: s.sample, caption: "sample " + s.sample + " · #" + s.id, detail: describe(s) })), 0);
+        for (const [i, f] of [...crops.children].entries()) {
+          f.dataset.sample = cell.items[i].sample;
+          if (cell.items[i].p) f.append(distributionBars(cell.items[i].p, null));
+        }
+      } else {
+        grid = null;
+        crops.replaceChildren(...cell.items.map((s) => el("figure", { "data-sample": s.sample },
+          el("figcaption", {}, "sample " + s.sample, el("br"), describe(s)), s.p ? distributionBars(s.p, null) : [])));
+      }
     } catch (error) {
       samples.replaceChildren(el("p", { class: "error" }, error.message));
     }
@@ -625,6 +786,7 @@ async function showRun(id) {
 const views = { session: showSession, dataset: showDataset, audit: showAudit, confusion: showConfusion, run: showRun };
 
 async function route() {
+  delete document.body.dataset.ready;  // set again once the view is drawn (tests wait for it)
   stopView();
   stopView = () => {};
   viewKeys = () => false;

@@ -110,7 +110,8 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
                           {"stability", exporting::edge_stability_json(stability)}});
       });
   // The datapoints of ?class=K (all classes: -1) of a binning (as /bins), passing ?filter=EXPR,
-  // in index order or ?order=edge (nearest an edge first), a page at a time.
+  // in index order, ?order=edge (nearest an edge first) or ?order=random&seed=S (a shuffle that
+  // the seed fixes), a page at a time.
   add_api_route(
       server, R"(/api/runs/([0-9a-f]{16})/datapoints)",
       [this](const httplib::Request& req, httplib::Response& res) {
@@ -120,8 +121,10 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
         const sessions::BinOptions options = bin_options(req);
         const long long wanted_class = integer_param(req, "class", -1, -1, 63);
         const std::string order = text_param(req, "order", "index", 10);
-        if (order != "index" && order != "edge")
-          throw ApiError(400, "parameter 'order': expected index or edge, found '" + order + "'");
+        if (order != "index" && order != "edge" && order != "random")
+          throw ApiError(400, "parameter 'order': expected index, edge or random, found '" +
+                                  order + "'");
+        const auto seed = static_cast<std::uint64_t>(integer_param(req, "seed", 0, 0, 1ll << 62));
         const auto binned = view->binned(metric, options);
         const std::vector<float>& values = view->column(metric);
         std::vector<std::uint8_t> passes(values.size(), 1);
@@ -146,6 +149,11 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
           std::stable_sort(chosen.begin(), chosen.end(), [&](std::size_t a, std::size_t b) {
             return edge_distance(values[a], edges) < edge_distance(values[b], edges);
           });
+        if (order == "random") {  // Fisher-Yates on the seed's stream: the same sample each time
+          RandomStream random(seed);
+          for (std::size_t i = chosen.size(); i > 1; --i)
+            std::swap(chosen[i - 1], chosen[random.engine()() % i]);
+        }
         nlohmann::json items = nlohmann::json::array();
         const PageRange range = page_range(req, chosen.size(), 100);
         for (std::size_t k = range.first; k < range.last; ++k) {

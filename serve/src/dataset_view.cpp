@@ -105,6 +105,17 @@ std::pair<int, std::size_t> DatasetView::locate(std::size_t index) {
   return {shard_number(s), index - offsets_[s]};
 }
 
+std::optional<std::size_t> DatasetView::index_of(int shard, std::size_t row) {
+  std::lock_guard lock(mutex_);
+  read_offsets_locked();
+  for (std::size_t s = 0; s < reader_.shards().size(); ++s)
+    if (reader_.shards()[s].number == shard)
+      return !damaged_[s] && row < offsets_[s + 1] - offsets_[s]
+                 ? std::optional<std::size_t>(offsets_[s] + row)
+                 : std::nullopt;
+  return std::nullopt;
+}
+
 cv::Mat DatasetView::image(std::size_t index, const std::string& field) {
   if (!reader_.has_field(field))
     throw ApiError(404, "dataset " + reader_.dir().string() + " has no field '" + field + "'");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 
@@ -162,11 +163,16 @@ std::optional<CatalogueEntry> RunCatalogue::entry_for(const fs::path& folder,
   try {
     if (dataset) {
       e.summary = dataset_summary(folder / "tensors");
+      if (fs::exists(folder / "config.json", ec)) e.identity = stable_id(read_file(folder / "config.json"));
     } else {
       for (const auto& a : manifest.at("artifacts"))
         e.artifacts.push_back({a.at("path").get<std::string>(), a.value("kind", "")});
       e.summary = {{"seed", manifest.at("made_by").value("seed", nlohmann::json(nullptr))}};
-      if (e.kind == "session") e.summary = session_summary(read_json_file(main));
+      if (e.kind == "session") {
+        const std::string text = read_file(main);
+        e.identity = stable_id(text);
+        e.summary = session_summary(nlohmann::json::parse(text));
+      }
       if (e.kind == "audit") e.summary = audit_summary(read_json_file(main));
       if (e.kind == "confusion") e.summary = confusion_summary(read_json_file(main));
       if (e.kind == "sample" || e.kind == "score") {

@@ -28,6 +28,9 @@ struct CatalogueEntry {
   std::string name;              // the root's name, then the path below it
   std::int64_t modified = 0;     // seconds since the epoch of its main file
   nlohmann::json summary;        // what the index shows of it
+  // What labels name it by besides its folder: a hash of a session's results.json or of a
+  // dataset's config.json (empty without one).
+  std::string identity;
   std::vector<Artifact> artifacts;  // the manifest's
   bool has_artifact(const std::string& path) const;
 };

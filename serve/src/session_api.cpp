@@ -21,10 +21,14 @@ void ViewerApi::add_routes(httplib::Server& server) {
   add_session_routes(server);
   add_dataset_routes(server);
   add_confusion_routes(server);
+  add_label_routes(server);
 }
 
 CatalogueEntry ViewerApi::entry(const httplib::Request& request, const std::string& kind) {
-  const std::string id = request.matches[1];
+  return entry(std::string(request.matches[1]), kind);
+}
+
+CatalogueEntry ViewerApi::entry(const std::string& id, const std::string& kind) {
   const std::optional<CatalogueEntry> e = catalogue_.find(id);
   if (!e) throw ApiError(404, "run '" + id + "': not in the index (reload it?)");
   if (!kind.empty() && e->kind != kind)

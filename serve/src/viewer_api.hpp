@@ -14,6 +14,7 @@
 #include <string>
 
 #include "dataset_view.hpp"
+#include "graspscope/serve/label_store.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "run_catalogue.hpp"
 
@@ -24,12 +25,26 @@ using ApiHandler = std::function<void(const httplib::Request&, httplib::Response
 // Registers a GET route whose handler's errors are answered {"error": "..."} with their status:
 // an ApiError's, 400 for bad input (graspscope::Error), 500 for anything else.
 void add_api_route(httplib::Server& server, const std::string& pattern, ApiHandler handler);
+// The same for a POST route whose body is JSON: 415 for another Content-Type, 400 for a body that
+// is not a JSON object, 403 for a request from a page of another origin.
+using ApiPostHandler =
+    std::function<void(const nlohmann::json& body, const httplib::Request&, httplib::Response&)>;
+void add_api_post_route(httplib::Server& server, const std::string& pattern,
+                        ApiPostHandler handler);
 void answer_json(httplib::Response& response, const nlohmann::json& body);
 void answer_error(httplib::Response& response, int status, const std::string& message);
 
+// Where labels go: the store (none when it could not be opened: then `problem` says why) and
+// the user a label is by when the page names none.
+struct LabelSink {
+  std::unique_ptr<LabelStore> store;
+  std::string problem;
+  std::string user;
+};
+
 class ViewerApi {
  public:
-  explicit ViewerApi(RunCatalogue& catalogue) : catalogue_(catalogue) {}
+  ViewerApi(RunCatalogue& catalogue, LabelSink& labels) : catalogue_(catalogue), labels_(labels) {}
   void add_routes(httplib::Server& server);
 
  private:
@@ -37,9 +52,15 @@ class ViewerApi {
   void add_session_routes(httplib::Server& server);
   void add_dataset_routes(httplib::Server& server);
   void add_confusion_routes(httplib::Server& server);
+  void add_label_routes(httplib::Server& server);
+  // The target a label request names: {"run": ID, "index": N} for a datapoint, {"run": ID,
+  // "part": R, "grasp": G} for a grasp; ApiError 400/404 when it names nothing that exists.
+  LabelTarget label_target(const nlohmann::json& body);
+  LabelStore& store();  // ApiError 503 when there is none
 
   // The entry of the id in the route, ApiError 404 when there is none or it is of another kind.
   CatalogueEntry entry(const httplib::Request& request, const std::string& kind);
+  CatalogueEntry entry(const std::string& id, const std::string& kind);
   // A session folder read back, kept until its results.json changes.
   struct LoadedSession {
     std::filesystem::file_time_type modified;
@@ -51,6 +72,7 @@ class ViewerApi {
   std::shared_ptr<DatasetView> dataset(const CatalogueEntry& entry);
 
   RunCatalogue& catalogue_;
+  LabelSink& labels_;
   std::mutex mutex_;
   std::map<std::filesystem::path, std::shared_ptr<const LoadedSession>> sessions_;
   std::map<std::filesystem::path, std::shared_ptr<DatasetView>> datasets_;

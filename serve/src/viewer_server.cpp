@@ -10,6 +10,7 @@
 #include "api_error.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/export/viewer_page.hpp"
+#include "graspscope/serve/label_store.hpp"
 #include "run_catalogue.hpp"
 #include "viewer_api.hpp"
 
@@ -48,6 +49,34 @@ void add_api_route(httplib::Server& server, const std::string& pattern, ApiHandl
   });
 }
 
+void add_api_post_route(httplib::Server& server, const std::string& pattern,
+                        ApiPostHandler handler) {
+  server.Post(pattern, [handler = std::move(handler)](const httplib::Request& req,
+                                                       httplib::Response& res) {
+    try {
+      // A page of another site may post here (a form, a fetch in no-cors mode): a browser names
+      // it in Origin, and only JSON bodies, which such a page cannot send without asking, count.
+      const std::string origin = req.get_header_value("Origin");
+      if (!origin.empty() && origin != "null" && origin != "http://" + req.get_header_value("Host"))
+        throw ApiError(403, "a request from another origin (" + origin.substr(0, 100) + ")");
+      if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0)
+        throw ApiError(415, "the body must be JSON (Content-Type: application/json)");
+      const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+      if (!body.is_object()) throw ApiError(400, "body: not a JSON object");
+      handler(body, req, res);
+    } catch (const ApiError& e) {
+      answer_error(res, e.status(), e.what());
+    } catch (const Error& e) {
+      answer_error(res, 400, e.what());
+    } catch (const RunError& e) {
+      std::cerr << "graspscope: error: " << e.what() << std::endl;
+      answer_error(res, 503, e.what());
+    } catch (const std::exception& e) {
+      answer_error(res, 500, e.what());
+    }
+  });
+}
+
 void ServeOptions::validate() const {
   if (roots.empty()) throw Error("serve: name at least one folder to serve");
   for (const fs::path& root : roots) {
@@ -58,6 +87,8 @@ void ServeOptions::validate() const {
     throw Error("--port: expected 0 .. 65535, found " + std::to_string(port));
   if (!is_loopback_host(host) && token.empty())
     throw Error("--host " + host + ": serving beyond this machine needs a token (--token auto)");
+  check_label("unsure", user, "", {});
+  if (store.empty()) throw Error("serve: no label store named");
 }
 
 bool is_loopback_host(const std::string& host) {
@@ -83,10 +114,24 @@ std::string make_access_token() {
 
 struct ViewerServer::Impl {
   explicit Impl(ServeOptions o)
-      : options(std::move(o)), catalogue(options.roots), api(catalogue),
-        guard(options.token, options.host) {}
+      : options(std::move(o)), catalogue(options.roots), labels(open_labels(options)),
+        api(catalogue, labels), guard(options.token, options.host) {}
+  // The store, or why there is none: a store that cannot be written leaves the viewer serving,
+  // and every label answered with the reason. One that is not a store is bad input (Error).
+  static LabelSink open_labels(const ServeOptions& o) {
+    LabelSink sink;
+    sink.user = o.user;
+    try {
+      sink.store = LabelStore::open(o.store);
+    } catch (const RunError& e) {
+      sink.problem = e.what();
+      std::cerr << "graspscope: warning: labels cannot be saved: " << e.what() << std::endl;
+    }
+    return sink;
+  }
   ServeOptions options;
   RunCatalogue catalogue;
+  LabelSink labels;
   ViewerApi api;
   AccessGuard guard;
   httplib::Server server;

@@ -92,9 +92,26 @@ print("ok")
 )",
                                          quoted(dir / "out"));
   EXPECT_EQ(check.out, "ok\n") << check.err;
-  const std::string report = read_text(dir / "out" / "report.html");
-  EXPECT_NE(report.find("data:image/png;base64,"), std::string::npos);  // self-contained
-  EXPECT_NE(report.find("Best grasp"), std::string::npos);
+  // report.html is the viewer with the session embedded: the same candidates as results.json,
+  // and every image inline (no file beside it is needed).
+  const auto report = testing::run_python(R"(
+import sys, json, re
+d = sys.argv[1]
+page = open(d + "/report.html").read()
+data = json.loads(re.search(r'<script type="application/json" id="graspscope-data">(.*?)</script>', page, re.S).group(1))
+view = data["answers"]["runs/0000000000000000/session"]
+r = json.load(open(d + "/results.json"))
+assert data["start"] == "session/0000000000000000"
+assert [c["id"] for c in view["runs"][0]["iterations"][-1]["candidates"]] == [c["id"] for c in r["iterations"][-1]["candidates"]]
+assert view["runs"][0]["best"]["id"] == r["best"]["id"]
+assert view["images"]["depth"].startswith("data:image/png;base64,")
+assert {f["file"] for f in view["figures"]} >= {"grasps.png", "cem.png", "heatmap.png", "crops.png"}
+assert all(f["src"].startswith("data:image/") for f in view["figures"])
+assert 'src="' not in page.split("<script")[0]  # nothing loaded from beside it
+print("ok")
+)",
+                                          quoted(dir / "out"));
+  EXPECT_EQ(report.out, "ok\n") << report.err;
 }
 
 // Seeds from the uniform sampler: cem.seeds random centres, counted on and off the objects, and
@@ -131,6 +148,7 @@ TEST(RunCommand, TheSameSessionAndSeedGiveTheSameResultsBytes) {
   ASSERT_EQ(run_graspscope(base + quoted(dir / "c") + " --seed 7").exit_code, 0);
   EXPECT_EQ(read_text(dir / "a/results.json"), read_text(dir / "b/results.json"));
   EXPECT_EQ(read_text(dir / "a/cem.png"), read_text(dir / "b/cem.png"));
+  EXPECT_EQ(read_text(dir / "a/report.html"), read_text(dir / "b/report.html"));
   EXPECT_NE(read_text(dir / "a/results.json"), read_text(dir / "c/results.json"));
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "c/results.json"))["seed"], 7);
 }

@@ -75,6 +75,8 @@ class ViewerServerTest : public ::testing::Test {
     options.roots = {folder_->dir / "runs"};
     options.port = 0;
     options.token = kToken;
+    options.store = folder_->dir / "labels.sqlite";
+    options.user = "tester";
     server_ = new serve::ViewerServer(options);
     port_ = server_->bind();
     thread_ = new std::thread([] { server_->serve(); });
@@ -349,10 +351,13 @@ TEST(ServeOptions, RefusesWhatWouldExposeOrCannotServe) {
   o.roots = {dir / "missing"};
   testing::expect_file_error([&] { o.validate(); }, dir / "missing", "not a folder");
   o.roots = {dir.path()};
+  o.store = dir / "labels.sqlite";
   o.host = "0.0.0.0";
   EXPECT_THROW(o.validate(), Error);  // beyond this machine with no token
   o.token = kToken;
   EXPECT_NO_THROW(o.validate());
+  o.user = "no spaces allowed";
+  EXPECT_THROW(o.validate(), Error);
   EXPECT_TRUE(serve::is_loopback_host("127.0.0.1"));
   EXPECT_TRUE(serve::is_loopback_host("127.1.2.3"));
   EXPECT_TRUE(serve::is_loopback_host("::1"));
