@@ -18,6 +18,8 @@ graspscope_add_library(export
   src/viewer_page.cpp
   src/viewer_data.cpp
   src/confusion_samples_file.cpp
+  src/label_shards.cpp
+  src/human_labels_file.cpp
   src/frame_files.cpp
   src/render_job.cpp
   src/sample_job.cpp

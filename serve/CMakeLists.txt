@@ -9,5 +9,6 @@ graspscope_add_library(serve
   src/confusion_api.cpp
   src/label_store.cpp
   src/label_api.cpp
+  src/label_tables.cpp
   src/viewer_server.cpp)
 target_link_libraries(graspscope_serve PUBLIC graspscope::export PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3)

@@ -3,6 +3,7 @@ graspscope_add_library(sessions
   src/gripper.cpp
   src/datapoint_image.cpp
   src/datapoint_filter.cpp
+  src/rater_agreement.cpp
   src/grasp2d.cpp
   src/grasp_json.cpp
   src/depth_window.cpp

@@ -9,6 +9,7 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
+#include "graspscope/export/label_shards.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/label_figures.hpp"
 #include "html_page.hpp"
@@ -65,20 +66,15 @@ nlohmann::json audit_json(const sessions::AuditResult& a, const sessions::AuditO
 std::vector<fs::path> write_label_shards(const sessions::AuditResult& a,
                                          const sessions::AuditOptions& o, const fs::path& dataset) {
   const sessions::Binning& binning = a.method(o.bins.method).binning;
-  const std::string field = label_field(o.bins.method);
-  std::vector<fs::path> written;
+  std::vector<LabelShard> shards;
   std::size_t row = 0;
   for (const auto& [number, rows] : a.shards) {
-    std::vector<std::int32_t> labels(rows);
+    LabelShard shard{number, std::vector<std::int32_t>(rows)};
     for (std::size_t i = 0; i < rows; ++i, ++row)
-      labels[i] = binning.label_of(a.metric[row], a.collided[row] != 0);
-    char name[160];
-    std::snprintf(name, sizeof name, "%s_%05d.npz", field.c_str(), number);
-    const fs::path path = dataset / "tensors" / name;
-    write_npz(path, {{"arr_0", make_npy(NpyType::kInt32, {rows}, labels.data())}});
-    written.push_back(path);
+      shard.labels[i] = binning.label_of(a.metric[row], a.collided[row] != 0);
+    shards.push_back(std::move(shard));
   }
-  return written;
+  return exporting::write_label_shards(dataset, label_field(o.bins.method), shards);
 }
 
 namespace {

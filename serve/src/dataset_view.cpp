@@ -105,6 +105,15 @@ std::pair<int, std::size_t> DatasetView::locate(std::size_t index) {
   return {shard_number(s), index - offsets_[s]};
 }
 
+std::vector<std::pair<int, std::size_t>> DatasetView::shard_rows() {
+  std::lock_guard lock(mutex_);
+  read_offsets_locked();
+  std::vector<std::pair<int, std::size_t>> out;
+  for (std::size_t s = 0; s < reader_.shards().size(); ++s)
+    if (!damaged_[s]) out.emplace_back(shard_number(s), offsets_[s + 1] - offsets_[s]);
+  return out;
+}
+
 std::optional<std::size_t> DatasetView::index_of(int shard, std::size_t row) {
   std::lock_guard lock(mutex_);
   read_offsets_locked();

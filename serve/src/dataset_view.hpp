@@ -37,6 +37,8 @@ class DatasetView {
   cv::Mat image(std::size_t index, const std::string& field);
   // The shard number and row of a datapoint index.
   std::pair<int, std::size_t> locate(std::size_t index);
+  // Every undamaged shard's number and rows, in shard order.
+  std::vector<std::pair<int, std::size_t>> shard_rows();
   // The datapoint index of a shard's row; nothing when the shard is damaged, gone or shorter.
   std::optional<std::size_t> index_of(int shard, std::size_t row);
 

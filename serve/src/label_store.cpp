@@ -119,6 +119,7 @@ class Statement {
   }
   std::int64_t column_int(int i) const { return sqlite3_column_int64(s_, i); }
   double column_real(int i) const { return sqlite3_column_double(s_, i); }
+  sqlite3_stmt* get() { return s_; }
 
  private:
   LabelStore::Db& db_;
@@ -141,11 +142,16 @@ void check_label(const std::string& value, const std::string& user, const std::s
                 "': expected 1 to 64 letters, digits, '_', '-', '.' or '@'");
   if (note.size() > kMaxNote)
     throw Error("note: longer than " + std::to_string(kMaxNote) + " bytes");
+  const auto control = [](const std::string& text) {
+    return std::any_of(text.begin(), text.end(),
+                       [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+  };
+  if (control(note)) throw Error("note: holds a line break or another control character");
   if (tags.size() > kMaxTags) throw Error("tags: more than " + std::to_string(kMaxTags));
   for (const std::string& t : tags)
-    if (t.empty() || t.size() > kMaxTag)
+    if (t.empty() || t.size() > kMaxTag || control(t) || t.find(';') != std::string::npos)
       throw Error("tag '" + t.substr(0, kMaxTag) + "': expected 1 to " + std::to_string(kMaxTag) +
-                  " characters");
+                  " characters, no ';' and no control characters");
 }
 
 std::unique_ptr<LabelStore> LabelStore::open(const fs::path& path) {
@@ -226,6 +232,27 @@ std::int64_t LabelStore::add(const LabelTarget& target, const std::string& user,
   insert.text(9, value).text(10, note).text(11, nlohmann::json(tags).dump()).null(12);
   insert.step("saving a label");
   return sqlite3_last_insert_rowid(db_->db);
+}
+
+void LabelStore::add_all(const std::vector<Addition>& additions) {
+  for (const Addition& a : additions) check_label(a.value, a.user, a.note, a.tags);
+  std::lock_guard lock(mutex_);
+  db_->exec("BEGIN IMMEDIATE", "saving labels");
+  try {
+    Statement insert(*db_, kInsert);
+    const double time = now();
+    for (const Addition& a : additions) {
+      sqlite3_reset(insert.get());
+      insert.real(1, time).text(2, a.user).text(3, "label");
+      bind_target(insert, a.target, 4);
+      insert.text(9, a.value).text(10, a.note).text(11, nlohmann::json(a.tags).dump()).null(12);
+      insert.step("saving labels");
+    }
+    db_->exec("COMMIT", "saving labels");
+  } catch (...) {
+    sqlite3_exec(db_->db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
 }
 
 std::optional<std::int64_t> LabelStore::undo(const LabelTarget& target, const std::string& user) {

@@ -63,6 +63,14 @@ class GRASPSCOPE_SERVE_API LabelStore {
   // commit fails (disk full, read-only, locked past the busy timeout): nothing was saved then.
   std::int64_t add(const LabelTarget& target, const std::string& user, const std::string& value,
                    const std::string& note, const std::vector<std::string>& tags);
+  // Many labels in one transaction, all checked first: all are saved, or (an Error or RunError)
+  // none.
+  struct Addition {
+    LabelTarget target;
+    std::string user, value, note;
+    std::vector<std::string> tags;
+  };
+  void add_all(const std::vector<Addition>& additions);
   // Undoes the user's latest label on the target that is not undone yet, as an event; returns
   // its id, or nothing when there is no label to undo.
   std::optional<std::int64_t> undo(const LabelTarget& target, const std::string& user);
