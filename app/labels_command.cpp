@@ -13,6 +13,7 @@
 #include "graspscope/serve/label_store.hpp"
 #include "graspscope/serve/label_tables.hpp"
 #include "graspscope/sessions/confusion_metrics.hpp"
+#include "graspscope/sessions/tensor_dataset_reader.hpp"
 #include "scene_options.hpp"
 #include "shared_options.hpp"
 
@@ -130,7 +131,9 @@ int run_agree(const LabelsOptions& o, const CLI::App& command) {
   if (!o.out.empty()) {
     exporting::ConfusionReportOptions report;
     report.ids.assign(agreement.indices.begin(), agreement.indices.end());
-    report.dataset = o.dataset;
+    // The cells show the datapoints' crops where the dataset has them.
+    if (sessions::TensorDatasetReader(o.dataset).has_field(report.image_field))
+      report.dataset = o.dataset;
     Manifest manifest("labels agree", recorded_options(command), std::nullopt);
     exporting::write_confusion_folder({model}, report, o.out, manifest);
     manifest.write(o.out);

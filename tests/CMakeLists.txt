@@ -78,7 +78,8 @@ graspscope_add_test_suite(sessions
   sessions/session_spec_test.cpp
   sessions/cem_test.cpp
   sessions/grasp_function_test.cpp
-  sessions/datapoint_filter_test.cpp)
+  sessions/datapoint_filter_test.cpp
+  sessions/rater_agreement_test.cpp)
 # Qhull is the wrench hull's independent reference.
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 # Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
@@ -124,12 +125,14 @@ graspscope_add_test_suite(app
   app/install_test.cpp
   app/cli_doc_test.cpp
   app/run_failure_test.cpp
-  app/serve_command_test.cpp)
+  app/serve_command_test.cpp
+  app/labels_command_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
 
 graspscope_add_test_suite(serve
-  serve/viewer_server_test.cpp)
+  serve/viewer_server_test.cpp
+  serve/label_store_test.cpp)
 target_link_libraries(tests_serve PRIVATE graspscope::serve PkgConfig::HTTPLIB opencv_imgcodecs)
 add_dependencies(tests_serve graspscope graspscope_osmesa)  # the suite makes a demo session
 
@@ -139,3 +142,8 @@ add_test(NAME serve.ViewerInChromium
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/viewer_in_chromium.py
                  $<TARGET_FILE:graspscope>)
 set_tests_properties(serve.ViewerInChromium PROPERTIES TIMEOUT 300)
+# Acknowledged labels survive a SIGKILL of the server mid-burst, and a store that cannot grow.
+add_test(NAME serve.LabelsSurviveAKilledServer
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/label_durability.py
+                 $<TARGET_FILE:graspscope>)
+set_tests_properties(serve.LabelsSurviveAKilledServer PROPERTIES TIMEOUT 300)

@@ -58,6 +58,7 @@ struct LabelStore::Db {
       throw_file_error(path, "is not a graspscope label store (" + why + ")");
     std::string message = path.string() + ": " + doing + ": " + why;
     if (primary == SQLITE_FULL) message += " (the disk is full)";
+    if (primary == SQLITE_IOERR) message += " (is the disk full or failing?)";
     if (primary == SQLITE_READONLY) message += " (the store or its folder is read-only)";
     if (primary == SQLITE_BUSY) message += " (another process held the store for 5 s)";
     throw RunError(message);
@@ -195,8 +196,13 @@ std::unique_ptr<LabelStore> LabelStore::open(const fs::path& path) {
   // Schema 1 is the first; an older store would be migrated here, in one transaction.
   {
     Statement check(*db, "PRAGMA quick_check");
-    const std::string verdict = check.step("checking it") ? check.column_text(0) : "";
-    if (verdict != "ok") throw_file_error(path, "is damaged (SQLite's check: " + verdict + ")");
+    std::string verdict = check.step("checking it") ? check.column_text(0) : "";
+    if (verdict != "ok") {
+      // One line of SQLite's report: the first finding under its "*** in database main ***".
+      if (verdict.rfind("***", 0) == 0) verdict.erase(0, verdict.find('\n') + 1);
+      verdict = verdict.substr(0, verdict.find('\n'));
+      throw_file_error(path, "is damaged (SQLite's check: " + verdict + ")");
+    }
   }
   db->exec("PRAGMA journal_mode = WAL", "switching it to WAL mode");
   db->exec("PRAGMA synchronous = NORMAL", "setting its synchronous mode");
