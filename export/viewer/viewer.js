@@ -565,7 +565,7 @@ function histogramSvg(answer) {
       height: c / max * (height - bottom - 10), fill: "#8ab4f8" })),
     edges.map((e) => svg("line", { x1: xOf(e), x2: xOf(e), y1: 6, y2: height - bottom, stroke: "#d62728", "stroke-width": 1.5, class: "edge" })),
     svg("line", { x1: left, x2: width - 10, y1: height - bottom, y2: height - bottom, stroke: "#333" }),
-    [0, 0.5, 1].map((t) => svg("text", { x: left + t * (width - left - 10), y: height - 10, "text-anchor": "middle", "font-size": 11 }, short(h.lo + t * span))),
+    [0, 0.5, 1].map((t) => svg("text", { x: left + t * (width - left - 10), y: height - 10, "text-anchor": ["start", "middle", "end"][2 * t], "font-size": 11 }, short(h.lo + t * span))),
     svg("text", { x: 4, y: 14, "font-size": 11 }, max),
     svg("text", { x: width - 10, y: height - bottom - 4, "text-anchor": "end", "font-size": 11 }, answer.metric + " (classes ≥ 1; edges red)"));
 }

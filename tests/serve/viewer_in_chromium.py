@@ -233,6 +233,61 @@ def test_confusion(driver, base, confusion_id, shots):
     shot(driver, shots, "confusion_cell")
 
 
+def test_labelling(driver, base, token, session_id, dataset_id, shots):
+    """Three grasps and five datapoints labelled with the keyboard, seen again after a reload, one
+    of each undone; the store holds what the page showed."""
+    driver.get(f"{base}/#/session/{session_id}")
+    wait_ready(driver, f"session/{session_id}")
+    view = api(base, token, f"runs/{session_id}/session")
+    best_first = sorted(view["runs"][0]["iterations"][-1]["candidates"], key=lambda c: -c["E"])
+    chosen = [str(c["id"]) for c in best_first[:3]]
+    ActionChains(driver).move_to_element(driver.find_element(By.TAG_NAME, "h2")).perform()
+    body = driver.find_element(By.TAG_NAME, "body")
+    # The queue: n pins the next candidate, best first; one key labels it.
+    for grasp, key in zip(chosen, ["4", "g", "b"]):
+        body.send_keys("n")
+        WebDriverWait(driver, 5).until(lambda d: f"#{grasp}" in d.find_element(By.ID, "pinned").text)
+        body.send_keys(key)
+        WebDriverWait(driver, 5).until(lambda d: d.find_elements(
+            By.CSS_SELECTOR, f"#panel-0 .grasp.labelled[data-id='{grasp}']"))
+    stored = {str(l["grasp"]): l["labels"][-1]["value"] for l in api(base, token, f"runs/{session_id}/labels")["labels"]}
+    check(stored == dict(zip(chosen, ["4", "good", "bad"])), f"the three best grasps labelled with n 4 n g n b: {stored}")
+    shot(driver, shots, "labels_session")
+    driver.refresh()
+    wait_ready(driver, f"session/{session_id}")
+    marked = sorted(g.get_attribute("data-id") for g in driver.find_elements(By.CSS_SELECTOR, "#panel-0 .grasp.labelled"))
+    check(marked == sorted(chosen), "after a reload the three are marked")
+    body = driver.find_element(By.TAG_NAME, "body")
+    for _ in range(3):
+        body.send_keys("n")
+    WebDriverWait(driver, 5).until(lambda d: f"#{chosen[2]}" in d.find_element(By.ID, "pinned").text)
+    body.send_keys("z")
+    WebDriverWait(driver, 5).until(lambda d: not d.find_elements(
+        By.CSS_SELECTOR, f"#panel-0 .grasp.labelled[data-id='{chosen[2]}']"))
+    check(sorted(str(l["grasp"]) for l in api(base, token, f"runs/{session_id}/labels")["labels"]) == sorted(chosen[:2]),
+          "z undoes the pinned one's")
+
+    driver.get(f"{base}/#/dataset/{dataset_id}")
+    wait_ready(driver, f"dataset/{dataset_id}")
+    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#crops figure.cursor"))
+    first = [f.get_attribute("data-index") for f in driver.find_elements(By.CSS_SELECTOR, "#crops figure")][:5]
+    body = driver.find_element(By.TAG_NAME, "body")
+    for _ in range(5):
+        body.send_keys("2")
+        time.sleep(0.15)
+    WebDriverWait(driver, 10).until(lambda d: sum("you: 2" in f.text for f in d.find_elements(By.CSS_SELECTOR, "#crops figure")) == 5)
+    stored = sorted(str(l["index"]) for l in api(base, token, f"runs/{dataset_id}/labels")["labels"])
+    check(stored == sorted(first), f"five datapoints labelled with one key each, the cursor moving on: {stored}")
+    shot(driver, shots, "labels_dataset")
+    body.send_keys("z")
+    WebDriverWait(driver, 10).until(lambda d: sum("you: 2" in f.text for f in d.find_elements(By.CSS_SELECTOR, "#crops figure")) == 4)
+    driver.refresh()
+    wait_ready(driver, f"dataset/{dataset_id}")
+    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#crops figure"))
+    shown = sorted(f.get_attribute("data-index") for f in driver.find_elements(By.CSS_SELECTOR, "#crops figure") if "you: 2" in f.text)
+    check(shown == sorted(first[:4]), f"after undoing the last and a reload, four remain: {shown}")
+
+
 def test_report(driver, shots):
     report = f"file://{ROOT}/demo/report.html"
     driver.get(report)
@@ -289,6 +344,7 @@ def main():
                     ("session", lambda: test_session(driver, base, token, by_kind["session"], args.screenshots)),
                     ("dataset", lambda: test_dataset(driver, base, token, by_kind["audit"], args.screenshots)),
                     ("confusion", lambda: test_confusion(driver, base, by_kind["confusion"], args.screenshots)),
+                    ("labelling", lambda: test_labelling(driver, base, token, by_kind["session"], by_kind["dataset"], args.screenshots)),
                     ("report", lambda: test_report(driver, args.screenshots))):
                 try:
                     test()
