@@ -23,10 +23,10 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// The names listed under "Subcommands:" in `graspscope --help`, one a line before its
+// The names listed under "Subcommands:" in `graspscope [PARENT] --help`, one a line before its
 // description.
-std::vector<std::string> subcommands() {
-  const auto help = run_graspscope("--help");
+std::vector<std::string> subcommands(const std::string& parent = "") {
+  const auto help = run_graspscope(parent + " --help");
   EXPECT_EQ(help.exit_code, 0) << help.err;
   std::vector<std::string> names;
   bool in_list = false;
@@ -40,6 +40,16 @@ std::vector<std::string> subcommands() {
     }
   }
   return names;
+}
+
+// Every subcommand, and each subcommand's own subcommands as "SUB NESTED" (labels export).
+std::vector<std::string> commands() {
+  std::vector<std::string> all;
+  for (const std::string& sub : subcommands()) {
+    all.push_back(sub);
+    for (const std::string& nested : subcommands(sub)) all.push_back(sub + " " + nested);
+  }
+  return all;
 }
 
 // The options of `graspscope SUB --help`. CLI11 starts an option's line with two spaces and its
@@ -89,7 +99,7 @@ std::set<std::string> doc_options(const std::string& section) {
 bool is_help(const std::string& name) { return name == "--help" || name == "-h"; }
 
 TEST(CliDoc, HelpIsReadAsCli11WritesIt) {
-  const auto subs = subcommands();
+  const auto subs = commands();
   EXPECT_GE(subs.size(), 11u);
   for (const std::string& sub : subs)
     EXPECT_TRUE(help_options(sub).contains("--help")) << sub << ": --help not found in its help";
@@ -98,12 +108,12 @@ TEST(CliDoc, HelpIsReadAsCli11WritesIt) {
 }
 
 TEST(CliDoc, EverySubcommandHasASection) {
-  for (const std::string& sub : subcommands())
+  for (const std::string& sub : commands())
     EXPECT_FALSE(doc_section(sub).empty()) << "docs/cli.md has no section \"## " << sub << "\"";
 }
 
 TEST(CliDoc, SectionsNameEveryOptionOfHelp) {
-  for (const std::string& sub : subcommands()) {
+  for (const std::string& sub : commands()) {
     const std::set<std::string> documented = doc_options(doc_section(sub));
     for (const std::string& name : help_options(sub)) {
       if (is_help(name)) continue;
@@ -114,7 +124,7 @@ TEST(CliDoc, SectionsNameEveryOptionOfHelp) {
 }
 
 TEST(CliDoc, SectionsNameNoOptionHelpLacks) {
-  for (const std::string& sub : subcommands()) {
+  for (const std::string& sub : commands()) {
     const std::set<std::string> options = help_options(sub);
     for (const std::string& name : doc_options(doc_section(sub)))
       EXPECT_TRUE(options.contains(name)) << "docs/cli.md's section on " << sub << " names " << name
