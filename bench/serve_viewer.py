@@ -7,7 +7,10 @@
   - a page of 100 crops (the datapoints answer and 100 datapoint images, 6 connections as a
     browser opens them),
   - API calls on loopback (median and p99 of 2,000 keep-alive requests over the routes),
-  - a session view with 1,000 grasps drawn in headless Chromium (route start to drawn).
+  - a session view with 1,000 grasps drawn in headless Chromium (route start to drawn),
+  - labels: acknowledged writes a second on one keep-alive connection (each its own
+    transaction), the label page's round trip (a label, then the run's labels), and 1 M labels
+    imported and exported as label shards by `graspscope labels`.
 
     /usr/bin/python3 bench/serve_viewer.py GRASPSCOPE WORK_DIR REPEATS
 
@@ -138,6 +141,28 @@ def main():
             one = sorted(timed(lambda: get(conn, r))[0] for _ in range(200))
             print(f"api_p99_ms[{r.split('/')[-1].split('?')[0] or 'runs'}]={1000 * one[198]:.3f}")
 
+        # Labels: one keep-alive connection writing as fast as the answers come.
+        def post(body):
+            conn.request("POST", "/api/labels", body=json.dumps(body), headers={"Content-Type": "application/json"})
+            r = conn.getresponse()
+            r.read()
+            assert r.status == 200, r.status
+        writes = []
+        for rep in range(repeats):
+            t = time.perf_counter()
+            for i in range(1000):
+                post({"run": ds, "index": (rep * 1000 + i) % 10000, "value": str(i % 6)})
+            writes.append(1000 / (time.perf_counter() - t))
+        results["label_writes_per_s"] = writes
+        trips = []
+        for i in range(500):
+            t = time.perf_counter()
+            post({"run": session, "part": 0, "grasp": 335, "value": str(i % 6)})
+            get(conn, f"/api/runs/{session}/labels")
+            trips.append(time.perf_counter() - t)
+        trips.sort()
+        print(f"label_round_trip_p99_ms={1000 * trips[int(len(trips) * 0.99)]:.3f}")
+
         big_id = next(v for k, v in runs.items() if k.endswith("small/big"))
         options = browser.webdriver.ChromeOptions()
         options.binary_location = browser.CHROMIUM
@@ -173,6 +198,26 @@ def main():
     finally:
         server.terminate()
         server.wait()
+    # 1 M labels: a dataset of 1,000 shards of 1,000 (the metric only), its labels imported from
+    # a CSV and exported as label shards.
+    os.makedirs(f"{work}/million/tensors")
+    for s in range(1000):
+        np.savez_compressed(f"{work}/million/tensors/robust_ferrari_canny_{s:05d}.npz", np.zeros(1000, np.float32))
+    with open(f"{work}/million.csv", "w") as f:
+        f.write("id,label\n")
+        f.writelines(f"{i},{i % 6}\n" for i in range(1000000))
+    imported, exported = [], []
+    for rep in range(min(repeats, 3)):
+        store = f"{work}/million_{rep}.sqlite"
+        imported.append(timed(lambda: subprocess.run([graspscope, "labels", "import", f"{work}/million.csv", "--store", store,
+                                                      "--dataset", f"{work}/million", "--user", "bench"], check=True,
+                                                     stdout=subprocess.DEVNULL))[0])
+        exported.append(timed(lambda: subprocess.run([graspscope, "labels", "export", store, "--format", "tensor", "--out", work],
+                                                     check=True, stdout=subprocess.DEVNULL))[0])
+    shard = np.load(f"{work}/million/tensors/human_bench_00007.npz")["arr_0"]
+    assert shard.tolist() == [(7000 + i) % 6 for i in range(1000)], shard[:10]
+    results["import_1M_labels_s"] = imported
+    results["export_1M_labels_tensor_s"] = exported
     for key, values in results.items():
         print(f"{key}={statistics.median(values):.4f}")
 

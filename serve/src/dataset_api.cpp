@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kHistogramBins = 60;
+constexpr std::size_t kDatasetsKept = 4;
 
 sessions::BinOptions bin_options(const httplib::Request& req) {
   sessions::BinOptions o;
@@ -63,6 +64,8 @@ double edge_distance(double v, const std::vector<double>& edges) {
 
 std::shared_ptr<DatasetView> ViewerApi::dataset(const CatalogueEntry& e) {
   std::lock_guard lock(mutex_);
+  // Each view keeps its scalar columns; a few datasets at once, the others read again.
+  if (!datasets_.count(e.folder) && datasets_.size() >= kDatasetsKept) datasets_.clear();
   auto& view = datasets_[e.folder];
   if (!view) view = std::make_shared<DatasetView>(e.folder);
   return view;
@@ -98,16 +101,12 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
         std::vector<float> binned_values;  // the values of classes >= 1, as the histogram shows
         for (std::size_t i = 0; i < values.size(); ++i)
           if (collided.empty() ? values[i] != 0.0f : !collided[i]) binned_values.push_back(values[i]);
-        const std::vector<double> as_double(values.begin(), values.end());
-        RandomStream random(0);
-        const sessions::EdgeStability stability = sessions::edge_stability(
-            {as_double, collided}, options, binned->binning, random, 10, 20000);
         answer_json(res, {{"metric", metric},
                           {"datapoints", values.size()},
                           {"damaged_shards", view->damaged_shards()},
                           {"histogram", histogram_json(binned_values)},
                           {"binning", exporting::binning_json(binned->binning)},
-                          {"stability", exporting::edge_stability_json(stability)}});
+                          {"stability", exporting::edge_stability_json(binned->stability)}});
       });
   // The datapoints of ?class=K (all classes: -1) of a binning (as /bins), passing ?filter=EXPR,
   // in index order, ?order=edge (nearest an edge first) or ?order=random&seed=S (a shuffle that

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "api_error.hpp"
+#include "graspscope/core/random_stream.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/sessions/datapoint_image.hpp"
 
@@ -176,6 +177,8 @@ std::shared_ptr<const DatasetView::Binned> DatasetView::binned(
     throw ApiError(400, e.what());
   }
   b->labels = sessions::label_values(b->binning, column);
+  RandomStream random(0);
+  b->stability = sessions::edge_stability(column, options, b->binning, random, 10, 20000);
   binned_.emplace_front(key, std::move(b));
   if (binned_.size() > kBinningsKept) binned_.pop_back();
   return binned_.front().second;

@@ -46,6 +46,7 @@ class DatasetView {
   struct Binned {
     sessions::Binning binning;
     std::vector<std::int32_t> labels;
+    sessions::EdgeStability stability;  // on 10 resamples of 20,000, seed 0
   };
   std::shared_ptr<const Binned> binned(const std::string& metric,
                                       const sessions::BinOptions& options);

@@ -220,6 +220,7 @@ std::vector<CatalogueEntry> RunCatalogue::scan() {
                           [](const auto& a, const auto& b) { return a.id == b.id; }),
               found.end());
   entries_ = found;
+  last_scan_ = std::chrono::steady_clock::now();
   return found;
 }
 
@@ -229,6 +230,9 @@ std::optional<CatalogueEntry> RunCatalogue::find(const std::string& id) {
       std::lock_guard lock(mutex_);
       for (const CatalogueEntry& e : entries_)
         if (e.id == id) return e;
+      // An unknown id walks the folders again, at most once a second, so that a flood of
+      // unknown ids costs no more than a reload.
+      if (std::chrono::steady_clock::now() - last_scan_ < std::chrono::seconds(1)) break;
     }
     if (attempt == 0) scan();
   }

@@ -5,6 +5,7 @@
 // changes, so a reload of the index costs a walk of the folders.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -42,7 +43,7 @@ class RunCatalogue {
 
   // Walks the roots again: folders that appeared are added, removed ones dropped.
   std::vector<CatalogueEntry> scan();
-  // From the last scan, rescanning once when the id is not known.
+  // From the last scan, rescanning once when the id is not known (at most once a second).
   std::optional<CatalogueEntry> find(const std::string& id);
   // The dataset entry whose folder is `folder`, when it is indexed.
   std::optional<CatalogueEntry> dataset_at(const std::filesystem::path& folder);
@@ -56,6 +57,7 @@ class RunCatalogue {
   std::vector<std::filesystem::path> roots_;  // canonical
   std::mutex mutex_;
   std::vector<CatalogueEntry> entries_;
+  std::chrono::steady_clock::time_point last_scan_;
   struct Cached {
     std::filesystem::file_time_type modified;
     CatalogueEntry entry;

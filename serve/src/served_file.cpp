@@ -39,10 +39,10 @@ fs::path served_file(const CatalogueEntry& entry, const std::string& relative,
 std::string content_type(const fs::path& path) {
   static const std::map<std::string, std::string> types = {
       {".png", "image/png"},           {".svg", "image/svg+xml"},
-      {".pdf", "application/pdf"},     {".json", "application/json"},
+      {".pdf", "application/pdf"},     {".json", "application/json; charset=utf-8"},
       {".html", "text/html; charset=utf-8"}, {".yaml", "text/plain; charset=utf-8"},
       {".csv", "text/csv; charset=utf-8"},   {".txt", "text/plain; charset=utf-8"},
-      {".intr", "application/json"},   {".tf", "text/plain; charset=utf-8"}};
+      {".intr", "application/json; charset=utf-8"},   {".tf", "text/plain; charset=utf-8"}};
   const auto found = types.find(path.extension().string());
   return found == types.end() ? "application/octet-stream" : found->second;
 }

@@ -15,6 +15,11 @@
 
 namespace graspscope::serve {
 namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kSessionsKept = 16;  // about 1 MB each for the demo's
+
+}  // namespace
 
 void ViewerApi::add_routes(httplib::Server& server) {
   add_index_routes(server);
@@ -99,6 +104,7 @@ std::shared_ptr<const ViewerApi::LoadedSession> ViewerApi::session(const Catalog
   loaded->depth_png = exporting::depth_view_png(saved->depth);
   loaded->session = std::move(saved);
   std::lock_guard lock(mutex_);
+  if (sessions_.size() >= kSessionsKept) sessions_.clear();  // memory bounded: read again later
   sessions_[e.folder] = loaded;
   return loaded;
 }
@@ -106,7 +112,7 @@ std::shared_ptr<const ViewerApi::LoadedSession> ViewerApi::session(const Catalog
 void ViewerApi::add_session_routes(httplib::Server& server) {
   add_api_route(server, R"(/api/runs/([0-9a-f]{16})/session)",
                 [this](const httplib::Request& req, httplib::Response& res) {
-                  res.set_content(session(entry(req, "session"))->view, "application/json");
+                  res.set_content(session(entry(req, "session"))->view, kJsonType);
                 });
   add_api_route(server, R"(/api/runs/([0-9a-f]{16})/depth.png)",
                 [this](const httplib::Request& req, httplib::Response& res) {

@@ -31,6 +31,9 @@ using ApiPostHandler =
     std::function<void(const nlohmann::json& body, const httplib::Request&, httplib::Response&)>;
 void add_api_post_route(httplib::Server& server, const std::string& pattern,
                         ApiPostHandler handler);
+// JSON answers go out as "application/json; charset=utf-8", a type cpp-httplib does not compress:
+// it would brotli-compress "application/json" at its slowest setting, 250 ms for a session's view.
+constexpr char kJsonType[] = "application/json; charset=utf-8";
 void answer_json(httplib::Response& response, const nlohmann::json& body);
 void answer_error(httplib::Response& response, int status, const std::string& message);
 

@@ -26,7 +26,7 @@ constexpr char kPagePolicy[] =
 }  // namespace
 
 void answer_json(httplib::Response& response, const nlohmann::json& body) {
-  response.set_content(body.dump(), "application/json");
+  response.set_content(body.dump(), kJsonType);
 }
 
 void answer_error(httplib::Response& response, int status, const std::string& message) {

@@ -101,7 +101,7 @@ class ViewerServerTest : public ::testing::Test {
     EXPECT_TRUE(r) << path;
     if (!r) return nullptr;
     EXPECT_EQ(r->status, status) << path << ": " << r->body;
-    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json") << path;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8") << path;
     return nlohmann::json::parse(r->body);
   }
   static std::string id_of(const std::string& kind) {
