@@ -1,10 +1,12 @@
 #include "jenks.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <ranges>
 
 #include "graspscope/core/error.hpp"
 
@@ -12,146 +14,280 @@ namespace graspscope::sessions {
 
 void sort_values(std::vector<double>& values) {
   constexpr std::size_t kSmall = 4096;  // below this std::sort wins
-  if (values.size() < kSmall) {
+  const std::size_t n = values.size();
+  if (n < kSmall) {
     std::sort(values.begin(), values.end());
     return;
   }
-  // Order-preserving keys: negative values have all bits flipped, others the sign bit set.
-  std::vector<std::uint64_t> keys(values.size()), scratch(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &values[i], sizeof bits);
-    keys[i] = (bits >> 63) ? ~bits : bits | (std::uint64_t{1} << 63);
+  // Order-preserving keys: negative values have all bits flipped, others the sign bit set. The
+  // keys live in the values' own storage and one scratch buffer, read and written by memcpy.
+  constexpr int kBits = 11, kDigits = 6, kBuckets = 1 << kBits;
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  std::vector<std::uint64_t> scratch(n);
+  std::vector<std::array<std::size_t, kBuckets>> count(kDigits);
+  for (auto& c : count) c.fill(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(values[i]);
+    const std::uint64_t key = (bits >> 63) ? ~bits : bits | kSign;
+    scratch[i] = key;
+    for (int d = 0; d < kDigits; ++d) ++count[d][(key >> (d * kBits)) & (kBuckets - 1)];
   }
-  constexpr int kBits = 11, kBuckets = 1 << kBits;
-  for (int shift = 0; shift < 64; shift += kBits) {
-    std::size_t count[kBuckets] = {};
-    for (std::uint64_t k : keys) ++count[(k >> shift) & (kBuckets - 1)];
+  auto* in = reinterpret_cast<unsigned char*>(scratch.data());
+  auto* out = reinterpret_cast<unsigned char*>(values.data());
+  for (int d = 0; d < kDigits; ++d) {
+    std::array<std::size_t, kBuckets>& c = count[d];
+    const int shift = d * kBits;
+    // A digit that every key shares leaves the order as it is (values from float32 have 29
+    // zero low bits, values of one binade share the exponent).
+    if (std::find(c.begin(), c.end(), n) != c.end()) continue;
     std::size_t offset = 0;
-    for (std::size_t& c : count) {
-      const std::size_t n = c;
-      c = offset;
-      offset += n;
+    for (std::size_t& b : c) {
+      const std::size_t here = b;
+      b = offset;
+      offset += here;
     }
-    for (std::uint64_t k : keys) scratch[count[(k >> shift) & (kBuckets - 1)]++] = k;
-    keys.swap(scratch);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint64_t key;
+      std::memcpy(&key, in + 8 * i, 8);
+      std::memcpy(out + 8 * c[(key >> shift) & (kBuckets - 1)]++, &key, 8);
+    }
+    std::swap(in, out);
   }
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const std::uint64_t k = keys[i];
-    const std::uint64_t bits = (k >> 63) ? k & ~(std::uint64_t{1} << 63) : ~k;
-    std::memcpy(&values[i], &bits, sizeof bits);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t key;
+    std::memcpy(&key, in + 8 * i, 8);
+    values[i] = std::bit_cast<double>((key >> 63) ? key & ~kSign : ~key);
   }
 }
 
 WeightedValues collapse_sorted(std::span<const double> sorted) {
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < sorted.size(); ++i) distinct += i == 0 || sorted[i] != sorted[i - 1];
   WeightedValues out;
-  out.values.reserve(sorted.size());
-  out.weights.reserve(sorted.size());
+  out.values.reserve(distinct);
+  out.weights.reserve(distinct);
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     if (i > 0 && sorted[i] == sorted[i - 1]) {
-      out.weights.back() += 1.0;
+      ++out.weights.back();
     } else {
       out.values.push_back(sorted[i]);
-      out.weights.push_back(1.0);
+      out.weights.push_back(1);
     }
   }
   return out;
 }
 
+JenksCosts::JenksCosts(std::size_t distinct, double shift)
+    : shift_(shift), sums_(distinct + 1), counts_(distinct + 1, 0) {}
+
+void JenksCosts::add(double value, std::uint32_t count) {
+  GS_CHECK(size_ + 1 < sums_.size(), "more distinct values than JenksCosts was sized for");
+  GS_CHECK(count <= std::numeric_limits<std::uint32_t>::max() - counts_[size_],
+           "Jenks takes fewer than 2^32 values");
+  const double x = value - shift_, w = count;
+  const Sums& p = sums_[size_];
+  sums_[size_ + 1] = {p.s1 + w * x, p.s2 + w * x * x};
+  counts_[size_ + 1] = counts_[size_] + count;
+  ++size_;
+}
+
 namespace {
 
-// Weighted sums of squares of contiguous runs from prefix sums of w, w x and w x^2, with x
-// shifted by the median for precision (Ckmeans.1d.dp's choice).
-class RunCost {
+// One row's best starts a[lo] <= ... <= a[hi] (>= base), kept for backtracking as a bit sequence:
+// for each row in turn, a[i] - a[i - 1] zeros and a one (a[lo - 1] = base). At most 2 bits a row.
+// Written from the last row backwards, the order the row solver finds them in.
+class MonotoneStarts {
  public:
-  explicit RunCost(const WeightedValues& v) {
-    const std::size_t m = v.values.size();
-    const double shift = v.values[m / 2];
-    prefix_.assign(m + 1, Sums{});
-    for (std::size_t i = 0; i < m; ++i) {
-      const double x = v.values[i] - shift, w = v.weights[i];
-      const Sums& p = prefix_[i];
-      prefix_[i + 1] = {p.w + w, p.s1 + w * x, p.s2 + w * x * x};
+  MonotoneStarts() = default;
+  MonotoneStarts(std::size_t lo, std::size_t hi, std::size_t base)
+      : lo_(lo), hi_(hi), base_(base), words_((2 * (hi - lo + 1) + 63) / 64 + 1, 0) {}
+
+  // Rows strictly descending from hi to lo.
+  void put(std::size_t row, std::size_t start) {
+    if (row == hi_) {
+      GS_CHECK(start >= base_ && start - base_ <= hi_ - lo_ + 1, "a start outside its window");
+      position_ = (hi_ - lo_ + 1) + (start - base_);
+    } else {
+      GS_CHECK(start <= previous_, "SMAWK's starts are not monotone");
+      position_ -= previous_ - start;
     }
+    --position_;
+    words_[position_ / 64] |= std::uint64_t{1} << (position_ % 64);
+    previous_ = start;
+    if (row == lo_) GS_CHECK(position_ == previous_ - base_, "the start sequence did not close");
   }
-  // Values j .. i inclusive.
-  double operator()(std::size_t j, std::size_t i) const {
-    const Sums& a = prefix_[j];
-    const Sums& b = prefix_[i + 1];
-    const double s1 = b.s1 - a.s1;
-    const double ssq = (b.s2 - a.s2) - s1 * s1 / (b.w - a.w);
-    return ssq > 0.0 ? ssq : 0.0;
+
+  std::size_t get(std::size_t row) const {
+    std::size_t ones = row - lo_ + 1;  // the position of this many-th one
+    for (std::size_t w = 0;; ++w) {
+      std::uint64_t word = words_[w];
+      const std::size_t here = static_cast<std::size_t>(std::popcount(word));
+      if (here < ones) {
+        ones -= here;
+        continue;
+      }
+      for (std::size_t k = 1; k < ones; ++k) word &= word - 1;  // drop the lower ones
+      const std::size_t position = 64 * w + static_cast<std::size_t>(std::countr_zero(word));
+      return base_ + position - (row - lo_);
+    }
   }
 
  private:
-  struct Sums {
-    double w = 0.0, s1 = 0.0, s2 = 0.0;  // one cache line or two per lookup, not three
-  };
-  std::vector<Sums> prefix_;
+  std::size_t lo_ = 0, hi_ = 0, base_ = 0;
+  std::size_t position_ = 0, previous_ = 0;
+  std::vector<std::uint64_t> words_;
 };
 
-// One row of the programme: for each i in [lo, hi], the best start j of the last class within
-// [jlo, jhi], given the previous row's costs.
+// One row of the programme, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), for rows lo .. hi over
+// starts j in [jlo, jhi], in place: `row` holds D[q-1] on entry and D[q] on return. Bisection at
+// the top (the best start of the middle row splits the rest into two independent halves, solved
+// right half first so that every entry a half still reads is still D[q-1]) and SMAWK on the
+// parts of at most leaf_rows rows, whose work buffers stay small (12 bytes a row).
 class RowSolver {
  public:
-  RowSolver(const RunCost& cost, const std::vector<double>& previous, std::vector<double>& row,
-            std::vector<std::uint32_t>& argmin)
-      : cost_(cost), previous_(previous), row_(row), argmin_(argmin) {}
+  RowSolver(const JenksCosts& cost, std::vector<double>& row, MonotoneStarts& starts,
+            std::size_t leaf_rows)
+      : cost_(cost), row_(row.data()), starts_(starts), leaf_rows_(leaf_rows) {}
 
   void solve(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
     if (lo > hi) return;
+    if (hi - lo < leaf_rows_) return leaf(lo, hi, jlo, std::min(jhi, hi));
     const std::size_t mid = lo + (hi - lo) / 2;
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t best_j = jlo;
-    for (std::size_t j = jlo; j <= std::min(mid, jhi); ++j) {
-      const double c = previous_[j - 1] + cost_(j, mid);
-      if (c < best) best = c, best_j = j;
-    }
-    row_[mid] = best;
-    argmin_[mid] = static_cast<std::uint32_t>(best_j);
-    if (mid > lo) solve(lo, mid - 1, jlo, best_j);
-    solve(mid + 1, hi, best_j, jhi);
+    const Best best = scan(mid, jlo, std::min(mid, jhi));
+    solve(mid + 1, hi, best.j, jhi);
+    starts_.put(mid, best.j);
+    row_[mid] = best.value;
+    if (mid > lo) solve(lo, mid - 1, jlo, best.j);
   }
 
  private:
-  const RunCost& cost_;
-  const std::vector<double>& previous_;
-  std::vector<double>& row_;
-  std::vector<std::uint32_t>& argmin_;
+  using Index = std::uint32_t;  // JenksCosts holds fewer than 2^32 values
+  struct Best {
+    double value;
+    std::size_t j;
+  };
+
+  double entry(std::size_t i, std::size_t j) const {
+    return j <= i ? row_[j - 1] + cost_(j, i) : std::numeric_limits<double>::infinity();
+  }
+
+  // The leftmost best start of row i among the starts jlo .. jhi (<= i).
+  Best scan(std::size_t i, std::size_t jlo, std::size_t jhi) const {
+    Best best{std::numeric_limits<double>::infinity(), jlo};
+    const double* row = row_;
+    for (std::size_t j = jlo; j <= jhi; ++j) {
+      const double c = row[j - 1] + cost_(j, i);
+      if (c < best.value) best = {c, j};
+    }
+    return best;
+  }
+
+  void leaf(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
+    leaf_lo_ = lo;
+    best_.assign(hi - lo + 1, 0);
+    smawk(lo, 1, hi - lo + 1, std::views::iota(jlo, jhi + 1), 0);
+    // Descending, so that the entry each row reads (its start - 1 < the row) is still D[q-1].
+    for (std::size_t i = hi + 1; i-- > lo;) {
+      const std::size_t j = best_[i - lo];
+      starts_.put(i, j);
+      row_[i] = row_[j - 1] + cost_(j, i);
+    }
+  }
+
+  // Leftmost row minima of rows first + t step (t < count) over the ascending columns; the
+  // result for row r goes to best_[r - leaf_lo_]. `depth` picks the level's column buffer.
+  template <typename Columns>
+  void smawk(std::size_t first, std::size_t step, std::size_t count, const Columns& columns,
+             std::size_t depth) {
+    if (count == 0) return;
+    const std::size_t lo = first - leaf_lo_;
+    // REDUCE: at most `count` columns can hold a row's leftmost minimum.
+    std::vector<Index>& kept = reduced_[depth];
+    kept.clear();
+    if (std::ranges::size(columns) <= count) {
+      for (std::size_t c : columns) kept.push_back(static_cast<Index>(c));
+    } else {
+      for (std::size_t c : columns) {
+        while (!kept.empty()) {
+          const std::size_t r = first + (kept.size() - 1) * step;
+          if (entry(r, kept.back()) <= entry(r, c)) break;
+          kept.pop_back();
+        }
+        if (kept.size() < count) kept.push_back(static_cast<Index>(c));
+      }
+    }
+    smawk(first + step, 2 * step, count / 2, kept, depth + 1);
+    // INTERPOLATE the even rows between their odd neighbours' minima.
+    std::size_t k = 0;
+    for (std::size_t t = 0; t < count; t += 2) {
+      const std::size_t r = first + t * step;
+      const std::size_t last = t + 1 < count ? best_[lo + (t + 1) * step] : kept.back();
+      double best = std::numeric_limits<double>::infinity();
+      std::size_t best_j = kept[k];
+      for (;; ++k) {
+        const double c = entry(r, kept[k]);
+        if (c < best) best = c, best_j = kept[k];
+        if (kept[k] == last) break;
+      }
+      best_[lo + t * step] = static_cast<Index>(best_j);
+    }
+  }
+
+  const JenksCosts& cost_;
+  double* row_;
+  MonotoneStarts& starts_;
+  const std::size_t leaf_rows_;
+  std::size_t leaf_lo_ = 0;
+  std::vector<Index> best_;
+  // One column buffer per level of the recursion (at most 64 levels: count halves each time).
+  std::vector<std::vector<Index>> reduced_ = std::vector<std::vector<Index>>(64);
 };
 
 }  // namespace
 
-JenksPartition exact_jenks(const WeightedValues& v, int k) {
+JenksPartition exact_jenks(const JenksCosts& cost, int k, std::size_t leaf_rows) {
+  GS_CHECK(leaf_rows >= 1, "SMAWK's parts need at least one row");
   GS_CHECK(k >= 1, "Jenks needs at least one class");
-  GS_CHECK(v.values.size() < std::numeric_limits<std::uint32_t>::max(), "too many values");
   JenksPartition result;
-  const std::size_t m = v.values.size();
+  const std::size_t m = cost.size();
   if (m == 0) return result;
   const std::size_t classes = std::min<std::size_t>(static_cast<std::size_t>(k), m);
-  const RunCost cost(v);
-
-  // Row 0: one class over 0 .. i.
-  std::vector<double> previous(m), row(m);
-  for (std::size_t i = 0; i < m; ++i) previous[i] = cost(0, i);
-  // argmin[q][i]: where the last of q + 1 classes over 0 .. i starts.
-  std::vector<std::vector<std::uint32_t>> argmin(classes);
-  for (std::size_t q = 1; q < classes; ++q) {
-    argmin[q].assign(m, 0);
-    // q + 1 classes need at least q + 1 values; the last row needs only i = m - 1.
-    const std::size_t lo = q == classes - 1 ? m - 1 : q;
-    RowSolver(cost, previous, row, argmin[q]).solve(lo, m - 1, q, m - 1);
-    std::swap(previous, row);
-  }
-  result.within_ss = previous[m - 1];
-
   result.starts.assign(classes, 0);
-  std::size_t end = m - 1;
-  for (std::size_t q = classes - 1; q >= 1; --q) {
-    result.starts[q] = argmin[q][end];
-    end = result.starts[q] - 1;
+  if (classes == 1) {
+    result.within_ss = cost(0, m - 1);
+    return result;
   }
+  // Row 0: one class over 0 .. i.
+  std::vector<double> row(m);
+  for (std::size_t i = 0; i < m; ++i) row[i] = cost(0, i);
+  // Rows 1 .. classes - 2 in full; q + 1 classes need at least q + 1 values, and the classes
+  // still to come need one value each.
+  std::vector<MonotoneStarts> starts(classes - 1);
+  for (std::size_t q = 1; q + 1 < classes; ++q) {
+    const std::size_t hi = m - 1 - (classes - 1 - q);
+    starts[q] = MonotoneStarts(q, hi, q);
+    RowSolver(cost, row, starts[q], leaf_rows).solve(q, hi, q, hi);
+  }
+  // The last row only at i = m - 1.
+  const std::size_t q = classes - 1;
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_j = q;
+  for (std::size_t j = q; j < m; ++j) {
+    const double c = row[j - 1] + cost(j, m - 1);
+    if (c < best) best = c, best_j = j;
+  }
+  result.within_ss = best;
+  result.starts[q] = best_j;
+  for (std::size_t c = q - 1; c >= 1; --c)
+    result.starts[c] = starts[c].get(result.starts[c + 1] - 1);
   return result;
+}
+
+JenksPartition exact_jenks(const WeightedValues& v, int k, std::size_t leaf_rows) {
+  const std::size_t m = v.values.size();
+  JenksCosts cost(m, m == 0 ? 0.0 : v.values[m / 2]);
+  for (std::size_t i = 0; i < m; ++i) cost.add(v.values[i], v.weights[i]);
+  return exact_jenks(cost, k, leaf_rows);
 }
 
 }  // namespace graspscope::sessions

@@ -1,12 +1,15 @@
 // Exact Jenks natural breaks: the optimal 1-D k-means partition of values into k contiguous
 // classes with the least within-class sum of squares. Ckmeans.1d.dp's dynamic programme over the
-// sorted values, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), with its divide-and-conquer step (the
-// best j never moves left as i grows) for O(k m log m) time, m the number of distinct values:
-// ties are collapsed into weights first, so the many equal labels of a dataset cost nothing.
-// Exact: no restarts, no sampling.
+// sorted distinct values, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), each row's minima found in
+// linear time by SMAWK (the best j never moves left as i grows: the costs are totally monotone),
+// so O(k m) time, m the number of distinct values: ties are collapsed into counts first, so the
+// many equal labels of a dataset cost nothing. Memory: the prefix sums (20 bytes a distinct
+// value), one row of the programme updated in place (8 bytes) and, per row, the best starts as a
+// monotone bit sequence (2 bits) for backtracking. Exact: no restarts, no sampling.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,14 +20,45 @@ namespace graspscope::sessions {
 // Sorted distinct values with their multiplicities.
 struct WeightedValues {
   std::vector<double> values;
-  std::vector<double> weights;
+  std::vector<std::uint32_t> weights;
 };
-// Sorts finite values ascending: an LSD radix sort on the values' bits (six passes of 11 bits),
-// linear in n and 3-4x faster than std::sort on the millions of values of a dataset.
+// Sorts finite values ascending: an LSD radix sort on the values' bits (passes of 11 bits, the
+// passes whose digit is the same for every value skipped), linear in n and several times faster
+// than std::sort on the millions of values of a dataset. Needs one scratch buffer of n words.
 GRASPSCOPE_SESSIONS_INTERNAL void sort_values(std::vector<double>& values);
 
 // values must be sorted ascending and finite.
 GRASPSCOPE_SESSIONS_INTERNAL WeightedValues collapse_sorted(std::span<const double> sorted);
+
+// The programme's input: prefix sums of count, count x and count x^2 over the distinct values
+// in ascending order, x shifted by a value near the middle for precision (Ckmeans.1d.dp's
+// choice). Built one distinct value at a time, so a caller can stream them from sorted data.
+class GRASPSCOPE_SESSIONS_INTERNAL JenksCosts {
+ public:
+  JenksCosts(std::size_t distinct, double shift);
+  void add(double value, std::uint32_t count);  // the next distinct value, ascending
+  std::size_t size() const { return size_; }
+  // How many values (with multiplicity) lie before distinct value s.
+  std::uint32_t count_before(std::size_t s) const { return counts_[s]; }
+  // Sum of squares of distinct values j .. i inclusive.
+  double operator()(std::size_t j, std::size_t i) const {
+    const Sums& a = sums_[j];
+    const Sums& b = sums_[i + 1];
+    const double s1 = b.s1 - a.s1;
+    const double w = static_cast<double>(counts_[i + 1] - counts_[j]);
+    const double ssq = (b.s2 - a.s2) - s1 * s1 / w;
+    return ssq > 0.0 ? ssq : 0.0;
+  }
+
+ private:
+  struct Sums {
+    double s1 = 0.0, s2 = 0.0;
+  };
+  double shift_;
+  std::size_t size_ = 0;
+  std::vector<Sums> sums_;
+  std::vector<std::uint32_t> counts_;  // fewer than 2^32 values (GS_CHECK)
+};
 
 struct JenksPartition {
   // Index into the distinct values where each class starts; min(k, distinct values) classes,
@@ -33,7 +67,13 @@ struct JenksPartition {
   double within_ss = 0.0;  // the optimal weighted within-class sum of squares
 };
 
-// k >= 1 (GS_CHECK); no values gives no classes.
-GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const WeightedValues& values, int k);
+// k >= 1 (GS_CHECK); no values gives no classes. costs must hold all its distinct values.
+// leaf_rows: the most rows SMAWK solves at once below the bisection (its buffers take 12 bytes
+// a row); a test sets it small to run the bisection on small inputs.
+constexpr std::size_t kJenksLeafRows = std::size_t{1} << 20;
+GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const JenksCosts& costs, int k,
+                                                        std::size_t leaf_rows = kJenksLeafRows);
+GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const WeightedValues& values, int k,
+                                                        std::size_t leaf_rows = kJenksLeafRows);
 
 }  // namespace graspscope::sessions

@@ -13,12 +13,18 @@ namespace {
 constexpr BinMethod kMethods[] = {BinMethod::kPercentile, BinMethod::kLog, BinMethod::kJenks,
                                   BinMethod::kJenksNormalised, BinMethod::kThreshold};
 
-// The finite values that are not collisions, sorted: what classes 1 .. K-1 are made of.
-std::vector<double> sorted_binnable(const MetricColumn& column) {
+// The finite values that are not collisions, in the column's order: what classes 1 .. K-1 are
+// made of.
+std::vector<double> binnable(const MetricColumn& column) {
   std::vector<double> x;
   x.reserve(column.values.size());
   for (std::size_t i = 0; i < column.values.size(); ++i)
     if (std::isfinite(column.values[i]) && !column.is_collision(i)) x.push_back(column.values[i]);
+  return x;
+}
+
+std::vector<double> sorted_binnable(const MetricColumn& column) {
+  std::vector<double> x = binnable(column);
   sort_values(x);
   return x;
 }
@@ -55,30 +61,40 @@ std::size_t distinct(const std::vector<double>& x, Transform f) {
   return count;
 }
 
-// Jenks over f(x) for a non-decreasing f (x sorted). Each edge lies midway between the largest
-// raw value of one class and the smallest of the next, so that labels from the edges equal the
-// partition's exactly.
+// Jenks over f(x) for a non-decreasing f (x the column's binnable values, sorted). Each edge
+// lies midway between the largest raw value of one class and the smallest of the next, so that
+// labels from the edges equal the partition's exactly. x is freed once the programme's prefix
+// sums are built from it, and the raw values beside each break are then selected from the
+// column again: the sorted copy, the sums and the programme's row never all share the memory.
 template <typename Transform>
-std::vector<double> jenks_edges(const std::vector<double>& x, int bins, Transform f) {
-  WeightedValues v;
-  std::vector<std::size_t> first;  // index into x of each distinct transformed value
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double t = f(x[i]);
-    if (!v.values.empty() && t == v.values.back()) {
-      v.weights.back() += 1.0;
-    } else {
-      v.values.push_back(t);
-      v.weights.push_back(1.0);
-      first.push_back(i);
+std::vector<double> jenks_edges(std::vector<double> x, int bins, Transform f,
+                                const MetricColumn& column) {
+  std::vector<std::size_t> ranks;  // how many binnable values lie below each break
+  {
+    const std::size_t distinct_values = distinct(x, f);
+    JenksCosts cost(distinct_values, x.empty() ? 0.0 : f(x[x.size() / 2]));
+    for (std::size_t i = 0; i < x.size();) {
+      const double t = f(x[i]);
+      std::size_t end = i + 1;
+      while (end < x.size() && f(x[end]) == t) ++end;
+      cost.add(t, static_cast<std::uint32_t>(end - i));
+      i = end;
     }
+    std::vector<double>().swap(x);
+    const JenksPartition p = exact_jenks(cost, bins);
+    for (std::size_t c = 1; c < p.starts.size(); ++c)
+      ranks.push_back(cost.count_before(p.starts[c]));
   }
-  const JenksPartition p = exact_jenks(v, bins);
+  std::vector<double> y = binnable(column);
   std::vector<double> edges;
-  for (std::size_t c = 1; c < p.starts.size(); ++c) {
-    const std::size_t at = first[p.starts[c]];
-    const double below = x[at - 1], above = x[at];
+  std::size_t lo = 0;  // y[lo ..] hold the ranks lo .. in some order
+  for (std::size_t r : ranks) {
+    std::nth_element(y.begin() + lo, y.begin() + r, y.end());
+    const double above = y[r];
+    const double below = r > lo ? *std::max_element(y.begin() + lo, y.begin() + r) : y[r - 1];
     const double mid = below + (above - below) / 2;
     edges.push_back(mid > below ? mid : above);
+    lo = r + 1;
   }
   return edges;
 }
@@ -131,7 +147,7 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   Binning b;
   b.method = options.method;
   b.classes = options.method == BinMethod::kThreshold ? 2 : options.classes;
-  const std::vector<double> x = sorted_binnable(column);
+  std::vector<double> x = sorted_binnable(column);
   const int bins = b.classes - 1;  // classes 1 .. K-1
   const auto identity = [](double v) { return v; };
   std::size_t binnable_distinct = distinct(x, identity);
@@ -143,7 +159,7 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       b.edges = log_edges(x, bins);
       break;
     case BinMethod::kJenks:
-      b.edges = jenks_edges(x, bins, identity);
+      b.edges = jenks_edges(std::move(x), bins, identity, column);
       break;
     case BinMethod::kJenksNormalised: {
       double mean = 0.0, var = 0.0;
@@ -155,9 +171,9 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       const auto z = [&](double v) {
         return sigma > 0 ? std::clamp((v - mean) / sigma, -clip, clip) : 0.0;
       };
-      b.edges = jenks_edges(x, bins, z);
       // Clipping merges the values beyond the clip: Jenks sees fewer distinct values.
       binnable_distinct = distinct(x, z);
+      b.edges = jenks_edges(std::move(x), bins, z, column);
       break;
     }
     case BinMethod::kThreshold:

@@ -73,6 +73,44 @@ TEST(Jenks, MatchesBruteForceOnRandomCases) {
   }
 }
 
+// The same optimum on larger inputs with many ties, with SMAWK's parts made small so that the
+// bisection above them runs too: the O(k n^2) programme over all-pairs sums of squares computed
+// term by term is the reference.
+TEST(Jenks, MatchesBruteForceWithTiesThroughTheBisection) {
+  std::mt19937_64 random(99);
+  for (int trial = 0; trial < 24; ++trial) {
+    const std::size_t n = 60 + 7 * trial;
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<double> x(n);
+    const double levels = 3 + trial * 3;  // few distinct values up to many
+    for (double& v : x) v = std::round(std::pow(u(random), 3) * levels) / levels;
+    std::sort(x.begin(), x.end());
+    std::vector<std::vector<double>> w(n, std::vector<double>(n, 0.0));
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t i = j; i < n; ++i) w[j][i] = ssq(x, j, i);
+    const WeightedValues v = collapse_sorted(x);
+    for (int k : {2, 3, 6, 9}) {
+      const int classes = std::min<int>(k, static_cast<int>(v.values.size()));
+      const double inf = std::numeric_limits<double>::infinity();
+      std::vector<double> d(n), next(n);
+      for (std::size_t i = 0; i < n; ++i) d[i] = w[0][i];
+      for (int q = 1; q < classes; ++q) {
+        std::fill(next.begin(), next.end(), inf);
+        for (std::size_t i = q; i < n; ++i)
+          for (std::size_t j = q; j <= i; ++j) next[i] = std::min(next[i], d[j - 1] + w[j][i]);
+        d.swap(next);
+      }
+      for (std::size_t leaf : {std::size_t{1}, std::size_t{3}, std::size_t{16}, kJenksLeafRows}) {
+        const JenksPartition p = exact_jenks(v, k, leaf);
+        ASSERT_EQ(static_cast<int>(p.starts.size()), classes);
+        EXPECT_NEAR(p.within_ss, d[n - 1], 1e-9 * (1 + d[n - 1]))
+            << "trial " << trial << " k " << k << " leaf " << leaf;
+        EXPECT_NEAR(partition_ss(x, v, p), d[n - 1], 1e-9 * (1 + d[n - 1]));
+      }
+    }
+  }
+}
+
 TEST(Jenks, SortValuesEqualsStdSort) {
   std::mt19937_64 random(5);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -84,6 +122,17 @@ TEST(Jenks, SortValuesEqualsStdSort) {
     std::sort(expected.begin(), expected.end());
     sort_values(x);
     for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(x[i], expected[i]) << "n " << n << " at " << i;
+  }
+  // Digits every key shares are skipped: values from float32 (29 zero low bits), one binade,
+  // one value.
+  std::uniform_real_distribution<float> u(1.0f, 2.0f);
+  for (int kind = 0; kind < 3; ++kind) {
+    std::vector<double> x(50000);
+    for (double& v : x) v = kind == 0 ? -u(random) : kind == 1 ? 1.0 + u(random) / 4 : 0.5;
+    std::vector<double> expected = x;
+    std::sort(expected.begin(), expected.end());
+    sort_values(x);
+    EXPECT_EQ(x, expected) << "kind " << kind;
   }
 }
 
