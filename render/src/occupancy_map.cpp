@@ -5,13 +5,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <span>
+#include <unordered_map>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
-#include "graspscope/render/point_cloud.hpp"
 
 namespace graspscope::render {
 
@@ -53,11 +55,104 @@ std::uint64_t morton_order(const octomap::OcTreeKey& key) {
   return spread(key[0]) | spread(key[1]) << 1 | spread(key[2]) << 2;
 }
 
+// A set of keys as bits in tiles of 16^3 keys, allocated where a key falls, listed in Morton
+// order: a key's Morton code is its tile's code followed by its 12 bits within the tile. Ray
+// after ray stays in one tile for several leaves, so the last tile found is kept.
+class KeyBits {
+ public:
+  void set(const octomap::OcTreeKey& key) {
+    const auto [word, bit] = locate(key);
+    tile_bits_[word] |= std::uint64_t{1} << bit;
+  }
+  void clear(const octomap::OcTreeKey& key) {
+    const auto [word, bit] = locate(key);
+    tile_bits_[word] &= ~(std::uint64_t{1} << bit);
+  }
+  std::vector<std::uint64_t> morton_codes() const {
+    std::vector<std::uint64_t> codes;
+    std::vector<std::pair<std::uint64_t, std::size_t>> tiles(tiles_.begin(), tiles_.end());
+    std::sort(tiles.begin(), tiles.end());
+    for (const auto& [code, first] : tiles) {
+      const std::uint64_t base = code << (3 * kTileBits);
+      for (std::size_t w = 0; w < kTileWords; ++w)
+        for (std::uint64_t word = tile_bits_[first + w]; word != 0; word &= word - 1)
+          codes.push_back(base | (64 * w + static_cast<unsigned>(std::countr_zero(word))));
+    }
+    return codes;
+  }
+
+ private:
+  static constexpr unsigned kTileBits = 4;  // 16 keys a side, 4096 bits a tile
+  static constexpr std::size_t kTileWords = (std::size_t{1} << (3 * kTileBits)) / 64;
+
+  std::pair<std::size_t, unsigned> locate(const octomap::OcTreeKey& key) {
+    const std::uint64_t code = morton_order(key);
+    const std::uint64_t tile = code >> (3 * kTileBits);
+    if (tile != last_tile_ || tile_bits_.empty()) {
+      const auto [it, added] = tiles_.try_emplace(tile, tile_bits_.size());
+      if (added) tile_bits_.resize(tile_bits_.size() + kTileWords, 0);
+      last_tile_ = tile;
+      last_first_ = it->second;
+    }
+    const auto in_tile = static_cast<unsigned>(code & ((std::uint64_t{1} << (3 * kTileBits)) - 1));
+    return {last_first_ + in_tile / 64, in_tile % 64};
+  }
+
+  std::unordered_map<std::uint64_t, std::size_t> tiles_;  // tile code -> its first word
+  std::vector<std::uint64_t> tile_bits_;
+  std::uint64_t last_tile_ = 0;
+  std::size_t last_first_ = 0;
+};
+
+// An OcTree built from the top down: a node for each cube of leaves that are not all alike
+// (free, occupied or unknown), a leaf for each cube whose leaves all are: the pruned tree,
+// without making the finest leaves that pruning would merge (the mug's scene: 110 000 nodes, not
+// 1.2 million).
+class BuiltTree : public octomap::OcTree {
+ public:
+  using OcTree::OcTree;
+
+  // known: the known leaves' Morton codes, ascending, each shifted left by one with the low bit
+  // set for an occupied leaf.
+  void build(std::span<const std::uint64_t> known) {
+    if (known.empty()) return;
+    if (root == nullptr) {
+      root = new octomap::OcTreeNode();
+      ++tree_size;
+      size_changed = true;
+    }
+    build(root, tree_depth, known);
+    updateInnerOccupancy();
+  }
+
+ private:
+  void build(octomap::OcTreeNode* node, unsigned level, std::span<const std::uint64_t> known) {
+    // The node's cube holds 8^level finest leaves.
+    const bool occupied = known.front() & 1;
+    if (level == 0 || (known.size() == std::uint64_t{1} << (3 * level) &&
+                       std::all_of(known.begin(), known.end(),
+                                   [&](std::uint64_t k) { return (k & 1) == occupied; }))) {
+      node->setLogOdds(occupied ? getProbHitLog() : getProbMissLog());
+      return;
+    }
+    const unsigned shift = 3 * (level - 1) + 1;
+    auto first = known.begin();
+    for (unsigned child = 0; child < 8 && first != known.end(); ++child) {
+      const auto last = std::partition_point(
+          first, known.end(), [&](std::uint64_t k) { return ((k >> shift) & 7) <= child; });
+      if (last != first)
+        build(createNodeChild(node, child), level - 1,
+              {first, static_cast<std::size_t>(last - first)});
+      first = last;
+    }
+  }
+};
+
 }  // namespace
 
 struct OccupancyMap::Tree {
   explicit Tree(double resolution) : octree(resolution) {}
-  octomap::OcTree octree;
+  BuiltTree octree;
 };
 
 OccupancyMap::OccupancyMap(const std::vector<Eigen::Vector3f>& points,
@@ -75,45 +170,67 @@ OccupancyMap::OccupancyMap(const std::vector<Eigen::Vector3f>& points,
                 "a resolution above " + std::to_string(farthest / 32767.0) + " m)");
   }
   tree_ = std::make_unique<Tree>(resolution);
-  octomap::OcTree& tree = tree_->octree;
-  // OctoMap updates a leaf once per scan however many rays end in it or cross it, so one ray to
-  // the centroid of the points in each leaf frees nearly the same space as one to every point:
-  // only free leaves that no remaining ray crosses stay unknown, most of them at the edge of the
-  // view (the mug's scene: 307 200 rays become 22 291; 0.7 % of the free leaves stay unknown).
+  BuiltTree& tree = tree_->octree;
   const octomap::point3d sensor(origin.x(), origin.y(), origin.z());
-  octomap::Pointcloud centroids;
-  for (const auto& p : voxel_grid_centroids(points, resolution))
-    centroids.push_back(p.x(), p.y(), p.z());
-  octomap::KeySet free, centroid_leaves;
-  tree.computeUpdate(centroids, sensor, free, centroid_leaves, max_range);
-  // The occupied leaves are those of the points themselves, as computeUpdate() finds them:
-  // pcl::VoxelGrid's float cubes and OctoMap's double keys can disagree for points on a leaf's
-  // face, and a centroid can round across one.
-  octomap::KeySet occupied;
-  for (const auto& p : points) {
-    const octomap::point3d end(p.x(), p.y(), p.z());
-    if (max_range < 0.0 || (end - sensor).norm() <= max_range)
-      occupied.insert(tree.coordToKey(end));
-  }
-  // insertPointCloud() would update the leaves in hash order, missing the cache at every level of
-  // the tree; in the tree's own order the same updates take 40 % of the time and give the same tree
-  // once pruned.
-  struct Update {
-    std::uint64_t order;
+  // Each leaf that holds points is updated once, as OctoMap updates it once per scan however
+  // many rays end in it, and gets one ray, to the centroid of its points: a full insertion's
+  // occupied leaves exactly, nearly its free ones (only free leaves that no remaining ray
+  // crosses stay unknown, most of them at the edge of the view: the mug's scene's 307 200 rays
+  // become about 22 000). Points beyond max_range free space up to it and occupy nothing,
+  // grouped by their leaf the same way. The leaves are then taken in the tree's (Morton) order.
+  struct Leaf {
+    std::uint64_t order;  // beyond max_range in the top bit, then the key's Morton code
     octomap::OcTreeKey key;
-    bool occupied;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t count = 0;
+    octomap::point3d ray_end;
+    bool occupied() const { return (order >> 63) == 0; }
   };
-  std::vector<Update> updates;
-  updates.reserve(free.size() + occupied.size());
-  for (const auto& key : free) {
-    if (occupied.count(key) == 0) updates.push_back({morton_order(key), key, false});
+  std::vector<Leaf> leaves;
+  std::unordered_map<std::uint64_t, std::size_t> leaf_of;  // order -> index into leaves
+  for (const Eigen::Vector3f& p : points) {
+    const octomap::point3d end(p.x(), p.y(), p.z());
+    const bool beyond = max_range >= 0.0 && (end - sensor).norm() > max_range;
+    const octomap::OcTreeKey key = tree.coordToKey(end);
+    const std::uint64_t order = morton_order(key) | std::uint64_t{beyond} << 63;
+    const auto [it, added] = leaf_of.try_emplace(order, leaves.size());
+    if (added) leaves.push_back({order, key, Eigen::Vector3d::Zero(), 0, {}});
+    Leaf& leaf = leaves[it->second];
+    leaf.sum += p.cast<double>();
+    ++leaf.count;
   }
-  for (const auto& key : occupied) updates.push_back({morton_order(key), key, true});
-  std::sort(updates.begin(), updates.end(),
-            [](const Update& a, const Update& b) { return a.order < b.order; });
-  for (const auto& u : updates) tree.updateNode(u.key, u.occupied, /*lazy_eval=*/true);
-  tree.updateInnerOccupancy();
-  tree.prune();
+  std::sort(leaves.begin(), leaves.end(),
+            [](const Leaf& a, const Leaf& b) { return a.order < b.order; });
+  for (Leaf& leaf : leaves) {
+    const Eigen::Vector3d c = leaf.sum / static_cast<double>(leaf.count);
+    const octomap::point3d centroid(c.x(), c.y(), c.z());
+    leaf.ray_end = leaf.occupied()
+                       ? centroid
+                       : sensor + (centroid - sensor).normalized() * static_cast<float>(max_range);
+  }
+  KeyBits free;
+  octomap::KeyRay ray;
+  for (const Leaf& leaf : leaves) {
+    if (!tree.computeRayKeys(sensor, leaf.ray_end, ray)) continue;
+    for (const octomap::OcTreeKey& key : ray) free.set(key);
+  }
+  for (const Leaf& leaf : leaves)  // occupied wins, as in OctoMap's computeUpdate()
+    if (leaf.occupied()) free.clear(leaf.key);
+  // Each known leaf is updated once from unknown: a free leaf gets the miss log-odds, an
+  // occupied one the hit log-odds.
+  const std::vector<std::uint64_t> free_codes = free.morton_codes();
+  std::vector<std::uint64_t> known;
+  known.reserve(free_codes.size() + leaves.size());
+  auto next_free = free_codes.begin();
+  for (const Leaf& leaf : leaves) {
+    if (!leaf.occupied()) continue;
+    const std::uint64_t code = leaf.order;
+    for (; next_free != free_codes.end() && *next_free < code; ++next_free)
+      known.push_back(*next_free << 1);
+    known.push_back(code << 1 | 1);
+  }
+  for (; next_free != free_codes.end(); ++next_free) known.push_back(*next_free << 1);
+  tree.build(known);
 }
 
 OccupancyMap::OccupancyMap(const std::filesystem::path& bt_file) {

@@ -88,6 +88,36 @@ TEST(OccupancyMap, MatchesOctoMapsOwnInsertionOfEveryPoint) {
   for (const auto& [key, occupied] : got) new_free += !expected.contains(key);
   EXPECT_GT(free_here, 0.97 * free) << free_here << " of " << free << " free leaves";
   EXPECT_LT(new_free, 0.001 * free) << new_free << " leaves free that the reference left unknown";
+  // Built already pruned: OctoMap's prune() finds nothing to merge.
+  octomap::OcTree again(0.005);
+  ASSERT_TRUE(again.readBinary((dir / "map.bt").string()));
+  const std::size_t nodes = again.size();
+  again.prune();
+  EXPECT_EQ(again.size(), nodes);
+}
+
+TEST(OccupancyMap, PointsBeyondTheRangeFreeSpaceUpToItAndOccupyNothing) {
+  // Range 0.5 m from 0.7 m above: the table (0.7 m away) is beyond it, the cube's top (0.66 m)
+  // too; the references are OctoMap's own insertion of every point with the same range.
+  const auto points = scene_points();
+  const Eigen::Vector3f origin(0, 0, 0.7f);
+  const OccupancyMap map(points, origin, 0.005, 0.5);
+  EXPECT_EQ(map.query({0.0, 0.0, 0.04}), OccupancyMap::Cell::kUnknown);
+  EXPECT_EQ(map.query({0.0, 0.0, 0.25}), OccupancyMap::Cell::kFree);  // 0.45 m from the sensor
+  EXPECT_EQ(map.query({0.0, 0.0, 0.15}), OccupancyMap::Cell::kUnknown);
+  octomap::OcTree reference(0.005);
+  octomap::Pointcloud cloud;
+  for (const auto& p : points) cloud.push_back(p.x(), p.y(), p.z());
+  reference.insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()), 0.5);
+  std::size_t occupied = 0;
+  for (auto it = reference.begin_leafs(), end = reference.end_leafs(); it != end; ++it)
+    occupied += reference.isNodeOccupied(*it);
+  EXPECT_EQ(occupied, 0u);
+  const Eigen::Vector3f near(0, 0, 0.3f);  // a point in range among them is occupied
+  auto with_near = points;
+  with_near.push_back(near);
+  EXPECT_EQ(OccupancyMap(with_near, origin, 0.005, 0.5).query(near.cast<double>()),
+            OccupancyMap::Cell::kOccupied);
 }
 
 TEST(OccupancyMap, SameInputSameBytes) {
