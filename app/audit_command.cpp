@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/manifest.hpp"
+#include "graspscope/core/progress.hpp"
 #include "graspscope/export/audit_report.hpp"
 #include "graspscope/sessions/dataset_audit.hpp"
 #include "scene_options.hpp"
@@ -25,6 +26,7 @@ struct AuditCommandOptions {
 
 int run(AuditCommandOptions& o, const CLI::App& command) {
   o.audit.bins.method = sessions::parse_bin_method(o.method, "--method");
+  o.audit.progress = !o.json && Progress::stderr_is_terminal();
   sessions::TensorDatasetReader reader(o.dataset);
   const sessions::AuditResult audit = sessions::audit_dataset(reader, o.audit);
   for (const auto& m : audit.methods)
@@ -100,6 +102,12 @@ void add_audit_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
   add_seed_option(*cmd, a.seed, "Seed of the resamples and samples");
+  cmd->add_option("--fields", a.fields,
+                  "Read and check only these fields (comma-separated); the metric and "
+                  "collision_free are always read. Without the image field: no shuffle check, no "
+                  "class samples. E.g. --fields robust_ferrari_canny skips the images")
+      ->delimiter(',');
+  add_threads_option(*cmd);
   cmd->add_flag("--strict", a.strict, "A damaged shard is an error (exit 2), not skipped");
   add_out_option(*cmd, options->out, "Write audit.json, figures and report.html here")
       ->required(false);

@@ -29,6 +29,7 @@ void add_demo_command(CLI::App& app, Action& action) {
   add_out_option(*cmd, o->out, "Output folder")->required(false)->capture_default_str();
   add_seed_option(*cmd, o->seed, "Seed (default: the session's, 0)");
   add_json_flag(*cmd, o->json);
+  add_threads_option(*cmd);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       const auto file = asset_dir() / "sessions" / "demo.yaml";

@@ -31,6 +31,7 @@ void add_run_command(CLI::App& app, Action& action) {
   add_out_option(*cmd, o->out);
   add_seed_option(*cmd, o->seed, "Seed of every random draw (default: the file's `seed`)");
   add_json_flag(*cmd, o->json);
+  add_threads_option(*cmd);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       return run_session_folder(sessions::read_session_file(o->session), o->seed, o->out, o->json,

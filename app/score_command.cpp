@@ -103,6 +103,7 @@ void add_score_command(CLI::App& app, Action& action) {
     sessions::visit_network(v, options->spec.scorer.network);
   });
   add_json_flag(*cmd, options->json);
+  add_threads_option(*cmd);
   cmd->callback([options, schema, network, cmd, &action] {
     schema->apply([&](sessions::OptionVisitor& v) { visit_analytic(v, options->spec.scorer); });
     network->apply([&](sessions::OptionVisitor& v) {

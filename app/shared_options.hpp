@@ -1,5 +1,6 @@
 // The options every subcommand shares, declared once (DESIGN.md's CLI contract): --out DIR where
-// it writes, --json for a machine-readable summary on stdout, --seed N where anything is random.
+// it writes, --json for a machine-readable summary on stdout, --seed N where anything is random,
+// --threads N where work runs on all cores.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -19,5 +20,9 @@ CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::
 // A seed that overrides another (a session file's) only when given.
 CLI::Option* add_seed_option(CLI::App& command, std::optional<std::uint64_t>& seed,
                              const std::string& help);
+
+// --threads N: the size of the process's thread pool (graspscope/core/parallel.hpp), set when
+// the option is parsed; 0 or absent: every core. Results do not depend on it.
+CLI::Option* add_threads_option(CLI::App& command);
 
 }  // namespace graspscope::app

@@ -9,6 +9,7 @@ graspscope_add_library(core
   src/json_file.cpp
   src/random_stream.cpp
   src/progress.cpp
+  src/parallel.cpp
   src/manifest.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
-target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP)
+target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP PkgConfig::LIBDEFLATE TBB::tbb)

@@ -1,11 +1,13 @@
 #include "graspscope/core/npz.hpp"
 
+#include <libdeflate.h>
 #include <minizip/unzip.h>
 #include <minizip/zip.h>
 #include <zlib.h>
 
 #include <cstring>
 #include <limits>
+#include <memory>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
@@ -57,6 +59,30 @@ bool is_empty_zip(const fs::path& path) {
          bytes.size() == 22 + u16(20);
 }
 
+// The current member, opened raw, into bytes (sized to its uncompressed size): deflated members
+// inflated by libdeflate, about twice as fast as the zlib inside minizip (a 4 MB shard of depth
+// images: 24 ms against 50), and the CRC checked; false when damaged.
+bool read_member(unzFile zip, const unz_file_info64& info, int method, std::string& bytes) {
+  std::string raw(info.compressed_size, '\0');
+  const int read =
+      raw.empty() ? 0 : unzReadCurrentFile(zip, raw.data(), static_cast<unsigned>(raw.size()));
+  if (unzCloseCurrentFile(zip) != UNZ_OK || read != static_cast<int>(raw.size())) return false;
+  if (method == 0) {
+    if (raw.size() != bytes.size()) return false;
+    bytes = std::move(raw);
+  } else if (method == Z_DEFLATED) {
+    thread_local const std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)>
+        inflater(libdeflate_alloc_decompressor(), libdeflate_free_decompressor);
+    if (inflater == nullptr ||
+        libdeflate_deflate_decompress(inflater.get(), raw.data(), raw.size(), bytes.data(),
+                                      bytes.size(), nullptr) != LIBDEFLATE_SUCCESS)
+      return false;
+  } else {
+    return false;
+  }
+  return libdeflate_crc32(0, bytes.data(), bytes.size()) == info.crc;
+}
+
 }  // namespace
 
 NpzEntries read_npz(const fs::path& path) {
@@ -84,13 +110,11 @@ NpzEntries read_npz(const fs::path& path) {
       fail("unreadable zip directory (damaged or truncated)");
     if (info.uncompressed_size > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
       fail(member + " is larger than 2 GiB, more than one read can hold");
-    if (unzOpenCurrentFile(zip) != UNZ_OK) fail("cannot open member " + member);
+    int method = 0;
+    if (unzOpenCurrentFile2(zip, &method, nullptr, /*raw=*/1) != UNZ_OK)
+      fail("cannot open member " + member);
     std::string bytes(info.uncompressed_size, '\0');
-    const int read =
-        bytes.empty() ? 0
-                      : unzReadCurrentFile(zip, bytes.data(), static_cast<unsigned>(bytes.size()));
-    const int closed = unzCloseCurrentFile(zip);  // checks the CRC
-    if (read != static_cast<int>(bytes.size()) || closed != UNZ_OK)
+    if (!read_member(zip, info, method, bytes))
       fail("member " + member + " is corrupt or truncated");
     if (member.size() > 4 && member.compare(member.size() - 4, 4, ".npy") == 0)
       member.resize(member.size() - 4);

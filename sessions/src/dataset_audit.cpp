@@ -8,6 +8,8 @@
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/heap_policy.hpp"
+#include "graspscope/core/parallel.hpp"
+#include "graspscope/core/progress.hpp"
 #include "graspscope/core/random_stream.hpp"
 
 namespace graspscope::sessions {
@@ -36,14 +38,22 @@ struct ShuffleSums {
   }
 };
 
-// What one good shard contributes before the formats are compared.
+// What one shard gives, read on any thread: its damage, or its formats (one per field read, in
+// the order of the fields read), metric values, collisions and shuffle sums.
 struct ShardPass {
-  int number = 0;
+  std::optional<DamagedShard> damage;
   std::size_t rows = 0;
-  std::map<std::string, Format> formats;
-  std::map<std::string, std::filesystem::path> files;
+  std::vector<Format> formats;
   std::vector<double> metric;
   std::vector<std::uint8_t> collided;
+  ShuffleSums shuffle;
+};
+
+// What is kept of a shard that was read whole until the formats are compared: its values are
+// in the audit's metric column from first_row on, its formats in the format table.
+struct ReadShard {
+  std::size_t index = 0;  // into the reader's shards
+  std::size_t rows = 0, first_row = 0;
   ShuffleSums shuffle;
 };
 
@@ -85,48 +95,60 @@ void measure_shuffle(const NpyArray& images, std::size_t pairs, RandomStream& ra
   }
 }
 
-void require_metric_field(const TensorDatasetReader& reader, const std::string& metric) {
-  if (reader.has_field(metric)) return;
+void require_field(const TensorDatasetReader& reader, const std::string& field) {
+  if (reader.has_field(field)) return;
   std::string list;
   for (const auto& f : reader.fields()) list += (list.empty() ? "" : ", ") + f;
-  throw_file_error(reader.dir(), "has no field '" + metric + "' (fields: " + list + ")");
+  throw_file_error(reader.dir(), "has no field '" + field + "' (fields: " + list + ")");
+}
+
+// The fields to read, sorted: those asked for (all when none) with the metric and the collision
+// flags.
+std::vector<std::string> fields_to_read(const TensorDatasetReader& reader, const AuditOptions& o,
+                                        bool collision_flags) {
+  require_field(reader, o.metric);
+  if (o.fields.empty()) return reader.fields();
+  std::vector<std::string> fields = o.fields;
+  for (const std::string& f : fields) require_field(reader, f);
+  fields.push_back(o.metric);
+  if (collision_flags) fields.push_back(o.collision_field);
+  std::sort(fields.begin(), fields.end());
+  fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
+  return fields;
 }
 
 // A damaged shard is skipped and counted, or with strict an error.
-void record_damage(bool strict, int shard, const std::filesystem::path& file,
-                   const std::string& reason, AuditResult& result) {
-  if (strict) throw_file_error(file, reason);
-  result.damaged.push_back({shard, file, reason});
+void record_damage(bool strict, const DamagedShard& damage, AuditResult& result) {
+  if (strict) throw_file_error(damage.file, damage.reason);
+  result.damaged.push_back(damage);
 }
 
-// Pass 1 over one shard, every field in memory at once; nothing (the damage recorded) when a file
-// is damaged or the metric or the collision flags are not one value per datapoint.
-std::optional<ShardPass> read_shard(TensorDatasetReader& reader, const DatasetShard& shard,
-                                    const AuditOptions& o, bool images, const RandomStream& random,
-                                    AuditResult& result) {
-  TensorDatasetReader::Loaded loaded = reader.load(shard);
-  if (loaded.damaged_file) {
-    record_damage(o.strict, shard.number, *loaded.damaged_file, loaded.damage, result);
-    return std::nullopt;
-  }
+// Pass 1 over one shard, the fields read all in memory at once.
+ShardPass read_shard(const TensorDatasetReader& reader, const DatasetShard& shard,
+                     const std::vector<std::string>& fields, const AuditOptions& o,
+                     bool collision_flags, bool images, const RandomStream& random) {
   ShardPass pass;
-  pass.number = shard.number;
+  TensorDatasetReader::Loaded loaded = reader.load(shard, fields);
+  if (loaded.damaged_file) {
+    pass.damage = DamagedShard{shard.number, *loaded.damaged_file, loaded.damage};
+    return pass;
+  }
   pass.rows = loaded.rows;
-  pass.files = shard.files;
-  for (const auto& [field, array] : loaded.arrays) pass.formats[field] = format_of(array);
+  for (const std::string& field : fields)
+    pass.formats.push_back(format_of(loaded.arrays.at(field)));
   const NpyArray& metric = loaded.arrays.at(o.metric);
   if (metric.element_count() != loaded.rows) {
-    record_damage(o.strict, shard.number, shard.files.at(o.metric),
-                  "the metric must hold one value per datapoint", result);
-    return std::nullopt;
+    pass.damage = DamagedShard{shard.number, reader.file(shard, o.metric),
+                               "the metric must hold one value per datapoint"};
+    return pass;
   }
   pass.metric = npy_as_doubles(metric);
-  if (result.collision_flags) {
+  if (collision_flags) {
     const NpyArray& flags = loaded.arrays.at(o.collision_field);
     if (flags.element_count() != loaded.rows) {
-      record_damage(o.strict, shard.number, shard.files.at(o.collision_field),
-                    "collision flags must be one value per datapoint", result);
-      return std::nullopt;
+      pass.damage = DamagedShard{shard.number, reader.file(shard, o.collision_field),
+                                 "collision flags must be one value per datapoint"};
+      return pass;
     }
     for (double f : npy_as_doubles(flags)) pass.collided.push_back(f == 0.0);
   } else {
@@ -139,46 +161,95 @@ std::optional<ShardPass> read_shard(TensorDatasetReader& reader, const DatasetSh
   return pass;
 }
 
-// A field's format is what most of its shards have; the others are damaged.
-std::map<std::string, Format> majority_formats(const std::vector<ShardPass>& passes) {
-  std::map<std::string, std::map<Format, std::size_t>> votes;
-  for (const ShardPass& p : passes)
-    for (const auto& [field, format] : p.formats) ++votes[field][format];
-  std::map<std::string, Format> majority;
-  for (const auto& [field, counts] : votes)
-    majority[field] = std::max_element(counts.begin(), counts.end(), [](auto& a, auto& b) {
-                        return a.second < b.second;
-                      })->first;
-  return majority;
+// Pass 1 over every shard: the shards read whole, their formats (shard x field, indices into
+// the distinct formats of each field) and the metric column in result.
+struct FirstPass {
+  std::vector<ReadShard> shards;
+  std::vector<std::vector<Format>> distinct;  // per field
+  std::vector<std::uint32_t> formats;         // shard x field
+};
+
+FirstPass read_every_shard(const TensorDatasetReader& reader,
+                           const std::vector<std::string>& fields, const AuditOptions& o,
+                           bool images, const RandomStream& random, AuditResult& result) {
+  FirstPass first;
+  first.distinct.resize(fields.size());
+  const std::vector<DatasetShard>& shards = reader.shards();
+  const std::size_t in_flight = 2 * static_cast<std::size_t>(thread_count());
+  std::vector<ShardPass> slots(in_flight);
+  Progress progress("audit shards", shards.size(), o.progress);
+  ordered_pipeline(
+      shards.size(), in_flight,
+      [&](std::size_t i) {
+        slots[i % in_flight] =
+            read_shard(reader, shards[i], fields, o, result.collision_flags, images, random);
+      },
+      [&](std::size_t i) {
+        ShardPass pass = std::move(slots[i % in_flight]);
+        progress.advance();
+        if (pass.damage) return record_damage(o.strict, *pass.damage, result);
+        first.shards.push_back({i, pass.rows, result.metric.size(), pass.shuffle});
+        result.metric.insert(result.metric.end(), pass.metric.begin(), pass.metric.end());
+        result.collided.insert(result.collided.end(), pass.collided.begin(), pass.collided.end());
+        for (std::size_t f = 0; f < fields.size(); ++f) {
+          std::vector<Format>& known = first.distinct[f];
+          const auto it = std::find(known.begin(), known.end(), pass.formats[f]);
+          first.formats.push_back(static_cast<std::uint32_t>(it - known.begin()));
+          if (it == known.end()) known.push_back(std::move(pass.formats[f]));
+        }
+      });
+  return first;
 }
 
-// Records the first field of the shard whose format is not the majority's.
-bool has_majority_formats(const ShardPass& p, const std::map<std::string, Format>& majority,
-                          bool strict, AuditResult& result) {
-  for (const auto& [field, format] : p.formats) {
-    if (format != majority.at(field)) {
-      record_damage(strict, p.number, p.files.at(field),
-                    format_text(format) + ", the field's other shards have " +
-                        format_text(majority.at(field)),
+// A field's format is what most of its shards have (the first seen among equals); a shard with
+// another is damaged, named by its first such field. The good shards' values stay in result's
+// metric column, in shard order.
+void keep_majority_formats(const TensorDatasetReader& reader,
+                           const std::vector<std::string>& fields, const FirstPass& first,
+                           bool strict, ShuffleSums& shuffle, AuditResult& result) {
+  const std::size_t nf = fields.size();
+  std::vector<std::uint32_t> majority(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    std::vector<std::size_t> votes(first.distinct[f].size(), 0);
+    for (std::size_t s = 0; s < first.shards.size(); ++s) ++votes[first.formats[s * nf + f]];
+    majority[f] =
+        static_cast<std::uint32_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  }
+  std::size_t kept = 0;  // values moved down over the rejected shards'
+  for (std::size_t s = 0; s < first.shards.size(); ++s) {
+    const ReadShard& shard = first.shards[s];
+    const DatasetShard& d = reader.shards()[shard.index];
+    const std::uint32_t* formats = &first.formats[s * nf];
+    const auto odd = std::mismatch(formats, formats + nf, majority.begin()).first;
+    if (odd != formats + nf) {
+      const std::size_t f = static_cast<std::size_t>(odd - formats);
+      record_damage(strict,
+                    {d.number, reader.file(d, fields[f]),
+                     format_text(first.distinct[f][*odd]) + ", the field's other shards have " +
+                         format_text(first.distinct[f][majority[f]])},
                     result);
-      return false;
+      continue;
+    }
+    std::copy_n(result.metric.begin() + shard.first_row, shard.rows, result.metric.begin() + kept);
+    std::copy_n(result.collided.begin() + shard.first_row, shard.rows,
+                result.collided.begin() + kept);
+    kept += shard.rows;
+    result.shards.emplace_back(d.number, shard.rows);
+    result.count += shard.rows;
+    shuffle.add(shard.shuffle);
+    for (std::size_t f = 0; f < nf; ++f) {
+      FieldReport& report = result.fields[fields[f]];
+      const Format& format = first.distinct[f][majority[f]];
+      report.type = format.first;
+      report.datapoint_shape = format.second;
+      ++report.shards;
+      report.count += shard.rows;
     }
   }
-  return true;
-}
-
-void add_good_shard(const ShardPass& p, AuditResult& result) {
-  result.shards.emplace_back(p.number, p.rows);
-  result.count += p.rows;
-  result.metric.insert(result.metric.end(), p.metric.begin(), p.metric.end());
-  result.collided.insert(result.collided.end(), p.collided.begin(), p.collided.end());
-  for (const auto& [field, format] : p.formats) {
-    FieldReport& f = result.fields[field];
-    f.type = format.first;
-    f.datapoint_shape = format.second;
-    ++f.shards;
-    f.count += p.rows;
-  }
+  result.metric.resize(kept);
+  result.collided.resize(kept);
+  result.metric.shrink_to_fit();
+  result.collided.shrink_to_fit();
 }
 
 ShuffleCheck shuffle_check(const ShuffleSums& sums) {
@@ -292,25 +363,16 @@ const MethodReport& AuditResult::method(BinMethod m) const {
 AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& o) {
   o.bins.validate("audit");
   keep_large_buffers_in_heap();  // one shard's arrays after another
-  require_metric_field(reader, o.metric);
   AuditResult result;
   result.collision_flags = reader.has_field(o.collision_field);
-  const bool images = reader.has_field(o.image_field);
+  const std::vector<std::string> fields = fields_to_read(reader, o, result.collision_flags);
+  const bool images = std::binary_search(fields.begin(), fields.end(), o.image_field);
   RandomStream random(o.seed);
 
-  // Pass 1: every field of every shard, one shard in memory at a time.
-  std::vector<ShardPass> passes;
-  for (const DatasetShard& shard : reader.shards())
-    if (auto pass = read_shard(reader, shard, o, images, random, result))
-      passes.push_back(std::move(*pass));
-
-  const std::map<std::string, Format> majority = majority_formats(passes);
+  // Pass 1: the fields read of every shard, a few shards in memory at a time.
+  const FirstPass first = read_every_shard(reader, fields, o, images, random, result);
   ShuffleSums shuffle;
-  for (const ShardPass& p : passes) {
-    if (!has_majority_formats(p, majority, o.strict, result)) continue;
-    add_good_shard(p, result);
-    shuffle.add(p.shuffle);
-  }
+  keep_majority_formats(reader, fields, first, o.strict, shuffle, result);
   if (result.count == 0)
     throw_file_error(reader.dir(), "no readable shard left (" +
                                        std::to_string(result.damaged.size()) + " damaged)");

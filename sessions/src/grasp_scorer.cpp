@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "graspscope/sessions/grasp_crop.hpp"
 #include "predictions_file.hpp"
 
@@ -41,12 +42,14 @@ std::vector<GraspScore> GraspScorer::score(const std::vector<Grasp2D>& grasps,
   const auto start = std::chrono::steady_clock::now();
   std::vector<GraspScore> scores(grasps.size());
   if (analytic_) {
-    for (std::size_t i = 0; i < grasps.size(); ++i) {
+    // On all cores: each grasp draws from its own stream and fills its own slot, so the scores
+    // do not depend on the number of threads.
+    parallel_for(grasps.size(), [&](std::size_t i) {
       RandomStream stream = random_.substream(ids[i]);
       scores[i].analytic = analytic_->score(grasps[i], stream);
       scores[i].quality = scores[i].analytic->quality;
       if (progress) progress->advance();
-    }
+    });
   } else {
     const std::vector<Quality> q =
         network_
@@ -64,7 +67,9 @@ std::vector<double> GraspScorer::expected(const std::vector<Grasp2D>& grasps) co
   GS_CHECK(scores_any_grasp(), "a scorer of any grasp");
   std::vector<double> e;
   if (analytic_) {
-    for (const Grasp2D& g : grasps) e.push_back(analytic_->nominal(g).quality.expected);
+    e.resize(grasps.size());
+    parallel_for(grasps.size(),
+                 [&](std::size_t i) { e[i] = analytic_->nominal(grasps[i]).quality.expected; });
   } else {
     for (const Quality& q : network_->score(crops(grasps), depths(grasps))) e.push_back(q.expected);
   }

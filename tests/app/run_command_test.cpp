@@ -135,6 +135,18 @@ TEST(RunCommand, TheSameSessionAndSeedGiveTheSameResultsBytes) {
   EXPECT_EQ(nlohmann::json::parse(read_text(dir / "c/results.json"))["seed"], 7);
 }
 
+TEST(RunCommand, OneThreadAndTwoGiveTheSameResultsBytes) {
+  ScratchDir dir;
+  write_scene(dir, small_session());
+  const std::string base = "run " + quoted(dir / "s.yaml") + " --out ";
+  ASSERT_EQ(run_graspscope(base + quoted(dir / "one") + " --threads 1").exit_code, 0);
+  ASSERT_EQ(run_graspscope(base + quoted(dir / "two") + " --threads 2").exit_code, 0);
+  const std::string one = read_text(dir / "one/results.json");
+  EXPECT_GT(one.size(), 1000u);
+  EXPECT_TRUE(one == read_text(dir / "two/results.json"));
+  EXPECT_EQ(read_text(dir / "one/cem.png"), read_text(dir / "two/cem.png"));
+}
+
 TEST(RunCommand, ABadSessionIsExitTwoWithOneLineAndNothingWritten) {
   ScratchDir dir;
   write_scene(dir, small_session("cem: {seeds: 10}\n"));  // a second cem section

@@ -11,6 +11,7 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/npz.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::sessions {
@@ -119,6 +120,73 @@ TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
   AuditOptions strict;
   strict.strict = true;
   EXPECT_THROW(audit(dir.path(), strict), Error);
+}
+
+// The pool of readers feeds the checks in shard order: one thread and several give the same
+// audit, damage included, in the same order.
+TEST(DatasetAudit, OneThreadAndSeveralGiveTheSameAudit) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 23, 50, true);
+  const fs::path t = dir / "tensors";
+  testing::write_text(t / shard_file("robust_ferrari_canny", 5), "not a zip");
+  const std::vector<double> wide(50, 0.001);
+  write_npz(t / shard_file("ferrari_canny", 17),
+            {{"arr_0", make_npy(NpyType::kFloat64, {50}, wide.data())}});
+  set_thread_count(1);
+  const AuditResult one = audit(dir.path());
+  set_thread_count(3);
+  const AuditResult three = audit(dir.path());
+  set_thread_count(0);
+  EXPECT_EQ(one.count, 21u * 50);
+  EXPECT_EQ(one.count, three.count);
+  EXPECT_EQ(one.shards, three.shards);
+  EXPECT_EQ(one.metric, three.metric);
+  EXPECT_EQ(one.collided, three.collided);
+  ASSERT_EQ(one.damaged.size(), 2u);
+  ASSERT_EQ(three.damaged.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(one.damaged[i].shard, three.damaged[i].shard);
+    EXPECT_EQ(one.damaged[i].file, three.damaged[i].file);
+    EXPECT_EQ(one.damaged[i].reason, three.damaged[i].reason);
+  }
+  EXPECT_EQ(one.damaged[0].shard, 5);
+  EXPECT_EQ(one.damaged[1].shard, 17);
+  EXPECT_EQ(one.shuffle.ratio, three.shuffle.ratio);
+  EXPECT_EQ(one.methods[2].binning.edges, three.methods[2].binning.edges);
+  EXPECT_EQ(one.methods[2].stability.label_change, three.methods[2].stability.label_change);
+}
+
+TEST(DatasetAudit, FieldsReadOnlyTheNamedOnesWithTheMetricAndCollisions) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 4, 60, true);
+  // A damaged image file is not read, so not found, when the images are skipped.
+  testing::write_text(dir / "tensors" / shard_file("depth_ims_tf_table", 2), "not a zip");
+  AuditOptions o;
+  o.fields = {"robust_ferrari_canny"};
+  const AuditResult a = audit(dir.path(), o);
+  EXPECT_EQ(a.count, 240u);
+  EXPECT_TRUE(a.damaged.empty());
+  std::vector<std::string> read;
+  for (const auto& [field, report] : a.fields) read.push_back(field);
+  EXPECT_EQ(read, (std::vector<std::string>{"collision_free", "robust_ferrari_canny"}));
+  EXPECT_FALSE(a.shuffle.measured);
+  EXPECT_TRUE(a.samples.empty());
+  // The same metric column and labels as the whole audit's (without the damaged shard).
+  fs::remove(dir / "tensors" / shard_file("depth_ims_tf_table", 2));
+  write_dataset(dir / "whole", 4, 60, true);
+  const AuditResult whole = audit(dir / "whole");
+  EXPECT_EQ(whole.metric, audit(dir / "whole", o).metric);
+  EXPECT_EQ(whole.count, 240u);
+  // Every field's files must still be there (shard 2's images are gone now, shard 1's
+  // ferrari_canny too), and a field asked for must exist.
+  fs::remove(dir / "tensors" / shard_file("ferrari_canny", 1));
+  const AuditResult missing = audit(dir.path(), o);
+  ASSERT_EQ(missing.damaged.size(), 2u);
+  EXPECT_EQ(missing.damaged[0].shard, 1);
+  EXPECT_EQ(missing.damaged[1].shard, 2);
+  EXPECT_EQ(missing.count, 120u);
+  o.fields = {"no_such_field"};
+  EXPECT_THROW(audit(dir.path(), o), Error);
 }
 
 TEST(DatasetAudit, NonFiniteMetricsAreCountedAndMissingMetricIsAnError) {

@@ -1,5 +1,8 @@
 // Auditing a Dex-Net tensor dataset before training on it (thesis 3.3.2, 4.2, 4.4): read every
-// shard of every field once, shard by shard; report the fields, the damage, the collisions,
+// shard of every field (or of the fields asked for) once, on all cores (a pool of readers
+// feeding the checks in shard order, so results do not depend on the number of threads, and a
+// few shards in memory at a time; each shard then costs some 40 bytes besides its metric
+// values); report the fields, the damage, the collisions,
 // positives and non-finite metric values; bin the metric with every method side by side (edges,
 // counts, GVF, edge stability); check the shuffle (consecutive images within a shard against
 // random pairs: hierarchical, unshuffled data has consecutive images far more alike); and pick
@@ -30,6 +33,11 @@ struct AuditOptions {
   std::size_t shuffle_pairs_per_shard = 256;
   std::uint64_t seed = 0;
   bool strict = false;  // damage is an Error instead of a skipped, counted shard
+  // The fields to read and check; empty: every field. The metric and the collision field (when
+  // the dataset has it) are always read; without the image field there is no shuffle check
+  // and no class samples. Every field's files must still be there.
+  std::vector<std::string> fields;
+  bool progress = false;  // shards read so far, with the time left, on a terminal
 };
 
 struct FieldReport {
@@ -69,8 +77,8 @@ struct GRASPSCOPE_SESSIONS_API AuditResult {
   std::size_t count = 0;                            // datapoints in good shards
   std::vector<std::pair<int, std::size_t>> shards;  // good shards: number, rows
   std::size_t collisions = 0, positives = 0, nonfinite = 0;
-  bool collision_flags = false;  // from collision_field, not metric == 0
-  std::map<std::string, FieldReport> fields;
+  bool collision_flags = false;               // from collision_field, not metric == 0
+  std::map<std::string, FieldReport> fields;  // the fields read
   std::vector<DamagedShard> damaged;
   std::vector<MethodReport> methods;  // every method, in all_bin_methods() order
   std::vector<double> metric;         // the metric of every good datapoint
@@ -80,8 +88,8 @@ struct GRASPSCOPE_SESSIONS_API AuditResult {
   const MethodReport& method(BinMethod m) const;
 };
 
-// Error naming the dataset when the metric field is missing (listing the fields), no shard is
-// left, or (strict) at the first damaged shard.
+// Error naming the dataset when the metric field or a field asked for is missing (listing the
+// fields), no shard is left, or (strict) at the first damaged shard.
 GRASPSCOPE_SESSIONS_API AuditResult audit_dataset(TensorDatasetReader& reader,
                                                   const AuditOptions& options);
 

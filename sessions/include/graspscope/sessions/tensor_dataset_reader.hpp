@@ -5,7 +5,9 @@
 // a zip, is truncated, lacks arr_0, has another row count than the other fields of its shard,
 // or is missing for one field but present for others makes its shard damaged, with the file and
 // the reason. (Whether a shard's dtype or row shape disagrees with the field's other shards is
-// for the caller to judge once it has seen them all: see dataset_audit.hpp.)
+// for the caller to judge once it has seen them all: see dataset_audit.hpp.) A shard costs a few
+// bytes a field while listed, so a dataset of 100 000 shards lists in megabytes. load() may run
+// on several threads at once.
 #pragma once
 
 #include <cstddef>
@@ -13,6 +15,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graspscope/core/npy.hpp"
@@ -22,7 +25,7 @@ namespace graspscope::sessions {
 
 struct DatasetShard {
   int number = 0;
-  std::map<std::string, std::filesystem::path> files;  // field -> file
+  std::size_t index = 0;  // into shards()
 };
 
 class GRASPSCOPE_SESSIONS_API TensorDatasetReader {
@@ -34,6 +37,8 @@ class GRASPSCOPE_SESSIONS_API TensorDatasetReader {
   const std::vector<std::string>& fields() const { return fields_; }   // sorted
   const std::vector<DatasetShard>& shards() const { return shards_; }  // by number
   bool has_field(const std::string& field) const;
+  // The shard's file of the field (DIR/tensors/<field>_NNNNN.npz), whether or not it exists.
+  std::filesystem::path file(const DatasetShard& shard, const std::string& field) const;
 
   // One shard's arrays for the given fields (all when empty); a damaged shard gives no arrays and
   // its damage: file and reason.
@@ -43,12 +48,20 @@ class GRASPSCOPE_SESSIONS_API TensorDatasetReader {
     std::optional<std::filesystem::path> damaged_file;
     std::string damage;
   };
-  Loaded load(const DatasetShard& shard, const std::vector<std::string>& fields = {});
+  Loaded load(const DatasetShard& shard, const std::vector<std::string>& fields = {}) const;
 
  private:
+  std::size_t field_index(const std::string& field) const;  // fields_.size() when none
+  bool present(const DatasetShard& shard, std::size_t field) const {
+    return present_[shard.index * fields_.size() + field];
+  }
+
   std::filesystem::path dir_;
   std::vector<std::string> fields_;
   std::vector<DatasetShard> shards_;
+  std::vector<bool> present_;  // shard x field: its file exists
+  // Files whose number is not written %05d (e.g. 000001), by (shard index, field index).
+  std::map<std::pair<std::size_t, std::size_t>, std::filesystem::path> unusual_names_;
 };
 
 }  // namespace graspscope::sessions
