@@ -44,7 +44,7 @@ AnalyticScorer::Placed AnalyticScorer::place(const Grasp2D& grasp, AnalyticScore
   result.contact_failure = nominal_eps.contacts.failure;
   result.in_collision =
       check_collision(swept_jaws(placed.in_world, placed.reach, grasp.width, options_.gripper),
-                      scene_)
+                      scene_, bounds_)
           .in_collision;
   return placed;
 }
@@ -95,7 +95,7 @@ AnalyticScore AnalyticScorer::score(const Grasp2D& grasp, RandomStream& random) 
         ferrari_canny(object, perturbed_grasp(object_grasp(gripper), object_only, com), sampled)
             .epsilon;
     const bool collides =
-        check_collision(swept_jaws(gripper, reach, grasp.width, options_.gripper), scene_)
+        check_collision(swept_jaws(gripper, reach, grasp.width, options_.gripper), scene_, bounds_)
             .in_collision;
     result.sample_epsilons.push_back(eps);
     result.sample_collisions.push_back(collides);

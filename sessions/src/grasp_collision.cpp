@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "graspscope/core/error.hpp"
 
 namespace graspscope::sessions {
 
@@ -70,12 +73,11 @@ CollisionResult check_collision(const Grasp2D& grasp, const render::CameraIntrin
   return result;
 }
 
-bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                             const Eigen::Vector3d& c, const JawBox& box) {
-  // In the box frame the box is axis-aligned and centred; test the 13 separating axes.
-  const Eigen::Isometry3d to_box = box.pose.inverse();
-  const Eigen::Vector3d v[3] = {to_box * a, to_box * b, to_box * c};
-  const Eigen::Vector3d& h = box.half_extents;
+namespace {
+
+// The separating-axis test of a triangle given in the frame of an axis-aligned box centred at
+// the origin: the box's 3 face normals, the triangle's normal and the 9 edge cross products.
+bool triangle_intersects_local_box(const Eigen::Vector3d (&v)[3], const Eigen::Vector3d& h) {
   auto separated = [&](const Eigen::Vector3d& axis) {
     if (axis.squaredNorm() < 1e-30) return false;  // parallel edges: not an axis
     const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
@@ -96,6 +98,24 @@ bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return true;
 }
 
+// Which of the box's six slabs a point (box frame) lies beyond, one bit each: a triangle whose
+// three corners share a bit lies beyond that face (the test's first three axes, decided for
+// every corner once instead of for every triangle).
+unsigned outside_bits(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
+  return (p.x() > h.x()) | (p.x() < -h.x()) << 1 | (p.y() > h.y()) << 2 | (p.y() < -h.y()) << 3 |
+         (p.z() > h.z()) << 4 | (p.z() < -h.z()) << 5;
+}
+
+}  // namespace
+
+bool triangle_intersects_box(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c, const JawBox& box) {
+  // In the box frame the box is axis-aligned and centred; test the 13 separating axes.
+  const Eigen::Isometry3d to_box = box.pose.inverse();
+  const Eigen::Vector3d v[3] = {to_box * a, to_box * b, to_box * c};
+  return triangle_intersects_local_box(v, box.half_extents);
+}
+
 CollisionResult check_collision(const Grasp2D& grasp, const render::Scene& scene,
                                 const Gripper& gripper) {
   return check_collision(swept_jaws(grasp, scene.intrinsics, scene.camera_pose, gripper), scene);
@@ -113,25 +133,46 @@ Eigen::AlignedBox3d world_box(const JawBox& box) {
 }  // namespace
 
 CollisionResult check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene) {
+  std::vector<Eigen::AlignedBox3d> object_bounds;
+  for (const auto& object : scene.objects) {
+    Eigen::AlignedBox3d b;
+    for (const auto& v : object.mesh->vertices) b.extend(object.pose * v);
+    object_bounds.push_back(b);
+  }
+  return check_collision(jaws, scene, object_bounds);
+}
+
+CollisionResult check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene,
+                                std::span<const Eigen::AlignedBox3d> object_bounds) {
+  GS_CHECK(object_bounds.size() == scene.objects.size(), "bounds for every object");
   CollisionResult result;
   result.check = CollisionCheck::kMesh;
+  thread_local std::vector<Eigen::Vector3d> in_box;  // an object's corners in the box frame
+  thread_local std::vector<unsigned> outside;
   for (int j = 0; j < 3 && !result.in_collision; ++j) {
     const JawBox& box = jaws[j];
     if (box.half_extents.x() <= 0) continue;
     const Eigen::AlignedBox3d bounds = world_box(box);
     // The table: the plane z = 0 under a box whose lowest corner reaches below it.
     if (scene.table.enabled && bounds.min().z() < 0.0) result.in_collision = true;
-    for (const auto& object : scene.objects) {
-      if (result.in_collision) break;
+    for (std::size_t o = 0; o < scene.objects.size() && !result.in_collision; ++o) {
+      const render::SceneObject& object = scene.objects[o];
       const auto& mesh = *object.mesh;
-      // Objects whose bounds miss the box's are skipped before any triangle.
-      Eigen::AlignedBox3d object_bounds;
-      for (const auto& v : mesh.vertices) object_bounds.extend(object.pose * v);
-      if (!object_bounds.intersects(bounds)) continue;
+      // Objects whose bounds miss the box's are skipped before any triangle; the others' corners
+      // go into the box frame once (as triangle_intersects_box() puts them there), and
+      // triangles beyond one face of the box are skipped by their corners' bits.
+      if (!object_bounds[o].intersects(bounds)) continue;
+      const Eigen::Isometry3d to_box = box.pose.inverse();
+      in_box.resize(mesh.vertices.size());
+      outside.resize(mesh.vertices.size());
+      for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        in_box[i] = to_box * (object.pose * mesh.vertices[i]);
+        outside[i] = outside_bits(in_box[i], box.half_extents);
+      }
       for (const auto& t : mesh.triangles) {
-        if (triangle_intersects_box(object.pose * mesh.vertices[t[0]],
-                                    object.pose * mesh.vertices[t[1]],
-                                    object.pose * mesh.vertices[t[2]], box)) {
+        if (outside[t[0]] & outside[t[1]] & outside[t[2]]) continue;
+        const Eigen::Vector3d v[3] = {in_box[t[0]], in_box[t[1]], in_box[t[2]]};
+        if (triangle_intersects_local_box(v, box.half_extents)) {
           result.in_collision = true;
           break;
         }

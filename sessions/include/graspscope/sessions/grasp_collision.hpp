@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <span>
 #include <string>
 
 #include "graspscope/render/camera_intrinsics.hpp"
@@ -60,6 +61,11 @@ GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const Grasp2D& grasp,
                                                         const Gripper& gripper);
 GRASPSCOPE_SESSIONS_API CollisionResult check_collision(const std::array<JawBox, 3>& jaws,
                                                         const render::Scene& scene);
+// The same with each object's world-frame bounds given, in scene.objects' order (computed once
+// by a caller that checks many grasps: the analytic scorer).
+GRASPSCOPE_SESSIONS_API CollisionResult
+check_collision(const std::array<JawBox, 3>& jaws, const render::Scene& scene,
+                std::span<const Eigen::AlignedBox3d> object_bounds);
 
 // Separating-axis test of a triangle (world frame) against a box.
 GRASPSCOPE_SESSIONS_API bool triangle_intersects_box(const Eigen::Vector3d& a,
