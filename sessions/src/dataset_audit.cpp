@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -295,13 +296,18 @@ std::vector<MethodReport> bin_with_every_method(const MetricColumn& column, cons
 // Up to per_class random rows of each class (their images still to read).
 std::vector<ClassSamples> pick_class_samples(const Binning& binning, const MetricColumn& column,
                                              int per_class, RandomStream& random) {
-  const std::vector<std::int32_t> labels = label_values(binning, column);
-  std::vector<std::size_t> order(labels.size());
+  const std::size_t n = column.values.size();
+  GS_CHECK(n < std::numeric_limits<std::uint32_t>::max(), "fewer than 2^32 datapoints");
+  std::vector<std::int8_t> labels(n);  // at most 64 classes
+  for (std::size_t i = 0; i < n; ++i)
+    labels[i] =
+        static_cast<std::int8_t>(binning.label_of(column.values[i], column.is_collision(i)));
+  std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), random.engine());
   std::vector<ClassSamples> samples(static_cast<std::size_t>(binning.classes));
   for (int c = 0; c < binning.classes; ++c) samples[c].label = c;
-  for (std::size_t row : order) {
+  for (const std::uint32_t row : order) {
     const int label = labels[row];
     if (label < 0) continue;
     auto& s = samples[label];

@@ -134,13 +134,6 @@ void BinOptions::validate(const std::string& source) const {
     throw Error(source + ": the clip must be a positive number of standard deviations");
 }
 
-int Binning::label_of(double value, bool collided) const {
-  if (!std::isfinite(value)) return -1;
-  if (method == BinMethod::kThreshold) return !collided && value > edges[0] ? 1 : 0;
-  if (collided) return 0;
-  return 1 + static_cast<int>(std::upper_bound(edges.begin(), edges.end(), value) - edges.begin());
-}
-
 Binning bin_metric(const MetricColumn& column, const BinOptions& options,
                    const std::string& source) {
   options.validate(source);
@@ -185,9 +178,9 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   const std::size_t k = static_cast<std::size_t>(b.classes);
   std::vector<double> sum(k, 0.0);
   b.counts.assign(k, 0);
-  std::vector<int> labels(column.values.size());
+  std::vector<std::int8_t> labels(column.values.size());  // at most 64 classes
   for (std::size_t i = 0; i < column.values.size(); ++i) {
-    labels[i] = b.label_of(column.values[i], column.is_collision(i));
+    labels[i] = static_cast<std::int8_t>(b.label_of(column.values[i], column.is_collision(i)));
     if (labels[i] < 0) {
       ++b.nonfinite;
       continue;
@@ -253,6 +246,35 @@ std::vector<std::int32_t> label_values(const Binning& binning, const MetricColum
   return labels;
 }
 
+namespace {
+
+// How many of the binnable values x (sorted) two binnings label differently. Only they can
+// differ (collisions are class 0 in both, non-finite values -1), and labels are steps between
+// the edges: between neighbouring edges of either binning both labels are constant, so each
+// such run of x is counted whole or not at all.
+std::size_t relabelled(const std::vector<double>& x, const Binning& a, const Binning& b) {
+  std::vector<double> steps(a.edges);
+  steps.insert(steps.end(), b.edges.begin(), b.edges.end());
+  std::sort(steps.begin(), steps.end());
+  // Edges belong to the class above (value >= edge), the threshold's to the class below.
+  const bool above = a.method != BinMethod::kThreshold;
+  const auto cut = [&](double e) {
+    return static_cast<std::size_t>((above ? std::lower_bound(x.begin(), x.end(), e)
+                                           : std::upper_bound(x.begin(), x.end(), e)) -
+                                    x.begin());
+  };
+  std::size_t changed = 0, first = 0;
+  for (std::size_t k = 0; k <= steps.size(); ++k) {
+    const std::size_t end = k < steps.size() ? cut(steps[k]) : x.size();
+    if (end > first && a.label_of(x[first], false) != b.label_of(x[first], false))
+      changed += end - first;
+    first = std::max(first, end);
+  }
+  return changed;
+}
+
+}  // namespace
+
 EdgeStability edge_stability(const MetricColumn& column, const BinOptions& options,
                              const Binning& binning, RandomStream& random, int bootstraps,
                              std::size_t sample_size, double tolerance) {
@@ -269,27 +291,32 @@ EdgeStability edge_stability(const MetricColumn& column, const BinOptions& optio
     }
     s.share_near_edges = static_cast<double>(near) / static_cast<double>(x.size());
   }
-  std::vector<std::size_t> finite;
-  for (std::size_t i = 0; i < column.values.size(); ++i)
-    if (std::isfinite(column.values[i])) finite.push_back(i);
-  if (finite.empty() || bootstraps <= 0) return s;
-  s.sample_size = std::min(sample_size, finite.size());
-  const std::vector<std::int32_t> labels = label_values(binning, column);
-  std::uniform_int_distribution<std::size_t> pick(0, finite.size() - 1);
+  const std::size_t n = column.values.size();
+  std::size_t finite_count = 0;
+  for (double v : column.values) finite_count += std::isfinite(v);
+  if (finite_count == 0 || bootstraps <= 0) return s;
+  // The k-th finite value is value k unless some are not finite (4 bytes a value then).
+  std::vector<std::uint32_t> finite;
+  if (finite_count < n) {
+    GS_CHECK(n < std::numeric_limits<std::uint32_t>::max(), "fewer than 2^32 values");
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(column.values[i])) finite.push_back(static_cast<std::uint32_t>(i));
+  }
+  const auto finite_value = [&](std::size_t k) { return finite.empty() ? k : finite[k]; };
+  s.sample_size = std::min(sample_size, finite_count);
+  std::uniform_int_distribution<std::size_t> pick(0, finite_count - 1);
   std::vector<double> values(s.sample_size);
   std::vector<std::uint8_t> collided(s.sample_size);
   double total = 0.0;
   for (int b = 0; b < bootstraps; ++b) {
     for (std::size_t j = 0; j < s.sample_size; ++j) {
-      const std::size_t i = finite[pick(random.engine())];
+      const std::size_t i = finite_value(pick(random.engine()));
       values[j] = column.values[i];
       collided[j] = column.is_collision(i);
     }
     const Binning resampled = bin_metric({values, collided}, options, "bootstrap resample");
-    std::size_t changed = 0;
-    for (std::size_t i : finite)
-      changed += resampled.label_of(column.values[i], column.is_collision(i)) != labels[i];
-    const double share = static_cast<double>(changed) / static_cast<double>(finite.size());
+    const double share =
+        static_cast<double>(relabelled(x, binning, resampled)) / static_cast<double>(finite_count);
     total += share;
     s.label_change_max = std::max(s.label_change_max, share);
   }

@@ -9,6 +9,8 @@
 // largest positive values.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -61,7 +63,13 @@ struct GRASPSCOPE_SESSIONS_API Binning {
   std::vector<std::string> warnings;  // e.g. more classes asked than possible
 
   // -1 for a non-finite value.
-  int label_of(double value, bool collided) const;
+  int label_of(double value, bool collided) const {
+    if (!std::isfinite(value)) return -1;
+    if (method == BinMethod::kThreshold) return !collided && value > edges[0] ? 1 : 0;
+    if (collided) return 0;
+    return 1 +
+           static_cast<int>(std::upper_bound(edges.begin(), edges.end(), value) - edges.begin());
+  }
 };
 
 // Error naming source when there are no finite values to bin.
