@@ -202,19 +202,22 @@ FirstPass read_every_shard(const TensorDatasetReader& reader,
   return first;
 }
 
-// A field's format is what most of its shards have (the first seen among equals); a shard with
-// another is damaged, named by its first such field. The good shards' values stay in result's
-// metric column, in shard order.
+// A field's format is what most of its shards have (among equals, the least in Format order); a
+// shard with another is damaged, named by its first such field. The good shards' values stay in
+// result's metric column, in shard order.
 void keep_majority_formats(const TensorDatasetReader& reader,
                            const std::vector<std::string>& fields, const FirstPass& first,
                            bool strict, ShuffleSums& shuffle, AuditResult& result) {
   const std::size_t nf = fields.size();
   std::vector<std::uint32_t> majority(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    std::vector<std::size_t> votes(first.distinct[f].size(), 0);
+    const std::vector<Format>& formats = first.distinct[f];
+    std::vector<std::size_t> votes(formats.size(), 0);
     for (std::size_t s = 0; s < first.shards.size(); ++s) ++votes[first.formats[s * nf + f]];
-    majority[f] =
-        static_cast<std::uint32_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+    for (std::uint32_t k = 1; k < formats.size(); ++k)
+      if (votes[k] > votes[majority[f]] ||
+          (votes[k] == votes[majority[f]] && formats[k] < formats[majority[f]]))
+        majority[f] = k;
   }
   std::size_t kept = 0;  // values moved down over the rejected shards'
   for (std::size_t s = 0; s < first.shards.size(); ++s) {

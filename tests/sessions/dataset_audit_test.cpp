@@ -95,19 +95,24 @@ print(int((c == 0).sum()), int(((c != 0) & (m > 0.002)).sum()))
 
 TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
   testing::ScratchDir dir;
-  write_dataset(dir.path(), 6, 100, true);
+  write_dataset(dir.path(), 7, 100, true);
   const fs::path t = dir / "tensors";
-  // 1: truncated; 2: not a zip; 3: a field missing; 4: another dtype.
+  // 1: truncated; 2: not a zip; 3: a field missing; 4: another dtype; 5: a byte flipped.
   const std::string bytes = read_file(t / shard_file("depth_ims_tf_table", 1));
   write_file_atomically(t / shard_file("depth_ims_tf_table", 1), bytes.substr(0, bytes.size() / 2));
   testing::write_text(t / shard_file("robust_ferrari_canny", 2), "not a zip");
+  // 5: one byte of the compressed images flipped (inflated by libdeflate: the CRC or the
+  // stream catches it).
+  std::string flipped = read_file(t / shard_file("depth_ims_tf_table", 5));
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x5a);
+  write_file_atomically(t / shard_file("depth_ims_tf_table", 5), flipped);
   fs::remove(t / shard_file("collision_free", 3));
   const std::vector<double> wide(100, 0.001);
   write_npz(t / shard_file("ferrari_canny", 4),
             {{"arr_0", make_npy(NpyType::kFloat64, {100}, wide.data())}});
   const AuditResult a = audit(dir.path());
   EXPECT_EQ(a.count, 200u);
-  ASSERT_EQ(a.damaged.size(), 4u);
+  ASSERT_EQ(a.damaged.size(), 5u);
   std::map<int, std::string> reasons;
   for (const auto& d : a.damaged) reasons[d.shard] = d.file.filename().string() + ": " + d.reason;
   EXPECT_NE(reasons[1].find("depth_ims_tf_table_00001.npz"), std::string::npos) << reasons[1];
@@ -117,6 +122,9 @@ TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
       << reasons[3];
   EXPECT_NE(reasons[4].find("<f8"), std::string::npos) << reasons[4];
   EXPECT_NE(reasons[4].find("<f4"), std::string::npos) << reasons[4];
+  EXPECT_NE(reasons[5].find("depth_ims_tf_table_00005.npz: member arr_0.npy is corrupt"),
+            std::string::npos)
+      << reasons[5];
   AuditOptions strict;
   strict.strict = true;
   EXPECT_THROW(audit(dir.path(), strict), Error);
