@@ -28,6 +28,7 @@ graspscope_add_test_suite(core
   core/random_stream_test.cpp
   core/manifest_test.cpp
   core/progress_test.cpp
+  core/parallel_test.cpp
   core/npz_test.cpp
   core/numeric_file_test.cpp)
 
