@@ -197,6 +197,25 @@ TEST(DatasetAudit, FieldsReadOnlyTheNamedOnesWithTheMetricAndCollisions) {
   EXPECT_THROW(audit(dir.path(), o), Error);
 }
 
+TEST(DatasetAudit, ShardNumbersWrittenWithMoreDigitsAreRead) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 3, 40, true);
+  const fs::path t = dir / "tensors";
+  for (const char* field :
+       {"robust_ferrari_canny", "ferrari_canny", "collision_free", "depth_ims_tf_table"}) {
+    fs::rename(t / shard_file(field, 2), t / (std::string(field) + "_000002.npz"));
+  }
+  const AuditResult a = audit(dir.path());
+  EXPECT_EQ(a.count, 120u);
+  EXPECT_TRUE(a.damaged.empty());
+  TensorDatasetReader reader(dir.path());
+  ASSERT_EQ(reader.shards().size(), 3u);
+  EXPECT_EQ(reader.file(reader.shards()[2], "collision_free").filename(),
+            "collision_free_000002.npz");
+  EXPECT_EQ(reader.file(reader.shards()[1], "collision_free").filename(),
+            "collision_free_00001.npz");
+}
+
 TEST(DatasetAudit, NonFiniteMetricsAreCountedAndMissingMetricIsAnError) {
   testing::ScratchDir dir;
   write_dataset(dir.path(), 2, 50, true);
