@@ -38,7 +38,7 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
     const NpyArray& a = loaded.arrays.at(field);
     const std::size_t rows = loaded.rows;
     for (std::size_t id : wanted)
-      if (id >= first && id < first + rows) images[id] = sessions::datapoint_image(a, id - first, shard.files.at(field).string());
+      if (id >= first && id < first + rows) images[id] = sessions::datapoint_image(a, id - first, reader.file(shard, field).string());
     first += rows;
   }
   for (std::size_t id : wanted)

@@ -13,12 +13,18 @@ namespace {
 constexpr BinMethod kMethods[] = {BinMethod::kPercentile, BinMethod::kLog, BinMethod::kJenks,
                                   BinMethod::kJenksNormalised, BinMethod::kThreshold};
 
-// The finite values that are not collisions, sorted: what classes 1 .. K-1 are made of.
-std::vector<double> sorted_binnable(const MetricColumn& column) {
+// The finite values that are not collisions, in the column's order: what classes 1 .. K-1 are
+// made of.
+std::vector<double> binnable(const MetricColumn& column) {
   std::vector<double> x;
   x.reserve(column.values.size());
   for (std::size_t i = 0; i < column.values.size(); ++i)
     if (std::isfinite(column.values[i]) && !column.is_collision(i)) x.push_back(column.values[i]);
+  return x;
+}
+
+std::vector<double> sorted_binnable(const MetricColumn& column) {
+  std::vector<double> x = binnable(column);
   sort_values(x);
   return x;
 }
@@ -55,30 +61,40 @@ std::size_t distinct(const std::vector<double>& x, Transform f) {
   return count;
 }
 
-// Jenks over f(x) for a non-decreasing f (x sorted). Each edge lies midway between the largest
-// raw value of one class and the smallest of the next, so that labels from the edges equal the
-// partition's exactly.
+// Jenks over f(x) for a non-decreasing f (x the column's binnable values, sorted). Each edge
+// lies midway between the largest raw value of one class and the smallest of the next, so that
+// labels from the edges equal the partition's exactly. x is freed once the programme's prefix
+// sums are built from it, and the raw values beside each break are then selected from the
+// column again: the sorted copy, the sums and the programme's row never all share the memory.
 template <typename Transform>
-std::vector<double> jenks_edges(const std::vector<double>& x, int bins, Transform f) {
-  WeightedValues v;
-  std::vector<std::size_t> first;  // index into x of each distinct transformed value
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double t = f(x[i]);
-    if (!v.values.empty() && t == v.values.back()) {
-      v.weights.back() += 1.0;
-    } else {
-      v.values.push_back(t);
-      v.weights.push_back(1.0);
-      first.push_back(i);
+std::vector<double> jenks_edges(std::vector<double> x, int bins, Transform f,
+                                const MetricColumn& column) {
+  std::vector<std::size_t> ranks;  // how many binnable values lie below each break
+  {
+    const std::size_t distinct_values = distinct(x, f);
+    JenksCosts cost(distinct_values, x.empty() ? 0.0 : f(x[x.size() / 2]));
+    for (std::size_t i = 0; i < x.size();) {
+      const double t = f(x[i]);
+      std::size_t end = i + 1;
+      while (end < x.size() && f(x[end]) == t) ++end;
+      cost.add(t, static_cast<std::uint32_t>(end - i));
+      i = end;
     }
+    std::vector<double>().swap(x);
+    const JenksPartition p = exact_jenks(cost, bins);
+    for (std::size_t c = 1; c < p.starts.size(); ++c)
+      ranks.push_back(cost.count_before(p.starts[c]));
   }
-  const JenksPartition p = exact_jenks(v, bins);
+  std::vector<double> y = binnable(column);
   std::vector<double> edges;
-  for (std::size_t c = 1; c < p.starts.size(); ++c) {
-    const std::size_t at = first[p.starts[c]];
-    const double below = x[at - 1], above = x[at];
+  std::size_t lo = 0;  // y[lo ..] hold the ranks lo .. in some order
+  for (std::size_t r : ranks) {
+    std::nth_element(y.begin() + lo, y.begin() + r, y.end());
+    const double above = y[r];
+    const double below = r > lo ? *std::max_element(y.begin() + lo, y.begin() + r) : y[r - 1];
     const double mid = below + (above - below) / 2;
     edges.push_back(mid > below ? mid : above);
+    lo = r + 1;
   }
   return edges;
 }
@@ -118,20 +134,13 @@ void BinOptions::validate(const std::string& source) const {
     throw Error(source + ": the clip must be a positive number of standard deviations");
 }
 
-int Binning::label_of(double value, bool collided) const {
-  if (!std::isfinite(value)) return -1;
-  if (method == BinMethod::kThreshold) return !collided && value > edges[0] ? 1 : 0;
-  if (collided) return 0;
-  return 1 + static_cast<int>(std::upper_bound(edges.begin(), edges.end(), value) - edges.begin());
-}
-
 Binning bin_metric(const MetricColumn& column, const BinOptions& options,
                    const std::string& source) {
   options.validate(source);
   Binning b;
   b.method = options.method;
   b.classes = options.method == BinMethod::kThreshold ? 2 : options.classes;
-  const std::vector<double> x = sorted_binnable(column);
+  std::vector<double> x = sorted_binnable(column);
   const int bins = b.classes - 1;  // classes 1 .. K-1
   const auto identity = [](double v) { return v; };
   std::size_t binnable_distinct = distinct(x, identity);
@@ -143,7 +152,7 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       b.edges = log_edges(x, bins);
       break;
     case BinMethod::kJenks:
-      b.edges = jenks_edges(x, bins, identity);
+      b.edges = jenks_edges(std::move(x), bins, identity, column);
       break;
     case BinMethod::kJenksNormalised: {
       double mean = 0.0, var = 0.0;
@@ -155,9 +164,9 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       const auto z = [&](double v) {
         return sigma > 0 ? std::clamp((v - mean) / sigma, -clip, clip) : 0.0;
       };
-      b.edges = jenks_edges(x, bins, z);
       // Clipping merges the values beyond the clip: Jenks sees fewer distinct values.
       binnable_distinct = distinct(x, z);
+      b.edges = jenks_edges(std::move(x), bins, z, column);
       break;
     }
     case BinMethod::kThreshold:
@@ -169,9 +178,9 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   const std::size_t k = static_cast<std::size_t>(b.classes);
   std::vector<double> sum(k, 0.0);
   b.counts.assign(k, 0);
-  std::vector<int> labels(column.values.size());
+  std::vector<std::int8_t> labels(column.values.size());  // at most 64 classes
   for (std::size_t i = 0; i < column.values.size(); ++i) {
-    labels[i] = b.label_of(column.values[i], column.is_collision(i));
+    labels[i] = static_cast<std::int8_t>(b.label_of(column.values[i], column.is_collision(i)));
     if (labels[i] < 0) {
       ++b.nonfinite;
       continue;
@@ -237,6 +246,35 @@ std::vector<std::int32_t> label_values(const Binning& binning, const MetricColum
   return labels;
 }
 
+namespace {
+
+// How many of the binnable values x (sorted) two binnings label differently. Only they can
+// differ (collisions are class 0 in both, non-finite values -1), and labels are steps between
+// the edges: between neighbouring edges of either binning both labels are constant, so each
+// such run of x is counted whole or not at all.
+std::size_t relabelled(const std::vector<double>& x, const Binning& a, const Binning& b) {
+  std::vector<double> steps(a.edges);
+  steps.insert(steps.end(), b.edges.begin(), b.edges.end());
+  std::sort(steps.begin(), steps.end());
+  // Edges belong to the class above (value >= edge), the threshold's to the class below.
+  const bool above = a.method != BinMethod::kThreshold;
+  const auto cut = [&](double e) {
+    return static_cast<std::size_t>((above ? std::lower_bound(x.begin(), x.end(), e)
+                                           : std::upper_bound(x.begin(), x.end(), e)) -
+                                    x.begin());
+  };
+  std::size_t changed = 0, first = 0;
+  for (std::size_t k = 0; k <= steps.size(); ++k) {
+    const std::size_t end = k < steps.size() ? cut(steps[k]) : x.size();
+    if (end > first && a.label_of(x[first], false) != b.label_of(x[first], false))
+      changed += end - first;
+    first = std::max(first, end);
+  }
+  return changed;
+}
+
+}  // namespace
+
 EdgeStability edge_stability(const MetricColumn& column, const BinOptions& options,
                              const Binning& binning, RandomStream& random, int bootstraps,
                              std::size_t sample_size, double tolerance) {
@@ -253,27 +291,32 @@ EdgeStability edge_stability(const MetricColumn& column, const BinOptions& optio
     }
     s.share_near_edges = static_cast<double>(near) / static_cast<double>(x.size());
   }
-  std::vector<std::size_t> finite;
-  for (std::size_t i = 0; i < column.values.size(); ++i)
-    if (std::isfinite(column.values[i])) finite.push_back(i);
-  if (finite.empty() || bootstraps <= 0) return s;
-  s.sample_size = std::min(sample_size, finite.size());
-  const std::vector<std::int32_t> labels = label_values(binning, column);
-  std::uniform_int_distribution<std::size_t> pick(0, finite.size() - 1);
+  const std::size_t n = column.values.size();
+  std::size_t finite_count = 0;
+  for (double v : column.values) finite_count += std::isfinite(v);
+  if (finite_count == 0 || bootstraps <= 0) return s;
+  // The k-th finite value is value k unless some are not finite (4 bytes a value then).
+  std::vector<std::uint32_t> finite;
+  if (finite_count < n) {
+    GS_CHECK(n < std::numeric_limits<std::uint32_t>::max(), "fewer than 2^32 values");
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::isfinite(column.values[i])) finite.push_back(static_cast<std::uint32_t>(i));
+  }
+  const auto finite_value = [&](std::size_t k) { return finite.empty() ? k : finite[k]; };
+  s.sample_size = std::min(sample_size, finite_count);
+  std::uniform_int_distribution<std::size_t> pick(0, finite_count - 1);
   std::vector<double> values(s.sample_size);
   std::vector<std::uint8_t> collided(s.sample_size);
   double total = 0.0;
   for (int b = 0; b < bootstraps; ++b) {
     for (std::size_t j = 0; j < s.sample_size; ++j) {
-      const std::size_t i = finite[pick(random.engine())];
+      const std::size_t i = finite_value(pick(random.engine()));
       values[j] = column.values[i];
       collided[j] = column.is_collision(i);
     }
     const Binning resampled = bin_metric({values, collided}, options, "bootstrap resample");
-    std::size_t changed = 0;
-    for (std::size_t i : finite)
-      changed += resampled.label_of(column.values[i], column.is_collision(i)) != labels[i];
-    const double share = static_cast<double>(changed) / static_cast<double>(finite.size());
+    const double share =
+        static_cast<double>(relabelled(x, binning, resampled)) / static_cast<double>(finite_count);
     total += share;
     s.label_change_max = std::max(s.label_change_max, share);
   }

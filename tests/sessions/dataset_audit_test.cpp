@@ -11,6 +11,7 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/npz.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::sessions {
@@ -94,19 +95,24 @@ print(int((c == 0).sum()), int(((c != 0) & (m > 0.002)).sum()))
 
 TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
   testing::ScratchDir dir;
-  write_dataset(dir.path(), 6, 100, true);
+  write_dataset(dir.path(), 7, 100, true);
   const fs::path t = dir / "tensors";
-  // 1: truncated; 2: not a zip; 3: a field missing; 4: another dtype.
+  // 1: truncated; 2: not a zip; 3: a field missing; 4: another dtype; 5: a byte flipped.
   const std::string bytes = read_file(t / shard_file("depth_ims_tf_table", 1));
   write_file_atomically(t / shard_file("depth_ims_tf_table", 1), bytes.substr(0, bytes.size() / 2));
   testing::write_text(t / shard_file("robust_ferrari_canny", 2), "not a zip");
+  // 5: one byte of the compressed images flipped (inflated by libdeflate: the CRC or the
+  // stream catches it).
+  std::string flipped = read_file(t / shard_file("depth_ims_tf_table", 5));
+  flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x5a);
+  write_file_atomically(t / shard_file("depth_ims_tf_table", 5), flipped);
   fs::remove(t / shard_file("collision_free", 3));
   const std::vector<double> wide(100, 0.001);
   write_npz(t / shard_file("ferrari_canny", 4),
             {{"arr_0", make_npy(NpyType::kFloat64, {100}, wide.data())}});
   const AuditResult a = audit(dir.path());
   EXPECT_EQ(a.count, 200u);
-  ASSERT_EQ(a.damaged.size(), 4u);
+  ASSERT_EQ(a.damaged.size(), 5u);
   std::map<int, std::string> reasons;
   for (const auto& d : a.damaged) reasons[d.shard] = d.file.filename().string() + ": " + d.reason;
   EXPECT_NE(reasons[1].find("depth_ims_tf_table_00001.npz"), std::string::npos) << reasons[1];
@@ -116,9 +122,98 @@ TEST(DatasetAudit, DamageIsNamedSkippedAndCounted) {
       << reasons[3];
   EXPECT_NE(reasons[4].find("<f8"), std::string::npos) << reasons[4];
   EXPECT_NE(reasons[4].find("<f4"), std::string::npos) << reasons[4];
+  EXPECT_NE(reasons[5].find("depth_ims_tf_table_00005.npz: member arr_0.npy is corrupt"),
+            std::string::npos)
+      << reasons[5];
   AuditOptions strict;
   strict.strict = true;
   EXPECT_THROW(audit(dir.path(), strict), Error);
+}
+
+// The pool of readers feeds the checks in shard order: one thread and several give the same
+// audit, damage included, in the same order.
+TEST(DatasetAudit, OneThreadAndSeveralGiveTheSameAudit) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 23, 50, true);
+  const fs::path t = dir / "tensors";
+  testing::write_text(t / shard_file("robust_ferrari_canny", 5), "not a zip");
+  const std::vector<double> wide(50, 0.001);
+  write_npz(t / shard_file("ferrari_canny", 17),
+            {{"arr_0", make_npy(NpyType::kFloat64, {50}, wide.data())}});
+  set_thread_count(1);
+  const AuditResult one = audit(dir.path());
+  set_thread_count(3);
+  const AuditResult three = audit(dir.path());
+  set_thread_count(0);
+  EXPECT_EQ(one.count, 21u * 50);
+  EXPECT_EQ(one.count, three.count);
+  EXPECT_EQ(one.shards, three.shards);
+  EXPECT_EQ(one.metric, three.metric);
+  EXPECT_EQ(one.collided, three.collided);
+  ASSERT_EQ(one.damaged.size(), 2u);
+  ASSERT_EQ(three.damaged.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(one.damaged[i].shard, three.damaged[i].shard);
+    EXPECT_EQ(one.damaged[i].file, three.damaged[i].file);
+    EXPECT_EQ(one.damaged[i].reason, three.damaged[i].reason);
+  }
+  EXPECT_EQ(one.damaged[0].shard, 5);
+  EXPECT_EQ(one.damaged[1].shard, 17);
+  EXPECT_EQ(one.shuffle.ratio, three.shuffle.ratio);
+  EXPECT_EQ(one.methods[2].binning.edges, three.methods[2].binning.edges);
+  EXPECT_EQ(one.methods[2].stability.label_change, three.methods[2].stability.label_change);
+}
+
+TEST(DatasetAudit, FieldsReadOnlyTheNamedOnesWithTheMetricAndCollisions) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 4, 60, true);
+  // A damaged image file is not read, so not found, when the images are skipped.
+  testing::write_text(dir / "tensors" / shard_file("depth_ims_tf_table", 2), "not a zip");
+  AuditOptions o;
+  o.fields = {"robust_ferrari_canny"};
+  const AuditResult a = audit(dir.path(), o);
+  EXPECT_EQ(a.count, 240u);
+  EXPECT_TRUE(a.damaged.empty());
+  std::vector<std::string> read;
+  for (const auto& [field, report] : a.fields) read.push_back(field);
+  EXPECT_EQ(read, (std::vector<std::string>{"collision_free", "robust_ferrari_canny"}));
+  EXPECT_FALSE(a.shuffle.measured);
+  EXPECT_TRUE(a.samples.empty());
+  // The same metric column and labels as the whole audit's (without the damaged shard).
+  fs::remove(dir / "tensors" / shard_file("depth_ims_tf_table", 2));
+  write_dataset(dir / "whole", 4, 60, true);
+  const AuditResult whole = audit(dir / "whole");
+  EXPECT_EQ(whole.metric, audit(dir / "whole", o).metric);
+  EXPECT_EQ(whole.count, 240u);
+  // Every field's files must still be there (shard 2's images are gone now, shard 1's
+  // ferrari_canny too), and a field asked for must exist.
+  fs::remove(dir / "tensors" / shard_file("ferrari_canny", 1));
+  const AuditResult missing = audit(dir.path(), o);
+  ASSERT_EQ(missing.damaged.size(), 2u);
+  EXPECT_EQ(missing.damaged[0].shard, 1);
+  EXPECT_EQ(missing.damaged[1].shard, 2);
+  EXPECT_EQ(missing.count, 120u);
+  o.fields = {"no_such_field"};
+  EXPECT_THROW(audit(dir.path(), o), Error);
+}
+
+TEST(DatasetAudit, ShardNumbersWrittenWithMoreDigitsAreRead) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 3, 40, true);
+  const fs::path t = dir / "tensors";
+  for (const char* field :
+       {"robust_ferrari_canny", "ferrari_canny", "collision_free", "depth_ims_tf_table"}) {
+    fs::rename(t / shard_file(field, 2), t / (std::string(field) + "_000002.npz"));
+  }
+  const AuditResult a = audit(dir.path());
+  EXPECT_EQ(a.count, 120u);
+  EXPECT_TRUE(a.damaged.empty());
+  TensorDatasetReader reader(dir.path());
+  ASSERT_EQ(reader.shards().size(), 3u);
+  EXPECT_EQ(reader.file(reader.shards()[2], "collision_free").filename(),
+            "collision_free_000002.npz");
+  EXPECT_EQ(reader.file(reader.shards()[1], "collision_free").filename(),
+            "collision_free_00001.npz");
 }
 
 TEST(DatasetAudit, NonFiniteMetricsAreCountedAndMissingMetricIsAnError) {
