@@ -1,11 +1,14 @@
 #include "graspscope/render/stable_poses.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <unordered_map>
 
 #include "convex_hull.hpp"
 #include "graspscope/core/error.hpp"
@@ -60,6 +63,60 @@ class UnionFind {
  private:
   std::vector<int> parent_;
 };
+
+// The merge, by a grid over the unit normals with cells two merge chords wide: the normals within
+// the merge angle of one lie in the at most 2 x 2 x 2 cells its chord reaches, so a sphere's 100k
+// hull faces merge in linear time rather than with 10^10 comparisons.
+std::vector<StablePose> merge_nearby_poses(const std::vector<StablePose>& poses) {
+  const double merge_cos = std::cos(kStablePoseMergeAngle);
+  // A little over the chord of the merge angle, so that rounding cannot hide a pair at exactly
+  // the merge angle.
+  const double reach = 1.01 * 2 * std::sin(kStablePoseMergeAngle / 2);
+  const double cell = 2 * reach;
+  using Cell = std::array<std::int64_t, 3>;
+  auto index = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return static_cast<std::size_t>((c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791));
+    }
+  };
+  std::unordered_map<Cell, std::vector<std::size_t>, CellHash> grid;  // poses in ascending order
+  grid.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d& n = poses[i].face_normal;
+    grid[{index(n.x()), index(n.y()), index(n.z())}].push_back(i);
+  }
+
+  std::vector<StablePose> merged;
+  std::vector<bool> absorbed(poses.size(), false);
+  std::vector<std::size_t> near;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (absorbed[i]) continue;
+    const Eigen::Vector3d& n = poses[i].face_normal;
+    near.clear();
+    for (std::int64_t x = index(n.x() - reach); x <= index(n.x() + reach); ++x) {
+      for (std::int64_t y = index(n.y() - reach); y <= index(n.y() + reach); ++y) {
+        for (std::int64_t z = index(n.z() - reach); z <= index(n.z() + reach); ++z) {
+          const auto it = grid.find({x, y, z});
+          if (it == grid.end()) continue;
+          for (const std::size_t j : it->second) {
+            if (j > i && !absorbed[j] && n.dot(poses[j].face_normal) >= merge_cos)
+              near.push_back(j);
+          }
+        }
+      }
+    }
+    // Summed in the order of the poses, as a plain scan over them would.
+    std::sort(near.begin(), near.end());
+    StablePose representative = poses[i];
+    for (const std::size_t j : near) {
+      absorbed[j] = true;
+      representative.probability += poses[j].probability;
+    }
+    merged.push_back(representative);
+  }
+  return merged;
+}
 
 }  // namespace
 
@@ -185,20 +242,7 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
   // each pose, most probable first, absorbs the less probable ones whose face normals lie within
   // the merge angle of its own. Absorbing is not chained, so finely tessellated curved surfaces
   // merge no more than one merge angle around each representative.
-  const double merge_cos = std::cos(kStablePoseMergeAngle);
-  std::vector<StablePose> merged;
-  std::vector<bool> absorbed(poses.size(), false);
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (absorbed[i]) continue;
-    StablePose representative = poses[i];
-    for (std::size_t j = i + 1; j < poses.size(); ++j) {
-      if (absorbed[j] || poses[i].face_normal.dot(poses[j].face_normal) < merge_cos) continue;
-      absorbed[j] = true;
-      representative.probability += poses[j].probability;
-    }
-    merged.push_back(representative);
-  }
-  poses = std::move(merged);
+  poses = merge_nearby_poses(poses);
   std::stable_sort(poses.begin(), poses.end(), more_probable);
   std::erase_if(poses, [&](const StablePose& p) { return p.probability < min_probability; });
   GS_CHECK(!poses.empty() || min_probability > 0, "no stable pose on a closed hull");
