@@ -1,18 +1,22 @@
 # Benchmark peers of `graspscope render --views`: bench_raw_osmesa, the raw OSMesa lower bound.
 # The top-level CMakeLists includes this with add_subdirectory(bench); it also builds stand-alone
 # from a project that add_subdirectory's it. The Python peer and the driver script need no build.
+# Built where libOSMesa is (it is the OSMesa back end's peer); render_views.sh says when it is
+# missing.
 if(NOT TARGET PkgConfig::OSMESA)
   find_package(PkgConfig REQUIRED)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 endif()
 
-add_executable(bench_raw_osmesa raw_osmesa_loop.cpp)
-target_compile_features(bench_raw_osmesa PRIVATE cxx_std_20)
-target_link_libraries(bench_raw_osmesa PRIVATE PkgConfig::OSMESA)
-if(TARGET graspscope_build_flags)
-  target_link_libraries(bench_raw_osmesa PRIVATE graspscope_build_flags)
+if(TARGET PkgConfig::OSMESA)
+  add_executable(bench_raw_osmesa raw_osmesa_loop.cpp)
+  target_compile_features(bench_raw_osmesa PRIVATE cxx_std_20)
+  target_link_libraries(bench_raw_osmesa PRIVATE PkgConfig::OSMESA)
+  if(TARGET graspscope_build_flags)
+    target_link_libraries(bench_raw_osmesa PRIVATE graspscope_build_flags)
+  endif()
+  set_target_properties(bench_raw_osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
-set_target_properties(bench_raw_osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # The sampler and crop benchmark of bench/sample_grasps.sh.
 if(TARGET graspscope::sessions)

@@ -17,5 +17,7 @@ graspscope_add_library(export
   src/session_figures.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
-# Rendering jobs load the OSMesa module at run time; build it with them.
-add_dependencies(graspscope_export graspscope_osmesa)
+# Rendering jobs load the OpenGL back-end modules at run time; build them with them.
+if(GRASPSCOPE_RENDER_MODULES)
+  add_dependencies(graspscope_export ${GRASPSCOPE_RENDER_MODULES})
+endif()

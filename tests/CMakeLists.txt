@@ -52,7 +52,7 @@ graspscope_add_test_suite(render
 # occupancy map.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES}
                       ${OCTOMAP_LIBRARIES})
-add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
+add_dependencies(tests_render graspscope_render ${GRASPSCOPE_RENDER_MODULES})  # make_renderer() loads them
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 
 graspscope_add_test_suite(sessions
@@ -82,7 +82,7 @@ graspscope_add_test_suite(sessions
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 # Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
 target_include_directories(tests_sessions PRIVATE ${PROJECT_SOURCE_DIR}/sessions/src)
-add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
+add_dependencies(tests_sessions graspscope_sessions ${GRASPSCOPE_RENDER_MODULES})  # the samplers' and crops' tests render
 
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
@@ -122,4 +122,4 @@ graspscope_add_test_suite(app
   app/cli_doc_test.cpp
   app/run_failure_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
-add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
+add_dependencies(tests_app graspscope ${GRASPSCOPE_RENDER_MODULES})  # the commands that render load them

@@ -13,6 +13,7 @@
 
 #include "gl_projection.hpp"
 #include "graspscope/core/error.hpp"
+#include "scene_shading.hpp"
 
 namespace graspscope::render {
 namespace {
@@ -34,6 +35,7 @@ void main() {
 constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 camera_position;
 uniform vec3 albedo;
+uniform float ambient;
 uniform uint object_id;
 layout(location = 0) out float depth_out;
 layout(location = 1) out vec4 color_out;
@@ -42,7 +44,7 @@ void main() {
   depth_out = camera_position.z;
   vec3 normal = normalize(cross(dFdx(camera_position), dFdy(camera_position)));
   float lambert = abs(dot(normal, normalize(camera_position)));
-  color_out = vec4(albedo * (0.2 + 0.8 * lambert), 1.0);
+  color_out = vec4(albedo * (ambient + (1.0 - ambient) * lambert), 1.0);
   id_out = object_id;
 }
 )";
@@ -60,16 +62,6 @@ unsigned compile(GLenum kind, const char* source) {
   }
   return shader;
 }
-
-// Colours of the objects by id (muted, distinguishable), and of the table.
-Eigen::Vector3f object_albedo(std::uint16_t id) {
-  static const std::array<Eigen::Vector3f, 6> palette = {
-      Eigen::Vector3f(0.85f, 0.55f, 0.25f), Eigen::Vector3f(0.30f, 0.55f, 0.85f),
-      Eigen::Vector3f(0.45f, 0.75f, 0.35f), Eigen::Vector3f(0.80f, 0.35f, 0.45f),
-      Eigen::Vector3f(0.65f, 0.50f, 0.85f), Eigen::Vector3f(0.85f, 0.80f, 0.30f)};
-  return palette[(id - 1u) % palette.size()];
-}
-const Eigen::Vector3f kTableAlbedo(0.62f, 0.62f, 0.60f);
 
 std::shared_ptr<const TriangleMesh> unit_table() {
   auto table = std::make_shared<TriangleMesh>();
@@ -95,6 +87,7 @@ GlSceneDrawer::GlSceneDrawer() : table_(unit_table()) {
   model_view_location_ = glGetUniformLocation(program_, "model_view");
   projection_location_ = glGetUniformLocation(program_, "projection");
   albedo_location_ = glGetUniformLocation(program_, "albedo");
+  ambient_location_ = glGetUniformLocation(program_, "ambient");
   id_location_ = glGetUniformLocation(program_, "object_id");
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -196,7 +189,7 @@ Frame GlSceneDrawer::draw(const Scene& scene, const RenderRequest& request) {
   const Eigen::Matrix4f projection = projection_from_intrinsics(intr, near, far);
 
   const float no_return[] = {0.f, 0.f, 0.f, 0.f};
-  const float background[] = {0.08f, 0.08f, 0.1f, 1.f};
+  const float background[] = {kBackground.x(), kBackground.y(), kBackground.z(), 1.f};
   const unsigned no_object[] = {0, 0, 0, 0};
   const float farthest = 1.f;
   glClearBufferfv(GL_COLOR, 0, no_return);
@@ -206,6 +199,7 @@ Frame GlSceneDrawer::draw(const Scene& scene, const RenderRequest& request) {
 
   glUseProgram(program_);
   glUniformMatrix4fv(projection_location_, 1, GL_FALSE, projection.data());
+  glUniform1f(ambient_location_, kAmbient);
   auto draw_mesh = [&](const std::shared_ptr<const TriangleMesh>& mesh, const Eigen::Affine3d& pose,
                        const Eigen::Vector3f& albedo, unsigned id) {
     const GpuMesh& gpu = upload(mesh);

@@ -31,7 +31,7 @@ class GlSceneDrawer {
 
   unsigned program_ = 0;
   int model_view_location_ = -1, projection_location_ = -1, albedo_location_ = -1,
-      id_location_ = -1;
+      ambient_location_ = -1, id_location_ = -1;
   unsigned framebuffer_ = 0, depth_target_ = 0, color_target_ = 0, id_target_ = 0, z_buffer_ = 0;
   int width_ = 0, height_ = 0;
   std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;

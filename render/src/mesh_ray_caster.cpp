@@ -1,26 +1,12 @@
 #include "graspscope/render/mesh_ray_caster.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <limits>
 #include <vector>
 
+#include "embree_device.hpp"
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::render {
-namespace {
-
-// One Embree device for the process; Embree shares it between threads.
-RTCDevice embree_device() {
-  static const RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice("verbose=0");
-    GS_CHECK(d != nullptr, "Embree could not start: " + std::to_string(rtcGetDeviceError(nullptr)));
-    return d;
-  }();
-  return device;
-}
-
-}  // namespace
 
 struct MeshRayCaster::State {
   RTCScene scene = nullptr;

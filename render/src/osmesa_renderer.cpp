@@ -36,13 +36,11 @@ class OsMesaRenderer final : public Renderer {
       throw RunError("renderer: OSMesa could not create an OpenGL 3.3 core context");
     // Drawing goes to an off-screen framebuffer object; the context buffer only has to exist.
     buffer_.resize(kBufferSide * kBufferSide * 4);
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide, kBufferSide)) {
-      OSMesaDestroyContext(context_);
-      throw RunError("renderer: OSMesaMakeCurrent failed");
-    }
-    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    description_ = std::string("OSMesa, ") + (renderer != nullptr ? renderer : "unknown renderer");
     try {
+      const Current current(*this);
+      const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+      description_ =
+          std::string("OSMesa, ") + (renderer != nullptr ? renderer : "unknown renderer");
       drawer_ = std::make_unique<GlSceneDrawer>();
     } catch (...) {
       OSMesaDestroyContext(context_);
@@ -51,17 +49,36 @@ class OsMesaRenderer final : public Renderer {
   }
 
   ~OsMesaRenderer() override {
-    drawer_.reset();
+    {
+      const Current current(*this);  // the drawer deletes its GL objects in this context
+      drawer_.reset();
+    }
     OSMesaDestroyContext(context_);
   }
 
   Frame render(const Scene& scene, const RenderRequest& request) override {
+    const Current current(*this);
     return drawer_->draw(scene, request);
   }
 
   std::string description() const override { return description_; }
 
  private:
+  // The context is current only while this renderer works: EGL's Mesa and OSMesa's are two
+  // copies of Mesa that share one current context per thread (libglapi), and neither may find
+  // the other's context current when it binds or unbinds its own.
+  class Current {
+   public:
+    explicit Current(OsMesaRenderer& r) {
+      if (!OSMesaMakeCurrent(r.context_, r.buffer_.data(), GL_UNSIGNED_BYTE, kBufferSide,
+                             kBufferSide))
+        throw RunError("renderer: OSMesaMakeCurrent failed");
+    }
+    ~Current() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+    Current(const Current&) = delete;
+    Current& operator=(const Current&) = delete;
+  };
+
   static constexpr int kBufferSide = 16;
   OSMesaContext context_ = nullptr;
   std::vector<unsigned char> buffer_;
