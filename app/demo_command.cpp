@@ -15,6 +15,7 @@ struct DemoOptions {
   std::string out = "out/demo";
   std::optional<std::uint64_t> seed;
   bool json = false;
+  std::shared_ptr<BackendOption> backend;
 };
 
 }  // namespace
@@ -28,11 +29,14 @@ void add_demo_command(CLI::App& app, Action& action) {
       "path of its report.html");
   add_out_option(*cmd, o->out, "Output folder")->required(false)->capture_default_str();
   add_seed_option(*cmd, o->seed, "Seed (default: the session's, 0)");
+  o->backend = std::make_shared<BackendOption>(*cmd);
   add_json_flag(*cmd, o->json);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
-      const auto file = asset_dir() / "sessions" / "demo.yaml";
-      return run_session_folder(sessions::read_session_file(file), o->seed, o->out, o->json, "demo",
+      sessions::SessionSpec spec =
+          sessions::read_session_file(asset_dir() / "sessions" / "demo.yaml");
+      o->backend->apply(spec.scene.camera);
+      return run_session_folder(std::move(spec), o->seed, o->out, o->json, "demo",
                                 recorded_options(*cmd));
     };
   });

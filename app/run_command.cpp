@@ -14,6 +14,7 @@ struct RunOptions {
   std::string session, out;
   std::optional<std::uint64_t> seed;
   bool json = false;
+  std::shared_ptr<BackendOption> backend;
 };
 
 }  // namespace
@@ -30,11 +31,14 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("session", o->session, "The session .yaml")->required();
   add_out_option(*cmd, o->out);
   add_seed_option(*cmd, o->seed, "Seed of every random draw (default: the file's `seed`)");
+  o->backend = std::make_shared<BackendOption>(*cmd);
   add_json_flag(*cmd, o->json);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
-      return run_session_folder(sessions::read_session_file(o->session), o->seed, o->out, o->json,
-                                "run", recorded_options(*cmd));
+      sessions::SessionSpec spec = sessions::read_session_file(o->session);
+      o->backend->apply(spec.scene.camera);
+      return run_session_folder(std::move(spec), o->seed, o->out, o->json, "run",
+                                recorded_options(*cmd));
     };
   });
 }

@@ -92,6 +92,19 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
       ->check(CLI::PositiveNumber);
 }
 
+BackendOption::BackendOption(CLI::App& command)
+    : options_(std::make_shared<SchemaOptions>(command, std::map<std::string, std::string>{},
+                                               "Camera: ")) {
+  render::RenderBackend defaults = sessions::CameraSpec{}.backend;
+  options_->declare(
+      [&](sessions::OptionVisitor& v) { sessions::visit_render_backend(v, defaults); });
+}
+
+void BackendOption::apply(sessions::CameraSpec& camera) const {
+  options_->apply(
+      [&](sessions::OptionVisitor& v) { sessions::visit_render_backend(v, camera.backend); });
+}
+
 nlohmann::json recorded_options(const CLI::App& command) {
   nlohmann::json options = nlohmann::json::object();
   for (const CLI::Option* option : command.get_options()) {

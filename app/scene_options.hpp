@@ -1,5 +1,5 @@
 // The options that `render` and `sample` share: how a mesh becomes a scene (units, stable pose,
-// table), the camera (intrinsics, pose), and which frame files to write.
+// table), the camera (intrinsics, pose, renderer back end), and which frame files to write.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -40,6 +40,17 @@ struct SceneOptions {
 };
 
 void add_scene_options(CLI::App& command, SceneOptions& options);
+
+// --backend of the commands that run a session file (run, demo), by the rule of the file's
+// scene.camera.backend key: when given, it replaces the file's.
+class BackendOption {
+ public:
+  explicit BackendOption(CLI::App& command);
+  void apply(sessions::CameraSpec& camera) const;
+
+ private:
+  std::shared_ptr<SchemaOptions> options_;
+};
 
 // The options given on the command line, for manifest.json: all but --out (so a run's manifest is
 // the same wherever it goes), --json (stdout only) and --help.

@@ -15,7 +15,7 @@ void RenderSpec::validate() const {
 std::string render_views(const BuiltScene& built, const RenderSpec& spec,
                          const std::function<void(const RenderedView&)>& each) {
   spec.validate();
-  auto renderer = render::make_renderer();
+  auto renderer = render::make_renderer(built.backend);
   // Views look at the first object's centre of mass (plus the sampled offset).
   const Eigen::Vector2d object_xy =
       built.objects.empty()

@@ -153,7 +153,7 @@ SampleRun run_sample(const SceneSpec& scene, const SampleSpec& spec) {
   spec.validate();
   SampleRun run;
   run.built = build_scene(scene);
-  run.frame = render::make_renderer()->render(run.built.scene);
+  run.frame = render::make_renderer(run.built.backend)->render(run.built.scene);
   for (const auto& o : run.built.objects)
     run.warnings.insert(run.warnings.end(), o.warnings.begin(), o.warnings.end());
   sample_frame(run, spec);

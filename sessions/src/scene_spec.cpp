@@ -15,6 +15,7 @@ constexpr double kMinPoseProbability = 0.01;  // Dex-Net's cut
 BuiltScene build_scene(const SceneSpec& spec) {
   BuiltScene built;
   built.scene.table.enabled = spec.table;
+  built.backend = spec.camera.backend;
   built.scene.intrinsics = spec.camera.intrinsics;
   built.scene.camera_pose =
       spec.camera.pose ? *spec.camera.pose : render::top_down_camera(spec.camera.height);

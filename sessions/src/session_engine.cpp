@@ -47,7 +47,7 @@ SessionResults run_session(const SessionSpec& spec) {
   stage("scene", start);
 
   start = Clock::now();
-  r.frame = render::make_renderer()->render(r.built.scene);
+  r.frame = render::make_renderer(r.built.backend)->render(r.built.scene);
   if (spec.noise) {
     RandomStream noise = RandomStream(spec.seed).substream(kNoiseStream);
     r.noise = render::apply_depth_noise(r.frame.depth, spec.depth_noise, noise);

@@ -218,6 +218,14 @@ void visit_camera(OptionVisitor& v, CameraSpec& c) {
   v.number("fy", k.fy, {"focal length along y", "px", 0, 1e6, true});
   v.number("cx", k.cx, {"principal point x", "px", -1e6, 1e6});
   v.number("cy", k.cy, {"principal point y", "px", -1e6, 1e6});
+  visit_render_backend(v, c.backend);
+}
+
+void visit_render_backend(OptionVisitor& v, render::RenderBackend& backend) {
+  std::string name = render::render_backend_name(backend);
+  v.choice("backend", name, render::render_backend_names(),
+           "the renderer: auto (EGL, else OSMesa, else raycast), egl, osmesa, raycast (no GL)");
+  backend = render::parse_render_backend(name, "scene.camera.backend");
 }
 
 void visit_gripper(OptionVisitor& v, Gripper& g) {

@@ -127,12 +127,13 @@ TEST(RenderCommand, CameraOptionsAndFiles) {
     "_width": 200, "_height": 160, "_frame": "camera", "_K": 0})");
   auto result = run_graspscope(
       "render " + quoted(dir / "cube.off") + " --intrinsics " + quoted(dir / "k.intr") +
-      " --fx 310 --camera-height 0.5 --no-table --formats npy,camera --json --out " +
+      " --fx 310 --camera-height 0.5 --no-table --formats npy,camera --backend raycast --json "
+      "--out " +
       quoted(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(result.out);
   EXPECT_EQ(summary["frames"], 1);
-  EXPECT_NE(summary["renderer"].get<std::string>().find("OSMesa"), std::string::npos);
+  EXPECT_EQ(summary["renderer"].get<std::string>().rfind("ray cast (", 0), 0u);
   const auto check = run_python(R"(
 import sys, json, numpy as np
 d = np.load(sys.argv[1] + "/depth.npy")

@@ -152,6 +152,20 @@ TEST(SessionSpec, SceneOnlyYamlHoldsJustTheScene) {
   EXPECT_EQ(text.find("seed:"), std::string::npos) << text;
 }
 
+TEST(SessionSpec, TheCameraNamesTheRendererBackEnd) {
+  ScratchDir dir;
+  write_text(dir / "s.yaml", kScene);
+  EXPECT_EQ(read_session_file(dir / "s.yaml").scene.camera.backend, render::RenderBackend::kAuto);
+  write_text(dir / "s.yaml", std::string(kScene) + "  camera: {backend: raycast}\n");
+  const SessionSpec spec = read_session_file(dir / "s.yaml");
+  EXPECT_EQ(spec.scene.camera.backend, render::RenderBackend::kRayCast);
+  write_text(dir / "again.yaml", session_yaml(spec));
+  EXPECT_EQ(read_session_file(dir / "again.yaml").scene.camera.backend,
+            render::RenderBackend::kRayCast);
+  expect_error(std::string(kScene) + "  camera: {backend: vulkan}\n",
+               "scene.camera.backend: 'vulkan' is not one of auto, osmesa, egl, raycast");
+}
+
 TEST(SessionSpec, BrokenFilesNameTheLineTheKeyAndWhatWasExpected) {
   const std::string scene = kScene;
   expect_error("cem: {seeds: 3}\n", "scene: missing: the file needs a 'scene:' section");

@@ -63,8 +63,11 @@ class GRASPSCOPE_SESSIONS_API OptionVisitor {
 };
 
 // The walks of the option groups that the session file and the command line share.
-// The camera's height (when no pose is given) and its intrinsics.
+// The camera's height (when no pose is given), its intrinsics and the renderer back end.
 GRASPSCOPE_SESSIONS_API void visit_camera(OptionVisitor& visitor, CameraSpec& camera);
+// The renderer back end alone (`run` and `demo` override the session file's with --backend).
+GRASPSCOPE_SESSIONS_API void visit_render_backend(OptionVisitor& visitor,
+                                                  render::RenderBackend& backend);
 GRASPSCOPE_SESSIONS_API void visit_gripper(OptionVisitor& visitor, Gripper& gripper);
 // Every antipodal sampler key but the opening, which is the gripper's.
 GRASPSCOPE_SESSIONS_API void visit_antipodal_sampler(OptionVisitor& visitor,

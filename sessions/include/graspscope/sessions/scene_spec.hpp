@@ -11,6 +11,7 @@
 
 #include "graspscope/render/mass_properties.hpp"
 #include "graspscope/render/mesh_io.hpp"
+#include "graspscope/render/renderer.hpp"
 #include "graspscope/render/scene.hpp"
 #include "graspscope/render/stable_poses.hpp"
 #include "graspscope/sessions/export.hpp"
@@ -37,6 +38,7 @@ struct CameraSpec {
   render::CameraIntrinsics intrinsics = render::primesense_intrinsics();
   double height = 0.7;                         // metres, straight down, when no pose is given
   std::optional<render::RigidTransform> pose;  // camera -> world
+  render::RenderBackend backend = render::RenderBackend::kAuto;  // what makes its images
 };
 
 struct SceneSpec {
@@ -58,6 +60,7 @@ struct PlacedObject {
 struct BuiltScene {
   render::Scene scene;
   std::vector<PlacedObject> objects;
+  render::RenderBackend backend = render::RenderBackend::kAuto;  // the camera's
 };
 
 // Loads every mesh, computes its mass properties and stable poses and places it; Error naming the
