@@ -1,4 +1,5 @@
-# Benchmark peers of `graspscope render --views`: bench_raw_osmesa, the raw OSMesa lower bound.
+# Benchmark peers of `graspscope render --views`: bench_raw_osmesa, the raw OSMesa lower bound,
+# and bench_renderer_loop, graspscope's back ends in the same loop.
 # The top-level CMakeLists includes this with add_subdirectory(bench); it also builds stand-alone
 # from a project that add_subdirectory's it. The Python peer and the driver script need no build.
 # Built where libOSMesa is (it is the OSMesa back end's peer); render_views.sh says when it is
@@ -16,6 +17,17 @@ if(TARGET PkgConfig::OSMESA)
     target_link_libraries(bench_raw_osmesa PRIVATE graspscope_build_flags)
   endif()
   set_target_properties(bench_raw_osmesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
+
+# graspscope's back ends in the raw loop's loop (bench/render_views.sh).
+if(TARGET graspscope::render)
+  add_executable(bench_renderer_loop renderer_loop.cpp)
+  target_link_libraries(bench_renderer_loop PRIVATE graspscope::render opencv_core
+                        graspscope_build_flags)
+  if(GRASPSCOPE_RENDER_MODULES)
+    add_dependencies(bench_renderer_loop ${GRASPSCOPE_RENDER_MODULES})
+  endif()
+  set_target_properties(bench_renderer_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
 # The sampler and crop benchmark of bench/sample_grasps.sh.

@@ -14,6 +14,7 @@
 
 #include "embree_device.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/heap_policy.hpp"
 #include "scene_shading.hpp"
 
 namespace graspscope::render {
@@ -29,9 +30,11 @@ struct MeshBvh {
   std::shared_ptr<const TriangleMesh> source;  // keeps the cache key and the vertices alive
   RTCScene scene = nullptr;
   std::vector<Eigen::Vector3d> normals;  // unit, per triangle, mesh frame (zero if degenerate)
+  Eigen::AlignedBox3d box;               // mesh frame
 
   explicit MeshBvh(std::shared_ptr<const TriangleMesh> mesh) : source(std::move(mesh)) {
     const TriangleMesh& m = *source;
+    box = bounding_box(m);
     RTCDevice device = embree_device();
     scene = rtcNewScene(device);
     // Watertight traversal: rays through shared edges and vertices hit, as rasterisation
@@ -88,8 +91,42 @@ cv::Vec3b shade(const Eigen::Vector3f& albedo, double lambert) {
   return {unorm8(rgb.z()), unorm8(rgb.y()), unorm8(rgb.x())};
 }
 
+// The pixels whose rays may meet an object, tile-aligned: the image of the objects' bounding
+// boxes, one pixel wider all round; the whole image when a box reaches behind the camera.
+cv::Rect objects_region(const std::vector<Instance>& instances, const Scene& scene) {
+  const CameraIntrinsics& k = scene.intrinsics;
+  const cv::Rect image(0, 0, k.width, k.height);
+  const Eigen::Isometry3d world_to_camera = scene.camera_pose.isometry().inverse();
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Instance& instance : instances) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d p =
+          world_to_camera *
+          (instance.pose * instance.bvh->box.corner(Eigen::AlignedBox3d::CornerType(corner)));
+      if (p.z() <= 1e-9) return image;
+      const Eigen::Vector2d pixel = k.project(p);
+      x0 = std::min(x0, pixel.x());
+      x1 = std::max(x1, pixel.x());
+      y0 = std::min(y0, pixel.y());
+      y1 = std::max(y1, pixel.y());
+    }
+  }
+  if (instances.empty() || !(x1 >= -1 && y1 >= -1 && x0 <= k.width && y0 <= k.height)) return {};
+  const int left = std::max(0, static_cast<int>(std::floor(x0)) - 1) / kTileWidth * kTileWidth;
+  const int top = std::max(0, static_cast<int>(std::floor(y0)) - 1) / kTileHeight * kTileHeight;
+  const int right = std::min(k.width, static_cast<int>(std::ceil(x1)) + 2);
+  const int bottom = std::min(k.height, static_cast<int>(std::ceil(y1)) + 2);
+  return cv::Rect(left, top, std::max(0, right - left), std::max(0, bottom - top)) & image;
+}
+
 class RayCastRenderer final : public Renderer {
  public:
+  RayCastRenderer() {
+    // As the OpenGL back ends do: each frame's megabyte buffers stay in the heap instead of
+    // being faulted in afresh.
+    keep_large_buffers_in_heap();
+  }
+
   ~RayCastRenderer() override {
     if (top_ != nullptr) rtcReleaseScene(top_);
   }
@@ -98,26 +135,36 @@ class RayCastRenderer final : public Renderer {
     place(scene);
     const CameraIntrinsics& k = scene.intrinsics;
     Frame frame;
-    if (request.depth) frame.depth.create(k.height, k.width, CV_32FC1);
-    if (request.color) frame.color.create(k.height, k.width, CV_8UC3);
-    if (request.mask) frame.mask.create(k.height, k.width, CV_16UC1);
+    const cv::Vec3b background(unorm8(kBackground.z()), unorm8(kBackground.y()),
+                               unorm8(kBackground.x()));
+    // What a pixel that meets nothing holds; rays overwrite the rest.
+    if (request.depth) frame.depth = cv::Mat::zeros(k.height, k.width, CV_32FC1);
+    if (request.color) frame.color = cv::Mat(k.height, k.width, CV_8UC3, background);
+    if (request.mask) frame.mask = cv::Mat::zeros(k.height, k.width, CV_16UC1);
     const bool with_table = scene.table.enabled && request.table;
     const Eigen::Matrix3d rotation = scene.camera_pose.rotation;  // camera -> world
     const Eigen::Vector3d eye = scene.camera_pose.translation;
-    const cv::Vec3b background(unorm8(kBackground.z()), unorm8(kBackground.y()),
-                               unorm8(kBackground.x()));
-    const int tile_rows = (k.height + kTileHeight - 1) / kTileHeight;
-    const int tile_columns = (k.width + kTileWidth - 1) / kTileWidth;
+    // Without the table only the objects' region needs rays; with it, every pixel does, but
+    // only those in the region go through the BVH.
+    const cv::Rect objects = objects_region(instances_, scene);
+    const cv::Rect traced = with_table ? cv::Rect(0, 0, k.width, k.height) : objects;
+    const int tile_rows = (traced.height + kTileHeight - 1) / kTileHeight;
+    const int tile_columns = (traced.width + kTileWidth - 1) / kTileWidth;
 
     auto trace_tile = [&](int tile_row, int tile_column) {
       alignas(32) RTCRayHit8 query;
       alignas(32) int valid[kLanes];
       Eigen::Vector3d direction[kLanes];  // world frame, unit camera z: t is the depth
       double table_t[kLanes];
+      const int tile_x = traced.x + tile_column * kTileWidth;
+      const int tile_y = traced.y + tile_row * kTileHeight;
+      const bool near_objects =
+          objects.contains({tile_x, tile_y}) ||
+          (cv::Rect(tile_x, tile_y, kTileWidth, kTileHeight) & objects).area();
       for (int lane = 0; lane < kLanes; ++lane) {
-        const int x = tile_column * kTileWidth + lane % kTileWidth;
-        const int y = tile_row * kTileHeight + lane / kTileWidth;
-        valid[lane] = x < k.width && y < k.height ? -1 : 0;
+        const int x = tile_x + lane % kTileWidth;
+        const int y = tile_y + lane / kTileWidth;
+        valid[lane] = x < traced.x + traced.width && y < traced.y + traced.height ? -1 : 0;
         const double ray_y = (y - k.cy) / k.fy;
         const double ray_x = (x - k.cx - k.skew * ray_y) / k.fx;
         const Eigen::Vector3d d = rotation * Eigen::Vector3d(ray_x, ray_y, 1.0);
@@ -145,7 +192,7 @@ class RayCastRenderer final : public Renderer {
         query.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
         query.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
       }
-      if (!instances_.empty()) {
+      if (near_objects) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -153,8 +200,8 @@ class RayCastRenderer final : public Renderer {
       }
       for (int lane = 0; lane < kLanes; ++lane) {
         if (valid[lane] == 0) continue;
-        const int x = tile_column * kTileWidth + lane % kTileWidth;
-        const int y = tile_row * kTileHeight + lane / kTileWidth;
+        const int x = tile_x + lane % kTileWidth;
+        const int y = tile_y + lane / kTileWidth;
         const Eigen::Vector3d& d = direction[lane];
         double depth = 0, lambert = 0;
         std::uint16_t id = 0;
@@ -181,10 +228,10 @@ class RayCastRenderer final : public Renderer {
           lambert = std::abs(d.z()) / d.norm();
           albedo = &kTableAlbedo;
         }
+        if (albedo == nullptr) continue;  // nothing hit: the background, as filled
         if (request.depth) frame.depth.at<float>(y, x) = static_cast<float>(depth);
         if (request.mask) frame.mask.at<std::uint16_t>(y, x) = id;
-        if (request.color)
-          frame.color.at<cv::Vec3b>(y, x) = albedo ? shade(*albedo, lambert) : background;
+        if (request.color) frame.color.at<cv::Vec3b>(y, x) = shade(*albedo, lambert);
       }
     };
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_rows),

@@ -249,7 +249,8 @@ INSTANTIATE_TEST_SUITE_P(Builtin, RendererTest, ::testing::ValuesIn(built_render
                          backend_label);
 
 // The scenes the back ends are compared on: a real mesh on the table from above, two primitives
-// seen obliquely, and a cylinder alone through skewed, off-centre intrinsics.
+// seen obliquely, a cylinder alone through skewed, off-centre intrinsics, and objects cut by the
+// image border and reaching behind the camera.
 std::vector<Scene> comparison_scenes() {
   std::vector<Scene> scenes;
   Scene mug = top_down_scene(0.5);
@@ -281,6 +282,14 @@ std::vector<Scene> comparison_scenes() {
   cylinder.pose.rotate(Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 1, 0).normalized()));
   skewed.objects.push_back(cylinder);
   scenes.push_back(skewed);
+
+  // No table, a box cut by the image's right border, and a pole that reaches up past the camera
+  // (so that behind it, too).
+  Scene edges = top_down_scene(0.3);
+  edges.table.enabled = false;
+  edges.objects.push_back(object(make_box({0.1, 0.1, 0.02}), {0.17, 0.0, 0.01}, 1));
+  edges.objects.push_back(object(make_cylinder(0.01, 0.5, 32), {-0.08, 0.05, 0.25}, 2));
+  scenes.push_back(edges);
   return scenes;
 }
 
