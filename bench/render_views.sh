@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Benchmarks views/s of `graspscope render MESH --views N --formats npy --out DIR` (640x480) against
-# its peers on three closed spheres (~1k, 10k, 100k triangles): the raw C++ OSMesa loop
-# (bench_raw_osmesa, with tuned and with default glibc malloc) and the same loop in PyOpenGL.
-# Every repeat runs all of them side by side, so drift hits each alike; the medians and the ratios
-# graspscope/raw and graspscope/python are printed as markdown tables on stdout, progress on stderr.
+# Benchmarks views/s of `graspscope render MESH --views N --formats npy --out DIR` (640x480) on
+# each of its back ends (osmesa, egl, raycast) against its peers on three closed spheres (~1k, 10k,
+# 100k triangles): the raw C++ OSMesa loop (bench_raw_osmesa, with tuned and with default glibc
+# malloc) and the same loop in PyOpenGL. graspscope's back ends are timed twice: in the raw loop's
+# loop (bench_renderer_loop: same cameras, depth only, context and mesh load untimed) and as whole
+# processes, without and with the table. Every repeat runs all of them side by side, so drift hits
+# each alike; the medians and ratios are printed as markdown tables on stdout, progress on stderr.
 #
 # Usage: bench/render_views.sh [BUILD_DIR=build] [REPEATS=5]
-#   BUILD_DIR holds bin/bench_raw_osmesa and bin/graspscope ("build" or "BUILD_DIR=build").
+#   BUILD_DIR holds bin/bench_raw_osmesa, bin/bench_renderer_loop and bin/graspscope.
 #   VIEWS="400 200 40" (environment) overrides the views per run for the 1k, 10k and 100k meshes.
-# Without BUILD_DIR/bin/graspscope the graspscope column is skipped with a message.
+#   BACKENDS="osmesa egl raycast" (environment) picks graspscope's back ends.
+# Without BUILD_DIR/bin/graspscope or bin/bench_renderer_loop those columns are skipped with a
+# message.
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,7 +24,7 @@ positional=0
 for arg in "$@"; do
   case "$arg" in
     -h | --help)
-      sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     BUILD_DIR=*) build_dir=${arg#BUILD_DIR=} ;;
@@ -54,6 +58,8 @@ build_dir=$(cd "$build_dir" && pwd)
 
 raw_bin="$build_dir/bin/bench_raw_osmesa"
 gs_bin="$build_dir/bin/graspscope"
+loop_bin="$build_dir/bin/bench_renderer_loop"
+read -r -a backends <<<"${BACKENDS:-osmesa egl raycast}"
 if [[ ! -x "$raw_bin" ]]; then
   echo "render_views.sh: $raw_bin is missing; build it with" >&2
   echo "  cmake --build $build_dir --target bench_raw_osmesa" >&2
@@ -62,8 +68,12 @@ fi
 have_gs=1
 if [[ ! -x "$gs_bin" ]]; then
   have_gs=0
-  echo "render_views.sh: $gs_bin not found: SKIPPING the graspscope column (c);" \
-    "only the raw and PyOpenGL loops are measured." >&2
+  echo "render_views.sh: $gs_bin not found: SKIPPING the graspscope process columns." >&2
+fi
+have_loop=1
+if [[ ! -x "$loop_bin" ]]; then
+  have_loop=0
+  echo "render_views.sh: $loop_bin not found: SKIPPING the graspscope loop columns." >&2
 fi
 
 read -r -a views_per_mesh <<<"${VIEWS:-400 200 40}"
@@ -112,112 +122,109 @@ run_loop() {
   echo "$fps $(rate "$n" "$t0" "$t1")"
 }
 
+# graspscope render on MESH with N views and extra flags; prints views/s of the whole process.
+run_graspscope() {
+  local mesh=$1 n=$2
+  shift 2
+  local out="$work/gs_out" t0 t1 npy_count
+  rm -rf "$out"
+  t0=$(now_ns)
+  if ! "$gs_bin" render "$mesh" --views "$n" --formats npy --out "$out" "$@" >"$work/gs.log" 2>&1; then
+    echo "render_views.sh: graspscope render $* failed:" >&2
+    tail -n 30 "$work/gs.log" >&2
+    exit 1
+  fi
+  t1=$(now_ns)
+  npy_count=$( (find "$out" -name '*.npy' 2>/dev/null || true) | wc -l)
+  [[ $npy_count -eq $n ]] || echo "render_views.sh: warning: graspscope wrote $npy_count of $n .npy files" >&2
+  rate "$n" "$t0" "$t1"
+}
+
 renderer=""
-declare -A med
+declare -A med runs
 for i in "${!meshes[@]}"; do
   name=${meshes[$i]}
   n=${views_per_mesh[$i]}
   mesh="$work/meshes/$name.ply"
-  raw=() raw_p=() raw_d=() raw_dp=() py=() py_p=() gs_runs=() gs_table_runs=()
+  runs=()
   for ((r = 1; r <= repeats; r++)); do
     echo "== $name ($n views) repeat $r/$repeats" >&2
     res=$(run_loop "bench_raw_osmesa" "$n" "$raw_bin" "$mesh" "$n")
     read -r f p <<<"$res"
-    raw+=("$f") raw_p+=("$p")
+    runs[raw]+=" $f" runs[raw_p]+=" $p"
     [[ -n "$renderer" ]] || renderer=$(sed -n 's/^renderer=\(.*\) version=.*/\1/p' "$work/err.txt")
     res=$(run_loop "bench_raw_osmesa (default malloc)" "$n" \
       env BENCH_DEFAULT_MALLOC=1 "$raw_bin" "$mesh" "$n")
     read -r f p <<<"$res"
-    raw_d+=("$f") raw_dp+=("$p")
+    runs[raw_d]+=" $f" runs[raw_dp]+=" $p"
     res=$(run_loop "pyopengl_osmesa_loop.py" "$n" \
       "$python" "$repo/bench/pyopengl_osmesa_loop.py" "$mesh" "$n")
     read -r f p <<<"$res"
-    py+=("$f") py_p+=("$p")
-    echo "   raw ${raw[-1]}  raw-default-malloc ${raw_d[-1]}  python ${py[-1]} views/s" >&2
-    if [[ $have_gs -eq 1 ]]; then
-      # --no-table draws what the peers draw (the mesh alone); the second run adds the table
-      # plane under it, as users render by default.
-      for table in no yes; do
-        out="$work/gs_out"
-        rm -rf "$out"
-        flags=(--views "$n" --formats npy --out "$out")
-        [[ $table == yes ]] || flags+=(--no-table)
-        t0=$(now_ns)
-        if ! "$gs_bin" render "$mesh" "${flags[@]}" >"$work/gs.log" 2>&1; then
-          echo "render_views.sh: graspscope render failed:" >&2
-          tail -n 30 "$work/gs.log" >&2
-          exit 1
-        fi
-        t1=$(now_ns)
-        npy_count=$( (find "$out" -name '*.npy' 2>/dev/null || true) | wc -l)
-        [[ $npy_count -eq $n ]] || echo "render_views.sh: warning: graspscope wrote $npy_count of $n .npy files" >&2
-        if [[ $table == yes ]]; then
-          gs_table_runs+=("$(rate "$n" "$t0" "$t1")")
-          echo "   graspscope on a table ${gs_table_runs[-1]} views/s (whole process)" >&2
-        else
-          gs_runs+=("$(rate "$n" "$t0" "$t1")")
-          echo "   graspscope ${gs_runs[-1]} views/s (whole process, $npy_count .npy files)" >&2
-        fi
-      done
-    fi
+    runs[py]+=" $f" runs[py_p]+=" $p"
+    line="   raw $(echo ${runs[raw]} | awk '{print $NF}')  python $(echo ${runs[py]} | awk '{print $NF}')"
+    for b in "${backends[@]}"; do
+      if [[ $have_loop -eq 1 ]]; then
+        res=$(run_loop "bench_renderer_loop $b" "$n" "$loop_bin" "$mesh" "$n" "$b")
+        read -r f p <<<"$res"
+        runs[loop_$b]+=" $f"
+        line+="  $b loop $f"
+      fi
+      if [[ $have_gs -eq 1 ]]; then
+        # --no-table draws what the peers draw (the mesh alone); the second run adds the table
+        # plane under it, as users render by default.
+        f=$(run_graspscope "$mesh" "$n" --backend "$b" --no-table)
+        runs[gs_$b]+=" $f"
+        f=$(run_graspscope "$mesh" "$n" --backend "$b")
+        runs[table_$b]+=" $f"
+        line+="  $b process ${runs[gs_$b]##* }, on a table $f"
+      fi
+    done
+    echo "$line views/s" >&2
   done
-  tris=$(sed -n 's/^element face \([0-9]*\).*/\1/p' "$mesh" | head -n 1)
-  med[$name.tris]=$tris
+  med[$name.tris]=$(sed -n 's/^element face \([0-9]*\).*/\1/p' "$mesh" | head -n 1)
   med[$name.n]=$n
-  med[$name.raw]=$(median "${raw[@]}")
-  med[$name.raw_p]=$(median "${raw_p[@]}")
-  med[$name.raw_d]=$(median "${raw_d[@]}")
-  med[$name.raw_dp]=$(median "${raw_dp[@]}")
-  med[$name.py]=$(median "${py[@]}")
-  med[$name.py_p]=$(median "${py_p[@]}")
-  if [[ $have_gs -eq 1 ]]; then
-    med[$name.gs]=$(median "${gs_runs[@]}")
-    med[$name.gs_table]=$(median "${gs_table_runs[@]}")
-  else
-    med[$name.gs]=skipped
-    med[$name.gs_table]=skipped
-  fi
+  for key in "${!runs[@]}"; do
+    # shellcheck disable=SC2086
+    med[$name.$key]=$(median ${runs[$key]})
+  done
 done
 
+cell() { echo "${med[$1]:-n/a}"; }
 cpu=$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -n 1)
 echo "### render --views, 640 x 480, median of $repeats (views/s)"
 echo
-echo "Machine: ${cpu:-unknown CPU}, $(nproc) CPUs; renderer: ${renderer:-unknown};" \
+echo "Machine: ${cpu:-unknown CPU}, $(nproc) CPUs; OpenGL renderer: ${renderer:-unknown};" \
   "LP_NUM_THREADS=${LP_NUM_THREADS:-unset}; $(date -u +%Y-%m-%d)."
 echo
-echo "| mesh | triangles | views | raw C++ loop | raw, default malloc | PyOpenGL loop" \
-  "| graspscope | graspscope/raw | graspscope/python |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "Render loops (context, mesh load and upload excluded; depth read back every frame):"
+echo
+header="| mesh | triangles | views | raw C++ loop | raw, default malloc | PyOpenGL loop"
+rule="|---|---:|---:|---:|---:|---:"
+for b in "${backends[@]}"; do header+=" | $b loop"; rule+="|---:"; done
+for b in "${backends[@]}"; do header+=" | $b/raw"; rule+="|---:"; done
+echo "$header |"
+echo "$rule|"
 for name in "${meshes[@]}"; do
-  gs_med=${med[$name.gs]}
-  if [[ $gs_med == skipped ]]; then
-    r_raw=n/a r_py=n/a
-  else
-    r_raw=$(ratio "$gs_med" "${med[$name.raw]}")
-    r_py=$(ratio "$gs_med" "${med[$name.py]}")
-  fi
-  echo "| $name | ${med[$name.tris]} | ${med[$name.n]} | ${med[$name.raw]} | ${med[$name.raw_d]}" \
-    "| ${med[$name.py]} | $gs_med | $r_raw | $r_py |"
+  row="| $name | ${med[$name.tris]} | ${med[$name.n]} | $(cell $name.raw) | $(cell $name.raw_d) | $(cell $name.py)"
+  for b in "${backends[@]}"; do row+=" | $(cell $name.loop_$b)"; done
+  for b in "${backends[@]}"; do row+=" | $(ratio "$(cell $name.loop_$b)" "$(cell $name.raw)")"; done
+  echo "$row |"
 done
 echo
-echo "Raw and PyOpenGL columns: the render loop only (context, mesh load and upload excluded)."
-echo "graspscope: the whole process, mesh load and .npy writing included. The same, whole process:"
+echo "Whole processes (start-up, mesh load, mass properties, stable poses, context; graspscope"
+echo "also writes one depth.npy per view), the mesh alone, and graspscope on a table:"
 echo
-echo "| mesh | raw C++ process | raw, default malloc, process | PyOpenGL process | graspscope" \
-  "| graspscope/raw | graspscope/python | graspscope on a table |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|"
+header="| mesh | raw C++ process | raw, default malloc | PyOpenGL process"
+rule="|---|---:|---:|---:"
+for b in "${backends[@]}"; do header+=" | graspscope $b"; rule+="|---:"; done
+for b in "${backends[@]}"; do header+=" | $b/raw"; rule+="|---:"; done
+for b in "${backends[@]}"; do header+=" | $b on a table"; rule+="|---:"; done
+echo "$header |"
+echo "$rule|"
 for name in "${meshes[@]}"; do
-  gs_med=${med[$name.gs]}
-  if [[ $gs_med == skipped ]]; then
-    r_raw=n/a r_py=n/a
-  else
-    r_raw=$(ratio "$gs_med" "${med[$name.raw_p]}")
-    r_py=$(ratio "$gs_med" "${med[$name.py_p]}")
-  fi
-  echo "| $name | ${med[$name.raw_p]} | ${med[$name.raw_dp]} | ${med[$name.py_p]}" \
-    "| $gs_med | $r_raw | $r_py | ${med[$name.gs_table]} |"
+  row="| $name | $(cell $name.raw_p) | $(cell $name.raw_dp) | $(cell $name.py_p)"
+  for b in "${backends[@]}"; do row+=" | $(cell $name.gs_$b)"; done
+  for b in "${backends[@]}"; do row+=" | $(ratio "$(cell $name.gs_$b)" "$(cell $name.raw_p)")"; done
+  for b in "${backends[@]}"; do row+=" | $(cell $name.table_$b)"; done
+  echo "$row |"
 done
-if [[ $have_gs -eq 0 ]]; then
-  echo
-  echo "graspscope was not measured: $gs_bin does not exist."
-fi

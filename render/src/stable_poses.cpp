@@ -67,7 +67,15 @@ class UnionFind {
 // The merge, by a grid over the unit normals with cells two merge chords wide: the normals within
 // the merge angle of one lie in the at most 2 x 2 x 2 cells its chord reaches, so a sphere's 100k
 // hull faces merge in linear time rather than with 10^10 comparisons.
-std::vector<StablePose> merge_nearby_poses(const std::vector<StablePose>& poses) {
+// A face that holds, with the probability that flows to it: light to sort and merge; the poses
+// are built for the survivors only.
+struct Resting {
+  double probability = 0.0;
+  Eigen::Vector3d face_normal;
+  int face = -1;
+};
+
+std::vector<Resting> merge_nearby_poses(const std::vector<Resting>& poses) {
   const double merge_cos = std::cos(kStablePoseMergeAngle);
   // A little over the chord of the merge angle, so that rounding cannot hide a pair at exactly
   // the merge angle.
@@ -87,7 +95,7 @@ std::vector<StablePose> merge_nearby_poses(const std::vector<StablePose>& poses)
     grid[{index(n.x()), index(n.y()), index(n.z())}].push_back(i);
   }
 
-  std::vector<StablePose> merged;
+  std::vector<Resting> merged;
   std::vector<bool> absorbed(poses.size(), false);
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -108,7 +116,7 @@ std::vector<StablePose> merge_nearby_poses(const std::vector<StablePose>& poses)
     }
     // Summed in the order of the poses, as a plain scan over them would.
     std::sort(near.begin(), near.end());
-    StablePose representative = poses[i];
+    Resting representative = poses[i];
     for (const std::size_t j : near) {
       absorbed[j] = true;
       representative.probability += poses[j].probability;
@@ -222,30 +230,35 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
     sink_probability[at] += faces[f].prior;
   }
 
-  std::vector<StablePose> poses;
-  for (const auto& [f, probability] : sink_probability) {
-    StablePose pose;
-    pose.probability = probability;
-    pose.face_normal = faces[f].normal;
-    const Eigen::Matrix3d rotation = rotation_onto(faces[f].normal, -Eigen::Vector3d::UnitZ());
-    const Eigen::Vector3d rotated_com = rotation * com;
-    const double floor = (rotation * points[tris[faces[f].triangles[0]][0]]).z();
-    pose.pose.linear() = rotation;
-    pose.pose.translation() = Eigen::Vector3d(-rotated_com.x(), -rotated_com.y(), -floor);
-    poses.push_back(pose);
-  }
-  const auto more_probable = [](const StablePose& a, const StablePose& b) {
+  std::vector<Resting> resting;
+  for (const auto& [f, probability] : sink_probability)
+    resting.push_back({probability, faces[f].normal, f});
+  const auto more_probable = [](const Resting& a, const Resting& b) {
     return a.probability > b.probability;
   };
-  std::stable_sort(poses.begin(), poses.end(), more_probable);
+  std::stable_sort(resting.begin(), resting.end(), more_probable);
   // Nearly coplanar hull facets (a face that is not quite flat in the file) are one resting pose:
   // each pose, most probable first, absorbs the less probable ones whose face normals lie within
   // the merge angle of its own. Absorbing is not chained, so finely tessellated curved surfaces
   // merge no more than one merge angle around each representative.
-  poses = merge_nearby_poses(poses);
-  std::stable_sort(poses.begin(), poses.end(), more_probable);
-  std::erase_if(poses, [&](const StablePose& p) { return p.probability < min_probability; });
-  GS_CHECK(!poses.empty() || min_probability > 0, "no stable pose on a closed hull");
+  resting = merge_nearby_poses(resting);
+  std::stable_sort(resting.begin(), resting.end(), more_probable);
+  std::erase_if(resting, [&](const Resting& r) { return r.probability < min_probability; });
+  GS_CHECK(!resting.empty() || min_probability > 0, "no stable pose on a closed hull");
+
+  std::vector<StablePose> poses;
+  poses.reserve(resting.size());
+  for (const Resting& r : resting) {
+    StablePose pose;
+    pose.probability = r.probability;
+    pose.face_normal = r.face_normal;
+    const Eigen::Matrix3d rotation = rotation_onto(r.face_normal, -Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d rotated_com = rotation * com;
+    const double floor = (rotation * points[tris[faces[r.face].triangles[0]][0]]).z();
+    pose.pose.linear() = rotation;
+    pose.pose.translation() = Eigen::Vector3d(-rotated_com.x(), -rotated_com.y(), -floor);
+    poses.push_back(pose);
+  }
   return poses;
 }
 
