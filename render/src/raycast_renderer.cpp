@@ -144,38 +144,70 @@ class RayCastRenderer final : public Renderer {
     const bool with_table = scene.table.enabled && request.table;
     const Eigen::Matrix3d rotation = scene.camera_pose.rotation;  // camera -> world
     const Eigen::Vector3d eye = scene.camera_pose.translation;
-    // Without the table only the objects' region needs rays; with it, every pixel does, but
-    // only those in the region go through the BVH.
-    const cv::Rect objects = objects_region(instances_, scene);
-    const cv::Rect traced = with_table ? cv::Rect(0, 0, k.width, k.height) : objects;
-    const int tile_rows = (traced.height + kTileHeight - 1) / kTileHeight;
-    const int tile_columns = (traced.width + kTileWidth - 1) / kTileWidth;
+    // The ray through pixel (x, y) in the world frame, scaled to unit camera z (t is the
+    // depth), and where it meets the table (infinity where it does not).
+    auto ray = [&](int x, int y) {
+      const double ray_y = (y - k.cy) / k.fy;
+      const double ray_x = (x - k.cx - k.skew * ray_y) / k.fx;
+      return Eigen::Vector3d(rotation * Eigen::Vector3d(ray_x, ray_y, 1.0));
+    };
+    auto table_hit = [&](const Eigen::Vector3d& d) {
+      if (with_table && d.z() != 0) {
+        const double t = -eye.z() / d.z();
+        const Eigen::Vector3d p = eye + t * d;
+        const double s = scene.table.half_size;
+        if (t > 0 && std::abs(p.x()) <= s && std::abs(p.y()) <= s) return t;
+      }
+      return std::numeric_limits<double>::infinity();
+    };
+    auto write = [&](int x, int y, double depth, std::uint16_t id, const Eigen::Vector3f& albedo,
+                     double lambert) {
+      if (request.depth) frame.depth.at<float>(y, x) = static_cast<float>(depth);
+      if (request.mask) frame.mask.at<std::uint16_t>(y, x) = id;
+      if (request.color) frame.color.at<cv::Vec3b>(y, x) = shade(albedo, lambert);
+    };
 
+    // The table, exactly, at every pixel; then the objects over it, by rays through the BVH in
+    // the image of their boxes only.
+    if (with_table) {
+      // Along a row the ray moves by a constant step, so each pixel costs one division.
+      const Eigen::Vector3d step = rotation.col(0) / k.fx;
+      const double s = scene.table.half_size;
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, k.height), [&](const tbb::blocked_range<int>& rows) {
+            for (int y = rows.begin(); y < rows.end(); ++y) {
+              const Eigen::Vector3d start = ray(0, y);
+              float* depth_row = request.depth ? frame.depth.ptr<float>(y) : nullptr;
+              cv::Vec3b* color_row = request.color ? frame.color.ptr<cv::Vec3b>(y) : nullptr;
+              for (int x = 0; x < k.width; ++x) {
+                const Eigen::Vector3d d = start + x * step;
+                if (d.z() == 0) continue;
+                const double t = -eye.z() / d.z();
+                if (!(t > 0) || std::abs(eye.x() + t * d.x()) > s ||
+                    std::abs(eye.y() + t * d.y()) > s)
+                  continue;
+                if (depth_row) depth_row[x] = static_cast<float>(t);
+                if (color_row) color_row[x] = shade(kTableAlbedo, std::abs(d.z()) / d.norm());
+              }
+            }
+          });
+    }
+    const cv::Rect objects = objects_region(instances_, scene);
+    const int tile_rows = (objects.height + kTileHeight - 1) / kTileHeight;
+    const int tile_columns = (objects.width + kTileWidth - 1) / kTileWidth;
     auto trace_tile = [&](int tile_row, int tile_column) {
       alignas(32) RTCRayHit8 query;
       alignas(32) int valid[kLanes];
-      Eigen::Vector3d direction[kLanes];  // world frame, unit camera z: t is the depth
-      double table_t[kLanes];
-      const int tile_x = traced.x + tile_column * kTileWidth;
-      const int tile_y = traced.y + tile_row * kTileHeight;
-      const bool near_objects =
-          objects.contains({tile_x, tile_y}) ||
-          (cv::Rect(tile_x, tile_y, kTileWidth, kTileHeight) & objects).area();
+      Eigen::Vector3d direction[kLanes];
+      const int tile_x = objects.x + tile_column * kTileWidth;
+      const int tile_y = objects.y + tile_row * kTileHeight;
       for (int lane = 0; lane < kLanes; ++lane) {
         const int x = tile_x + lane % kTileWidth;
         const int y = tile_y + lane / kTileWidth;
-        valid[lane] = x < traced.x + traced.width && y < traced.y + traced.height ? -1 : 0;
-        const double ray_y = (y - k.cy) / k.fy;
-        const double ray_x = (x - k.cx - k.skew * ray_y) / k.fx;
-        const Eigen::Vector3d d = rotation * Eigen::Vector3d(ray_x, ray_y, 1.0);
+        valid[lane] = x < objects.x + objects.width && y < objects.y + objects.height ? -1 : 0;
+        const Eigen::Vector3d d = ray(x, y);
         direction[lane] = d;
-        table_t[lane] = std::numeric_limits<double>::infinity();
-        if (with_table && d.z() != 0) {
-          const double t = -eye.z() / d.z();
-          const Eigen::Vector3d p = eye + t * d;
-          const double s = scene.table.half_size;
-          if (t > 0 && std::abs(p.x()) <= s && std::abs(p.y()) <= s) table_t[lane] = t;
-        }
+        const double table_t = table_hit(d);  // the table hides what is below it
         query.ray.org_x[lane] = static_cast<float>(eye.x());
         query.ray.org_y[lane] = static_cast<float>(eye.y());
         query.ray.org_z[lane] = static_cast<float>(eye.z());
@@ -184,54 +216,35 @@ class RayCastRenderer final : public Renderer {
         query.ray.dir_z[lane] = static_cast<float>(d.z());
         query.ray.tnear[lane] = 0.f;
         query.ray.time[lane] = 0.f;
-        query.ray.tfar[lane] =
-            std::isinf(table_t[lane]) ? kInfinity : static_cast<float>(table_t[lane]);
+        query.ray.tfar[lane] = std::isinf(table_t) ? kInfinity : static_cast<float>(table_t);
         query.ray.mask[lane] = std::numeric_limits<unsigned>::max();
         query.ray.id[lane] = static_cast<unsigned>(lane);
         query.ray.flags[lane] = 0;
         query.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
         query.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
       }
-      if (near_objects) {
-        RTCIntersectContext context;
-        rtcInitIntersectContext(&context);
-        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-        rtcIntersect8(valid, top_, &context, &query);
-      }
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      rtcIntersect8(valid, top_, &context, &query);
       for (int lane = 0; lane < kLanes; ++lane) {
-        if (valid[lane] == 0) continue;
-        const int x = tile_x + lane % kTileWidth;
-        const int y = tile_y + lane / kTileWidth;
+        if (valid[lane] == 0 || query.hit.instID[0][lane] == RTC_INVALID_GEOMETRY_ID) continue;
         const Eigen::Vector3d& d = direction[lane];
-        double depth = 0, lambert = 0;
-        std::uint16_t id = 0;
-        const Eigen::Vector3f* albedo = nullptr;
-        if (query.hit.instID[0][lane] != RTC_INVALID_GEOMETRY_ID) {
-          const Instance& instance = instances_[query.hit.instID[0][lane]];
-          const unsigned triangle = query.hit.primID[lane];
-          const TriangleMesh& mesh = *instance.bvh->source;
-          // The triangle's plane in double precision: the float hit distance is exact to about
-          // 1e-7 of the range; the plane's is to rounding.
-          const Eigen::Vector3d n = instance.pose.linear() * instance.bvh->normals[triangle];
-          const Eigen::Vector3d a = instance.pose * mesh.vertices[mesh.triangles[triangle][0]];
-          const double along = n.dot(d);
-          depth = query.ray.tfar[lane];
-          if (along != 0) {
-            const double t = n.dot(a - eye) / along;
-            if (t > 0) depth = t;
-          }
-          lambert = std::abs(along) / d.norm();
-          id = instance.id;
-          albedo = &instance.albedo;
-        } else if (!std::isinf(table_t[lane])) {
-          depth = table_t[lane];
-          lambert = std::abs(d.z()) / d.norm();
-          albedo = &kTableAlbedo;
+        const Instance& instance = instances_[query.hit.instID[0][lane]];
+        const unsigned triangle = query.hit.primID[lane];
+        const TriangleMesh& mesh = *instance.bvh->source;
+        // The triangle's plane in double precision: the float hit distance is exact to about
+        // 1e-7 of the range; the plane's is to rounding.
+        const Eigen::Vector3d n = instance.pose.linear() * instance.bvh->normals[triangle];
+        const Eigen::Vector3d a = instance.pose * mesh.vertices[mesh.triangles[triangle][0]];
+        const double along = n.dot(d);
+        double depth = query.ray.tfar[lane];
+        if (along != 0) {
+          const double t = n.dot(a - eye) / along;
+          if (t > 0) depth = t;
         }
-        if (albedo == nullptr) continue;  // nothing hit: the background, as filled
-        if (request.depth) frame.depth.at<float>(y, x) = static_cast<float>(depth);
-        if (request.mask) frame.mask.at<std::uint16_t>(y, x) = id;
-        if (request.color) frame.color.at<cv::Vec3b>(y, x) = shade(*albedo, lambert);
+        write(tile_x + lane % kTileWidth, tile_y + lane / kTileWidth, depth, instance.id,
+              instance.albedo, std::abs(along) / d.norm());
       }
     };
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_rows),
