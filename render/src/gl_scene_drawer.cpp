@@ -5,7 +5,6 @@
 #include <GL/glext.h>
 
 #include <algorithm>
-#include <array>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>

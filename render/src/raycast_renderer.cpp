@@ -172,7 +172,6 @@ class RayCastRenderer final : public Renderer {
     if (with_table) {
       // Along a row the ray moves by a constant step, so each pixel costs one division.
       const Eigen::Vector3d step = rotation.col(0) / k.fx;
-      const double s = scene.table.half_size;
       tbb::parallel_for(
           tbb::blocked_range<int>(0, k.height), [&](const tbb::blocked_range<int>& rows) {
             for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -181,11 +180,8 @@ class RayCastRenderer final : public Renderer {
               cv::Vec3b* color_row = request.color ? frame.color.ptr<cv::Vec3b>(y) : nullptr;
               for (int x = 0; x < k.width; ++x) {
                 const Eigen::Vector3d d = start + x * step;
-                if (d.z() == 0) continue;
-                const double t = -eye.z() / d.z();
-                if (!(t > 0) || std::abs(eye.x() + t * d.x()) > s ||
-                    std::abs(eye.y() + t * d.y()) > s)
-                  continue;
+                const double t = table_hit(d);
+                if (std::isinf(t)) continue;
                 if (depth_row) depth_row[x] = static_cast<float>(t);
                 if (color_row) color_row[x] = shade(kTableAlbedo, std::abs(d.z()) / d.norm());
               }
