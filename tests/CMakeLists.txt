@@ -53,7 +53,7 @@ graspscope_add_test_suite(render
 # occupancy map.
 target_link_libraries(tests_render PRIVATE graspscope::render ${PCL_IO_LIBRARIES}
                       ${OCTOMAP_LIBRARIES})
-add_dependencies(tests_render graspscope_osmesa)  # loaded by make_renderer()
+add_dependencies(tests_render graspscope_render ${GRASPSCOPE_RENDER_MODULES})  # make_renderer() loads them
 target_include_directories(tests_render SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 
 graspscope_add_test_suite(sessions
@@ -85,7 +85,7 @@ graspscope_add_test_suite(sessions
 target_link_libraries(tests_sessions PRIVATE graspscope::sessions Qhull::qhull_r)
 # Tests reach their room's private headers (ROOM/src/); nothing outside the room does.
 target_include_directories(tests_sessions PRIVATE ${PROJECT_SOURCE_DIR}/sessions/src)
-add_dependencies(tests_sessions graspscope_osmesa)  # the samplers' and crops' tests render
+add_dependencies(tests_sessions graspscope_sessions ${GRASPSCOPE_RENDER_MODULES})  # the samplers' and crops' tests render
 
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
@@ -129,13 +129,13 @@ graspscope_add_test_suite(app
   app/serve_command_test.cpp
   app/labels_command_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
-add_dependencies(tests_app graspscope graspscope_osmesa)  # the commands that render load it
+add_dependencies(tests_app graspscope ${GRASPSCOPE_RENDER_MODULES})  # the commands that render load them
 
 graspscope_add_test_suite(serve
   serve/viewer_server_test.cpp
   serve/label_store_test.cpp)
 target_link_libraries(tests_serve PRIVATE graspscope::serve PkgConfig::HTTPLIB opencv_imgcodecs)
-add_dependencies(tests_serve graspscope graspscope_osmesa)  # the suite makes a demo session
+add_dependencies(tests_serve graspscope ${GRASPSCOPE_RENDER_MODULES})  # the suite makes a demo session
 
 # The viewer's page in Debian's headless Chromium (chromium-driver, python3-selenium): every view,
 # and a report.html opened from file://.
