@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/export/label_shards.hpp"
+#include "graspscope/export/viewer_data.hpp"
+#include "graspscope/export/viewer_page.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/label_figures.hpp"
 #include "html_page.hpp"
@@ -106,71 +107,6 @@ void write_class_samples(const sessions::AuditResult& a, const sessions::AuditOp
                                montage, png);
 }
 
-std::string report_html(const nlohmann::json& j, const std::vector<std::string>& figures) {
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope audit</title>\n"
-       "<style>body{font-family:'DejaVu Sans',sans-serif;margin:2em;max-width:70em}"
-       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:"
-       "0.2em 0.6em;text-align:right}th{background:#eee}td.l,th.l{text-align:left}"
-       ".warn{color:#b00}</style></head><body>\n";
-  h << "<h1>Dataset audit</h1>\n<p>" << html_escape(j["dataset"].get<std::string>()) << ": "
-    << j["count"] << " datapoints in " << j["shards"] << " shards; metric <b>"
-    << html_escape(j["metric"].get<std::string>()) << "</b>: " << j["collisions"] << " collisions ("
-    << html_escape(j["collisions_from"].get<std::string>()) << "), " << j["positives"]
-    << " positives (metric &gt; " << j["threshold"] << "), " << j["nonfinite"]
-    << " non-finite.</p>\n";
-  if (!j["damaged"].empty()) {
-    h << "<h2 class=\"warn\">Damaged shards (" << j["damaged"].size()
-      << ", skipped)</h2>\n<table><tr><th>shard</th><th class=\"l\">file</th><th "
-         "class=\"l\">reason</th></tr>\n";
-    for (const auto& d : j["damaged"])
-      h << "<tr><td>" << d["shard"] << "</td><td class=\"l\">"
-        << html_escape(d["file"].get<std::string>()) << "</td><td class=\"l\">"
-        << html_escape(d["reason"].get<std::string>()) << "</td></tr>\n";
-    h << "</table>\n";
-  }
-  h << "<h2>Binning methods</h2>\n<table><tr><th class=\"l\">method</th><th class=\"l\">edges"
-       "</th><th class=\"l\">counts</th><th>GVF</th><th>near an edge</th><th>labels changed "
-       "on resamples</th></tr>\n";
-  for (const auto& [name, m] : j["methods"].items()) {
-    std::string edges, counts;
-    char cell[32];
-    for (const auto& e : m["edges"]) {
-      std::snprintf(cell, sizeof cell, "%.4g", e.get<double>());
-      edges += (edges.empty() ? "" : ", ") + std::string(cell);
-    }
-    for (const auto& c : m["counts"]) counts += (counts.empty() ? "" : ", ") + c.dump();
-    const auto& s = m["stability"];
-    std::snprintf(cell, sizeof cell, "%.4f", m["gvf"].get<double>());
-    h << "<tr><td class=\"l\">" << name << "</td><td class=\"l\">" << edges
-      << "</td><td class=\"l\">" << counts << "</td><td>" << cell << "</td>";
-    std::snprintf(cell, sizeof cell, "%.2f %%", 100 * s["share_near_edges"].get<double>());
-    h << "<td>" << cell << "</td>";
-    std::snprintf(cell, sizeof cell, "%.2f %%", 100 * s["label_change"].get<double>());
-    h << "<td>" << cell << "</td></tr>\n";
-  }
-  h << "</table>\n";
-  const auto& shuffle = j["shuffle"];
-  h << "<h2>Shuffle check</h2>\n<p>";
-  if (shuffle["measured"].get<bool>()) {
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.3f", shuffle["ratio"].get<double>());
-    h << "Consecutive images within a shard differ by " << shuffle["consecutive"]
-      << " m on average, random pairs by " << shuffle["random"] << " m: ratio " << ratio
-      << (shuffle["flagged"].get<bool>()
-              ? " <b class=\"warn\">(consecutive images are alike: the data look unshuffled)</b>"
-              : " (no sign of unshuffled data)");
-  } else {
-    h << "Not measured (no " << html_escape(shuffle["image_field"].get<std::string>())
-      << " field).";
-  }
-  h << "</p>\n<h2>Figures</h2>\n";
-  for (const std::string& f : figures)
-    h << "<p><img src=\"" << f << "\" alt=\"" << f << "\" style=\"max-width:100%\"></p>\n";
-  h << "<p>Numbers: <a href=\"audit.json\">audit.json</a>.</p>\n</body></html>\n";
-  return h.str();
-}
-
 }  // namespace
 
 void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOptions& o,
@@ -182,7 +118,7 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
   j["labels_written"] = written;
   write_json_file(out / "audit.json", j);
   manifest.add("audit.json", "counts, fields, damage, every binning method, shuffle check");
-  std::vector<std::string> figures;
+  std::vector<std::pair<std::string, std::string>> figures;  // file, caption
   // The metric of the grasps not in collision, with the threshold (thesis Figure 3.3) and with
   // every method's edges (Figure 3.8), and the grasps per class of every method.
   overlays::MetricHistogram histogram;
@@ -206,19 +142,33 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
     overlays::write_metric_histogram(histogram, out / "method_edges.png");
     manifest.add("metric_histogram.png", "the metric of the grasps not in collision, threshold");
     manifest.add("method_edges.png", "the same with each binning method's edges");
-    figures.insert(figures.end(), {"metric_histogram.png", "method_edges.png"});
+    figures.insert(figures.end(),
+                   {{"metric_histogram.png", "the metric of the grasps not in collision (Figure 3.3)"},
+                    {"method_edges.png", "each binning method's edges (Figure 3.8)"}});
   }
   counts.log_y = true;  // collisions dwarf the other classes
   overlays::write_class_counts(counts, out / "class_counts.png");
   manifest.add("class_counts.png", "grasps per class of each binning method");
-  figures.push_back("class_counts.png");
+  figures.emplace_back("class_counts.png", "grasps per class of each binning method");
   if (!a.samples.empty()) {
     write_class_samples(a, o, out / "class_samples.png");
     manifest.add("class_samples.png", "random samples of each class (labels method)");
-    figures.push_back("class_samples.png");
+    figures.emplace_back("class_samples.png", "random samples of each class");
   }
-  write_file_atomically(out / "report.html", report_html(j, figures));
-  manifest.add("report.html", "the audit as a page, with the figures");
+  // The viewer's audit page with the audit and its figures embedded: one file, opened offline.
+  std::vector<ViewFigure> shown;
+  for (const auto& [file, caption] : figures)
+    shown.push_back({file, caption, figure_data_uri(out / file)});
+  const nlohmann::json answer = {{"id", kReportRunId},
+                                 {"name", "audit"},
+                                 {"audit", j},
+                                 {"dataset_id", nullptr},
+                                 {"figures", figures_json(shown)}};
+  write_file_atomically(out / "report.html",
+                        report_viewer_page("graspscope audit",
+                                           {{std::string("runs/") + kReportRunId + "/audit", answer}},
+                                           std::string("audit/") + kReportRunId));
+  manifest.add("report.html", "the audit in the viewer, offline, with the figures");
 }
 
 }  // namespace graspscope::exporting

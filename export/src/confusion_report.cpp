@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <optional>
-#include <sstream>
 
 #include "confusion_json.hpp"
 #include "graspscope/core/atomic_file.hpp"
@@ -13,8 +11,11 @@
 #include "graspscope/overlays/confusion_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/export/confusion_samples_file.hpp"
+#include "graspscope/export/viewer_data.hpp"
+#include "graspscope/export/viewer_page.hpp"
 #include "graspscope/sessions/datapoint_image.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
+#include "html_page.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -48,61 +49,39 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
   return images;
 }
 
-// An undefined (0/0) metric reads "undefined", not a number that looks measured.
-std::string shown(const std::optional<double>& v) {
-  if (!v) return "undefined";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4f", *v);
-  return text;
-}
 
-std::string report_html(const std::vector<EvaluatedModel>& models, const std::string& figure,
-                        const std::string& differences, bool cells) {
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>graspscope confusion"
-       "</title>\n<style>body{font-family:'DejaVu Sans',sans-serif;margin:2em;max-width:75em}"
-       "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:0.2em "
-       "0.6em;text-align:right}th{background:#eee}</style></head><body>\n<h1>Confusion</h1>\n";
-  h << "<p><img src=\"" << figure << "\" alt=\"confusion matrix\" style=\"max-width:100%\"></p>\n";
+// report.html: the viewer's confusion page with every answer it asks for embedded: the models'
+// metrics, the figures, and every cell of every model (its first 60 samples, and for the first
+// model the cell's montage when there is one).
+std::string report_page(const std::vector<EvaluatedModel>& models, const ConfusionSamples& samples,
+                        const fs::path& out, const std::vector<ViewFigure>& figures,
+                        bool montages) {
+  const std::string run = std::string("runs/") + kReportRunId;
+  nlohmann::json list = nlohmann::json::array();
   for (const EvaluatedModel& m : models) {
-    const sessions::ConfusionMetrics& c = m.metrics;
-    char line[256];
-    h << "<h2>" << (m.name.empty() ? "Model" : m.name) << "</h2>\n<p>" << c.samples
-      << " samples: accuracy " << shown(c.accuracy) << ", MAE " << shown(c.mae)
-      << " bins, off-by-one " << shown(c.off_by_one) << ", QWK " << shown(c.qwk)
-      << ", linear kappa " << shown(c.kappa_linear) << "</p>\n";
-    if (!c.warnings.empty()) {
-      h << "<p>Warnings:</p>\n<ul>";
-      for (const std::string& w : c.warnings) h << "<li>" << w << "</li>";
-      h << "</ul>\n";
-    }
-    h << "<table><tr><th>true \\ predicted</th>";
-    for (int q = 0; q < c.classes; ++q) h << "<th>" << q << "</th>";
-    h << "<th>recall</th></tr>\n";
-    for (int t = 0; t < c.classes; ++t) {
-      h << "<tr><th>" << t << "</th>";
-      for (int q = 0; q < c.classes; ++q) {
-        const std::size_t n = c.counts[t][q];
-        h << "<td>";
-        if (cells && &m == &models.front() && n > 0)
-          h << "<a href=\"" << cell_name(t, q) << "\">" << n << "</a>";
-        else
-          h << n;
-        h << "</td>";
-      }
-      std::snprintf(line, sizeof line, "%.3f", c.per_class[t].recall);
-      h << "<td>" << line << "</td></tr>\n";
-    }
-    h << "<tr><th>precision</th>";
-    for (int q = 0; q < c.classes; ++q) {
-      std::snprintf(line, sizeof line, "%.3f", c.per_class[q].precision);
-      h << "<td>" << line << "</td>";
-    }
-    h << "<td></td></tr></table>\n";
+    nlohmann::json j = confusion_json(m.metrics);
+    j["name"] = m.name;
+    list.push_back(std::move(j));
   }
-  h << "<p><img src=\"" << differences << "\" alt=\"spread\" style=\"max-width:100%\"></p>\n"
-    << "<p>Numbers: <a href=\"metrics.json\">metrics.json</a>.</p>\n</body></html>\n";
-  return h.str();
+  nlohmann::json answers = {{run + "/confusion",
+                             {{"id", kReportRunId},
+                              {"name", "confusion"},
+                              {"models", std::move(list)},
+                              {"has_samples", true},
+                              {"dataset_id", nullptr},
+                              {"figures", figures_json(figures)}}}};
+  const int k = samples.classes;
+  for (std::size_t model = 0; model < models.size(); ++model)
+    for (int t = 0; t < k; ++t)
+      for (int p = 0; p < k; ++p) {
+        nlohmann::json cell = confusion_cell_json(samples, model, t, p, 0, 60);
+        if (montages && model == 0 && fs::exists(out / cell_name(t, p)))
+          cell["montage"] = figure_data_uri(out / cell_name(t, p));
+        // The path the page asks for, its parameters in the page's order.
+        answers[run + "/cell?model=" + std::to_string(model) + "&truth=" + std::to_string(t) +
+                "&pred=" + std::to_string(p) + "&per_page=60"] = std::move(cell);
+      }
+  return report_viewer_page("graspscope confusion", answers, std::string("confusion/") + kReportRunId);
 }
 
 }  // namespace
@@ -148,7 +127,8 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
   manifest.add("metrics.json", "confusion matrices and ordinal metrics");
   std::vector<sessions::ClassPredictions> predictions;
   for (const EvaluatedModel& m : models) predictions.push_back(m.predictions);
-  write_confusion_samples(confusion_samples(predictions, o.ids, o.dataset), out / "samples.npz");
+  const ConfusionSamples samples = confusion_samples(predictions, o.ids, o.dataset);
+  write_confusion_samples(samples, out / "samples.npz");
   manifest.add("samples.npz", "each sample's truth, predictions and datapoint index (the viewer's)");
   std::vector<overlays::ConfusionPanel> panels;
   std::vector<overlays::DifferenceSeries> spread;
@@ -181,9 +161,15 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
     }
     manifest.add("cells/", "samples of each cell of the first model's matrix");
   }
+  // A PDF cannot be an <img>: the report then shows the figures' numbers only.
+  std::vector<ViewFigure> figures;
+  if (o.figure_extension != ".pdf")
+    for (const auto& [file, caption] : {std::pair{heatmap, std::string("the confusion matrices")},
+                                        std::pair{differences, std::string("predicted - true bin")}})
+      figures.push_back({file, caption, figure_data_uri(out / file)});
   write_file_atomically(out / "report.html",
-                        report_html(models, heatmap, differences, o.dataset.has_value()));
-  manifest.add("report.html", "the metrics and figures, each cell linked to its samples");
+                        report_page(models, samples, out, figures, o.dataset.has_value()));
+  manifest.add("report.html", "the confusion in the viewer, offline: each cell's samples");
 }
 
 }  // namespace graspscope::exporting

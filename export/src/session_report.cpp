@@ -6,12 +6,6 @@
 #include "html_page.hpp"
 
 namespace graspscope::exporting {
-namespace {
-
-// The id the report's page knows its session by; a report holds one.
-constexpr char kReportId[] = "0000000000000000";
-
-}  // namespace
 
 std::string session_report_html(const std::filesystem::path& results_json,
                                 const std::string& session_yaml,
@@ -24,12 +18,12 @@ std::string session_report_html(const std::filesystem::path& results_json,
     files.figures.push_back({f.file.filename().string(), f.caption, figure_data_uri(f.file)});
   files.session_yaml = session_yaml;
   nlohmann::json view = session_view_json(saved, files);
-  view["id"] = kReportId;
+  view["id"] = kReportRunId;
   // Not the folder's name: the same session gives the same report wherever it is written.
   view["name"] = "session";
   view["title"] = "";
-  const nlohmann::json answers = {{std::string("runs/") + kReportId + "/session", view}};
-  return report_viewer_page("graspscope session", answers, std::string("session/") + kReportId);
+  const nlohmann::json answers = {{std::string("runs/") + kReportRunId + "/session", view}};
+  return report_viewer_page("graspscope session", answers, std::string("session/") + kReportRunId);
 }
 
 }  // namespace graspscope::exporting

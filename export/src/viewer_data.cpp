@@ -1,5 +1,6 @@
 #include "graspscope/export/viewer_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
@@ -108,9 +109,7 @@ nlohmann::json session_view_json(const SavedSession& s, const SessionViewFiles& 
   if (s.comparison)
     runs.push_back(run_json(s.comparison->first, s.comparison->second,
                             r.at("comparison").at("iterations"), k));
-  nlohmann::json figures = nlohmann::json::array();
-  for (const ViewFigure& f : files.figures)
-    figures.push_back({{"file", f.file}, {"caption", f.caption}, {"src", f.src}});
+  nlohmann::json figures = figures_json(files.figures);
   nlohmann::json function = nullptr;
   if (s.grasp_function) {
     const sessions::GraspFunction& f = *s.grasp_function;
@@ -153,6 +152,35 @@ nlohmann::json session_view_json(const SavedSession& s, const SessionViewFiles& 
           {"objects", r.value("objects", nlohmann::json::array())},
           {"figures", std::move(figures)},
           {"session_yaml", files.session_yaml}};
+}
+
+nlohmann::json figures_json(const std::vector<ViewFigure>& figures) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ViewFigure& f : figures)
+    out.push_back({{"file", f.file}, {"caption", f.caption}, {"src", f.src}});
+  return out;
+}
+
+nlohmann::json confusion_cell_json(const ConfusionSamples& s, std::size_t model, int truth,
+                                   int pred, std::size_t first, std::size_t count) {
+  std::vector<std::size_t> cell;
+  for (std::size_t i = 0; i < s.truth.size(); ++i)
+    if (s.truth[i] == truth && s.predicted[model][i] == pred) cell.push_back(i);
+  nlohmann::json items = nlohmann::json::array();
+  for (std::size_t k = first; k < std::min(cell.size(), first + count); ++k) {
+    const std::size_t i = cell[k];
+    nlohmann::json item = {{"sample", i}, {"truth", s.truth[i]}, {"pred", s.predicted[model][i]}};
+    if (!s.ids.empty()) item["id"] = s.ids[i];
+    if (s.probabilities) {
+      const std::vector<double>& p = (*s.probabilities)[model][i];
+      double expected = 0;
+      for (std::size_t c = 0; c < p.size(); ++c) expected += p[c] * c / (p.size() - 1.0);
+      item["p"] = p;
+      item["E"] = expected;
+    }
+    items.push_back(std::move(item));
+  }
+  return {{"total", cell.size()}, {"items", std::move(items)}};
 }
 
 }  // namespace graspscope::exporting

@@ -293,6 +293,11 @@ function colorBar(table, label) {
     svg("text", { x: 260, y: 12, "font-size": 11 }, label));
 }
 
+function figureList(figures) {
+  return (figures || []).map((fig) => el("figure", { class: "artifacts" }, el("img", { src: fig.src, alt: fig.caption, loading: "lazy" }),
+    el("figcaption", {}, fig.caption + " (" + fig.file + ")")));
+}
+
 // What a session's report has always said, below the interactive panels: each run's progress
 // per iteration, the diagnostics, the figures as drawn for papers, and the session as run.
 function sessionDetails(view) {
@@ -316,8 +321,7 @@ function sessionDetails(view) {
       " grasps scored; kernel σ " + fixed(f.sigma_px, 2) + " px at " + fixed(f.grasp_depth, 3) + " m; raw peak E " +
       fixed(f.raw_peak_E) + ", smoothed peak E " + fixed(f.smoothed_peak_E) + ".") : [],
     view.figures.length ? el("h3", {}, "Figures") : [],
-    view.figures.map((fig) => el("figure", { class: "artifacts" }, el("img", { src: fig.src, alt: fig.caption, loading: "lazy" }),
-      el("figcaption", {}, fig.caption + " (" + fig.file + ")"))),
+    figureList(view.figures),
     view.session_yaml ? [el("h3", {}, "The session as run"), el("pre", { id: "session-yaml" }, view.session_yaml)] : []);
 }
 
@@ -705,15 +709,26 @@ async function showAudit(id) {
   crumbs(answer.name);
   const a = answer.audit;
   const methods = Object.values(a.methods || {});
+  const shuffle = a.shuffle || {};
   main.replaceChildren(el("h2", {}, "Audit ", answer.name),
-    el("p", {}, a.count + " datapoints in " + a.shards + " shards of " + a.dataset + "; " + a.collisions + " collisions, " + a.positives + " positives (" + a.metric + " > " + a.threshold + ")" +
-      ((a.damaged || []).length ? "; " + a.damaged.length + " damaged shards" : "")),
+    el("p", {}, a.count + " datapoints in " + a.shards + " shards of " + a.dataset + "; " + a.collisions + " collisions (" + a.collisions_from + "), " +
+      a.positives + " positives (" + a.metric + " > " + a.threshold + "), " + a.nonfinite + " non-finite"),
     answer.dataset_id ? el("p", {}, el("a", { href: "#/dataset/" + answer.dataset_id, id: "open-dataset" }, "Open the dataset: change the method, class count or threshold, see each class's crops"))
-                      : el("p", { class: "note" }, "The dataset is not under the served folders: serve it too to browse its datapoints."),
+                      : el("p", { class: "note" }, source.offline ? "Serve the dataset with graspscope serve to browse its datapoints." : "The dataset is not under the served folders: serve it too to browse its datapoints."),
+    ...((a.damaged || []).length ? [el("h3", { class: "error" }, a.damaged.length + " damaged shards, skipped"),
+      el("table", { class: "plain", id: "damaged" }, el("tr", {}, el("th", {}, "shard"), el("th", {}, "file"), el("th", {}, "reason")),
+        a.damaged.map((d) => el("tr", {}, el("td", {}, d.shard), el("td", {}, d.file), el("td", {}, d.reason))))] : []),
+    el("h3", {}, "Binning methods"),
     el("table", { class: "plain", id: "methods" },
-      el("tr", {}, el("th", {}, "method"), el("th", {}, "edges"), el("th", {}, "counts"), el("th", {}, "GVF"), el("th", {}, "labels changing")),
+      el("tr", {}, el("th", {}, "method"), el("th", {}, "edges"), el("th", {}, "counts"), el("th", {}, "GVF"), el("th", {}, "near an edge"), el("th", {}, "labels changing")),
       methods.map((m) => el("tr", {}, el("td", {}, m.method), el("td", {}, (m.edges || []).map(short).join(", ")), el("td", {}, (m.counts || []).join(", ")),
-        el("td", {}, fixed(m.gvf)), el("td", {}, m.stability ? fixed(100 * m.stability.label_change, 1) + " %" : "–")))));
+        el("td", {}, fixed(m.gvf)), el("td", {}, m.stability ? fixed(100 * m.stability.share_near_edges, 1) + " %" : "–"),
+        el("td", {}, m.stability ? fixed(100 * m.stability.label_change, 1) + " %" : "–")))),
+    el("h3", {}, "Shuffle check"),
+    el("p", { id: "shuffle" }, shuffle.measured ? "consecutive images differ by " + short(shuffle.consecutive) + " m on average, random pairs by " + short(shuffle.random) +
+      " m: ratio " + fixed(shuffle.ratio) + (shuffle.flagged ? " — consecutive images are alike: the data look unshuffled" : " (no sign of unshuffled data)")
+      : "not measured (no " + shuffle.image_field + " field)"),
+    ...((answer.figures || []).length ? [el("h3", {}, "Figures")] : []), ...figureList(answer.figures));
 }
 
 // ---- a confusion -------------------------------------------------------------------------------
@@ -723,7 +738,8 @@ async function showConfusion(id) {
   crumbs(answer.name);
   const samples = el("div", { id: "cell-samples" });
   const models = el("div", { class: "models" });
-  main.replaceChildren(el("h2", {}, "Confusion ", answer.name), models, samples);
+  main.replaceChildren(el("h2", {}, "Confusion ", answer.name), models, samples,
+    ...((answer.figures || []).length ? [el("h3", {}, "Figures")] : []), ...figureList(answer.figures));
   answer.models.forEach((m, model) => {
     const k = m.matrix.length;
     const rowMax = m.matrix.map((row) => Math.max(1, ...row));
@@ -748,7 +764,8 @@ async function showConfusion(id) {
     try {
       const cell = await source.get("runs/" + id + "/cell?" + query({ model, truth: t, pred: p, per_page: 60 }));
       const crops = el("div", { class: "crops" });
-      samples.replaceChildren(el("h3", {}, "true " + t + ", predicted " + p + ": " + cell.total + " samples"), crops);
+      samples.replaceChildren(el("h3", {}, "true " + t + ", predicted " + p + ": " + cell.total + " samples"), crops,
+        ...(cell.montage && !answer.dataset_id ? [el("img", { src: cell.montage, alt: "the cell's samples", id: "cell-montage", class: "montage" })] : []));
       const describe = (s) => "true " + s.truth + ", pred " + s.pred + (s.E !== undefined ? ", E " + fixed(s.E, 2) : "");
       if (answer.dataset_id && cell.items.every((s) => s.id !== undefined)) {
         grid = cropGrid(crops, answer.dataset_id, book, () => {});

@@ -5,6 +5,7 @@
 #include "api_request.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/export/confusion_samples_file.hpp"
+#include "graspscope/export/viewer_data.hpp"
 #include "served_file.hpp"
 #include "viewer_api.hpp"
 
@@ -35,7 +36,8 @@ void ViewerApi::add_confusion_routes(httplib::Server& server) {
                                     {"name", e.name},
                                     {"models", models},
                                     {"has_samples", has_samples(e)},
-                                    {"dataset_id", dataset_id}});
+                                    {"dataset_id", dataset_id},
+                                    {"figures", exporting::figures_json(served_figures(e))}});
                 });
   // ?model=M&truth=T&pred=P&page=N&per_page=K: the samples of one cell.
   add_api_route(
@@ -51,25 +53,17 @@ void ViewerApi::add_confusion_routes(httplib::Server& server) {
             integer_param(req, "model", 0, 0, static_cast<long long>(s.predicted.size()) - 1));
         const long long truth = integer_param(req, "truth", 0, 0, s.classes - 1);
         const long long pred = integer_param(req, "pred", 0, 0, s.classes - 1);
-        std::vector<std::size_t> cell;
-        for (std::size_t i = 0; i < s.truth.size(); ++i)
-          if (s.truth[i] == truth && s.predicted[model][i] == pred) cell.push_back(i);
-        nlohmann::json items = nlohmann::json::array();
-        const PageRange range = page_range(req, cell.size(), 48);
-        for (std::size_t k = range.first; k < range.last; ++k) {
-          const std::size_t i = cell[k];
-          nlohmann::json item = {{"sample", i}, {"truth", s.truth[i]}, {"pred", s.predicted[model][i]}};
-          if (!s.ids.empty()) item["id"] = s.ids[i];
-          if (s.probabilities) {
-            const std::vector<double>& p = (*s.probabilities)[model][i];
-            item["p"] = p;
-            double expected = 0;
-            for (std::size_t c = 0; c < p.size(); ++c) expected += p[c] * c / (p.size() - 1.0);
-            item["E"] = expected;
-          }
-          items.push_back(std::move(item));
-        }
-        answer_json(res, {{"total", cell.size()}, {"page", range.page}, {"items", std::move(items)}});
+        const PageRange range = page_range(req, s.truth.size(), 48);
+        nlohmann::json answer = exporting::confusion_cell_json(
+            s, model, static_cast<int>(truth), static_cast<int>(pred), range.first,
+            static_cast<std::size_t>(range.per_page));
+        answer["page"] = range.page;
+        // The folder's montage of the cell (of the first model's matrix), when it drew one.
+        const std::string montage = "cells/true_" + std::to_string(truth) + "_pred_" +
+                                    std::to_string(pred) + ".png";
+        if (model == 0 && std::filesystem::exists(e.folder / montage))
+          answer["montage"] = "api/runs/" + e.id + "/files/" + montage;
+        answer_json(res, answer);
       });
 }
 

@@ -13,6 +13,7 @@
 #include "graspscope/export/binning_json.hpp"
 #include "graspscope/export/viewer_data.hpp"
 #include "graspscope/sessions/datapoint_filter.hpp"
+#include "served_file.hpp"
 #include "viewer_api.hpp"
 
 namespace graspscope::serve {
@@ -190,7 +191,8 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
                   answer_json(res, {{"id", e.id},
                                     {"name", e.name},
                                     {"audit", audit},
-                                    {"dataset_id", dataset_id}});
+                                    {"dataset_id", dataset_id},
+                                    {"figures", exporting::figures_json(served_figures(e))}});
                 });
 }
 

@@ -165,16 +165,17 @@ std::vector<fs::path> export_labels(const std::vector<CurrentLabel>& chosen,
           s.push_back({number, std::vector<std::int32_t>(rows, -1)});
         return s;
       });
+      std::map<std::int64_t, exporting::LabelShard*> by_number;
+      for (exporting::LabelShard& shard : shards) by_number[shard.number] = &shard;
       std::size_t missing = 0;
       for (const CurrentLabel* l : labels) {
-        const auto shard = std::find_if(shards.begin(), shards.end(), [&](const auto& s) {
-          return s.number == l->target.part;
-        });
-        if (shard == shards.end() || l->target.item >= static_cast<std::int64_t>(shard->labels.size())) {
+        const auto shard = by_number.find(l->target.part);
+        if (shard == by_number.end() || l->target.item < 0 ||
+            l->target.item >= static_cast<std::int64_t>(shard->second->labels.size())) {
           ++missing;
           continue;
         }
-        shard->labels[l->target.item] = label_number(l->value);
+        shard->second->labels[l->target.item] = label_number(l->value);
       }
       if (missing)
         warnings.push_back(source + ": " + std::to_string(missing) +

@@ -36,6 +36,15 @@ fs::path served_file(const CatalogueEntry& entry, const std::string& relative,
   return path;
 }
 
+std::vector<exporting::ViewFigure> served_figures(const CatalogueEntry& entry) {
+  std::vector<exporting::ViewFigure> figures;
+  for (const Artifact& a : entry.artifacts)
+    if (a.path.ends_with(".png") && a.path.find('/') == std::string::npos &&
+        a.path != "color.png" && a.path != "depth.png" && a.path != "mask.png")
+      figures.push_back({a.path, a.kind, "api/runs/" + entry.id + "/files/" + a.path});
+  return figures;
+}
+
 std::string content_type(const fs::path& path) {
   static const std::map<std::string, std::string> types = {
       {".png", "image/png"},           {".svg", "image/svg+xml"},

@@ -91,10 +91,7 @@ std::shared_ptr<const ViewerApi::LoadedSession> ViewerApi::session(const Catalog
   exporting::SessionViewFiles files;
   files.depth = "api/runs/" + e.id + "/depth.png";
   if (e.has_artifact("color.png")) files.color = files_url + "color.png";
-  for (const Artifact& a : e.artifacts)
-    if (a.path.ends_with(".png") && a.path != "color.png" && a.path != "depth.png" &&
-        a.path != "mask.png")
-      files.figures.push_back({a.path, a.kind, files_url + a.path});
+  files.figures = served_figures(e);
   if (e.has_artifact("session.yaml"))
     files.session_yaml = read_file(served_file(e, "session.yaml", catalogue_));
   nlohmann::json view = exporting::session_view_json(*saved, files);

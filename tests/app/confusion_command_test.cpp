@@ -139,8 +139,27 @@ np.save(d + "/ids.npy", np.arange(1500)[::-1].copy())
   ASSERT_EQ(j["models"].size(), 2u);
   EXPECT_EQ(j["models"][1]["name"], "GUANT");
   EXPECT_EQ(j["models"][0]["matrix"], j["models"][1]["matrix"]);  // the same argmax
-  const std::string report = testing::read_text(dir_ / "out_png/report.html");
-  EXPECT_NE(report.find("href=\"cells/true_0_pred_0.png\""), std::string::npos);
+  // report.html is the viewer with every cell embedded: its samples as metrics.json counts them,
+  // and the first model's cell montages inline.
+  const auto report = testing::run_python(R"(
+import sys, json, re
+page = open(sys.argv[1] + "/report.html").read()
+data = json.loads(re.search(r'<script type="application/json" id="graspscope-data">(.*?)</script>', page, re.S).group(1))
+run = "runs/0000000000000000"
+metrics = json.load(open(sys.argv[1] + "/metrics.json"))
+for m, model in enumerate(metrics["models"]):
+    k = len(model["matrix"])
+    for t in range(k):
+        for p in range(k):
+            cell = data["answers"][f"{run}/cell?model={m}&truth={t}&pred={p}&per_page=60"]
+            assert cell["total"] == model["matrix"][t][p], (m, t, p)
+            assert all(s["truth"] == t and s["pred"] == p for s in cell["items"])
+assert data["answers"][f"{run}/cell?model=0&truth=0&pred=0&per_page=60"]["montage"].startswith("data:image/png;base64,")
+assert [f["file"] for f in data["answers"][f"{run}/confusion"]["figures"]] == ["confusion.png", "differences.png"]
+print("ok")
+)",
+                                          quoted(dir_ / "out_png"));
+  EXPECT_EQ(report.out, "ok\n") << report.err;
   // The vector outputs render back.
   EXPECT_EQ(testing::run_command("rsvg-convert -o " + quoted(dir_ / "back.png") + " " +
                                  quoted(dir_ / "out_svg/confusion.svg"))

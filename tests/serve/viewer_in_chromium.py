@@ -309,6 +309,23 @@ def test_report(driver, shots):
     check(driver.find_element(By.CSS_SELECTOR, "#panel-0 image.heat").get_attribute("visibility") == "visible",
           "and the heatmap layer works offline")
     shot(driver, shots, "report_offline")
+    driver.get(f"file://{ROOT}/audit/report.html")
+    WebDriverWait(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
+    rows = len(driver.find_elements(By.CSS_SELECTOR, "#methods tr"))
+    figures = len(driver.find_elements(By.CSS_SELECTOR, "figure.artifacts img"))
+    check(rows == 6 and figures >= 3,
+          f"the audit's report.html shows its methods ({rows - 1}) and figures ({figures}) offline")
+    driver.get(f"file://{ROOT}/confusion/report.html")
+    WebDriverWait(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
+    truth = np.load(f"{ROOT}/truth.npy")
+    pred = np.load(f"{ROOT}/model_a.npy").argmax(1)
+    driver.find_element(By.CSS_SELECTOR, "table.matrix[data-model='0'] td[data-truth='1'][data-pred='1']").click()
+    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
+    samples = sorted(int(f.get_attribute("data-sample")) for f in driver.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
+    check(samples == sorted(np.flatnonzero((truth == 1) & (pred == 1)).tolist()[:60]) and
+          driver.find_elements(By.ID, "cell-montage"),
+          f"the confusion's report.html lists a cell's {len(samples)} samples and its montage offline")
+    shot(driver, shots, "report_confusion_offline")
 
 
 def main():

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graspscope/export/export.hpp"
+#include "graspscope/export/confusion_samples_file.hpp"
 #include "graspscope/export/saved_session.hpp"
 
 namespace graspscope::exporting {
@@ -41,5 +42,15 @@ struct SessionViewFiles {
 // table; the sampler's summary, the seed, the warnings, the figures and the session as run.
 GRASPSCOPE_EXPORT_API nlohmann::json session_view_json(const SavedSession& session,
                                                        const SessionViewFiles& files);
+
+// The samples of one cell of a model's confusion matrix, items [first, first + count) of them:
+// {"total", "items": [{"sample", "truth", "pred", "id" (with ids), "p" and "E" (with
+// probabilities)}]}.
+GRASPSCOPE_EXPORT_API nlohmann::json confusion_cell_json(const ConfusionSamples& samples,
+                                                         std::size_t model, int truth, int pred,
+                                                         std::size_t first, std::size_t count);
+
+// The figures of a report as the page shows them: each file's name, its caption and src.
+GRASPSCOPE_EXPORT_API nlohmann::json figures_json(const std::vector<ViewFigure>& figures);
 
 }  // namespace graspscope::exporting

@@ -11,6 +11,9 @@
 
 namespace graspscope::exporting {
 
+// The id the page of a report knows its one run by.
+constexpr char kReportRunId[] = "0000000000000000";
+
 // The page as the server sends it.
 GRASPSCOPE_EXPORT_API std::string served_viewer_page();
 
