@@ -160,7 +160,7 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
   for (const auto& [file, caption] : figures)
     shown.push_back({file, caption, figure_data_uri(out / file)});
   const nlohmann::json answer = {{"id", kReportRunId},
-                                 {"name", "audit"},
+                                 {"name", "report"},
                                  {"audit", j},
                                  {"dataset_id", nullptr},
                                  {"figures", figures_json(shown)}};

@@ -65,7 +65,7 @@ std::string report_page(const std::vector<EvaluatedModel>& models, const Confusi
   }
   nlohmann::json answers = {{run + "/confusion",
                              {{"id", kReportRunId},
-                              {"name", "confusion"},
+                              {"name", "report"},
                               {"models", std::move(list)},
                               {"has_samples", true},
                               {"dataset_id", nullptr},

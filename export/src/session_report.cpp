@@ -20,8 +20,8 @@ std::string session_report_html(const std::filesystem::path& results_json,
   nlohmann::json view = session_view_json(saved, files);
   view["id"] = kReportRunId;
   // Not the folder's name: the same session gives the same report wherever it is written.
-  view["name"] = "session";
-  view["title"] = "";
+  view["name"] = "report";
+  view["title"] = "report";
   const nlohmann::json answers = {{std::string("runs/") + kReportRunId + "/session", view}};
   return report_viewer_page("graspscope session", answers, std::string("session/") + kReportRunId);
 }
