@@ -178,10 +178,10 @@ def main():
                 assert count == 1000, count
                 # The slider to the seeds and back: each redraw of both panels, timed in the page.
                 ms = driver.execute_script("""
-                    const s = document.getElementById('iteration'); const last = s.max;
-                    const t = performance.now();
-                    s.value = last; s.dispatchEvent(new Event('input'));
-                    return new Promise(r => requestAnimationFrame(() => setTimeout(() => r(performance.now() - t), 0)));""")
+                    const s = document.getElementById('iteration'); const t = performance.now();
+                    s.value = 0; s.dispatchEvent(new Event('input'));
+                    s.value = s.max; s.dispatchEvent(new Event('input'));
+                    return new Promise(r => requestAnimationFrame(() => setTimeout(() => r((performance.now() - t) / 2), 0)));""")
                 drawn.append(ms / 1000)
                 view = driver.execute_script("""
                     const t = performance.now();

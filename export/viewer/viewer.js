@@ -407,31 +407,61 @@ async function showSession(id) {
     return { x: box.x + (e.clientX - rect.left) / rect.width * box.width, y: box.y + (e.clientY - rect.top) / rect.height * box.height };
   }
 
-  function glyph(c, r, best) {
+  // A grasp as SVG markup: the jaw axis, the two jaws and the centre in one path and a dot, with
+  // the elite's underline, the outlier's cross and the label's ring. Markup, not DOM calls, and
+  // one set of listeners a panel (below): a thousand grasps redraw in a few milliseconds.
+  const f1 = (v) => v.toFixed(1);
+  function glyphMarkup(c, r, best) {
     const [x1, y1, x2, y2] = jawEnds(c);
     const color = colorOf(table, c.E);
     const nx = -Math.sin(c.angle) * 5, ny = Math.cos(c.angle) * 5;
     const pinned = state.pinned && state.pinned.id === c.id;
     const labels = book.items.get(r + "/" + c.id);
-    const g = svg("g", { class: "grasp" + (labels && labels.length ? " labelled" : ""), "data-id": c.id, "data-run": r, "data-e": c.E },
-      svg("line", { x1, y1, x2, y2, stroke: pinned ? "#ff00ff" : best ? "#d62728" : color, "stroke-width": best || pinned ? 3 : c.elite && state.elites ? 2.2 : 1.3 }),
-      svg("line", { x1: x1 - nx, y1: y1 - ny, x2: x1 + nx, y2: y1 + ny, stroke: color, "stroke-width": 1.6 }),
-      svg("line", { x1: x2 - nx, y1: y2 - ny, x2: x2 + nx, y2: y2 + ny, stroke: color, "stroke-width": 1.6 }),
-      svg("circle", { cx: c.x, cy: c.y, r: best ? 3 : 1.8, fill: best ? "#d62728" : color }));
-    if (c.elite && state.elites) g.prepend(svg("line", { x1, y1, x2, y2, stroke: "#fff", "stroke-width": 4, "stroke-linecap": "round" }));
+    const axis = `M${f1(x1)},${f1(y1)}L${f1(x2)},${f1(y2)}`;
+    const jaws = `M${f1(x1 - nx)},${f1(y1 - ny)}L${f1(x1 + nx)},${f1(y1 + ny)}M${f1(x2 - nx)},${f1(y2 - ny)}L${f1(x2 + nx)},${f1(y2 + ny)}`;
+    let out = `<g class="grasp${labels && labels.length ? " labelled" : ""}" data-id="${c.id}" data-run="${r}" data-e="${c.E}">`;
+    if (c.elite && state.elites) out += `<path d="${axis}" stroke="#fff" stroke-width="4" stroke-linecap="round"/>`;
+    const width = best || pinned ? 3 : c.elite && state.elites ? 2.2 : 1.3;
+    out += `<path d="${axis}" stroke="${pinned ? "#ff00ff" : best ? "#d62728" : color}" stroke-width="${width}" stroke-linecap="round"/>`;
+    out += `<path d="${jaws}" stroke="${color}" stroke-width="1.6" stroke-linecap="round"/>`;
+    out += `<circle cx="${f1(c.x)}" cy="${f1(c.y)}" r="${best ? 3 : 1.8}" fill="${best ? "#d62728" : color}"/>`;
     if (labels && labels.length) {
       const mine = labels.find((l) => l.user === book.user) || labels[labels.length - 1];
       const ring = { good: "#2ca02c", bad: "#d62728", unsure: "#7f7f7f" }[mine.value] || "#ff7f0e";
-      g.append(svg("circle", { cx: c.x, cy: c.y, r: 6, fill: "none", stroke: ring, "stroke-width": 2, class: "label-mark" }));
+      out += `<circle cx="${f1(c.x)}" cy="${f1(c.y)}" r="6" fill="none" stroke="${ring}" stroke-width="2" class="label-mark"/>`;
     }
     if (c.outlier && state.outliers)
-      g.append(svg("path", { d: `M${c.x - 5},${c.y - 5}L${c.x + 5},${c.y + 5}M${c.x - 5},${c.y + 5}L${c.x + 5},${c.y - 5}`, stroke: "#000", "stroke-width": 1.5 }));
-    g.addEventListener("mouseenter", (e) => { state.hover = { id: c.id, run: r }; showTooltip(e, c, r); });
-    g.addEventListener("mousemove", moveTooltip);
-    g.addEventListener("mouseleave", () => { state.hover = null; tooltip.hidden = true; });
-    g.addEventListener("click", () => { state.pinned = state.pinned && state.pinned.id === c.id ? null : { id: c.id, run: r }; redraw(); });
-    return g;
+      out += `<path d="M${f1(c.x - 5)},${f1(c.y - 5)}L${f1(c.x + 5)},${f1(c.y + 5)}M${f1(c.x - 5)},${f1(c.y + 5)}L${f1(c.x + 5)},${f1(c.y - 5)}" stroke="#000" stroke-width="1.5"/>`;
+    return out + "</g>";
   }
+  // The candidates drawn in a panel, by id, for its listeners.
+  const drawn = runs.map(() => new Map());
+  panelViews.forEach((p, r) => {
+    const candidate = (e) => {
+      const g = e.target.closest(".grasp");
+      return g ? drawn[r].get(Number(g.dataset.id)) : null;
+    };
+    p.grasps.addEventListener("mouseover", (e) => {
+      const c = candidate(e);
+      if (c && !(state.hover && state.hover.id === c.id && state.hover.run === r)) {
+        state.hover = { id: c.id, run: r };
+        showTooltip(e, c, r);
+      }
+    });
+    p.grasps.addEventListener("mousemove", (e) => { if (state.hover) moveTooltip(e); });
+    p.grasps.addEventListener("mouseout", (e) => {
+      if (!e.relatedTarget || !e.relatedTarget.closest || e.relatedTarget.closest(".grasp") !== e.target.closest(".grasp")) {
+        state.hover = null;
+        tooltip.hidden = true;
+      }
+    });
+    p.grasps.addEventListener("click", (e) => {
+      const c = candidate(e);
+      if (!c) return;
+      state.pinned = state.pinned && state.pinned.id === c.id ? null : { id: c.id, run: r };
+      redraw();
+    });
+  });
 
   function showTooltip(e, c, r) {
     const pose = worldPose(view, c);
@@ -477,7 +507,8 @@ async function showSession(id) {
       const best = p.run.best.iteration === it ? p.run.best.id : null;
       // Drawn worst first, so the best sit on top.
       const order = [...candidates].sort((a, b) => a.E - b.E);
-      p.grasps.replaceChildren(...order.map((c) => glyph(c, r, c.id === best)));
+      drawn[r] = new Map(order.map((c) => [c.id, c]));
+      p.grasps.innerHTML = order.map((c) => glyphMarkup(c, r, c.id === best)).join("");
     }
     drawSide();
   }
