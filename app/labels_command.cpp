@@ -83,9 +83,10 @@ int run_agree(const LabelsOptions& o, const CLI::App& command) {
     const serve::UserAgreement a = serve::agreement_between_users(store->current());
     nlohmann::json pairs = nlohmann::json::array();
     for (const auto& p : a.pairs)
-      pairs.push_back({{"users", {p.a, p.b}},
-                       {"items", p.items},
-                       {"cohen_kappa", p.cohen_kappa ? nlohmann::json(*p.cohen_kappa) : nlohmann::json()}});
+      pairs.push_back(
+          {{"users", {p.a, p.b}},
+           {"items", p.items},
+           {"cohen_kappa", p.cohen_kappa ? nlohmann::json(*p.cohen_kappa) : nlohmann::json()}});
     if (o.json) {
       std::cout << nlohmann::json{{"users", a.users},
                                   {"items_all_labelled", a.items},
@@ -116,7 +117,8 @@ int run_agree(const LabelsOptions& o, const CLI::App& command) {
     agreement = serve::agreement_with_bins(chosen, o.dataset, o.metric, bins);
     other = o.against.substr(5);
   } else if (o.against.rfind("predictions:", 0) == 0) {
-    agreement = serve::agreement_with_predictions(chosen, o.dataset, o.against.substr(12), o.classes);
+    agreement =
+        serve::agreement_with_predictions(chosen, o.dataset, o.against.substr(12), o.classes);
     other = std::filesystem::path(o.against.substr(12)).stem().string();
   } else {
     throw Error("--against: expected bins:METHOD or predictions:FILE, found '" + o.against + "'");
@@ -154,7 +156,8 @@ int run_agree(const LabelsOptions& o, const CLI::App& command) {
 
 int run_import(const LabelsOptions& o) {
   auto store = serve::LabelStore::open(o.store);
-  const std::size_t n = serve::import_labels(*store, o.csv, o.dataset, o.user.empty() ? "imported" : o.user);
+  const std::size_t n =
+      serve::import_labels(*store, o.csv, o.dataset, o.user.empty() ? "imported" : o.user);
   std::printf("%zu labels imported into %s\n", n, o.store.c_str());
   return 0;
 }
@@ -170,10 +173,12 @@ void add_labels_command(CLI::App& app, Action& action) {
       "bins, a model or each other, or import a CSV of id,label.");
   cmd->require_subcommand(1);
 
-  CLI::App* out = cmd->add_subcommand("export", "Export one label per target: a user's (--user) "
-                                                "or the majority's (--consensus majority)");
+  CLI::App* out = cmd->add_subcommand("export",
+                                      "Export one label per target: a user's (--user) "
+                                      "or the majority's (--consensus majority)");
   out->add_option("STORE", options->store, "The label store")->required();
-  add_out_option(*out, options->out, "Where csv and npy files go (tensor writes beside each dataset)");
+  add_out_option(*out, options->out,
+                 "Where csv and npy files go (tensor writes beside each dataset)");
   out->add_option("--format", options->format, "csv, npy or tensor")
       ->capture_default_str()
       ->check(CLI::IsMember({"csv", "npy", "tensor"}));
@@ -191,7 +196,8 @@ void add_labels_command(CLI::App& app, Action& action) {
                     "datapoint)");
   agree->add_flag("--between-users", options->between_users,
                   "Cohen's kappa of each pair of users, Fleiss' kappa of all");
-  agree->add_option("--dataset", options->dataset, "The dataset the labels are of (with --against)");
+  agree->add_option("--dataset", options->dataset,
+                    "The dataset the labels are of (with --against)");
   agree->add_option("--metric", options->metric, "The metric field bins:METHOD bins")
       ->capture_default_str();
   agree->add_option("--classes", options->classes, "K of the binning or of class-id predictions")
@@ -200,7 +206,8 @@ void add_labels_command(CLI::App& app, Action& action) {
   agree->add_option("--threshold", options->threshold, "The threshold method's T")
       ->capture_default_str();
   agree->add_option("--user", options->user, "Only this user's labels");
-  agree->add_option("--consensus", options->consensus, "majority: per target, the most given value");
+  agree->add_option("--consensus", options->consensus,
+                    "majority: per target, the most given value");
   add_out_option(*agree, options->out,
                  "Write the confusion folder (metrics.json, figures, report.html) here")
       ->required(false);
@@ -209,10 +216,12 @@ void add_labels_command(CLI::App& app, Action& action) {
     action = [options, agree] { return run_agree(*options, *agree); };
   });
 
-  CLI::App* in = cmd->add_subcommand("import", "Import a CSV of id,label (optionally user, note) "
-                                               "for a dataset's datapoints");
-  in->add_option("CSV", options->csv, "The labels: a header with id (or index) and label (or "
-                                      "value) columns")
+  CLI::App* in = cmd->add_subcommand("import",
+                                     "Import a CSV of id,label (optionally user, note) "
+                                     "for a dataset's datapoints");
+  in->add_option("CSV", options->csv,
+                 "The labels: a header with id (or index) and label (or "
+                 "value) columns")
       ->required();
   in->add_option("--store", options->store, "The label store (created if missing)")->required();
   in->add_option("--dataset", options->dataset, "The dataset whose datapoint indices the ids are")

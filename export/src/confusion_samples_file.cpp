@@ -11,8 +11,8 @@ namespace {
 
 const NpyArray& member(const NpzEntries& entries, const std::string& name, NpyType type,
                        std::size_t dims, const fs::path& path) {
-  const auto found = std::find_if(entries.begin(), entries.end(),
-                                  [&](const auto& e) { return e.first == name; });
+  const auto found =
+      std::find_if(entries.begin(), entries.end(), [&](const auto& e) { return e.first == name; });
   if (found == entries.end()) throw_file_error(path, "has no member " + name);
   const NpyArray& a = found->second;
   if (a.type != type || a.shape.size() != dims)
@@ -35,9 +35,8 @@ ConfusionSamples confusion_samples(const std::vector<sessions::ClassPredictions>
   ConfusionSamples s;
   s.classes = models.front().classes;
   s.truth = models.front().truth;
-  const bool all_probabilities = std::all_of(models.begin(), models.end(), [](const auto& m) {
-    return m.probabilities.has_value();
-  });
+  const bool all_probabilities = std::all_of(
+      models.begin(), models.end(), [](const auto& m) { return m.probabilities.has_value(); });
   if (all_probabilities) s.probabilities.emplace();
   for (const sessions::ClassPredictions& m : models) {
     GS_CHECK(m.truth == s.truth, "the models predict the same samples");
@@ -56,7 +55,8 @@ void write_confusion_samples(const ConfusionSamples& s, const fs::path& path) {
   const std::size_t n = s.truth.size(), models = s.predicted.size();
   const auto k = static_cast<std::size_t>(s.classes);
   std::vector<std::int32_t> truth(s.truth.begin(), s.truth.end()), predicted;
-  for (const auto& model : s.predicted) predicted.insert(predicted.end(), model.begin(), model.end());
+  for (const auto& model : s.predicted)
+    predicted.insert(predicted.end(), model.begin(), model.end());
   const std::int32_t classes = s.classes;
   NpzEntries entries = {{"classes", make_npy(NpyType::kInt32, {1}, &classes)},
                         {"truth", make_npy(NpyType::kInt32, {n}, truth.data())},
@@ -85,12 +85,12 @@ ConfusionSamples read_confusion_samples(const fs::path& path) {
   const NpyArray& predicted = member(entries, "predicted", NpyType::kInt32, 2, path);
   const std::size_t n = truth.shape[0], models = predicted.shape[0];
   if (predicted.shape[1] != n || models == 0)
-    throw_file_error(path, "predicted: expected one row of " + std::to_string(n) +
-                               " per model");
+    throw_file_error(path, "predicted: expected one row of " + std::to_string(n) + " per model");
   const auto t = truth.values<std::int32_t>();
   s.truth.assign(t.begin(), t.end());
   const auto p = predicted.values<std::int32_t>();
-  for (std::size_t m = 0; m < models; ++m) s.predicted.emplace_back(p.begin() + m * n, p.begin() + (m + 1) * n);
+  for (std::size_t m = 0; m < models; ++m)
+    s.predicted.emplace_back(p.begin() + m * n, p.begin() + (m + 1) * n);
   if (has_member(entries, "probabilities")) {
     const NpyArray& a = member(entries, "probabilities", NpyType::kFloat64, 3, path);
     if (a.shape[0] != models || a.shape[1] != n)

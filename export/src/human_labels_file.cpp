@@ -51,11 +51,10 @@ void write_human_labels_csv(const std::vector<HumanLabelRow>& rows, const fs::pa
     char time[32];
     std::snprintf(time, sizeof time, "%.3f", r.time);
     const std::string part = std::to_string(r.part), item = std::to_string(r.item);
-    out << r.kind << ',' << cell(r.source) << ',' << r.source_hash << ','
-        << (datapoint ? part : "") << ',' << (datapoint ? item : "") << ','
-        << (r.index ? std::to_string(*r.index) : "") << ',' << (datapoint ? "" : part) << ','
-        << (datapoint ? "" : item) << ',' << r.user << ',' << r.value << ',' << cell(r.note) << ','
-        << cell(tags) << ',' << time << '\n';
+    out << r.kind << ',' << cell(r.source) << ',' << r.source_hash << ',' << (datapoint ? part : "")
+        << ',' << (datapoint ? item : "") << ',' << (r.index ? std::to_string(*r.index) : "") << ','
+        << (datapoint ? "" : part) << ',' << (datapoint ? "" : item) << ',' << r.user << ','
+        << r.value << ',' << cell(r.note) << ',' << cell(tags) << ',' << time << '\n';
   }
   write_file_atomically(path, out.str());
 }
@@ -79,8 +78,9 @@ std::vector<ImportedLabel> read_imported_labels(const fs::path& path) {
   const auto id = column({"id", "index"}), label = column({"label", "value"});
   const auto user = column({"user"}), note = column({"note"});
   if (!id || !label)
-    throw_file_error(path, "line 1: expected a header with an id (or index) and a label (or "
-                           "value) column");
+    throw_file_error(path,
+                     "line 1: expected a header with an id (or index) and a label (or "
+                     "value) column");
   std::vector<ImportedLabel> out;
   while (std::getline(in, line)) {
     ++n;

@@ -29,8 +29,7 @@ std::vector<fs::path> write_label_shards(const fs::path& dataset, const std::str
       datapoints += shard.labels.size();
     }
     nlohmann::json config;
-    if (fs::exists(dataset / "config.json"))
-      config = read_json_file(dataset / "config.json");
+    if (fs::exists(dataset / "config.json")) config = read_json_file(dataset / "config.json");
     if (!config.is_object()) config = nlohmann::json::object();
     if (!config.contains("datapoints_per_file") && !shards.empty())
       config["datapoints_per_file"] = shards.front().labels.size();

@@ -87,9 +87,10 @@ std::string depth_view_png(const cv::Mat& depth) {
   for (int y = 0; y < depth.rows; ++y)
     for (int x = 0; x < depth.cols; ++x) {
       const float d = depth.at<float>(y, x);
-      const overlays::Rgb c = std::isfinite(d) && d > 0
-                                  ? map.at(kNear + (kFar - kNear) * (hi > lo ? (d - lo) / (hi - lo) : 0.5))
-                                  : overlays::kNoReturnColor;
+      const overlays::Rgb c =
+          std::isfinite(d) && d > 0
+              ? map.at(kNear + (kFar - kNear) * (hi > lo ? (d - lo) / (hi - lo) : 0.5))
+              : overlays::kNoReturnColor;
       bgr.at<cv::Vec3b>(y, x) = {c.b, c.g, c.r};
     }
   return encode_png(bgr);
@@ -105,7 +106,8 @@ nlohmann::json colormap_view_json(const std::string& name) {
 nlohmann::json session_view_json(const SavedSession& s, const SessionViewFiles& files) {
   const nlohmann::json& r = s.results;
   const render::CameraIntrinsics& k = s.intrinsics;
-  nlohmann::json runs = nlohmann::json::array({run_json(s.scorer_name, s.cem, r.at("iterations"), k)});
+  nlohmann::json runs =
+      nlohmann::json::array({run_json(s.scorer_name, s.cem, r.at("iterations"), k)});
   if (s.comparison)
     runs.push_back(run_json(s.comparison->first, s.comparison->second,
                             r.at("comparison").at("iterations"), k));

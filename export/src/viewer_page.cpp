@@ -11,7 +11,8 @@ namespace {
 
 // Fills the template's markers, which it holds once each in this order, scanning on from each
 // inserted text so that nothing inserted is ever taken for a marker.
-std::string filled(std::string_view page, const std::vector<std::pair<std::string_view, std::string_view>>& parts) {
+std::string filled(std::string_view page,
+                   const std::vector<std::pair<std::string_view, std::string_view>>& parts) {
   std::string out;
   std::size_t from = 0;
   for (const auto& [marker, with] : parts) {

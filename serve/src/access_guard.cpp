@@ -36,15 +36,17 @@ bool AccessGuard::host_allowed(const std::string& header) const {
   const std::string port = std::to_string(port_);
   const std::size_t colon = header.rfind(':');
   const bool bracketed = !header.empty() && header.back() == ']';  // [::1] without a port
-  const std::string name = colon == std::string::npos || bracketed ? header : header.substr(0, colon);
+  const std::string name =
+      colon == std::string::npos || bracketed ? header : header.substr(0, colon);
   if (colon != std::string::npos && !bracketed && header.substr(colon + 1) != port) return false;
   return name == "127.0.0.1" || name == "localhost" || name == "[::1]" || name == host_;
 }
 
 bool AccessGuard::admit(const httplib::Request& request, httplib::Response& response) const {
   if (!host_allowed(request.get_header_value("Host"))) {
-    answer_error(response, 403, "Host '" + request.get_header_value("Host").substr(0, 100) +
-                                    "' is not this server's");
+    answer_error(
+        response, 403,
+        "Host '" + request.get_header_value("Host").substr(0, 100) + "' is not this server's");
     return false;
   }
   if (token_.empty()) return true;
@@ -53,8 +55,8 @@ bool AccessGuard::admit(const httplib::Request& request, httplib::Response& resp
       answer_error(response, 403, "wrong access token");
       return false;
     }
-    response.set_header("Set-Cookie", std::string(kCookie) + "=" + token_ +
-                                          "; Path=/; HttpOnly; SameSite=Strict");
+    response.set_header(
+        "Set-Cookie", std::string(kCookie) + "=" + token_ + "; Path=/; HttpOnly; SameSite=Strict");
     return true;
   }
   const std::string header = request.get_header_value("X-Graspscope-Token");

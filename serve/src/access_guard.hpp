@@ -4,15 +4,16 @@
 // page's later requests carry it), the cookie, or an X-Graspscope-Token header.
 #pragma once
 
-#include "http_library.hpp"
-
 #include <string>
+
+#include "http_library.hpp"
 
 namespace graspscope::serve {
 
 class AccessGuard {
  public:
-  AccessGuard(std::string token, std::string host) : token_(std::move(token)), host_(std::move(host)) {}
+  AccessGuard(std::string token, std::string host)
+      : token_(std::move(token)), host_(std::move(host)) {}
   void set_port(int port) { port_ = port; }
   // False after answering the request itself (403 or 401 with a JSON error).
   bool admit(const httplib::Request& request, httplib::Response& response) const;

@@ -13,8 +13,8 @@ std::string text_param(const httplib::Request& request, const std::string& name,
   if (!request.has_param(name)) return fallback;
   std::string value = request.get_param_value(name);
   if (value.size() > max_length)
-    throw ApiError(400, "parameter '" + name + "': longer than " + std::to_string(max_length) +
-                            " characters");
+    throw ApiError(
+        400, "parameter '" + name + "': longer than " + std::to_string(max_length) + " characters");
   return value;
 }
 
@@ -38,9 +38,8 @@ double number_param(const httplib::Request& request, const std::string& name, do
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || v < lo ||
       v > hi)
-    throw ApiError(400, "parameter '" + name + "': expected a number in [" +
-                            std::to_string(lo) + ", " + std::to_string(hi) + "], found '" +
-                            text.substr(0, 40) + "'");
+    throw ApiError(400, "parameter '" + name + "': expected a number in [" + std::to_string(lo) +
+                            ", " + std::to_string(hi) + "], found '" + text.substr(0, 40) + "'");
   return v;
 }
 

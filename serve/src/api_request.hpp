@@ -2,9 +2,9 @@
 // a missing one takes its default, a bad or out-of-range one is a 400 naming it.
 #pragma once
 
-#include "http_library.hpp"
-
 #include <string>
+
+#include "http_library.hpp"
 
 namespace graspscope::serve {
 

@@ -18,27 +18,27 @@ bool has_samples(const CatalogueEntry& e) { return e.has_artifact("samples.npz")
 }  // namespace
 
 void ViewerApi::add_confusion_routes(httplib::Server& server) {
-  add_api_route(server, R"(/api/runs/([0-9a-f]{16})/confusion)",
-                [this](const httplib::Request& req, httplib::Response& res) {
-                  const CatalogueEntry e = entry(req, "confusion");
-                  const nlohmann::json metrics = read_json_file(e.folder / "metrics.json");
-                  nlohmann::json models = metrics.contains("models")
-                                              ? metrics.at("models")
-                                              : nlohmann::json::array({metrics});
-                  nlohmann::json dataset_id = nullptr;
-                  if (has_samples(e)) {
-                    const exporting::ConfusionSamples s = exporting::read_confusion_samples(
-                        served_file(e, "samples.npz", catalogue_));
-                    if (s.dataset)
-                      if (const auto d = catalogue_.dataset_at(*s.dataset)) dataset_id = d->id;
-                  }
-                  answer_json(res, {{"id", e.id},
-                                    {"name", e.name},
-                                    {"models", models},
-                                    {"has_samples", has_samples(e)},
-                                    {"dataset_id", dataset_id},
-                                    {"figures", exporting::figures_json(served_figures(e))}});
-                });
+  add_api_route(
+      server, R"(/api/runs/([0-9a-f]{16})/confusion)",
+      [this](const httplib::Request& req, httplib::Response& res) {
+        const CatalogueEntry e = entry(req, "confusion");
+        const nlohmann::json metrics = read_json_file(e.folder / "metrics.json");
+        nlohmann::json models =
+            metrics.contains("models") ? metrics.at("models") : nlohmann::json::array({metrics});
+        nlohmann::json dataset_id = nullptr;
+        if (has_samples(e)) {
+          const exporting::ConfusionSamples s =
+              exporting::read_confusion_samples(served_file(e, "samples.npz", catalogue_));
+          if (s.dataset)
+            if (const auto d = catalogue_.dataset_at(*s.dataset)) dataset_id = d->id;
+        }
+        answer_json(res, {{"id", e.id},
+                          {"name", e.name},
+                          {"models", models},
+                          {"has_samples", has_samples(e)},
+                          {"dataset_id", dataset_id},
+                          {"figures", exporting::figures_json(served_figures(e))}});
+      });
   // ?model=M&truth=T&pred=P&page=N&per_page=K: the samples of one cell.
   add_api_route(
       server, R"(/api/runs/([0-9a-f]{16})/cell)",
@@ -59,8 +59,8 @@ void ViewerApi::add_confusion_routes(httplib::Server& server) {
             static_cast<std::size_t>(range.per_page));
         answer["page"] = range.page;
         // The folder's montage of the cell (of the first model's matrix), when it drew one.
-        const std::string montage = "cells/true_" + std::to_string(truth) + "_pred_" +
-                                    std::to_string(pred) + ".png";
+        const std::string montage =
+            "cells/true_" + std::to_string(truth) + "_pred_" + std::to_string(pred) + ".png";
         if (model == 0 && std::filesystem::exists(e.folder / montage))
           answer["montage"] = "api/runs/" + e.id + "/files/" + montage;
         answer_json(res, answer);

@@ -49,7 +49,8 @@ nlohmann::json histogram_json(const std::vector<float>& values) {
   const double width = hi > lo ? (double(hi) - lo) / kHistogramBins : 1.0;
   for (const float v : values)
     if (std::isfinite(v))
-      ++counts[std::min<std::size_t>(kHistogramBins - 1, static_cast<std::size_t>((v - lo) / width))];
+      ++counts[std::min<std::size_t>(kHistogramBins - 1,
+                                     static_cast<std::size_t>((v - lo) / width))];
   return {{"lo", lo}, {"hi", hi}, {"counts", counts}};
 }
 
@@ -101,7 +102,8 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
         const std::vector<std::uint8_t> collided = view->collisions();
         std::vector<float> binned_values;  // the values of classes >= 1, as the histogram shows
         for (std::size_t i = 0; i < values.size(); ++i)
-          if (collided.empty() ? values[i] != 0.0f : !collided[i]) binned_values.push_back(values[i]);
+          if (collided.empty() ? values[i] != 0.0f : !collided[i])
+            binned_values.push_back(values[i]);
         answer_json(res, {{"metric", metric},
                           {"datapoints", values.size()},
                           {"damaged_shards", view->damaged_shards()},
@@ -122,8 +124,8 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
         const long long wanted_class = integer_param(req, "class", -1, -1, 63);
         const std::string order = text_param(req, "order", "index", 10);
         if (order != "index" && order != "edge" && order != "random")
-          throw ApiError(400, "parameter 'order': expected index, edge or random, found '" +
-                                  order + "'");
+          throw ApiError(
+              400, "parameter 'order': expected index, edge or random, found '" + order + "'");
         const auto seed = static_cast<std::uint64_t>(integer_param(req, "seed", 0, 0, 1ll << 62));
         const auto binned = view->binned(metric, options);
         const std::vector<float>& values = view->column(metric);

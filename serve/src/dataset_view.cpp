@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "api_error.hpp"
-#include "graspscope/core/random_stream.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/random_stream.hpp"
 #include "graspscope/sessions/datapoint_image.hpp"
 
 namespace graspscope::serve {
@@ -148,8 +148,8 @@ cv::Mat DatasetView::image(std::size_t index, const std::string& field) {
     found = images_.begin();
   }
   try {
-    return sessions::datapoint_image(found->second, row, field + " of shard " +
-                                                             std::to_string(number));
+    return sessions::datapoint_image(found->second, row,
+                                     field + " of shard " + std::to_string(number));
   } catch (const Error& e) {
     throw ApiError(400, e.what());
   }
@@ -158,8 +158,7 @@ cv::Mat DatasetView::image(std::size_t index, const std::string& field) {
 std::shared_ptr<const DatasetView::Binned> DatasetView::binned(
     const std::string& metric, const sessions::BinOptions& options) {
   const std::string key = metric + "/" + sessions::bin_method_name(options.method) + "/" +
-                          std::to_string(options.classes) + "/" +
-                          std::to_string(options.threshold);
+                          std::to_string(options.classes) + "/" + std::to_string(options.threshold);
   const std::vector<std::uint8_t> collided = collisions();
   std::lock_guard lock(mutex_);
   for (auto it = binned_.begin(); it != binned_.end(); ++it)

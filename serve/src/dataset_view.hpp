@@ -28,7 +28,7 @@ class DatasetView {
   std::size_t shards() const { return reader_.shards().size(); }
   // ApiError 404 for a field the dataset lacks, 400 for one that is not one value per datapoint.
   const std::vector<float>& column(const std::string& field);
-  std::size_t rows();             // datapoints over the undamaged shards
+  std::size_t rows();  // datapoints over the undamaged shards
   std::size_t damaged_shards();
   // The collision flags the audit uses: collision_free == 0 when the dataset has that field,
   // else empty (metric == 0 is a collision).
@@ -49,7 +49,7 @@ class DatasetView {
     sessions::EdgeStability stability;  // on 10 resamples of 20,000, seed 0
   };
   std::shared_ptr<const Binned> binned(const std::string& metric,
-                                      const sessions::BinOptions& options);
+                                       const sessions::BinOptions& options);
 
  private:
   void read_offsets_locked();

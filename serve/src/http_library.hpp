@@ -2,5 +2,6 @@
 // every Eigen header included after it (Eigen names parameters _res), so Eigen comes first.
 #pragma once
 
-#include <Eigen/Core>
 #include <httplib.h>
+
+#include <Eigen/Core>

@@ -13,8 +13,8 @@ namespace graspscope::serve {
 namespace {
 
 nlohmann::json label_json(const CurrentLabel& l) {
-  return {{"user", l.user}, {"value", l.value}, {"note", l.note}, {"tags", l.tags},
-          {"time", l.time}, {"event", l.event}};
+  return {{"user", l.user}, {"value", l.value}, {"note", l.note},
+          {"tags", l.tags}, {"time", l.time},   {"event", l.event}};
 }
 
 std::int64_t integer_field(const nlohmann::json& body, const char* key, std::int64_t lo,
@@ -61,15 +61,17 @@ LabelTarget ViewerApi::label_target(const nlohmann::json& body) {
     t.part = integer_field(body, "part", 0, s.comparison ? 1 : 0);
     t.item = integer_field(body, "grasp", 0, 1ll << 53);
     const sessions::CemResult& cem = t.part == 0 ? s.cem : s.comparison->second;
-    const bool found = std::any_of(cem.iterations.begin(), cem.iterations.end(), [&](const auto& it) {
-      return std::any_of(it.candidates.begin(), it.candidates.end(), [&](const auto& c) {
-        return c.id == static_cast<std::uint64_t>(t.item);
-      });
-    });
+    const bool found =
+        std::any_of(cem.iterations.begin(), cem.iterations.end(), [&](const auto& it) {
+          return std::any_of(it.candidates.begin(), it.candidates.end(), [&](const auto& c) {
+            return c.id == static_cast<std::uint64_t>(t.item);
+          });
+        });
     if (!found) throw ApiError(404, "grasp " + std::to_string(t.item) + ": not in this session");
   } else {
-    throw ApiError(400, "run '" + e.id + "' is a " + e.kind + ": only datapoints of datasets and "
-                                                             "grasps of sessions are labelled");
+    throw ApiError(400, "run '" + e.id + "' is a " + e.kind +
+                            ": only datapoints of datasets and "
+                            "grasps of sessions are labelled");
   }
   return t;
 }
@@ -82,31 +84,32 @@ void ViewerApi::add_label_routes(httplib::Server& server) {
   };
   // {"run", "index" | "part" + "grasp", "value", "note", "tags", "user"}: answered with the
   // saved event and the target's current labels, only after the label is committed.
-  add_api_post_route(server, "/api/labels",
-                     [this, labels_of](const nlohmann::json& body, const httplib::Request&,
-                                       httplib::Response& res) {
-                       const LabelTarget t = label_target(body);
-                       const std::string user = text_field(body, "user", labels_.user);
-                       std::vector<std::string> tags;
-                       if (const auto found = body.find("tags"); found != body.end()) {
-                         if (!found->is_array() ||
-                             !std::all_of(found->begin(), found->end(),
-                                          [](const auto& v) { return v.is_string(); }))
-                           throw ApiError(400, "body: 'tags' must be a list of text");
-                         tags = found->get<std::vector<std::string>>();
-                       }
-                       const std::int64_t event = store().add(
-                           t, user, text_field(body, "value", ""), text_field(body, "note", ""), tags);
-                       answer_json(res, {{"saved", true}, {"event", event}, {"labels", labels_of(t)}});
-                     });
+  add_api_post_route(
+      server, "/api/labels",
+      [this, labels_of](const nlohmann::json& body, const httplib::Request&,
+                        httplib::Response& res) {
+        const LabelTarget t = label_target(body);
+        const std::string user = text_field(body, "user", labels_.user);
+        std::vector<std::string> tags;
+        if (const auto found = body.find("tags"); found != body.end()) {
+          if (!found->is_array() || !std::all_of(found->begin(), found->end(),
+                                                 [](const auto& v) { return v.is_string(); }))
+            throw ApiError(400, "body: 'tags' must be a list of text");
+          tags = found->get<std::vector<std::string>>();
+        }
+        const std::int64_t event =
+            store().add(t, user, text_field(body, "value", ""), text_field(body, "note", ""), tags);
+        answer_json(res, {{"saved", true}, {"event", event}, {"labels", labels_of(t)}});
+      });
   add_api_post_route(server, "/api/labels/undo",
                      [this, labels_of](const nlohmann::json& body, const httplib::Request&,
                                        httplib::Response& res) {
                        const LabelTarget t = label_target(body);
                        const auto event = store().undo(t, text_field(body, "user", labels_.user));
-                       answer_json(res, {{"saved", event.has_value()},
-                                         {"event", event ? nlohmann::json(*event) : nlohmann::json()},
-                                         {"labels", labels_of(t)}});
+                       answer_json(res,
+                                   {{"saved", event.has_value()},
+                                    {"event", event ? nlohmann::json(*event) : nlohmann::json()},
+                                    {"labels", labels_of(t)}});
                      });
   // Every current label of a run: {"user", "labels": [{"index" | "part" + "grasp", "labels":
   // [...], "disagree"}]}, for the page's marks and counts.

@@ -36,8 +36,7 @@ CREATE INDEX events_by_target ON events(source, target_kind, part, item, user, i
 )sql";
 
 double now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace
@@ -129,13 +128,15 @@ class Statement {
 
 void check_label(const std::string& value, const std::string& user, const std::string& note,
                  const std::vector<std::string>& tags) {
-  bool is_class = !value.empty() && value.size() <= 2 &&
-                  std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (is_class && (std::stoi(value) > 63 || (value.size() == 2 && value[0] == '0'))) is_class = false;
+  bool is_class =
+      !value.empty() && value.size() <= 2 &&
+      std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (is_class && (std::stoi(value) > 63 || (value.size() == 2 && value[0] == '0')))
+    is_class = false;
   if (!is_class && value != "good" && value != "bad" && value != "unsure")
-    throw Error("label '" + value.substr(0, 40) + "': expected a class 0 .. 63, good, bad or unsure");
-  if (user.empty() || user.size() > 64 ||
-      !std::all_of(user.begin(), user.end(), [](char c) {
+    throw Error("label '" + value.substr(0, 40) +
+                "': expected a class 0 .. 63, good, bad or unsure");
+  if (user.empty() || user.size() > 64 || !std::all_of(user.begin(), user.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
                c == '@';
       }))
@@ -334,8 +335,8 @@ std::vector<CurrentLabel> fold_events(Statement& events) {
 
 std::vector<CurrentLabel> LabelStore::current(const std::optional<std::string>& source) {
   std::lock_guard lock(mutex_);
-  Statement events(*db_, (std::string(kSelect) + (source ? "WHERE source = ?1 " : "") +
-                          "ORDER BY id").c_str());
+  Statement events(
+      *db_, (std::string(kSelect) + (source ? "WHERE source = ?1 " : "") + "ORDER BY id").c_str());
   if (source) events.text(1, *source);
   return fold_events(events);
 }

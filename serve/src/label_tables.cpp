@@ -8,19 +8,21 @@
 #include "api_error.hpp"
 #include "dataset_view.hpp"
 #include "graspscope/core/atomic_file.hpp"
-#include "run_catalogue.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/npy.hpp"
 #include "graspscope/core/numeric_file.hpp"
 #include "graspscope/export/human_labels_file.hpp"
 #include "graspscope/export/label_shards.hpp"
 #include "graspscope/sessions/rater_agreement.hpp"
+#include "run_catalogue.hpp"
 
 namespace graspscope::serve {
 namespace fs = std::filesystem;
 namespace {
 
-bool is_class(const std::string& value) { return label_number(value) >= 0 && value != "good" && value != "bad"; }
+bool is_class(const std::string& value) {
+  return label_number(value) >= 0 && value != "good" && value != "bad";
+}
 
 // The dataset's view, with its errors as bad input naming it.
 template <typename F>
@@ -110,8 +112,9 @@ std::vector<fs::path> export_labels(const std::vector<CurrentLabel>& chosen,
     std::map<std::string, std::unique_ptr<DatasetView>> views;
     for (const CurrentLabel& l : chosen) {
       exporting::HumanLabelRow r{l.target.kind, l.target.source, l.target.source_hash,
-                                 l.target.part, l.target.item, std::nullopt, l.user,
-                                 l.value, l.note, l.tags, l.time};
+                                 l.target.part, l.target.item,   std::nullopt,
+                                 l.user,        l.value,         l.note,
+                                 l.tags,        l.time};
       if (l.target.kind == "datapoint" && fs::is_directory(l.target.source)) {
         auto& view = views[l.target.source];
         if (!view) view = std::make_unique<DatasetView>(l.target.source);
@@ -205,12 +208,15 @@ std::size_t import_labels(LabelStore& store, const fs::path& csv, const fs::path
         throw_file_error(csv, "line " + std::to_string(r.line) + ": " + e.what());
       }
       if (static_cast<std::size_t>(r.index) >= view.rows())
-        throw_file_error(csv, "line " + std::to_string(r.line) + ": id " +
-                                  std::to_string(r.index) + " is past the dataset's " +
-                                  std::to_string(view.rows()) + " datapoints");
+        throw_file_error(csv, "line " + std::to_string(r.line) + ": id " + std::to_string(r.index) +
+                                  " is past the dataset's " + std::to_string(view.rows()) +
+                                  " datapoints");
       const auto [shard, row] = view.locate(static_cast<std::size_t>(r.index));
       additions.push_back({{"datapoint", source, identity, shard, static_cast<std::int64_t>(row)},
-                           who, r.value, r.note, {}});
+                           who,
+                           r.value,
+                           r.note,
+                           {}});
     }
     return 0;
   });
@@ -233,22 +239,23 @@ std::vector<std::pair<std::int64_t, int>> dataset_classes(const std::vector<Curr
       ++other;
       continue;
     }
-    if (const auto index = view.index_of(static_cast<int>(l.target.part),
-                                         static_cast<std::size_t>(l.target.item)))
+    if (const auto index =
+            view.index_of(static_cast<int>(l.target.part), static_cast<std::size_t>(l.target.item)))
       out.emplace_back(static_cast<std::int64_t>(*index), label_number(l.value));
   }
   if (other)
-    warnings.push_back(std::to_string(other) + " good, bad or unsure labels left out: only classes compare");
+    warnings.push_back(std::to_string(other) +
+                       " good, bad or unsure labels left out: only classes compare");
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw Error(source + ": no class labels of this dataset's datapoints in the store");
+  if (out.empty())
+    throw Error(source + ": no class labels of this dataset's datapoints in the store");
   return out;
 }
 
 }  // namespace
 
-LabelAgreement agreement_with_bins(const std::vector<CurrentLabel>& chosen,
-                                   const fs::path& dataset, const std::string& metric,
-                                   const sessions::BinOptions& options) {
+LabelAgreement agreement_with_bins(const std::vector<CurrentLabel>& chosen, const fs::path& dataset,
+                                   const std::string& metric, const sessions::BinOptions& options) {
   const std::string source = canonical_text(dataset);
   return with_dataset(dataset, [&](DatasetView& view) {
     LabelAgreement a;
@@ -284,8 +291,8 @@ LabelAgreement agreement_with_predictions(const std::vector<CurrentLabel>& chose
       } else {
         const double v = table.at(index, 0);
         if (!(v >= 0 && v < a.predictions.classes && v == std::floor(v)))
-          throw_file_error(predictions, "row " + std::to_string(index) + ": " +
-                                            std::to_string(v) + " is not a class id");
+          throw_file_error(predictions, "row " + std::to_string(index) + ": " + std::to_string(v) +
+                                            " is not a class id");
         predicted = static_cast<int>(v);
       }
       if (value >= a.predictions.classes) continue;
@@ -307,7 +314,8 @@ UserAgreement agreement_between_users(const std::vector<CurrentLabel>& labels) {
     by_target[l.target][l.user] = l.value;
   }
   out.users.assign(users.begin(), users.end());
-  if (out.users.size() < 2) throw Error("agreement between users needs labels of two or more users");
+  if (out.users.size() < 2)
+    throw Error("agreement between users needs labels of two or more users");
   std::map<std::string, int> category;
   for (const std::string& v : values) category.emplace(v, static_cast<int>(category.size()));
   const int k = static_cast<int>(category.size());

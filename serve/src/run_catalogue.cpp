@@ -47,9 +47,12 @@ nlohmann::json session_summary(const nlohmann::json& r) {
 }
 
 nlohmann::json audit_summary(const nlohmann::json& a) {
-  return {{"dataset", a.value("dataset", "")},     {"metric", a.value("metric", "")},
-          {"count", a.value("count", 0)},          {"shards", a.value("shards", 0)},
-          {"collisions", a.value("collisions", 0)}, {"positives", a.value("positives", 0)},
+  return {{"dataset", a.value("dataset", "")},
+          {"metric", a.value("metric", "")},
+          {"count", a.value("count", 0)},
+          {"shards", a.value("shards", 0)},
+          {"collisions", a.value("collisions", 0)},
+          {"positives", a.value("positives", 0)},
           {"damaged", a.value("damaged", nlohmann::json::array()).size()}};
 }
 
@@ -163,7 +166,8 @@ std::optional<CatalogueEntry> RunCatalogue::entry_for(const fs::path& folder,
   try {
     if (dataset) {
       e.summary = dataset_summary(folder / "tensors");
-      if (fs::exists(folder / "config.json", ec)) e.identity = stable_id(read_file(folder / "config.json"));
+      if (fs::exists(folder / "config.json", ec))
+        e.identity = stable_id(read_file(folder / "config.json"));
     } else {
       for (const auto& a : manifest.at("artifacts"))
         e.artifacts.push_back({a.at("path").get<std::string>(), a.value("kind", "")});

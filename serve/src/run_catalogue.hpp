@@ -23,7 +23,7 @@ struct Artifact {
 };
 
 struct CatalogueEntry {
-  std::string id;  // stable while the folder stays where it is: a hash of its path
+  std::string id;    // stable while the folder stays where it is: a hash of its path
   std::string kind;  // session, sample, score, render, audit, confusion, dataset, or a subcommand
   std::filesystem::path folder;  // canonical
   std::string name;              // the root's name, then the path below it

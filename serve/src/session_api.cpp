@@ -117,25 +117,24 @@ void ViewerApi::add_session_routes(httplib::Server& server) {
                 });
   // The aligned crop of one candidate: ?run=R (0 the session's scorer, 1 the compared one)
   // &iteration=I&grasp=ID.
-  add_api_route(
-      server, R"(/api/runs/([0-9a-f]{16})/crop.png)",
-      [this](const httplib::Request& req, httplib::Response& res) {
-        const auto loaded = session(entry(req, "session"));
-        const exporting::SavedSession& s = *loaded->session;
-        const long long run = integer_param(req, "run", 0, 0, s.comparison ? 1 : 0);
-        const sessions::CemResult& cem = run == 0 ? s.cem : s.comparison->second;
-        const long long iteration = integer_param(
-            req, "iteration", 0, 0, static_cast<long long>(cem.iterations.size()) - 1);
-        const long long id = integer_param(req, "grasp", 0, 0, (1ll << 53));
-        for (const sessions::CemCandidate& c : cem.iterations[iteration].candidates)
-          if (c.id == static_cast<std::uint64_t>(id)) {
-            const sessions::GraspCrop crop = sessions::crop_grasp(s.depth, c.grasp);
-            res.set_content(exporting::depth_view_png(crop.depth), "image/png");
-            return;
-          }
-        throw ApiError(404, "grasp " + std::to_string(id) + ": not in iteration " +
-                                std::to_string(iteration));
-      });
+  add_api_route(server, R"(/api/runs/([0-9a-f]{16})/crop.png)",
+                [this](const httplib::Request& req, httplib::Response& res) {
+                  const auto loaded = session(entry(req, "session"));
+                  const exporting::SavedSession& s = *loaded->session;
+                  const long long run = integer_param(req, "run", 0, 0, s.comparison ? 1 : 0);
+                  const sessions::CemResult& cem = run == 0 ? s.cem : s.comparison->second;
+                  const long long iteration = integer_param(
+                      req, "iteration", 0, 0, static_cast<long long>(cem.iterations.size()) - 1);
+                  const long long id = integer_param(req, "grasp", 0, 0, (1ll << 53));
+                  for (const sessions::CemCandidate& c : cem.iterations[iteration].candidates)
+                    if (c.id == static_cast<std::uint64_t>(id)) {
+                      const sessions::GraspCrop crop = sessions::crop_grasp(s.depth, c.grasp);
+                      res.set_content(exporting::depth_view_png(crop.depth), "image/png");
+                      return;
+                    }
+                  throw ApiError(404, "grasp " + std::to_string(id) + ": not in iteration " +
+                                          std::to_string(iteration));
+                });
 }
 
 }  // namespace graspscope::serve

@@ -3,8 +3,6 @@
 // add_api_route turns that (and graspscope::Error, and anything else) into a JSON error.
 #pragma once
 
-#include "http_library.hpp"
-
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -14,8 +12,9 @@
 #include <string>
 
 #include "dataset_view.hpp"
-#include "graspscope/serve/label_store.hpp"
 #include "graspscope/export/saved_session.hpp"
+#include "graspscope/serve/label_store.hpp"
+#include "http_library.hpp"
 #include "run_catalogue.hpp"
 
 namespace graspscope::serve {

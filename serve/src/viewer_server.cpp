@@ -1,7 +1,6 @@
 #include "graspscope/serve/viewer_server.hpp"
 
 #include <arpa/inet.h>
-#include "http_library.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/export/viewer_page.hpp"
 #include "graspscope/serve/label_store.hpp"
+#include "http_library.hpp"
 #include "run_catalogue.hpp"
 #include "viewer_api.hpp"
 
@@ -35,24 +35,24 @@ void answer_error(httplib::Response& response, int status, const std::string& me
 }
 
 void add_api_route(httplib::Server& server, const std::string& pattern, ApiHandler handler) {
-  server.Get(pattern, [handler = std::move(handler)](const httplib::Request& req,
-                                                      httplib::Response& res) {
-    try {
-      handler(req, res);
-    } catch (const ApiError& e) {
-      answer_error(res, e.status(), e.what());
-    } catch (const Error& e) {
-      answer_error(res, 400, e.what());
-    } catch (const std::exception& e) {
-      answer_error(res, 500, e.what());
-    }
-  });
+  server.Get(pattern,
+             [handler = std::move(handler)](const httplib::Request& req, httplib::Response& res) {
+               try {
+                 handler(req, res);
+               } catch (const ApiError& e) {
+                 answer_error(res, e.status(), e.what());
+               } catch (const Error& e) {
+                 answer_error(res, 400, e.what());
+               } catch (const std::exception& e) {
+                 answer_error(res, 500, e.what());
+               }
+             });
 }
 
 void add_api_post_route(httplib::Server& server, const std::string& pattern,
                         ApiPostHandler handler) {
   server.Post(pattern, [handler = std::move(handler)](const httplib::Request& req,
-                                                       httplib::Response& res) {
+                                                      httplib::Response& res) {
     try {
       // A page of another site may post here (a form, a fetch in no-cors mode): a browser names
       // it in Origin, and only JSON bodies, which such a page cannot send without asking, count.
@@ -94,8 +94,7 @@ void ServeOptions::validate() const {
 bool is_loopback_host(const std::string& host) {
   if (host == "localhost" || host == "::1") return true;
   in_addr address{};
-  return inet_pton(AF_INET, host.c_str(), &address) == 1 &&
-         (ntohl(address.s_addr) >> 24) == 127;
+  return inet_pton(AF_INET, host.c_str(), &address) == 1 && (ntohl(address.s_addr) >> 24) == 127;
 }
 
 std::string make_access_token() {
@@ -114,8 +113,11 @@ std::string make_access_token() {
 
 struct ViewerServer::Impl {
   explicit Impl(ServeOptions o)
-      : options(std::move(o)), catalogue(options.roots), labels(open_labels(options)),
-        api(catalogue, labels), guard(options.token, options.host) {}
+      : options(std::move(o)),
+        catalogue(options.roots),
+        labels(open_labels(options)),
+        api(catalogue, labels),
+        guard(options.token, options.host) {}
   // The store, or why there is none: a store that cannot be written leaves the viewer serving,
   // and every label answered with the reason. One that is not a store is bad input (Error).
   static LabelSink open_labels(const ServeOptions& o) {
@@ -153,16 +155,16 @@ ViewerServer::ViewerServer(ServeOptions options) {
     return impl_->guard.admit(req, res) ? httplib::Server::HandlerResponse::Unhandled
                                         : httplib::Server::HandlerResponse::Handled;
   });
-  s.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req,
-                                                              httplib::Response& res) {
-    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    const std::string what = res.status == 404   ? "no such page or API route: " + req.path
-                             : res.status == 413 ? "request body too large"
-                             : res.status == 414 ? "request URI too long"
-                                                 : "bad request";
-    answer_error(res, res.status, what.substr(0, 300));
-    return httplib::Server::HandlerResponse::Handled;
-  }));
+  s.set_error_handler(
+      httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
+        if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        const std::string what = res.status == 404   ? "no such page or API route: " + req.path
+                                 : res.status == 413 ? "request body too large"
+                                 : res.status == 414 ? "request URI too long"
+                                                     : "bad request";
+        answer_error(res, res.status, what.substr(0, 300));
+        return httplib::Server::HandlerResponse::Handled;
+      }));
   s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
     answer_error(res, 500, "the server failed on this request");
   });
@@ -177,10 +179,9 @@ ViewerServer::~ViewerServer() = default;
 
 int ViewerServer::bind() {
   Impl& i = *impl_;
-  i.port = i.options.port == 0 ? i.server.bind_to_any_port(i.options.host)
-                               : (i.server.bind_to_port(i.options.host, i.options.port)
-                                      ? i.options.port
-                                      : -1);
+  i.port = i.options.port == 0
+               ? i.server.bind_to_any_port(i.options.host)
+               : (i.server.bind_to_port(i.options.host, i.options.port) ? i.options.port : -1);
   if (i.port <= 0)
     throw RunError("cannot listen on " + i.options.host + ":" + std::to_string(i.options.port) +
                    " (in use, or not an address of this machine)");
@@ -198,9 +199,8 @@ void ViewerServer::stop() { impl_->server.stop(); }
 
 std::string ViewerServer::url() const {
   const Impl& i = *impl_;
-  const std::string host = i.options.host.find(':') != std::string::npos
-                               ? "[" + i.options.host + "]"
-                               : i.options.host;
+  const std::string host =
+      i.options.host.find(':') != std::string::npos ? "[" + i.options.host + "]" : i.options.host;
   std::string url = "http://" + host + ":" + std::to_string(i.port) + "/";
   if (!i.options.token.empty()) url += "?token=" + i.options.token;
   return url;

@@ -43,8 +43,7 @@ class Parser {
  private:
   [[noreturn]] void fail(const std::string& expected) const {
     const Token& t = peek();
-    const std::string found =
-        t.kind == Token::Kind::kEnd ? "the end" : "'" + t.text + "'";
+    const std::string found = t.kind == Token::Kind::kEnd ? "the end" : "'" + t.text + "'";
     throw Error("filter \"" + text_ + "\": expected " + expected + " at character " +
                 std::to_string(t.at + 1) + ", found " + found);
   }
@@ -64,10 +63,10 @@ class Parser {
         i = j;
       } else if (std::isdigit(c) || c == '.' || c == '-' || c == '+') {
         std::size_t j = i + 1;
-        while (j < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[j])) ||
-                                    text_[j] == '.' ||
-                                    ((text_[j] == '-' || text_[j] == '+') &&
-                                     (text_[j - 1] == 'e' || text_[j - 1] == 'E'))))
+        while (j < text_.size() &&
+               (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '.' ||
+                ((text_[j] == '-' || text_[j] == '+') &&
+                 (text_[j - 1] == 'e' || text_[j - 1] == 'E'))))
           ++j;
         tokens_.push_back({Token::Kind::kNumber, text_.substr(i, j - i), i});
         i = j;

@@ -17,18 +17,30 @@ float element(const NpyArray& a, std::size_t index) {
 
 float element_as_float(const NpyArray& a, std::size_t index, const std::string& source) {
   switch (a.type) {
-    case NpyType::kFloat32: return element<float>(a, index);
-    case NpyType::kFloat64: return element<double>(a, index);
-    case NpyType::kUint8: return element<std::uint8_t>(a, index);
-    case NpyType::kUint16: return element<std::uint16_t>(a, index);
-    case NpyType::kUint32: return element<std::uint32_t>(a, index);
-    case NpyType::kInt32: return element<std::int32_t>(a, index);
-    case NpyType::kInt64: return element<std::int64_t>(a, index);
-    case NpyType::kBool: return element<std::uint8_t>(a, index);
-    case NpyType::kInt8: return element<std::int8_t>(a, index);
-    case NpyType::kInt16: return element<std::int16_t>(a, index);
-    case NpyType::kUint64: return element<std::uint64_t>(a, index);
-    case NpyType::kFloat16: break;
+    case NpyType::kFloat32:
+      return element<float>(a, index);
+    case NpyType::kFloat64:
+      return element<double>(a, index);
+    case NpyType::kUint8:
+      return element<std::uint8_t>(a, index);
+    case NpyType::kUint16:
+      return element<std::uint16_t>(a, index);
+    case NpyType::kUint32:
+      return element<std::uint32_t>(a, index);
+    case NpyType::kInt32:
+      return element<std::int32_t>(a, index);
+    case NpyType::kInt64:
+      return element<std::int64_t>(a, index);
+    case NpyType::kBool:
+      return element<std::uint8_t>(a, index);
+    case NpyType::kInt8:
+      return element<std::int8_t>(a, index);
+    case NpyType::kInt16:
+      return element<std::int16_t>(a, index);
+    case NpyType::kUint64:
+      return element<std::uint64_t>(a, index);
+    case NpyType::kFloat16:
+      break;
   }
   throw Error(source + ": float16 images are not shown");
 }

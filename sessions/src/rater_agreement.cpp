@@ -6,8 +6,7 @@
 
 namespace graspscope::sessions {
 
-std::optional<double> cohen_kappa(std::span<const int> a, std::span<const int> b,
-                                  int categories) {
+std::optional<double> cohen_kappa(std::span<const int> a, std::span<const int> b, int categories) {
   GS_CHECK(a.size() == b.size(), "two raters of the same items");
   const std::size_t n = a.size();
   if (n == 0) return std::nullopt;
@@ -34,8 +33,7 @@ std::optional<double> fleiss_kappa(const std::vector<std::vector<int>>& counts) 
   std::vector<double> share(categories, 0.0);
   double agreement = 0.0;
   for (const std::vector<int>& item : counts) {
-    GS_CHECK(item.size() == categories &&
-                 std::accumulate(item.begin(), item.end(), 0) == raters,
+    GS_CHECK(item.size() == categories && std::accumulate(item.begin(), item.end(), 0) == raters,
              "every item has the same raters");
     double pairs = 0.0;
     for (std::size_t c = 0; c < categories; ++c) {

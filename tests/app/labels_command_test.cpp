@@ -30,9 +30,9 @@ class LabelsCommand : public ::testing::Test {
     for (int i = 0; i < 10; ++i) csv += std::to_string(i) + "," + (i >= 5 ? "1" : "0") + ",ana\n";
     for (int i = 0; i < 5; ++i) csv += std::to_string(i) + "," + (i == 3 ? "1" : "0") + ",ben\n";
     testing::write_text(dir / "labels.csv", csv);
-    const auto imported = run_graspscope("labels import " + quoted(dir / "labels.csv") +
-                                         " --store " + quoted(store) + " --dataset " +
-                                         quoted(dataset));
+    const auto imported =
+        run_graspscope("labels import " + quoted(dir / "labels.csv") + " --store " + quoted(store) +
+                       " --dataset " + quoted(dataset));
     ASSERT_EQ(imported.exit_code, 0) << imported.err;
     EXPECT_EQ(imported.out, "15 labels imported into " + store.string() + "\n");
   }
@@ -66,7 +66,8 @@ TEST_F(LabelsCommand, ABadImportRowAddsNothing) {
 }
 
 TEST_F(LabelsCommand, ExportsEveryFormatNumpyReads) {
-  const auto ambiguous = run_graspscope("labels export " + quoted(store) + " --out " + quoted(dir / "x"));
+  const auto ambiguous =
+      run_graspscope("labels export " + quoted(store) + " --out " + quoted(dir / "x"));
   EXPECT_EQ(ambiguous.exit_code, 2);
   EXPECT_NE(ambiguous.err.find("2 users"), std::string::npos) << ambiguous.err;
   ASSERT_EQ(run_graspscope("labels export " + quoted(store) + " --user ana --format npy --out " +
@@ -77,9 +78,9 @@ TEST_F(LabelsCommand, ExportsEveryFormatNumpyReads) {
                            quoted(dir / "csv"))
                 .exit_code,
             0);
-  const auto tensor = run_graspscope("labels export " + quoted(store) +
-                                     " --consensus majority --format tensor --out " +
-                                     quoted(dir / "unused"));
+  const auto tensor =
+      run_graspscope("labels export " + quoted(store) +
+                     " --consensus majority --format tensor --out " + quoted(dir / "unused"));
   ASSERT_EQ(tensor.exit_code, 0) << tensor.err;
   EXPECT_NE(tensor.err.find("1 targets have no majority"), std::string::npos) << tensor.err;
   const auto check = testing::run_python(R"(
@@ -106,14 +107,16 @@ print("ok")
 TEST_F(LabelsCommand, AgreementWithAThresholdAndBetweenUsers) {
   // threshold 0.05: metric i / 100 + 0.001 > 0.05 from i = 5 on, so ana's labels are the bins'
   // exactly and ben's datapoint 3 is the one disagreement.
-  const auto ana = run_graspscope("labels agree " + quoted(store) + " --user ana --against "
+  const auto ana = run_graspscope("labels agree " + quoted(store) +
+                                  " --user ana --against "
                                   "bins:threshold --threshold 0.05 --dataset " +
                                   quoted(dataset) + " --json");
   ASSERT_EQ(ana.exit_code, 0) << ana.err;
   const nlohmann::json a = nlohmann::json::parse(ana.out);
   EXPECT_EQ(a.at("matrix"), nlohmann::json::parse("[[5, 0], [0, 5]]"));
   EXPECT_DOUBLE_EQ(a.at("accuracy"), 1.0);
-  const auto ben = run_graspscope("labels agree " + quoted(store) + " --user ben --against "
+  const auto ben = run_graspscope("labels agree " + quoted(store) +
+                                  " --user ben --against "
                                   "bins:threshold --threshold 0.05 --dataset " +
                                   quoted(dataset) + " --json --out " + quoted(dir / "agree"));
   ASSERT_EQ(ben.exit_code, 0) << ben.err;

@@ -32,8 +32,8 @@ TEST(ServeCommand, StopsCleanlyOnSigintAndSigterm) {
     const std::string script =
         "exec 3< <(" + std::string(GRASPSCOPE_BINARY) + " serve " + quoted(dir.path()) +
         " --port 0 --json; echo exit=$?); read -t 10 line <&3; echo \"$line\"; "
-        "pid=$(echo \"$line\" | sed 's/.*\"pid\":\\([0-9]*\\).*/\\1/'); kill -" + signal +
-        " $pid; timeout 10 cat <&3";
+        "pid=$(echo \"$line\" | sed 's/.*\"pid\":\\([0-9]*\\).*/\\1/'); kill -" +
+        signal + " $pid; timeout 10 cat <&3";
     const auto r = testing::run_command("bash -c " + testing::shell_quote(script));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string first = r.out.substr(0, r.out.find('\n'));

@@ -53,8 +53,8 @@ TEST(ConfusionSamplesFile, RefusesAClassOutsideK) {
   testing::expect_file_error([&] { read_confusion_samples(dir / "bad.npz"); }, dir / "bad.npz",
                              "class id outside 0 .. 1");
   write_npz(dir / "none.npz", {{"truth", make_npy(NpyType::kInt32, {2}, truth)}});
-  testing::expect_file_error([&] { read_confusion_samples(dir / "none.npz"); },
-                             dir / "none.npz", "no member classes");
+  testing::expect_file_error([&] { read_confusion_samples(dir / "none.npz"); }, dir / "none.npz",
+                             "no member classes");
 }
 
 }  // namespace

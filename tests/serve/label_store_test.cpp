@@ -42,7 +42,7 @@ TEST(LabelStore, TheLatestLabelOfAUserWinsAndUndoFallsBack) {
   EXPECT_EQ(value_of(*store, kDatapoint, "ana"), "");
   EXPECT_FALSE(store->undo(kDatapoint, "ana"));  // nothing left to undo
   EXPECT_EQ(value_of(*store, kDatapoint, "ben"), "bad");
-  EXPECT_EQ(store->current().size(), 2u);                // ben's datapoint and ana's grasp
+  EXPECT_EQ(store->current().size(), 2u);  // ben's datapoint and ana's grasp
   EXPECT_EQ(store->current("/runs/demo").size(), 1u);
   EXPECT_EQ(store->events(), 6u);  // four labels and two undos: the history stays
   store.reset();

@@ -1,11 +1,12 @@
 // The viewer's API against a server on an ephemeral loopback port: what it indexes and answers,
 // checked against the files it reads, and every kind of bad request answered with a 4xx while it
 // goes on serving.
-#include <gtest/gtest.h>
+#include "graspscope/serve/viewer_server.hpp"
 
-#include <Eigen/Core>  // before httplib.h: its <resolv.h> defines _res, which Eigen's headers use
+#include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <Eigen/Core>  // before httplib.h: its <resolv.h> defines _res, which Eigen's headers use
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,7 +18,6 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
-#include "graspscope/serve/viewer_server.hpp"
 #include "test_support.hpp"
 
 namespace graspscope {
@@ -141,9 +141,9 @@ TEST_F(ViewerServerTest, IndexesTheSessionAndTheDatasetUnderItsRoot) {
 
 TEST_F(ViewerServerTest, AFolderThatAppearsShowsUpOnReload) {
   const std::size_t before = get_json("/api/runs").at("runs").size();
-  const auto made = testing::run_graspscope(
-      "render " + quoted(testing::source_dir() / "assets/meshes/box.obj") +
-      " --formats npy --out " + quoted(folder_->dir / "runs/later/box"));
+  const auto made =
+      testing::run_graspscope("render " + quoted(testing::source_dir() / "assets/meshes/box.obj") +
+                              " --formats npy --out " + quoted(folder_->dir / "runs/later/box"));
   ASSERT_EQ(made.exit_code, 0) << made.err;
   const nlohmann::json runs = get_json("/api/runs").at("runs");
   EXPECT_EQ(runs.size(), before + 1);
@@ -178,16 +178,15 @@ TEST_F(ViewerServerTest, SessionViewHoldsEveryIterationAndTheImages) {
   const auto depth = c.Get(("/api/runs/" + id + "/depth.png").c_str());
   ASSERT_TRUE(depth);
   ASSERT_EQ(depth->status, 200);
-  const cv::Mat image =
-      cv::imdecode(std::vector<unsigned char>(depth->body.begin(), depth->body.end()),
-                   cv::IMREAD_COLOR);
+  const cv::Mat image = cv::imdecode(
+      std::vector<unsigned char>(depth->body.begin(), depth->body.end()), cv::IMREAD_COLOR);
   EXPECT_EQ(image.cols, 640);
   EXPECT_EQ(image.rows, 480);
   const std::string best = std::to_string(results.at("best").at("id").get<int>());
-  const auto crop = c.Get(("/api/runs/" + id + "/crop.png?iteration=" +
-                           std::to_string(results.at("best").at("iteration").get<int>()) +
-                           "&grasp=" + best)
-                              .c_str());
+  const auto crop =
+      c.Get(("/api/runs/" + id + "/crop.png?iteration=" +
+             std::to_string(results.at("best").at("iteration").get<int>()) + "&grasp=" + best)
+                .c_str());
   ASSERT_TRUE(crop);
   EXPECT_EQ(crop->status, 200);
   EXPECT_EQ(cv::imdecode(std::vector<unsigned char>(crop->body.begin(), crop->body.end()),
@@ -201,7 +200,8 @@ TEST_F(ViewerServerTest, SessionViewHoldsEveryIterationAndTheImages) {
 
 TEST_F(ViewerServerTest, BinsAndFiltersMatchTheData) {
   const std::string id = id_of("dataset");
-  const nlohmann::json bins = get_json("/api/runs/" + id + "/bins?method=threshold&threshold=0.005");
+  const nlohmann::json bins =
+      get_json("/api/runs/" + id + "/bins?method=threshold&threshold=0.005");
   const std::size_t n = folder_->metrics.size();
   EXPECT_EQ(bins.at("datapoints"), n);
   std::size_t collided = 0, above = 0;
@@ -228,15 +228,16 @@ TEST_F(ViewerServerTest, BinsAndFiltersMatchTheData) {
   }
   // A datapoint's image is its own: the test wrote its index into the first pixel.
   auto c = client();
-  const auto png = c.Get(("/api/runs/" + id + "/datapoint.png?index=" + std::to_string(2 * kRows + 7)).c_str());
+  const auto png =
+      c.Get(("/api/runs/" + id + "/datapoint.png?index=" + std::to_string(2 * kRows + 7)).c_str());
   ASSERT_TRUE(png);
   EXPECT_EQ(png->status, 200);
-  EXPECT_EQ(get_json("/api/runs/" + id + "/datapoint.png?index=" + std::to_string(kShards * kRows),
-                     404)
-                .at("error")
-                .get<std::string>()
-                .find("datapoint"),
-            0u);
+  EXPECT_EQ(
+      get_json("/api/runs/" + id + "/datapoint.png?index=" + std::to_string(kShards * kRows), 404)
+          .at("error")
+          .get<std::string>()
+          .find("datapoint"),
+      0u);
 }
 
 TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
@@ -258,8 +259,8 @@ TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
       {"/api/runs/" + dataset + "/bins?method=magic", 400, "method"},
       {"/api/runs/" + dataset + "/bins?metric=no_such_field", 404, "no field"},
       {"/api/runs/" + dataset + "/bins?metric=depth_ims_tf_table", 400, "more than one value"},
-      {"/api/runs/" + dataset + "/datapoints?filter=" +
-           httplib::detail::encode_query_param("robust_ferrari_canny >> 1"),
+      {"/api/runs/" + dataset +
+           "/datapoints?filter=" + httplib::detail::encode_query_param("robust_ferrari_canny >> 1"),
        400, "filter"},
       {"/api/runs/" + dataset + "/datapoints?per_page=100000", 400, "per_page"},
       {"/api/runs/" + session + "/crop.png?grasp=999999", 404, "grasp 999999"},
@@ -273,7 +274,10 @@ TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
   // A symbolic link inside a run's folder to a file outside the roots.
   fs::rename(folder_->dir / "runs/demo/mask.png", folder_->dir / "mask.png");
   fs::create_symlink(folder_->dir / "secret.txt", folder_->dir / "runs/demo/mask.png");
-  EXPECT_NE(get_json("/api/runs/" + session + "/files/mask.png", 403).at("error").get<std::string>().find("link out"),
+  EXPECT_NE(get_json("/api/runs/" + session + "/files/mask.png", 403)
+                .at("error")
+                .get<std::string>()
+                .find("link out"),
             std::string::npos);
   fs::remove(folder_->dir / "runs/demo/mask.png");
   fs::rename(folder_->dir / "mask.png", folder_->dir / "runs/demo/mask.png");
@@ -293,13 +297,13 @@ TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
                            std::string(2 * 1024 * 1024, 'x'), "application/json");
   ASSERT_TRUE(huge);
   EXPECT_EQ(huge->status, 413);
-  const auto bad_json = c.Post("/api/runs", {{"X-Graspscope-Token", kToken}}, "{not json",
-                               "application/json");
+  const auto bad_json =
+      c.Post("/api/runs", {{"X-Graspscope-Token", kToken}}, "{not json", "application/json");
   ASSERT_TRUE(bad_json);
   EXPECT_GE(bad_json->status, 400);
   EXPECT_LT(bad_json->status, 500);
-  const auto long_uri = c.Get(("/api/runs?" + std::string(20000, 'a')).c_str(),
-                              {{"X-Graspscope-Token", kToken}});
+  const auto long_uri =
+      c.Get(("/api/runs?" + std::string(20000, 'a')).c_str(), {{"X-Graspscope-Token", kToken}});
   ASSERT_TRUE(long_uri);
   EXPECT_EQ(long_uri->status, 414);
   // Still serving, and the first visit's token becomes a cookie.

@@ -50,14 +50,15 @@ TEST(RaterAgreement, FleissKappaIsTheFormulasInNumpy) {
   for (int item = 0; item < 40; ++item) {
     std::vector<int> row(3, 0);
     const int truth = static_cast<int>(random() % 3);
-    for (int rater = 0; rater < 5; ++rater)
-      ++row[random() % 4 == 0 ? random() % 3 : truth];
+    for (int rater = 0; rater < 5; ++rater) ++row[random() % 4 == 0 ? random() % 3 : truth];
     counts.push_back(row);
     rows << "[" << row[0] << "," << row[1] << "," << row[2] << "],";
   }
   const auto reference = testing::run_python(
       "import numpy as np\n"
-      "m = np.array([" + rows.str() + "], float)\n"
+      "m = np.array([" +
+      rows.str() +
+      "], float)\n"
       "n = m.sum(1)[0]; N = len(m)\n"
       "P = ((m * m).sum(1) - n) / (n * (n - 1))\n"
       "p = m.sum(0) / (N * n)\n"
@@ -66,7 +67,7 @@ TEST(RaterAgreement, FleissKappaIsTheFormulasInNumpy) {
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
   EXPECT_NEAR(*fleiss_kappa(counts), std::stod(reference.out), 1e-10);
   EXPECT_NEAR(*fleiss_kappa({{3, 0}, {0, 3}, {3, 0}}), 1.0, 1e-12);  // full agreement
-  EXPECT_FALSE(fleiss_kappa({{3, 0}, {3, 0}}));  // one category only: undefined
+  EXPECT_FALSE(fleiss_kappa({{3, 0}, {3, 0}}));                      // one category only: undefined
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // samples.npz of a confusion folder: every sample's true class and each model's prediction
 // (with its class probabilities when the model gave them), the samples' datapoint indices and
 // the dataset they index, so that a viewer can list any cell's samples without the inputs.
-// Members (numpy.load reads them): classes int32 [K]; truth int32 N; predicted int32 M x N; probabilities float64
-// M x N x K (only when every model has them); ids int64 N and dataset uint8 (the dataset
-// folder's absolute path, UTF-8) when the samples index a dataset.
+// Members (numpy.load reads them): classes int32 [K]; truth int32 N; predicted int32 M x N;
+// probabilities float64 M x N x K (only when every model has them); ids int64 N and dataset uint8
+// (the dataset folder's absolute path, UTF-8) when the samples index a dataset.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,7 @@ struct ConfusionSamples {
   std::vector<std::vector<int>> predicted;  // per model
   // per model, per sample, K probabilities
   std::optional<std::vector<std::vector<std::vector<double>>>> probabilities;
-  std::vector<std::int64_t> ids;              // empty when the samples index no dataset
+  std::vector<std::int64_t> ids;  // empty when the samples index no dataset
   std::optional<std::filesystem::path> dataset;
 };
 

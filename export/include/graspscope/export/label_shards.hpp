@@ -14,8 +14,8 @@
 namespace graspscope::exporting {
 
 struct LabelShard {
-  int number = 0;                     // the shard's number, as its file names say
-  std::vector<std::int32_t> labels;   // one a datapoint of the shard
+  int number = 0;                    // the shard's number, as its file names say
+  std::vector<std::int32_t> labels;  // one a datapoint of the shard
 };
 
 // RunError naming the file that could not be written; the dataset is then as it was (a

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "graspscope/export/export.hpp"
 #include "graspscope/export/confusion_samples_file.hpp"
+#include "graspscope/export/export.hpp"
 #include "graspscope/export/saved_session.hpp"
 
 namespace graspscope::exporting {

@@ -35,15 +35,13 @@ GRASPSCOPE_SERVE_API std::vector<CurrentLabel> chosen_labels(
 // label shards beside each dataset, config.json updated; grasps are left out with a warning).
 // Returns the files written.
 GRASPSCOPE_SERVE_API std::vector<std::filesystem::path> export_labels(
-    const std::vector<CurrentLabel>& chosen, const LabelChoice& choice,
-    const std::string& format, const std::filesystem::path& out,
-    std::vector<std::string>& warnings);
+    const std::vector<CurrentLabel>& chosen, const LabelChoice& choice, const std::string& format,
+    const std::filesystem::path& out, std::vector<std::string>& warnings);
 
 // The labels of an `id,label` CSV (human_labels_file.hpp) on the datapoints of dataset, added
 // to the store as user (or each row's user) in one transaction after every row is checked.
 // Error naming the file and line of the first bad row; nothing is added then.
-GRASPSCOPE_SERVE_API std::size_t import_labels(LabelStore& store,
-                                               const std::filesystem::path& csv,
+GRASPSCOPE_SERVE_API std::size_t import_labels(LabelStore& store, const std::filesystem::path& csv,
                                                const std::filesystem::path& dataset,
                                                const std::string& user);
 

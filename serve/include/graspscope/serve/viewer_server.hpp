@@ -17,8 +17,8 @@ namespace graspscope::serve {
 struct GRASPSCOPE_SERVE_API ServeOptions {
   std::vector<std::filesystem::path> roots;  // folders to index, at least one
   std::string host = "127.0.0.1";
-  int port = 8765;    // 0: any free port
-  std::string token;  // empty: no token (loopback only)
+  int port = 8765;              // 0: any free port
+  std::string token;            // empty: no token (loopback only)
   std::filesystem::path store;  // the label store (label_store.hpp), opened or created
   std::string user = "user";    // who labels made in the page are by, unless it names another
   // Error naming the root that is not a folder, a non-loopback host without a token, or a bad

@@ -14,8 +14,7 @@ namespace graspscope::sessions {
 // a, b: the two raters' categories (0 .. categories-1) of the same items. Nothing when it is
 // undefined: no items, or chance agreement of 1 (both gave one and the same category to all).
 GRASPSCOPE_SESSIONS_API std::optional<double> cohen_kappa(std::span<const int> a,
-                                                          std::span<const int> b,
-                                                          int categories);
+                                                          std::span<const int> b, int categories);
 
 // counts[i][c]: how many raters gave item i category c; every item has the same number of
 // raters, at least 2. Nothing when it is undefined (no items, or every rating one category).
