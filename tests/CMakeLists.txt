@@ -135,6 +135,7 @@ graspscope_add_test_suite(serve
   serve/viewer_server_test.cpp
   serve/label_store_test.cpp)
 target_link_libraries(tests_serve PRIVATE graspscope::serve PkgConfig::HTTPLIB opencv_imgcodecs)
+target_include_directories(tests_serve PRIVATE ${PROJECT_SOURCE_DIR}/serve/src)
 add_dependencies(tests_serve graspscope ${GRASPSCOPE_RENDER_MODULES})  # the suite makes a demo session
 
 # The viewer's page in Debian's headless Chromium (chromium-driver, python3-selenium): every view,

@@ -2,6 +2,7 @@
 // every Eigen header included after it (Eigen names parameters _res), so Eigen comes first.
 #pragma once
 
-#include <httplib.h>
-
+// clang-format off
 #include <Eigen/Core>
+#include <httplib.h>
+// clang-format on

@@ -2,11 +2,10 @@
 // checked against the files it reads, and every kind of bad request answered with a 4xx while it
 // goes on serving.
 #include "graspscope/serve/viewer_server.hpp"
+#include "http_library.hpp"
 
 #include <gtest/gtest.h>
-#include <httplib.h>
 
-#include <Eigen/Core>  // before httplib.h: its <resolv.h> defines _res, which Eigen's headers use
 #include <algorithm>
 #include <chrono>
 #include <cmath>
