@@ -162,6 +162,13 @@ int run_import(const LabelsOptions& o) {
   return 0;
 }
 
+// Which labels: --user U or --consensus majority (choice_of checks them).
+void add_choice_options(CLI::App& command, LabelsOptions& options) {
+  command.add_option("--user", options.user, "Only this user's labels");
+  command.add_option("--consensus", options.consensus,
+                     "majority: per target, the most given value");
+}
+
 }  // namespace
 
 void add_labels_command(CLI::App& app, Action& action) {
@@ -182,8 +189,7 @@ void add_labels_command(CLI::App& app, Action& action) {
   out->add_option("--format", options->format, "csv, npy or tensor")
       ->capture_default_str()
       ->check(CLI::IsMember({"csv", "npy", "tensor"}));
-  out->add_option("--user", options->user, "Only this user's labels");
-  out->add_option("--consensus", options->consensus, "majority: per target, the most given value");
+  add_choice_options(*out, *options);
   add_json_flag(*out, options->json);
   out->callback([&action, options] { action = [options] { return run_export(*options); }; });
 
@@ -205,9 +211,7 @@ void add_labels_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(2, 64));
   agree->add_option("--threshold", options->threshold, "The threshold method's T")
       ->capture_default_str();
-  agree->add_option("--user", options->user, "Only this user's labels");
-  agree->add_option("--consensus", options->consensus,
-                    "majority: per target, the most given value");
+  add_choice_options(*agree, *options);
   add_out_option(*agree, options->out,
                  "Write the confusion folder (metrics.json, figures, report.html) here")
       ->required(false);

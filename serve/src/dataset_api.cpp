@@ -62,6 +62,14 @@ double edge_distance(double v, const std::vector<double>& edges) {
   return d / (span > 0 ? span : 1.0);
 }
 
+// What /bins and /datapoints share: the dataset, its metric and the binning asked for.
+struct BinnedRequest {
+  std::shared_ptr<DatasetView> view;
+  std::string metric;
+  sessions::BinOptions options;
+  std::shared_ptr<const DatasetView::Binned> binned;
+};
+
 }  // namespace
 
 std::shared_ptr<DatasetView> ViewerApi::dataset(const CatalogueEntry& e) {
@@ -74,6 +82,14 @@ std::shared_ptr<DatasetView> ViewerApi::dataset(const CatalogueEntry& e) {
 }
 
 void ViewerApi::add_dataset_routes(httplib::Server& server) {
+  const auto binned_request = [this](const httplib::Request& req) {
+    BinnedRequest r;
+    r.view = dataset(entry(req, "dataset"));
+    r.metric = text_param(req, "metric", "robust_ferrari_canny", 200);
+    r.options = bin_options(req);
+    r.binned = r.view->binned(r.metric, r.options);
+    return r;
+  };
   add_api_route(server, R"(/api/runs/([0-9a-f]{16})/dataset)",
                 [this](const httplib::Request& req, httplib::Response& res) {
                   const CatalogueEntry e = entry(req, "dataset");
@@ -92,12 +108,8 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
   // ?metric=F&method=M&classes=K&threshold=T: counts, edges, GVF and edge stability.
   add_api_route(
       server, R"(/api/runs/([0-9a-f]{16})/bins)",
-      [this](const httplib::Request& req, httplib::Response& res) {
-        const CatalogueEntry e = entry(req, "dataset");
-        const auto view = dataset(e);
-        const std::string metric = text_param(req, "metric", "robust_ferrari_canny", 200);
-        const sessions::BinOptions options = bin_options(req);
-        const auto binned = view->binned(metric, options);
+      [binned_request](const httplib::Request& req, httplib::Response& res) {
+        const auto [view, metric, options, binned] = binned_request(req);
         const std::vector<float>& values = view->column(metric);
         const std::vector<std::uint8_t> collided = view->collisions();
         std::vector<float> binned_values;  // the values of classes >= 1, as the histogram shows
@@ -116,18 +128,14 @@ void ViewerApi::add_dataset_routes(httplib::Server& server) {
   // the seed fixes), a page at a time.
   add_api_route(
       server, R"(/api/runs/([0-9a-f]{16})/datapoints)",
-      [this](const httplib::Request& req, httplib::Response& res) {
-        const CatalogueEntry e = entry(req, "dataset");
-        const auto view = dataset(e);
-        const std::string metric = text_param(req, "metric", "robust_ferrari_canny", 200);
-        const sessions::BinOptions options = bin_options(req);
+      [binned_request](const httplib::Request& req, httplib::Response& res) {
+        const auto [view, metric, options, binned] = binned_request(req);
         const long long wanted_class = integer_param(req, "class", -1, -1, 63);
         const std::string order = text_param(req, "order", "index", 10);
         if (order != "index" && order != "edge" && order != "random")
           throw ApiError(
               400, "parameter 'order': expected index, edge or random, found '" + order + "'");
         const auto seed = static_cast<std::uint64_t>(integer_param(req, "seed", 0, 0, 1ll << 62));
-        const auto binned = view->binned(metric, options);
         const std::vector<float>& values = view->column(metric);
         std::vector<std::uint8_t> passes(values.size(), 1);
         const std::string expression = text_param(req, "filter", "", 1000);
