@@ -15,6 +15,9 @@ option(GRASPSCOPE_WERROR "Treat compiler warnings as errors" OFF)
 option(GRASPSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPSCOPE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPSCOPE_BUILD_BENCH "Build the benchmark peers in bench/" ON)
+# libFuzzer targets for every reader of untrusted bytes (tests/fuzz/): clang only, in a build
+# folder of its own (make fuzz); the normal build replays their corpora as tests instead.
+option(GRASPSCOPE_FUZZ "Build the libFuzzer targets (clang, address and undefined sanitizers)" OFF)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -31,6 +34,16 @@ target_link_options(graspscope_build_flags INTERFACE -Wl,--as-needed)
 if(GRASPSCOPE_SANITIZE)
   target_compile_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined
                          -fno-omit-frame-pointer)
+  target_link_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(GRASPSCOPE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPSCOPE_FUZZ=ON needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # Every finding stops the run: an undefined-behaviour report is a crash like any other.
+  target_compile_options(graspscope_build_flags INTERFACE
+                         -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -g)
   target_link_options(graspscope_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -67,6 +80,9 @@ endif()
 if(GRASPSCOPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(GRASPSCOPE_BUILD_TESTS OR GRASPSCOPE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation: executable, libraries, headers, assets and a CMake package config.

@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
 #include "graspscope/sessions/robust_epsilon.hpp"
@@ -46,7 +47,9 @@ int run(EpsilonOptions& o) {
   sessions::JawGrasp grasp;
   grasp.center = vector3(o.center);
   grasp.axis = vector3(o.axis);
-  if (!grasp.center.allFinite()) throw Error("--center must be three finite numbers");
+  if (!grasp.center.allFinite() || grasp.center.cwiseAbs().maxCoeff() > kMaxMetres)
+    throw Error("--center must be three finite numbers of metres within +-1000");
+  if (!(o.width <= kMaxMetres)) throw Error("--width must be at most 1000 metres");
   if (!grasp.axis.allFinite() || grasp.axis.norm() < 1e-12)
     throw Error("--axis must be a non-zero direction");
   grasp.axis.normalize();

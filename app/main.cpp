@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "graspscope: %s (see graspscope --help)\n", e.what());
+    std::fprintf(stderr, "graspscope: %s (see graspscope --help)\n",
+                 graspscope::printable_line(e.what()).c_str());
     return 2;
   } catch (const graspscope::Error& e) {  // an option's value that its rule refuses
     std::fprintf(stderr, "graspscope: error: %s\n", e.what());

@@ -9,7 +9,10 @@
 
 namespace graspscope::app {
 
-// Required; a caller whose --out is optional or a file says so through the returned option.
+// Refuses "": an output path that is empty would write into the current folder.
+CLI::Validator non_empty_path();
+// Required, not empty; a caller whose --out is optional or a file says so through the returned
+// option.
 CLI::Option* add_out_option(CLI::App& command, std::string& out,
                             const std::string& help = "Output folder (created if missing)");
 CLI::Option* add_json_flag(CLI::App& command, bool& json,

@@ -3,6 +3,7 @@ graspscope_add_library(render
   src/primitives.cpp
   src/mesh_header_check.cpp
   src/mesh_io.cpp
+  src/mesh_import.cpp
   src/mesh_edges.cpp
   src/mesh_orientation.cpp
   src/mass_properties.cpp

@@ -33,9 +33,23 @@ void ensure_parent(const fs::path& path) {
   }
 }
 
+// The rename would replace whatever path is: a device node, a FIFO, a socket or a folder is
+// the user's, never an output.
+void require_replaceable(const fs::path& path) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (!fs::exists(status) || fs::is_regular_file(status)) return;
+  throw_file_error(path, fs::is_directory(status)
+                             ? "is a folder; an output file would replace it"
+                             : "exists and is not a regular file (a device, FIFO or socket); "
+                               "an output file would replace it");
+}
+
 }  // namespace
 
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write_to) {
+  if (path.empty()) throw Error("an output path is empty");
+  require_replaceable(path);
   ensure_parent(path);
   const fs::path tmp = temporary_sibling(path);
   try {

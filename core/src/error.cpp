@@ -3,9 +3,8 @@
 #include <string>
 
 namespace graspscope {
-namespace {
 
-std::string one_line(std::string_view text) {
+std::string printable_line(std::string_view text) {
   constexpr std::string_view kBlank = " \t\r";
   std::string joined;
   while (!text.empty()) {
@@ -16,18 +15,32 @@ std::string one_line(std::string_view text) {
     if (first == std::string_view::npos) continue;
     line = line.substr(first, line.find_last_not_of(kBlank) - first + 1);
     if (!joined.empty()) joined += "; ";
-    joined += line;
+    for (const char c : line) {
+      const auto byte = static_cast<unsigned char>(c);
+      if (c == '\t') {
+        joined += ' ';
+      } else if (byte < 0x20 || byte == 0x7f) {
+        constexpr char kHex[] = "0123456789abcdef";
+        joined += "\\x";
+        joined += kHex[byte >> 4];
+        joined += kHex[byte & 0xf];
+      } else {
+        joined += c;
+      }
+    }
   }
   return joined;
 }
 
-}  // namespace
+Error::Error(std::string_view what) : std::runtime_error(printable_line(what)) {}
+
+Error::~Error() = default;
 
 void throw_file_error(const std::filesystem::path& path, std::string_view what) {
   throw Error(path.string() + ": " + std::string(what));
 }
 
-RunError::RunError(std::string_view what) : std::runtime_error(one_line(what)) {}
+RunError::RunError(std::string_view what) : std::runtime_error(printable_line(what)) {}
 
 RunError::~RunError() = default;
 

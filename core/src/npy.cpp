@@ -286,6 +286,9 @@ class HeaderParser {
       const Literal key = parse_value(depth + 1);
       if (key.kind != Literal::Kind::kString) fail("a dict key is not a string");
       if (!consume(':')) fail("expected ':' after '" + key.text + "'");
+      // Python keeps the last of a repeated key, a reader that stops at the first the first:
+      // the file means two things.
+      if (value.find(key.text) != nullptr) fail("the key '" + key.text + "' appears twice");
       value.keys.push_back(key.text);
       value.items.push_back(parse_value(depth + 1));
       if (!consume(',')) {

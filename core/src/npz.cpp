@@ -4,6 +4,7 @@
 #include <minizip/zip.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -68,6 +69,7 @@ NpzEntries read_npz(const fs::path& path) {
     if (is_empty_zip(path)) return {};
     throw_file_error(path, "not an NPZ file (not a zip archive, or truncated)");
   }
+  const std::uint64_t archive_size = fs::file_size(path);
   NpzEntries entries;
   auto fail = [&](const std::string& what) {
     unzClose(zip);
@@ -84,6 +86,13 @@ NpzEntries read_npz(const fs::path& path) {
       fail("unreadable zip directory (damaged or truncated)");
     if (info.uncompressed_size > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
       fail(member + " is larger than 2 GiB, more than one read can hold");
+    // Deflate expands at most 1032:1: a larger claim is a damaged or hostile directory, refused
+    // before its buffer is allocated.
+    if (info.uncompressed_size > 1032 * std::max<std::uint64_t>(info.compressed_size, 1) ||
+        info.compressed_size > archive_size)
+      fail("member " + member + " claims " + std::to_string(info.uncompressed_size) +
+           " bytes, more than its " + std::to_string(info.compressed_size) +
+           " compressed bytes can hold (damaged archive?)");
     if (unzOpenCurrentFile(zip) != UNZ_OK) fail("cannot open member " + member);
     std::string bytes(info.uncompressed_size, '\0');
     const int read =
@@ -94,6 +103,10 @@ NpzEntries read_npz(const fs::path& path) {
       fail("member " + member + " is corrupt or truncated");
     if (member.size() > 4 && member.compare(member.size() - 4, 4, ".npy") == 0)
       member.resize(member.size() - 4);
+    // numpy.load keeps one of two members of a name, which one depends on the zip's order.
+    for (const auto& entry : entries) {
+      if (entry.first == member) fail("holds two members named " + member);
+    }
     try {
       entries.emplace_back(member, decode_npy(bytes, path.string() + ":" + member));
     } catch (const Error&) {

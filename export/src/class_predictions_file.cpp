@@ -10,6 +10,8 @@ namespace graspscope::exporting {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr int kMaxClasses = 1000;
+
 std::vector<int> class_ids(const std::vector<double>& values, int classes, const fs::path& path) {
   std::vector<int> ids;
   ids.reserve(values.size());
@@ -32,6 +34,7 @@ sessions::ClassPredictions read_class_predictions(const fs::path& truth,
                                                   const fs::path& predictions,
                                                   std::optional<int> classes) {
   const std::vector<double> t = read_numeric_values(truth);
+  if (t.empty()) throw_file_error(truth, "holds no samples (expected one class id per sample)");
   const NumericTable p = read_numeric_table(predictions);
   const bool per_class = p.columns >= 2;
   sessions::ClassPredictions out;
@@ -39,6 +42,12 @@ sessions::ClassPredictions read_class_predictions(const fs::path& truth,
                 : per_class ? static_cast<int>(p.columns)
                             : sessions::kQualityClasses;
   if (out.classes < 2) throw Error("--classes must be at least 2");
+  // The matrices are K x K.
+  if (out.classes > kMaxClasses && classes)
+    throw Error("--classes must be at most " + std::to_string(kMaxClasses));
+  if (out.classes > kMaxClasses)
+    throw_file_error(predictions, "has " + std::to_string(out.classes) + " columns, more than " +
+                                      std::to_string(kMaxClasses) + " classes");
   if (p.rows != t.size())
     throw_file_error(predictions, "has " + std::to_string(p.rows) + " samples, " + truth.string() +
                                       " has " + std::to_string(t.size()));

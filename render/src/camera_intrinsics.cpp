@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 #include "graspscope/core/json_file.hpp"
 
 namespace graspscope::render {
@@ -29,7 +30,8 @@ void CameraIntrinsics::validate(const std::string& source) const {
   };
   for (const auto& [name, value] :
        {std::pair{"fx", fx}, {"fy", fy}, {"cx", cx}, {"cy", cy}, {"skew", skew}}) {
-    require(std::isfinite(value), std::string(name) + " must be finite");
+    require(within_bound(value, kMaxPixels),
+            std::string(name) + " must be finite pixels within +-1e6");
   }
   require(fx > 0 && fy > 0, "focal lengths fx, fy must be positive pixels, got " +
                                 std::to_string(fx) + ", " + std::to_string(fy));

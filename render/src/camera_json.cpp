@@ -1,6 +1,7 @@
 #include "graspscope/render/camera_json.hpp"
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 
 namespace graspscope::render {
 
@@ -36,6 +37,8 @@ RigidTransform transform_from_json(const nlohmann::json& j, const std::string& s
       (t.rotation * t.rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6 ||
       t.rotation.determinant() < 0)
     throw Error(source + ": the rotation is not a proper rotation matrix");
+  if (t.translation.cwiseAbs().maxCoeff() > kMaxMetres)
+    throw Error(source + ": the translation must be within +-1000 m on each axis");
   return t;
 }
 

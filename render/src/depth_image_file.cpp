@@ -2,13 +2,16 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
+#include <cstring>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <string>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 #include "graspscope/core/npy.hpp"
 
 namespace graspscope::render {
@@ -25,6 +28,25 @@ std::pair<std::size_t, std::size_t> image_size(const std::vector<std::size_t>& s
 std::string size_error(std::size_t cols, std::size_t rows, const CameraIntrinsics& k) {
   return "the image is " + std::to_string(cols) + " x " + std::to_string(rows) +
          " pixels, the camera's " + std::to_string(k.width) + " x " + std::to_string(k.height);
+}
+
+// The size in a PNG's IHDR, checked against the camera before the image is decoded, so that a
+// header that claims a huge image allocates nothing.
+void require_png_size(const std::filesystem::path& path, const CameraIntrinsics& k) {
+  require_readable_file(path);
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[24] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  if (in.gcount() != sizeof head || std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) != 0 ||
+      std::memcmp(head + 12, "IHDR", 4) != 0)
+    throw_file_error(path, "not a PNG image");
+  auto big_endian = [&](int at) {
+    return std::size_t{head[at]} << 24 | std::size_t{head[at + 1]} << 16 |
+           std::size_t{head[at + 2]} << 8 | std::size_t{head[at + 3]};
+  };
+  const std::size_t cols = big_endian(16), rows = big_endian(20);
+  if (rows != static_cast<std::size_t>(k.height) || cols != static_cast<std::size_t>(k.width))
+    throw_file_error(path, size_error(cols, rows, k));
 }
 
 }  // namespace
@@ -50,8 +72,12 @@ cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsi
   auto* out = depth.ptr<float>();
   for (std::size_t i = 0; i < values.size(); ++i) {
     const double d = values[i] * scale;
-    if (std::isinf(d) || d < 0 || d > std::numeric_limits<float>::max())
-      throw_file_error(path, "depth values must be metres >= 0 (0 or NaN = no return)");
+    if (std::isinf(d) || d < 0 || (d > 0 && d < kMinDepthMetres) || d > kMaxMetres) {
+      std::ostringstream what;
+      what << "depth " << d << " m at pixel (" << i % cols << ", " << i / cols
+           << "): depths must be 0 or NaN (no return) or metres within [1e-4, 1000]";
+      throw_file_error(path, what.str());
+    }
     out[i] = std::isnan(d) ? 0.0f : static_cast<float>(d);
   }
   return depth;
@@ -60,8 +86,13 @@ cv::Mat read_depth_image(const std::filesystem::path& path, const CameraIntrinsi
 cv::Mat read_mask_image(const std::filesystem::path& path, const CameraIntrinsics& k) {
   cv::Mat mask;
   if (path.extension() == ".png") {
-    require_readable_file(path);
-    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    require_png_size(path, k);
+    cv::Mat image;
+    try {
+      image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+      // an empty image: refused below
+    }
     if (image.empty() || image.channels() != 1 ||
         (image.depth() != CV_8U && image.depth() != CV_16U))
       throw_file_error(path, "expected an 8- or 16-bit grey PNG mask (non-zero = object)");
@@ -71,10 +102,12 @@ cv::Mat read_mask_image(const std::filesystem::path& path, const CameraIntrinsic
     const auto [rows, cols] = image_size(array.shape);
     const bool known_type = array.type == NpyType::kBool || array.type == NpyType::kUint8 ||
                             array.type == NpyType::kUint16 || array.type == NpyType::kInt32;
-    if (!known_type || rows == 0)
+    if (!known_type || rows == 0 || cols == 0)
       throw_file_error(path,
                        "expected a mask of H x W bool, uint8, uint16 or int32 object ids (.npy) "
                        "or a grey .png");
+    if (rows != static_cast<std::size_t>(k.height) || cols != static_cast<std::size_t>(k.width))
+      throw_file_error(path, size_error(cols, rows, k));
     mask = cv::Mat(static_cast<int>(rows), static_cast<int>(cols), CV_16UC1);
     const std::vector<double> ids = npy_as_doubles(array);
     for (std::size_t i = 0; i < ids.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::render {
@@ -40,7 +41,9 @@ void check_ply(const fs::path& path, std::uintmax_t file_size) {
   if (prefix.rfind("ply", 0) != 0) return;  // let the importer report the bad magic
   if (end == std::string::npos) throw_file_error(path, "PLY header has no end_header line");
   const auto body_start = prefix.find('\n', end);
-  const std::uintmax_t body = body_start == std::string::npos ? 0 : file_size - (body_start + 1);
+  // The importer waits forever for the line's end.
+  if (body_start == std::string::npos) throw_file_error(path, "PLY end_header line has no newline");
+  const std::uintmax_t body = file_size - (body_start + 1);
 
   std::istringstream header(prefix.substr(0, end));
   std::string line;
@@ -98,31 +101,70 @@ void check_ply(const fs::path& path, std::uintmax_t file_size) {
   }
 }
 
+// OFF is read whole: the importer clamps a face index beyond the vertices to the last vertex
+// instead of refusing it, so the faces are checked here.
 void check_off(const fs::path& path, std::uintmax_t file_size) {
-  const std::string prefix = read_prefix(path, kMaxHeaderBytes);
-  std::istringstream in(prefix);
-  std::string magic;
-  in >> magic;
-  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
-  // Skip comment lines between the magic and the counts.
-  std::string token;
-  std::vector<std::uintmax_t> counts;
-  while (counts.size() < 3 && in >> token) {
-    if (token[0] == '#') {
-      std::getline(in, token);
-      continue;
+  const std::string text = read_file(path);
+  std::istringstream lines(text);
+  std::string line;
+  std::size_t line_number = 0;
+  // The next line that holds something, as words; false at the end.
+  auto next_words = [&](std::vector<std::string>& words) {
+    while (std::getline(lines, line)) {
+      ++line_number;
+      const auto comment = line.find('#');
+      if (comment != std::string::npos) line.resize(comment);
+      std::istringstream in(line);
+      words.clear();
+      for (std::string w; in >> w;) words.push_back(w);
+      if (!words.empty()) return true;
     }
+    return false;
+  };
+  auto count = [&](const std::string& token, const char* what) -> std::uintmax_t {
     if (token.size() > 18 || token.find_first_not_of("0123456789") != std::string::npos)
-      throw_file_error(path, "OFF header has a bad element count '" + token + "'");
-    counts.push_back(std::stoull(token));
+      throw_file_error(path, "OFF line " + std::to_string(line_number) + ": bad " + what + " '" +
+                                 token.substr(0, 20) + "'");
+    return std::stoull(token);
+  };
+  std::vector<std::string> words;
+  if (!next_words(words)) return;
+  const std::string magic = words.front();
+  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0) return;
+  std::vector<std::uintmax_t> counts;
+  for (std::size_t i = 1; i < words.size() && counts.size() < 3; ++i)
+    counts.push_back(count(words[i], "element count"));
+  while (counts.size() < 2 && next_words(words)) {
+    for (std::size_t i = 0; i < words.size() && counts.size() < 3; ++i)
+      counts.push_back(count(words[i], "element count"));
   }
   if (counts.size() < 2) throw_file_error(path, "OFF header has no vertex and face counts");
   // Each vertex needs at least "0 0 0\n", each face "3 0 0 0\n".
-  const std::uintmax_t needed = counts[0] * 6 + counts[1] * 8;
-  if (counts[0] > file_size || counts[1] > file_size || needed > file_size) {
-    throw_file_error(path, "OFF header claims " + std::to_string(counts[0]) + " vertices and " +
-                               std::to_string(counts[1]) + " faces, more than the file's " +
+  const std::uintmax_t vertices = counts[0], faces = counts[1];
+  if (vertices > file_size || faces > file_size || vertices * 6 + faces * 8 > file_size) {
+    throw_file_error(path, "OFF header claims " + std::to_string(vertices) + " vertices and " +
+                               std::to_string(faces) + " faces, more than the file's " +
                                std::to_string(file_size) + " bytes can hold (truncated file?)");
+  }
+  for (std::uintmax_t v = 0; v < vertices; ++v) {
+    if (!next_words(words) || words.size() < 3)
+      throw_file_error(path, "OFF vertex " + std::to_string(v) + " is missing or has fewer than " +
+                                 "three coordinates (line " + std::to_string(line_number) + ")");
+  }
+  for (std::uintmax_t f = 0; f < faces; ++f) {
+    if (!next_words(words))
+      throw_file_error(path, "OFF face " + std::to_string(f) + " is missing (truncated file?)");
+    const std::uintmax_t corners = count(words[0], "corner count");
+    if (corners + 1 > words.size())
+      throw_file_error(path, "OFF face " + std::to_string(f) + " (line " +
+                                 std::to_string(line_number) + ") lists fewer vertices than " +
+                                 std::to_string(corners));
+    for (std::uintmax_t k = 1; k <= corners; ++k) {
+      if (count(words[k], "vertex index") >= vertices)
+        throw_file_error(path, "OFF face " + std::to_string(f) + " (line " +
+                                   std::to_string(line_number) + ") refers to vertex " + words[k] +
+                                   ", beyond the file's " + std::to_string(vertices) + " vertices");
+    }
   }
 }
 

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "graspscope/render/export.hpp"
+
 namespace graspscope::render {
 
 // ".PLY" -> ".ply": mesh formats are chosen by extension, whatever its case.
@@ -13,6 +15,6 @@ std::string lowercase_extension(const std::filesystem::path& path);
 // Throws graspscope::Error naming the file when a PLY or OFF header (known by the file's first
 // bytes) or a binary STL header (known by its extension) claims more than the file size allows;
 // does nothing for other formats.
-void check_mesh_header(const std::filesystem::path& path);
+GRASPSCOPE_RENDER_INTERNAL void check_mesh_header(const std::filesystem::path& path);
 
 }  // namespace graspscope::render

@@ -14,8 +14,10 @@
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 #include "graspscope/render/mesh_orientation.hpp"
 #include "mesh_header_check.hpp"
+#include "mesh_import.hpp"
 
 namespace graspscope::render {
 namespace fs = std::filesystem;
@@ -66,32 +68,6 @@ TriangleMesh weld(const std::vector<Eigen::Vector3d>& corners, std::size_t* drop
   return mesh;
 }
 
-void collect_triangles(const aiScene& scene, const fs::path& path,
-                       std::vector<Eigen::Vector3d>* corners) {
-  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-    const aiMesh& mesh = *scene.mMeshes[m];
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D& p = mesh.mVertices[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-        std::ostringstream what;
-        what << "vertex " << v << " of mesh " << m << " is not finite (" << p.x << ", " << p.y
-             << ", " << p.z << ")";
-        throw_file_error(path, what.str());
-      }
-    }
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      for (unsigned k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh.mNumVertices)
-          throw_file_error(path, "face " + std::to_string(f) + " refers to a missing vertex");
-        const aiVector3D& p = mesh.mVertices[face.mIndices[k]];
-        corners->emplace_back(p.x, p.y, p.z);
-      }
-    }
-  }
-}
-
 }  // namespace
 
 void MeshLoadOptions::validate(const std::string& source) const {
@@ -101,6 +77,8 @@ void MeshLoadOptions::validate(const std::string& source) const {
     throw Error(source + ": fit-size must be a positive number of metres, got " +
                 std::to_string(*fit_size));
   if (fit_size && scale != 1.0) throw Error(source + ": give either scale or fit-size, not both");
+  if (!(import_time_limit > 0))
+    throw Error(source + ": the importer's time limit must be positive seconds");
 }
 
 LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
@@ -109,18 +87,8 @@ LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
   if (fs::file_size(path) == 0) throw_file_error(path, "is empty");
   check_mesh_header(path);
 
-  Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                           aiProcess_ValidateDataStructure);
-  if (scene == nullptr) {
-    std::string reason = importer.GetErrorString();
-    if (reason.empty()) reason = "not a mesh file assimp can read";
-    std::replace(reason.begin(), reason.end(), '\n', ' ');
-    throw_file_error(path, "cannot read mesh: " + reason);
-  }
-  std::vector<Eigen::Vector3d> corners;
-  collect_triangles(*scene, path, &corners);
+  const std::vector<Eigen::Vector3d> corners =
+      import_triangle_corners(path, options.import_time_limit);
   if (corners.empty()) throw_file_error(path, "contains no triangles");
 
   LoadedMesh loaded;
@@ -143,6 +111,14 @@ LoadedMesh load_mesh(const fs::path& path, const MeshLoadOptions& options) {
     factor = *options.fit_size / extent;
   }
   scale_in_place(loaded.mesh, factor);
+  const Eigen::AlignedBox3d box = bounding_box(loaded.mesh);
+  const double reach = box.max().cwiseAbs().cwiseMax(box.min().cwiseAbs()).maxCoeff();
+  if (!within_bound(reach, kMaxMetres)) {
+    std::ostringstream what;
+    what << "reaches " << reach << " m from the origin after scaling; meshes must lie within "
+         << "+-1000 m (wrong --scale?)";
+    throw_file_error(path, what.str());
+  }
   loaded.applied_scale = factor;
   return loaded;
 }

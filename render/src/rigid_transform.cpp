@@ -6,6 +6,7 @@
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 
 namespace graspscope::render {
 
@@ -55,6 +56,8 @@ RigidTransform read_transform(const std::filesystem::path& path) {
                            std::to_string(i + 1) + " is missing or bad");
   }
   tf.translation = Eigen::Vector3d(values[0], values[1], values[2]);
+  if (tf.translation.cwiseAbs().maxCoeff() > kMaxMetres)
+    throw_file_error(path, "the translation must be within +-1000 m on each axis");
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) tf.rotation(r, c) = values[3 + 3 * r + c];
   }

@@ -274,8 +274,9 @@ void read_sample_images(TensorDatasetReader& reader, const std::string& image_fi
                         std::vector<ClassSamples>& samples) {
   std::size_t first_row = 0;
   for (const auto& [number, rows] : shards) {
-    const auto shard = std::find_if(reader.shards().begin(), reader.shards().end(),
-                                    [&](const DatasetShard& d) { return d.number == number; });
+    const auto shard =
+        std::find_if(reader.shards().begin(), reader.shards().end(),
+                     [number = number](const DatasetShard& d) { return d.number == number; });
     read_shard_samples(reader, *shard, image_field, first_row, rows, samples);
     first_row += rows;
   }

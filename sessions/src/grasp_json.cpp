@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/input_bounds.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/render/camera_json.hpp"
 
@@ -24,10 +26,28 @@ class GraspReader {
     return j[key].get<double>();
   }
 
+  // A finite number whose magnitude is at most bound (input_bounds.hpp).
+  double bounded(const nlohmann::json& j, const char* key, double bound, const char* unit) const {
+    const double value = number(j, key);
+    if (std::abs(value) > bound)
+      fail(key,
+           "must be within +-" + number_text(bound) + " " + unit + ", got " + number_text(value));
+    return value;
+  }
+
   Eigen::Vector2d pixel(const nlohmann::json& j, const std::string& key) const {
     if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
       fail(key, "must be [x, y] in pixels");
-    return {j[0].get<double>(), j[1].get<double>()};
+    const Eigen::Vector2d p(j[0].get<double>(), j[1].get<double>());
+    if (!within_bound(p.x(), kMaxPixels) || !within_bound(p.y(), kMaxPixels))
+      fail(key, "must be finite pixels within +-" + number_text(kMaxPixels));
+    return p;
+  }
+
+  static std::string number_text(double value) {
+    std::ostringstream text;
+    text << value;
+    return text.str();
   }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
@@ -56,9 +76,9 @@ Grasp2D grasp_from_json(const nlohmann::json& j, const std::string& where) {
   Grasp2D g;
   if (!j.contains("center")) read.fail("center", "missing");
   g.center = read.pixel(j["center"], "center");
-  g.angle = read.number(j, "angle");
-  g.depth = read.number(j, "depth");
-  g.width = read.number(j, "width");
+  g.angle = read.bounded(j, "angle", kMaxRadians, "radians");
+  g.depth = read.bounded(j, "depth", kMaxMetres, "metres");
+  g.width = read.bounded(j, "width", kMaxMetres, "metres");
   if (g.depth <= 0) read.fail("depth", "must be positive metres");
   if (g.width <= 0) read.fail("width", "must be positive metres");
   if (j.contains("contacts") && !j["contacts"].is_null()) {

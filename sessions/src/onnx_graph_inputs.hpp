@@ -12,9 +12,11 @@
 #include <string_view>
 #include <vector>
 
+#include "graspscope/sessions/export.hpp"
+
 namespace graspscope::sessions {
 
-class MalformedProto : public std::runtime_error {
+class GRASPSCOPE_SESSIONS_INTERNAL MalformedProto : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -27,7 +29,10 @@ struct GraphInput {
 };
 
 // The graph's inputs less its initializers, in graph order. Throws MalformedProto for broken
-// bytes, Error naming path for a protobuf that is not a model.
-std::vector<GraphInput> graph_inputs(std::string_view model, const std::filesystem::path& path);
+// bytes, Error naming path for a protobuf that is not a model or an initializer whose dims do not
+// match its data (OpenCV would read past it), whose data type is unknown or whose data is in an
+// external file.
+GRASPSCOPE_SESSIONS_INTERNAL std::vector<GraphInput> graph_inputs(
+    std::string_view model, const std::filesystem::path& path);
 
 }  // namespace graspscope::sessions

@@ -22,6 +22,10 @@ TensorDatasetReader::TensorDatasetReader(fs::path dir) : dir_(std::move(dir)) {
     std::smatch m;
     const std::string name = entry.path().filename().string();
     if (!std::regex_match(name, m, shard_file)) continue;
+    if (m[2].length() > 9)
+      throw_file_error(entry.path(),
+                       "shard number " + m[2].str() +
+                           " is beyond the range of shard numbers (at most 9 digits)");
     const int number = std::stoi(m[2].str());
     by_number[number].number = number;
     by_number[number].files[m[1].str()] = entry.path();

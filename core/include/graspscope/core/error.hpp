@@ -12,10 +12,17 @@
 
 namespace graspscope {
 
-// Bad input: a file, a key or a value. The CLI prints what() on one line and exits 2.
+// what as one printable line: its lines joined with "; " (each trimmed, empty ones dropped), and
+// every other control character (an ANSI escape from a file's key, a NUL) written as \xNN, so
+// that no message can move a terminal's cursor or split into lines.
+GRASPSCOPE_CORE_API std::string printable_line(std::string_view what);
+
+// Bad input: a file, a key or a value. The CLI prints what() and exits 2; what() is always one
+// printable line (printable_line), whatever a file held.
 class GRASPSCOPE_CORE_API Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(std::string_view what);
+  ~Error() override;
 };
 
 // "PATH: what" - the form every file-related message takes.
@@ -27,8 +34,8 @@ class GRASPSCOPE_CORE_API Error : public std::runtime_error {
 // code which lets bad input through (catch (const Error&)) never mistakes one for the other.
 class GRASPSCOPE_CORE_API RunError : public std::runtime_error {
  public:
-  // The lines of what are joined with "; " (each trimmed, empty ones dropped): the CLI's report
-  // is one line, whatever a library or the system said.
+  // what() is printable_line(what): the CLI's report is one line, whatever a library or the
+  // system said.
   explicit RunError(std::string_view what);
   // Defined in error.cpp, so that the type's identity lives in the core library alone and a
   // RunError thrown in a dlopen()ed module is caught as one.

@@ -15,6 +15,8 @@ namespace graspscope::render {
 struct GRASPSCOPE_RENDER_API MeshLoadOptions {
   double scale = 1.0;              // multiply coordinates by this (e.g. 0.001 for millimetres)
   std::optional<double> fit_size;  // metres: scale so the largest bounding-box extent is this
+  // Seconds the importer (a child process, mesh_import.hpp) may take before the file is refused.
+  double import_time_limit = 120.0;
   // Error naming `source` when a value is out of range or both settings are given.
   void validate(const std::string& source) const;
 };
@@ -26,7 +28,9 @@ struct LoadedMesh {
 };
 
 // Throws graspscope::Error naming the file and the reason for every bad input: missing path,
-// folder, empty or truncated file, unreadable format, no triangles, non-finite vertices, or a PLY,
+// folder, FIFO or device, empty or truncated file, unreadable format (the importer runs in a child
+// process: its crashes and hangs refuse the file too), no triangles, non-finite vertices, a mesh
+// beyond +-1000 m after scaling, or a PLY,
 // OFF or binary STL header that claims more elements than the file holds (checked before the
 // importer allocates anything). Faces are wound consistently and outward (orient_outward), with
 // a warning for each kind of repair.
