@@ -36,9 +36,13 @@ int run(const FigureOptions& o) {
   data.cem = &s.cem;
   data.sample = s.sample.edges.empty() ? nullptr : &s.sample;
   data.grasp_function = s.grasp_function ? &*s.grasp_function : nullptr;
-  const nlohmann::json& gf = s.results["session"]["grasp_function"];
-  data.kernel_sigma = gf.value("sigma", data.kernel_sigma);
-  data.include_off_object = gf.value("include_off_object", true);
+  // The session's settings as results.json saved them; the defaults where it has none.
+  const nlohmann::json gf =
+      s.results.value("/session/grasp_function"_json_pointer, nlohmann::json::object());
+  if (const auto sigma = gf.find("sigma"); sigma != gf.end() && sigma->is_number())
+    data.kernel_sigma = sigma->get<double>();
+  if (const auto off = gf.find("include_off_object"); off != gf.end() && off->is_boolean())
+    data.include_off_object = off->get<bool>();
   if (compare) {
     // Each session's run, and its second scorer's when it compared two.
     std::vector<const sessions::CemResult*> runs;
@@ -89,10 +93,11 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
       ->delimiter(',');
   cmd->add_option("--size", o->style.size,
-                  "W or W,H in inches: the figure as wide as W, narrower when it would be "
-                  "taller than H (default: the figure's own size)")
+                  "W or W,H in inches (each 1 to 100): the figure as wide as W, narrower when "
+                  "it would be taller than H (default: the figure's own size)")
       ->delimiter(',')
-      ->expected(1, 2);
+      ->expected(1, 2)
+      ->check(CLI::Range(1.0, 100.0));
   cmd->add_option("--dpi", o->style.dpi, "Dots per inch of a PNG")
       ->capture_default_str()
       ->check(CLI::Range(30.0, 1200.0));

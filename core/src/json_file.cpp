@@ -42,6 +42,12 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
   }
 }
 
+bool has_schema(const nlohmann::json& j, std::string_view schema) {
+  if (!j.is_object()) return false;
+  const auto it = j.find("schema");
+  return it != j.end() && it->is_string() && it->get_ref<const std::string&>() == schema;
+}
+
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& value) {
   write_file_atomically(path, value.dump(2) + "\n");
 }

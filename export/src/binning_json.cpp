@@ -31,18 +31,30 @@ nlohmann::json edge_stability_json(const sessions::EdgeStability& s) {
 
 sessions::MetricBins read_metric_bins(const std::filesystem::path& path) {
   const nlohmann::json j = read_json_file(path);
-  nlohmann::json binning;
+  auto text = [](const nlohmann::json& object, const char* key) {
+    const auto it = object.find(key);
+    return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  const nlohmann::json* binning = nullptr;
   if (j.is_object() && j.contains("edges") && j.contains("method")) {
-    binning = j;
-  } else if (j.is_object() && j.value("schema", "") == "graspscope.audit/1") {
-    binning = j["methods"][j["labels_method"].get<std::string>()];
+    binning = &j;
+  } else if (j.is_object() && text(j, "schema") == "graspscope.audit/1") {
+    const auto methods = j.find("methods");
+    const std::string method = text(j, "labels_method");
+    if (methods == j.end() || !methods->is_object() || !methods->contains(method) ||
+        !(*methods)[method].is_object())
+      throw_file_error(path, "audit.json: methods holds no entry for its labels_method");
+    binning = &(*methods)[method];
   } else {
     throw_file_error(path, "holds no bin edges (expected `bins --json` output or an audit.json)");
   }
-  if (binning.value("method", "") == "threshold")
+  if (text(*binning, "method") == "threshold")
     throw_file_error(path, "a threshold makes two classes, not quality bins for a scorer");
+  const auto edges = binning->find("edges");
+  if (edges == binning->end() || !edges->is_array())
+    throw_file_error(path, "edges must be a list of numbers");
   sessions::MetricBins bins;
-  for (const auto& e : binning["edges"]) {
+  for (const auto& e : *edges) {
     if (!e.is_number()) throw_file_error(path, "edges must be numbers");
     bins.edges.push_back(e.get<double>());
   }

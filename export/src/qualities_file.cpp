@@ -66,7 +66,7 @@ QualitySummary write_qualities_file(const std::vector<std::int64_t>& ids,
 
 QualitiesFile read_qualities_file(const std::filesystem::path& path) {
   const nlohmann::json j = read_json_file(path);
-  if (!j.is_object() || j.value("schema", "") != "graspscope.qualities/1")
+  if (!has_schema(j, "graspscope.qualities/1"))
     throw_file_error(path,
                      "not a qualities file (schema graspscope.qualities/1, as `score` writes)");
   QualitiesFile file;

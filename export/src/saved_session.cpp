@@ -1,6 +1,7 @@
 #include "graspscope/export/saved_session.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <opencv2/core.hpp>
 
@@ -20,17 +21,45 @@ Eigen::Vector2d pixel(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>()};
 }
 
-sessions::CemCandidate candidate_from(const nlohmann::json& c, const fs::path& path) {
+// As strict as what `run` writes: K >= 2 probabilities (K the same for every candidate) that sum
+// to 1, a class in 0 .. K-1 and a finite expected quality in [0, 1].
+sessions::CemCandidate candidate_from(const nlohmann::json& c, const fs::path& path,
+                                      std::size_t& classes) {
   sessions::CemCandidate out;
   out.id = c.at("id").get<std::uint64_t>();
-  out.grasp = sessions::grasp_from_json(c.at("grasp"),
-                                        path.string() + ": candidate " + std::to_string(out.id));
+  const std::string where = path.string() + ": candidate " + std::to_string(out.id);
+  out.grasp = sessions::grasp_from_json(c.at("grasp"), where);
   out.quality.p = c.at("distribution").get<std::vector<double>>();
   out.quality.expected = c.at("expected").get<double>();
   out.quality.most_likely = c.at("class").get<int>();
+  if (classes == 0) classes = out.quality.p.size();
+  double sum = 0.0;
+  bool probabilities = true;
+  for (const double p : out.quality.p) {
+    probabilities = probabilities && std::isfinite(p) && p >= 0 && p <= 1;
+    sum += p;
+  }
+  if (out.quality.p.size() < 2 || out.quality.p.size() != classes || out.quality.p.size() > 1000 ||
+      !probabilities || std::abs(sum - 1.0) > 1e-6)
+    throw Error(where + ": distribution must be " + std::to_string(classes < 2 ? 2 : classes) +
+                " or more probabilities summing to 1, as every candidate's");
+  if (out.quality.most_likely < 0 || out.quality.most_likely >= static_cast<int>(classes))
+    throw Error(where + ": class must be in 0.." + std::to_string(classes - 1));
+  if (!std::isfinite(out.quality.expected) || out.quality.expected < 0 || out.quality.expected > 1)
+    throw Error(where + ": expected must be a quality in [0, 1]");
   out.elite = c.at("elite").get<bool>();
   out.outlier = c.at("outlier").get<bool>();
   return out;
+}
+
+// A file the results name: a relative path inside their folder, never one elsewhere
+// ("../../x", "/dev/zero").
+fs::path beside(const fs::path& folder, const nlohmann::json& name, const fs::path& results) {
+  const fs::path relative = name.get<std::string>();
+  bool inside = !relative.empty() && relative.is_relative();
+  for (const auto& part : relative) inside = inside && part != "..";
+  if (!inside) throw_file_error(results, "names a file outside its folder: " + relative.string());
+  return folder / relative;
 }
 
 // A float64 rows x cols grid from an .npy the results name.
@@ -50,11 +79,12 @@ cv::Mat read_grid(const fs::path& path, int rows, int cols) {
 sessions::CemResult cem_from(const nlohmann::json& iterations, const nlohmann::json& best,
                              const fs::path& path) {
   sessions::CemResult cem;
+  std::size_t classes = 0;
   for (const auto& it : iterations) {
     sessions::CemIteration iteration;
     iteration.index = it.at("index").get<int>();
     for (const auto& c : it.at("candidates"))
-      iteration.candidates.push_back(candidate_from(c, path));
+      iteration.candidates.push_back(candidate_from(c, path, classes));
     iteration.rejected_draws = it.at("rejected_draws").get<std::size_t>();
     iteration.unplaced = it.at("unplaced").get<std::size_t>();
     iteration.guard_kept_all = it.at("guard_kept_all").get<bool>();
@@ -80,15 +110,15 @@ SavedSession read_saved_session(const fs::path& path) {
   s.folder = path.parent_path();
   s.results = read_json_file(path);
   const nlohmann::json& r = s.results;
-  if (!r.is_object() || r.value("schema", "") != "graspscope.results/1")
+  if (!has_schema(r, "graspscope.results/1"))
     throw_file_error(path, "not a session's results.json (schema graspscope.results/1)");
   try {
     s.intrinsics = render::camera_from_json(r.at("camera"), path.string()).intrinsics;
     s.gripper = sessions::gripper_from_json(r.at("gripper"), path.string());
-    s.depth = render::read_depth_image(s.folder / r.at("frame").at("depth").get<std::string>(),
+    s.depth = render::read_depth_image(beside(s.folder, r.at("frame").at("depth"), path),
                                        s.intrinsics, "the results' camera");
     if (const auto color = r.at("frame").find("color"); color != r.at("frame").end()) {
-      const fs::path file = s.folder / color->get<std::string>();
+      const fs::path file = beside(s.folder, *color, path);
       const overlays::PngImage png = overlays::read_png_image(file);
       if (png.width != s.intrinsics.width || png.height != s.intrinsics.height)
         throw_file_error(file, "the colour image is not the camera's size");
@@ -108,7 +138,7 @@ SavedSession read_saved_session(const fs::path& path) {
     const nlohmann::json& sampler = r.at("sampler");
     s.sample.diagnostics.edge_pixels = sampler.value("edge_pixels", std::size_t{0});
     if (const auto edges = sampler.find("edges"); edges != sampler.end() && edges->is_string()) {
-      const fs::path file = s.folder / edges->get<std::string>();
+      const fs::path file = beside(s.folder, *edges, path);
       const NpyArray a = read_npy(file);
       if (a.type != NpyType::kFloat64 || a.shape.size() != 2 || a.shape[1] != 4)
         throw_file_error(file, "expected a float64 N x 4 array of x, y, nx, ny");
@@ -119,12 +149,13 @@ SavedSession read_saved_session(const fs::path& path) {
     if (const nlohmann::json& f = r.at("grasp_function"); !f.is_null()) {
       sessions::GraspFunction gf;
       gf.step = f.at("step").get<int>();
+      if (gf.step < 1) throw_file_error(path, "grasp_function.step must be at least 1 pixel");
       gf.origin = pixel(f.at("origin"));
       const int rows = f.at("rows").get<int>(), cols = f.at("cols").get<int>();
       const nlohmann::json& files = f.at("files");
-      gf.raw = read_grid(s.folder / files.at("raw").get<std::string>(), rows, cols);
-      gf.smoothed = read_grid(s.folder / files.at("smoothed").get<std::string>(), rows, cols);
-      gf.angle = read_grid(s.folder / files.at("angle").get<std::string>(), rows, cols);
+      gf.raw = read_grid(beside(s.folder, files.at("raw"), path), rows, cols);
+      gf.smoothed = read_grid(beside(s.folder, files.at("smoothed"), path), rows, cols);
+      gf.angle = read_grid(beside(s.folder, files.at("angle"), path), rows, cols);
       gf.grasp_depth = f.at("grasp_depth").get<double>();
       gf.sigma_px = f.at("sigma_px").get<double>();
       gf.grasps_scored = f.at("grasps_scored").get<std::size_t>();

@@ -134,7 +134,7 @@ void write_grasps_file(const GraspFile& file, const std::filesystem::path& path)
 GraspFile read_grasps_file(const std::filesystem::path& path) {
   const nlohmann::json j = read_json_file(path);
   const std::string source = path.string();
-  if (!j.is_object() || j.value("schema", "") != "graspscope.grasps/1")
+  if (!has_schema(j, "graspscope.grasps/1"))
     throw_file_error(path, "not a grasps file (schema graspscope.grasps/1, as `sample` writes)");
   for (const char* key : {"camera", "grasps"})
     if (!j.contains(key)) throw_file_error(path, std::string("missing key '") + key + "'");

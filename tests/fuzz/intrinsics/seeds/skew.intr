@@ -1,0 +1,1 @@
+{"_fx": 525, "_fy": 520, "_cx": 319.5, "_cy": 239.5, "_skew": 0.5, "_width": 640, "_height": 480, "_frame": "primesense"}
