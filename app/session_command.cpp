@@ -4,6 +4,10 @@
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/numeric_file.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
+#include "graspscope/sessions/network_scorer.hpp"
+#include "graspscope/sessions/scene_spec.hpp"
 #include "graspscope/sessions/session_spec.hpp"
 
 namespace graspscope::app {
@@ -14,6 +18,21 @@ struct SessionOptions {
   std::string check;
 };
 
+// What `run` would refuse before it renders: every mesh loaded (a missing, FIFO or broken one)
+// and its stable poses found (stable_pose in range), each model imported and run once on dummy
+// crops, each predictions or seed-grasps file read.
+void check_inputs(const sessions::SessionSpec& spec) {
+  sessions::build_scene(spec.scene);
+  std::vector<const sessions::ScorerSpec*> scorers = {&spec.scorer};
+  if (spec.compare) scorers.push_back(&spec.compare_scorer);
+  for (const sessions::ScorerSpec* scorer : scorers) {
+    if (scorer->kind == sessions::ScorerKind::kOnnx)
+      sessions::NetworkScorer(scorer->model, scorer->network);
+    if (scorer->kind == sessions::ScorerKind::kPredictions) read_numeric_table(scorer->predictions);
+  }
+  if (!spec.sampler.grasps.empty()) sessions::read_grasps_file(spec.sampler.grasps);
+}
+
 }  // namespace
 
 void add_session_command(CLI::App& app, Action& action) {
@@ -22,7 +41,8 @@ void add_session_command(CLI::App& app, Action& action) {
       "session",
       "Session files: --defaults prints a complete commented file of every key at its default "
       "(with units and ranges); --check FILE validates a file and prints it resolved, as `run` "
-      "would run it.");
+      "would run it: every check that needs no rendering (meshes and their stable poses, "
+      "models, predictions and seed grasps files).");
   auto* defaults = cmd->add_flag("--defaults", o->defaults, "Print every key at its default");
   cmd->add_option("--check", o->check, "Validate this session file and print it resolved")
       ->excludes(defaults);
@@ -33,7 +53,9 @@ void add_session_command(CLI::App& app, Action& action) {
         return 0;
       }
       if (o->check.empty()) throw Error("give --defaults or --check FILE");
-      std::cout << sessions::session_yaml(sessions::read_session_file(o->check));
+      const sessions::SessionSpec spec = sessions::read_session_file(o->check);
+      check_inputs(spec);
+      std::cout << sessions::session_yaml(spec);
       return 0;
     };
   });

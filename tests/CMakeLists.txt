@@ -109,6 +109,7 @@ target_include_directories(tests_export PRIVATE ${PROJECT_SOURCE_DIR}/export/src
 graspscope_add_test_suite(app
   app/render_command_test.cpp
   app/bad_input_test.cpp
+  app/hostile_input_test.cpp
   app/sample_command_test.cpp
   app/demo_command_test.cpp
   app/epsilon_command_test.cpp
