@@ -1,9 +1,14 @@
 # The README's two commands: `make demo` and `make test`. Both install what they need first.
+# `make fuzz` builds the fuzz targets with clang in a folder of their own and runs each for
+# FUZZ_SECONDS (scripts/fuzz); FUZZ_TARGETS picks some of them.
 BUILD_DIR ?= build
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 180
+FUZZ_TARGETS ?=
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DGRASPSCOPE_WERROR=ON
 
-.PHONY: all deps test-deps configure build demo test install clean
+.PHONY: all deps test-deps fuzz-deps configure build demo test fuzz install clean
 
 all: build
 
@@ -12,6 +17,9 @@ deps:
 
 test-deps:
 	@scripts/install-deps --test
+
+fuzz-deps:
+	@scripts/install-deps --fuzz
 
 configure:
 	@cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS) > $(BUILD_DIR).configure.log 2>&1 || (cat $(BUILD_DIR).configure.log; exit 1)
@@ -26,8 +34,16 @@ test: test-deps configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+fuzz: fuzz-deps
+	@cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DGRASPSCOPE_FUZZ=ON \
+	  -DGRASPSCOPE_BUILD_TESTS=OFF -DGRASPSCOPE_BUILD_BENCH=OFF -DBUILD_SHARED_LIBS=OFF \
+	  > $(FUZZ_BUILD_DIR).configure.log 2>&1 || (cat $(FUZZ_BUILD_DIR).configure.log; exit 1)
+	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS) --target fuzz_all
+	@FUZZ_BUILD_DIR=$(FUZZ_BUILD_DIR) scripts/fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 install: build
 	@cmake --install $(BUILD_DIR) --prefix $(or $(PREFIX),/usr/local)
 
 clean:
-	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log out
+	@rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(FUZZ_BUILD_DIR) $(FUZZ_BUILD_DIR).configure.log out

@@ -1,5 +1,7 @@
 #include "shared_options.hpp"
 
+#include <charconv>
+
 namespace graspscope::app {
 
 CLI::Validator non_empty_path() {
@@ -18,13 +20,30 @@ CLI::Option* add_json_flag(CLI::App& command, bool& json, const std::string& hel
   return command.add_flag("--json", json, help);
 }
 
+namespace {
+
+// A whole number in 0 .. 2^64 - 1, exactly: CLI11 would take 2^64 as 2^64 - 1.
+CLI::Validator seed_range() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (error != std::errc() || end != text.data() + text.size())
+          return "expected a whole number in 0 .. 18446744073709551615, got " + text;
+        return "";
+      },
+      "");
+}
+
+}  // namespace
+
 CLI::Option* add_seed_option(CLI::App& command, std::uint64_t& seed, const std::string& help) {
-  return command.add_option("--seed", seed, help)->capture_default_str();
+  return command.add_option("--seed", seed, help)->capture_default_str()->check(seed_range());
 }
 
 CLI::Option* add_seed_option(CLI::App& command, std::optional<std::uint64_t>& seed,
                              const std::string& help) {
-  return command.add_option("--seed", seed, help);
+  return command.add_option("--seed", seed, help)->check(seed_range());
 }
 
 }  // namespace graspscope::app

@@ -17,5 +17,8 @@ graspscope_add_library(export
   src/session_figures.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
-# Rendering jobs load the OSMesa module at run time; build it with them.
-add_dependencies(graspscope_export graspscope_osmesa)
+# Rendering jobs load the OSMesa module at run time; build it with them (the fuzz targets render
+# nothing, and their static, non-PIC libraries make no module).
+if(NOT GRASPSCOPE_FUZZ)
+  add_dependencies(graspscope_export graspscope_osmesa)
+endif()

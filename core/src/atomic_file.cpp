@@ -25,12 +25,7 @@ fs::path temporary_sibling(const fs::path& path) {
 
 void ensure_parent(const fs::path& path) {
   const fs::path parent = path.parent_path();
-  if (parent.empty()) return;
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) {
-    throw_file_error(parent, "cannot create output folder (" + ec.message() + ")");
-  }
+  if (!parent.empty()) create_output_folder(parent);
 }
 
 // The rename would replace whatever path is: a device node, a FIFO, a socket or a folder is
@@ -46,6 +41,16 @@ void require_replaceable(const fs::path& path) {
 }
 
 }  // namespace
+
+void create_output_folder(const fs::path& folder) {
+  std::error_code ec;
+  const auto status = fs::status(folder, ec);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw_file_error(folder, "is not a folder; cannot write into it");
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder, ec))
+    throw_file_run_error(folder, "cannot create the output folder (" + ec.message() + ")");
+}
 
 void write_atomically(const fs::path& path, const std::function<void(const fs::path&)>& write_to) {
   if (path.empty()) throw Error("an output path is empty");
@@ -65,10 +70,36 @@ void write_atomically(const fs::path& path, const std::function<void(const fs::p
   }
 }
 
+StagedFiles::~StagedFiles() {
+  for (const auto& [staged, final_path] : staged_) {
+    std::error_code ignored;
+    fs::remove(staged, ignored);
+  }
+}
+
+fs::path StagedFiles::stage(const fs::path& path) {
+  if (path.empty()) throw Error("an output path is empty");
+  require_replaceable(path);
+  ensure_parent(path);
+  staged_.emplace_back(temporary_sibling(path), path);
+  return staged_.back().first;
+}
+
+void StagedFiles::commit() {
+  for (const auto& [staged, final_path] : staged_) {
+    std::error_code ec;
+    fs::rename(staged, final_path, ec);
+    if (ec)
+      throw_file_run_error(final_path,
+                           "cannot move the finished file into place (" + ec.message() + ")");
+  }
+  staged_.clear();
+}
+
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
   write_atomically(path, [&](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw_file_error(path, "cannot open for writing");
+    if (!out) throw_file_run_error(path, "cannot open for writing (read-only folder?)");
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) throw_file_run_error(path, "write failed (disk full?)");

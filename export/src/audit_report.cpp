@@ -66,6 +66,8 @@ std::vector<fs::path> write_label_shards(const sessions::AuditResult& a,
                                          const sessions::AuditOptions& o, const fs::path& dataset) {
   const sessions::Binning& binning = a.method(o.bins.method).binning;
   const std::string field = label_field(o.bins.method);
+  // All shards or none: a dataset with labels for some shards reads as damaged.
+  StagedFiles staged;
   std::vector<fs::path> written;
   std::size_t row = 0;
   for (const auto& [number, rows] : a.shards) {
@@ -75,9 +77,10 @@ std::vector<fs::path> write_label_shards(const sessions::AuditResult& a,
     char name[160];
     std::snprintf(name, sizeof name, "%s_%05d.npz", field.c_str(), number);
     const fs::path path = dataset / "tensors" / name;
-    write_npz(path, {{"arr_0", make_npy(NpyType::kInt32, {rows}, labels.data())}});
+    write_npz(staged.stage(path), {{"arr_0", make_npy(NpyType::kInt32, {rows}, labels.data())}});
     written.push_back(path);
   }
+  staged.commit();
   return written;
 }
 

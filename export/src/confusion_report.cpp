@@ -171,7 +171,7 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
   overlays::write_difference_figure(spread, out / differences, o.dpi);
   manifest.add(differences, "predicted - true bin, the spread around the diagonal");
   if (o.dataset) {
-    fs::create_directories(out / "cells");
+    create_output_folder(out / "cells");
     for (const auto& [cell, ids] : cells) {
       std::vector<cv::Mat> crops;
       std::vector<std::string> captions;

@@ -150,7 +150,7 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
   SessionFolder folder;
   folder.timings = r.timings;
   Clock::time_point start = Clock::now();
-  fs::create_directories(out);
+  create_output_folder(out);
   nlohmann::json files = write_frame(r, out, manifest);
   if (!r.sample.edges.empty()) write_sampler_edges(r.sample.edges, out, manifest, files);
   if (r.grasp_function) write_grasp_function_grids(*r.grasp_function, out, manifest, files);

@@ -47,7 +47,8 @@ void write_depth_figure(const cv::Mat& depth, const std::filesystem::path& png,
   cairo_paint(cr);
 
   // The image, pixel for pixel.
-  put_pixels(surface, depth.rows, depth.cols, [&](int r, int c) {
+  // Bindings captured by copy: clang 14 (the fuzz build's) cannot capture them by reference.
+  put_pixels(surface, depth.rows, depth.cols, [&, lo = lo, hi = hi](int r, int c) {
     const float d = depth.at<float>(r, c);
     return d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
   });

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <csignal>
 #include <fstream>
@@ -83,6 +84,54 @@ TEST(AtomicFile, WriteFailureIsARunError) {
   std::signal(SIGXFSZ, handler);
   EXPECT_TRUE(threw);
   EXPECT_EQ(entries(dir.path()), 0u);  // the temporary file is gone too
+}
+
+// An output never replaces what is not a regular file: a FIFO, a device, a folder.
+TEST(AtomicFile, NonRegularTargetsAreRefusedAndKept) {
+  ScratchDir dir;
+  ASSERT_EQ(::mkfifo((dir / "fifo.npy").c_str(), 0600), 0);
+  std::filesystem::create_directories(dir / "folder.json");
+  for (const char* name : {"fifo.npy", "folder.json"}) {
+    try {
+      write_file_atomically(dir / name, "x");
+      FAIL() << name;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("would replace it"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(dir / "fifo.npy"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "folder.json"));
+  EXPECT_THROW(write_file_atomically("", "x"), Error);
+  // Nothing else was left in the folder.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 2);
+}
+
+TEST(AtomicFile, AnOutputFolderThatCannotBeMadeIsARunError) {
+  EXPECT_THROW(create_output_folder("/proc/graspscope_test/out"), RunError);
+}
+
+// Label shards into a dataset: all of them or none.
+TEST(StagedFiles, AppearTogetherOrNotAtAll) {
+  ScratchDir dir;
+  write_file_atomically(dir / "a.npz", "old");
+  {
+    StagedFiles staged;
+    write_file_atomically(staged.stage(dir / "a.npz"), "new a");
+    write_file_atomically(staged.stage(dir / "sub" / "b.npz"), "new b");
+    // The third one fails (a full disk): nothing is committed.
+  }
+  EXPECT_EQ(testing::read_text(dir / "a.npz"), "old");
+  EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "b.npz"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 2);  // a, sub
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "sub"), {}), 0);
+  StagedFiles staged;
+  write_file_atomically(staged.stage(dir / "a.npz"), "new a");
+  write_file_atomically(staged.stage(dir / "sub" / "b.npz"), "new b");
+  EXPECT_EQ(testing::read_text(dir / "a.npz"), "old");
+  staged.commit();
+  EXPECT_EQ(testing::read_text(dir / "a.npz"), "new a");
+  EXPECT_EQ(testing::read_text(dir / "sub" / "b.npz"), "new b");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 2);
 }
 
 }  // namespace

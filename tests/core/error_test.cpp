@@ -53,5 +53,13 @@ TEST(InvariantError, NamesFileAndLine) {
   FAIL() << "no InvariantError";
 }
 
+TEST(Error, IsOnePrintableLine) {
+  // A file's key with an ANSI escape and a message of several lines.
+  const Error e("f.yaml:3: unknown key '\x1b[2Jx'\n  expected one of\n\n  a, b\t c\x7f");
+  EXPECT_EQ(std::string(e.what()),
+            "f.yaml:3: unknown key '\\x1b[2Jx'; expected one of; a, b  c\\x7f");
+  EXPECT_EQ(printable_line("plain"), "plain");
+}
+
 }  // namespace
 }  // namespace graspscope

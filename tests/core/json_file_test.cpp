@@ -31,5 +31,24 @@ TEST(JsonFile, SyntaxErrorNamesFileAndLine) {
   }
 }
 
+TEST(JsonFile, NumberBeyondDoubleNamesFileAndKey) {
+  testing::ScratchDir dir;
+  testing::write_text(dir / "g.json", "{\"grasps\": [{\"depth\": 1e400}]}");
+  try {
+    read_json_file(dir / "g.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "g.json").string() +
+                                         ": the number '1e400' at key 'grasps.depth' is beyond "
+                                         "the range of a double");
+  }
+}
+
+TEST(JsonFile, SchemaIsAStringOfTheKind) {
+  EXPECT_TRUE(has_schema({{"schema", "a/1"}}, "a/1"));
+  EXPECT_FALSE(has_schema({{"schema", 1}}, "a/1"));
+  EXPECT_FALSE(has_schema(nlohmann::json::array(), "a/1"));
+}
+
 }  // namespace
 }  // namespace graspscope

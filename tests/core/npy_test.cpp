@@ -427,5 +427,21 @@ np.save(d + "/void.npy", np.zeros(2, dtype="V4"))
                     "claims shape (2,) of <f8 (16 data bytes) but the file holds 13 data bytes");
 }
 
+TEST(Npy, RepeatedHeaderKeysAreErrors) {
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (1,), 'shape': (2,), }";
+  header += std::string(117 - header.size(), ' ') + "\n";
+  std::string bytes = std::string("\x93NUMPY\x01\x00", 8) + static_cast<char>(header.size()) +
+                      std::string(1, '\0') + header + std::string(16, '\0');
+  try {
+    decode_npy(bytes, "twice.npy");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "twice.npy: malformed NPY header: the key 'shape' appears twice"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace graspscope
