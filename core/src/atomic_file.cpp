@@ -1,9 +1,13 @@
 #include "graspscope/core/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <fstream>
+#include <limits>
+#include <regex>
 #include <sstream>
 #include <system_error>
 
@@ -94,6 +98,20 @@ void StagedFiles::commit() {
                            "cannot move the finished file into place (" + ec.message() + ")");
   }
   staged_.clear();
+}
+
+void remove_stale_temporaries(const fs::path& folder) {
+  static const std::regex temporary(R"(^\..*\.tmp(\d{1,10})_\d+(\.[^.]*)?$)");
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file(ec) || !std::regex_match(name, m, temporary)) continue;
+    const long long pid = std::stoll(m[1].str());
+    const bool gone = pid > std::numeric_limits<pid_t>::max() ||
+                      (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
+    if (gone) fs::remove(entry.path(), ec);
+  }
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {

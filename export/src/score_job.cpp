@@ -57,6 +57,7 @@ ScoreSummary run_score_job(const fs::path& grasps_file, const sessions::ScoreSpe
   const sessions::ScoreRun run = sessions::run_score(grasps_file, spec);
   ScoreSummary summary;
   summary.scorer = scorer_json(spec, run);
+  manifest.begin(out);
   summary.qualities = write_qualities_file(run.grasps.ids, run.scores, summary.scorer,
                                            run.object_names, out, manifest);
   if (!run.depth.empty()) {

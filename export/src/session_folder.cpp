@@ -151,6 +151,7 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
   folder.timings = r.timings;
   Clock::time_point start = Clock::now();
   create_output_folder(out);
+  manifest.begin(out);
   nlohmann::json files = write_frame(r, out, manifest);
   if (!r.sample.edges.empty()) write_sampler_edges(r.sample.edges, out, manifest, files);
   if (r.grasp_function) write_grasp_function_grids(*r.grasp_function, out, manifest, files);

@@ -1,7 +1,12 @@
 #include "graspscope/core/manifest.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
+#include <cerrno>
+
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/version.hpp"
 #include "test_support.hpp"
@@ -28,6 +33,40 @@ TEST(Manifest, RecordsArtifactsAndWhatMadeThem) {
 TEST(Manifest, NoSeedIsNull) {
   Manifest manifest("demo", nlohmann::json::object(), std::nullopt);
   EXPECT_TRUE(manifest.to_json()["made_by"]["seed"].is_null());
+}
+
+// A run into a folder that held an earlier run: the set of files is replaced as a whole.
+TEST(Manifest, ARunReplacesTheEarlierRunsFilesAndKeepsOthers) {
+  testing::ScratchDir dir;
+  Manifest earlier("run", {}, 0);
+  for (const char* name : {"results.json", "stale.png"}) {
+    write_file_atomically(dir / name, "old");
+    earlier.add(name, "x");
+  }
+  earlier.write(dir.path());
+  write_file_atomically(dir / "notes.txt", "the user's");
+  // A killed writer's temporary file (a process id that is gone), and a live one's.
+  pid_t gone = 0;
+  for (pid_t pid = 4194000; pid > 3000000 && gone == 0; --pid)
+    if (::kill(pid, 0) != 0 && errno == ESRCH) gone = pid;
+  ASSERT_NE(gone, 0);
+  const std::string dead = ".results.tmp" + std::to_string(gone) + "_0.json";
+  const std::string live = ".results.tmp" + std::to_string(::getpid()) + "_7.json";
+  testing::write_text(dir / dead, "partial");
+  testing::write_text(dir / live, "being written");
+
+  Manifest run("run", {}, 0);
+  run.begin(dir.path());
+  EXPECT_FALSE(std::filesystem::exists(dir / "manifest.json")) << "no manifest until complete";
+  EXPECT_FALSE(std::filesystem::exists(dir / dead));
+  EXPECT_TRUE(std::filesystem::exists(dir / live));
+  write_file_atomically(dir / "results.json", "new");
+  run.add("results.json", "x");
+  run.write(dir.path());
+  EXPECT_EQ(testing::read_text(dir / "results.json"), "new");
+  EXPECT_FALSE(std::filesystem::exists(dir / "stale.png"));
+  EXPECT_EQ(testing::read_text(dir / "notes.txt"), "the user's");
+  EXPECT_EQ(read_json_file(dir / "manifest.json")["artifacts"].size(), 1u);
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ class GRASPSCOPE_CORE_API StagedFiles {
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> staged_;  // staged, final
 };
 
+// Removes from folder the temporary files (".NAME.tmpPID_N.EXT") of writers whose process is gone:
+// a run that was killed part-way.
+GRASPSCOPE_CORE_API void remove_stale_temporaries(const std::filesystem::path& folder);
+
 // Reads a whole file; Error naming the file when it is missing, a folder or unreadable, RunError
 // when reading fails part-way (an I/O error).
 GRASPSCOPE_CORE_API std::string read_file(const std::filesystem::path& path);
