@@ -32,8 +32,8 @@ void add_demo_command(CLI::App& app, Action& action) {
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       const auto file = asset_dir() / "sessions" / "demo.yaml";
-      return run_session_folder(sessions::read_session_file(file), o->seed, o->out, o->json, "demo",
-                                recorded_options(*cmd));
+      return run_session_folder(sessions::read_session_file(file), o->seed, o->out, o->json, false,
+                                "demo", recorded_options(*cmd));
     };
   });
 }

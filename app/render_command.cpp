@@ -1,8 +1,11 @@
 // graspscope render MESH --out DIR: one mesh in a stable pose on a table, seen from above (or from
 // N randomised viewsphere views), written as depth, colour, mask, camera, cloud and occupancy.
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
+#include "graspscope/core/error.hpp"
 #include "graspscope/export/render_job.hpp"
 #include "scene_options.hpp"
 #include "shared_options.hpp"
@@ -17,8 +20,28 @@ struct RenderOptions {
   bool noise = false;
   std::uint64_t seed = 0;
   int views = 0;
+  bool force = false;
   bool json = false;
 };
+
+// About 20 bytes a pixel a view (depth.npy 4, mask.npy 1, cloud.pcd 12, the PNGs), measured on
+// the 640 x 480 default; refused beyond kMaxOutputBytes unless --force.
+constexpr double kBytesPerPixelView = 20.0;
+constexpr double kMaxOutputBytes = 10.0 * (1ull << 30);
+
+void check_output_size(const RenderOptions& o, const sessions::BuiltScene& built) {
+  const render::CameraIntrinsics& k = built.scene.intrinsics;
+  const double bytes =
+      std::max(o.views, 1) * static_cast<double>(k.width) * k.height * kBytesPerPixelView;
+  if (bytes > kMaxOutputBytes && !o.force) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "--views %d of %d x %d pixels would write about %.1f GB into --out; give "
+                  "--force to write them anyway",
+                  o.views, k.width, k.height, bytes / 1e9);
+    throw Error(text);
+  }
+}
 
 int run(const RenderOptions& o, const CLI::App& command) {
   exporting::RenderJob job;
@@ -30,6 +53,7 @@ int run(const RenderOptions& o, const CLI::App& command) {
 
   // Everything that can be wrong with the input fails here, before the first file is written.
   const sessions::BuiltScene built = sessions::build_scene(o.scene.scene_spec(o.mesh));
+  check_output_size(o, built);
   Manifest manifest("render", recorded_options(command), o.seed);
   const auto summary = exporting::run_render_job(built, job, o.out, manifest);
   if (o.json) {
@@ -75,6 +99,9 @@ void add_render_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0, 1000000))
       ->excludes(options->scene.camera_height_option)
       ->excludes(options->scene.camera_pose_option);
+  cmd->add_flag("--force", options->force,
+                "Write the views even when they would fill more than 10 GiB (refused otherwise, "
+                "with the estimate)");
   add_json_flag(*cmd, options->json);
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run(*options, *cmd); }; });

@@ -14,6 +14,7 @@ struct RunOptions {
   std::string session, out;
   std::optional<std::uint64_t> seed;
   bool json = false;
+  bool force = false;
 };
 
 }  // namespace
@@ -30,11 +31,14 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("session", o->session, "The session .yaml")->required();
   add_out_option(*cmd, o->out);
   add_seed_option(*cmd, o->seed, "Seed of every random draw (default: the file's `seed`)");
+  cmd->add_flag("--force", o->force,
+                "Run a session estimated to need more than 16 GiB (refused otherwise, with the "
+                "estimate)");
   add_json_flag(*cmd, o->json);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       return run_session_folder(sessions::read_session_file(o->session), o->seed, o->out, o->json,
-                                "run", recorded_options(*cmd));
+                                o->force, "run", recorded_options(*cmd));
     };
   });
 }

@@ -322,5 +322,24 @@ TEST(HostileInput, ResultsFiguresReadAreCheckedAsStrictlyAsRunWritesThem) {
   }
 }
 
+// Options within their ranges that would ask for terabytes: refused up front with the estimate.
+TEST(HostileInput, BoundedWorkIsEstimatedAndRefused) {
+  ScratchDir dir;
+  write_text(dir / "box.obj", kTetrahedron);
+  const fs::path out = dir / "out";
+  expect_refused("render " + quoted(dir / "box.obj") + " --views 1000000 --out " + quoted(out),
+                 "--views 1000000", "6144.0 GB", out);
+  write_text(dir / "huge.yaml",
+             "scene:\n  objects:\n    - {mesh: box.obj}\n"
+             "cem: {seeds: 100000, samples: 100000, iterations: 100}\n");
+  expect_refused("run " + quoted(dir / "huge.yaml") + " --out " + quoted(out), "--force", "GB",
+                 out);
+  write_text(dir / "grid.yaml",
+             "scene:\n  objects:\n    - {mesh: box.obj}\n  camera: {image_width: 8192, "
+             "image_height: 8192}\ngrasp_function: {step: 1, angles: 180}\n");
+  expect_refused("run " + quoted(dir / "grid.yaml") + " --out " + quoted(out), "grasp-function",
+                 "GB", out);
+}
+
 }  // namespace
 }  // namespace graspscope
