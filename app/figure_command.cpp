@@ -93,11 +93,11 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
       ->delimiter(',');
   cmd->add_option("--size", o->style.size,
-                  "W or W,H in inches (each 1 to 100): the figure as wide as W, narrower when "
+                  "W or W,H in inches (each 1 to 1000): the figure as wide as W, narrower when "
                   "it would be taller than H (default: the figure's own size)")
       ->delimiter(',')
       ->expected(1, 2)
-      ->check(CLI::Range(1.0, 100.0));
+      ->check(CLI::Range(1.0, 1000.0));
   cmd->add_option("--dpi", o->style.dpi, "Dots per inch of a PNG")
       ->capture_default_str()
       ->check(CLI::Range(30.0, 1200.0));

@@ -94,12 +94,13 @@ FadedDepth faded_depth(const cv::Mat& depth, const cv::Rect& crop) {
   for (int i = 0; i < 256; ++i) lut[i] = faded(gray.at((i + 0.5) / 256));
   const Rgb none = faded(kNoReturnColor);
   FadedDepth background{make_surface(crop.width, crop.height), crop};
-  put_pixels(background.surface.get(), crop.height, crop.width, [&](int r, int c) {
-    const float d = depth.at<float>(crop.y + r, crop.x + c);
-    if (!(d > 0)) return none;
-    const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
-    return lut[std::min(static_cast<int>(t * 256.0), 255)];
-  });
+  put_pixels(background.surface.get(), crop.height, crop.width,
+             [&, lo = lo, hi = hi](int r, int c) {
+               const float d = depth.at<float>(crop.y + r, crop.x + c);
+               if (!(d > 0)) return none;
+               const double t = std::clamp((d - lo) / (hi - lo), 0.0, 1.0);
+               return lut[std::min(static_cast<int>(t * 256.0), 255)];
+             });
   return background;
 }
 

@@ -83,10 +83,11 @@ Surface crop_surface(const cv::Mat& crop) {
   const auto [lo, hi] = depth_range(crop);
   const Colormap map = Colormap::named("gray_r");
   Surface surface = make_surface(crop.cols * kUpsample, crop.rows * kUpsample);
-  put_pixels(surface.get(), crop.rows * kUpsample, crop.cols * kUpsample, [&](int r, int c) {
-    const float d = crop.at<float>(r / kUpsample, c / kUpsample);
-    return d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
-  });
+  put_pixels(surface.get(), crop.rows * kUpsample, crop.cols * kUpsample,
+             [&, lo = lo, hi = hi](int r, int c) {
+               const float d = crop.at<float>(r / kUpsample, c / kUpsample);
+               return d > 0 ? map.at((d - lo) / (hi - lo)) : kNoReturnColor;
+             });
   return surface;
 }
 

@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -118,6 +120,27 @@ bool write_all(int fd, const void* data, std::size_t size) {
   return true;
 }
 
+// The importer's memory: what the process maps now plus 2 GiB and 100 bytes per byte of the file,
+// so that a count the header checks do not know (a Collada array's) cannot take the machine's
+// memory; past it the importer fails (bad_alloc), and the file is refused.
+void limit_memory(const fs::path& path) {
+  long pages = 0;
+  if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%ld", &pages) != 1) pages = 0;
+    std::fclose(statm);
+  }
+  std::error_code ec;
+  const double file = static_cast<double>(fs::file_size(path, ec));
+  const double limit = static_cast<double>(pages) * static_cast<double>(::sysconf(_SC_PAGESIZE)) +
+                       2.0 * (1ull << 30) + 100.0 * (ec ? 0.0 : file);
+  rlimit memory{};
+  if (::getrlimit(RLIMIT_AS, &memory) != 0) return;
+  if (memory.rlim_max == RLIM_INFINITY || limit < static_cast<double>(memory.rlim_max)) {
+    memory.rlim_cur = static_cast<rlim_t>(limit);
+    ::setrlimit(RLIMIT_AS, &memory);
+  }
+}
+
 [[noreturn]] void run_child(const fs::path& path, int fd) {
   // A crash here is the parent's to report: default signal dispositions, no sanitizer or fuzzer
   // report of someone else's bug.
@@ -131,6 +154,7 @@ bool write_all(int fd, const void* data, std::size_t size) {
 #ifdef GRASPSCOPE_HAS_SANITIZER_DEATH_CALLBACK
   __sanitizer_set_death_callback([] { ::_exit(70); });
 #endif
+  limit_memory(path);
   std::string answer;
   try {
     Assimp::Importer importer;

@@ -131,8 +131,11 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   expect_bad("figure cem --in " + results() + " --cmap nope --out " + quoted(path("c.png")),
              "nope");
   expect_bad("figure cem --in " + results() + " --out " + quoted(path("c.gif")), "c.gif");
-  expect_bad("figure cem --in " + results() + " --size 3,0.5 --out " + quoted(path("c.png")),
-             "size: the figure does not fit 3 x 0.5 in: its text and margins alone are larger");
+  expect_bad("figure cem --in " + results() + " --size 3,1 --out " + quoted(path("c.png")),
+             "size: the figure does not fit 3 x 1 in: its text and margins alone are larger");
+  // A tenth of an inch drew a tiny PNG: sizes are 1 to 1000 inches.
+  expect_bad("figure cem --in " + results() + " --size 0.1 --out " + quoted(path("c.png")),
+             "--size: Value 0.1 not in range");
   write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
   expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
              "not a session's results.json");

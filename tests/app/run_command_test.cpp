@@ -236,6 +236,10 @@ TEST(SessionCommand, DefaultsAreACompleteFileTheDocsShow) {
       << "docs/session.md must show `graspscope session --defaults` as it is";
   ScratchDir dir;
   write_text(dir / "d.yaml", defaults.out);
+  // --check loads the meshes the file names (meshes/box.obj beside it).
+  std::filesystem::create_directories(dir / "meshes");
+  std::filesystem::copy_file(testing::source_dir() / "assets/meshes/box.obj",
+                             dir / "meshes/box.obj");
   const auto check = run_graspscope("session --check " + quoted(dir / "d.yaml"));
   EXPECT_EQ(check.exit_code, 0) << check.err;
   EXPECT_NE(check.out.find("reg_covar: 0.01"), std::string::npos) << check.out;

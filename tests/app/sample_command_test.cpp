@@ -118,7 +118,8 @@ np.save(sys.argv[2], d)
   const auto negative =
       run_graspscope("sample " + quoted(dir / "negative.npy") + " --out " + quoted(dir / "bad"));
   EXPECT_EQ(negative.exit_code, 2);
-  EXPECT_NE(negative.err.find("depth values must be metres >= 0"), std::string::npos)
+  EXPECT_NE(negative.err.find("depths must be 0 or NaN (no return) or metres within"),
+            std::string::npos)
       << negative.err;
   const auto tiny = run_graspscope(
       "sample " + quoted(dir / "tiny.npy") +

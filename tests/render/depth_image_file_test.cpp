@@ -59,10 +59,13 @@ TEST(DepthImageFile, WrongTypeSizeOrValuesAreErrorsNamingTheFile) {
   testing::expect_file_error(
       [&] { read_depth_image(dir / "small.npy", camera(4, 2), "give --width"); }, dir / "small.npy",
       "the image is 3 x 2 pixels, the camera's 4 x 2 (give --width)");
-  for (const float bad : {-0.1f, std::numeric_limits<float>::infinity()}) {
+  // Negative, infinite, below 0.1 mm (1e-30 m crashed the sampler) or beyond 1 km.
+  for (const float bad : {-0.1f, std::numeric_limits<float>::infinity(), 1e-30f, 5e-5f, 2e3f}) {
     write_depth(dir / "bad.npy", {0.5f, bad, 0.5f, 0.5f, 0.5f, 0.5f}, 3, 2);
     testing::expect_file_error([&] { read_depth_image(dir / "bad.npy", camera(3, 2), "h"); },
-                               dir / "bad.npy", "depth values must be metres >= 0");
+                               dir / "bad.npy",
+                               "at pixel (1, 0): depths must be 0 or NaN (no return) or metres "
+                               "within [1e-4, 1000]");
   }
 }
 
