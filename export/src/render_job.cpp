@@ -104,6 +104,7 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   request.request.color = formats.color;
   request.request.mask = formats.mask;
   nlohmann::json frame_records = nlohmann::json::array();
+  manifest.begin(out);
   summary.renderer =
       sessions::render_views(built, request, [&](const sessions::RenderedView& view) {
         const std::string prefix = spec.views > 0 ? view_folder(view.index) : "";

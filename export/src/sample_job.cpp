@@ -98,6 +98,7 @@ SampleSummary run_sample_job(const sessions::SceneSpec& scene, const SampleJob& 
   check_dataset_folder(job.dataset);
   const sessions::SampleRun run = sessions::run_sample(scene, spec_of(job));
   job.files.validate(render::scene_reach(run.built.scene, true));
+  manifest.begin(out);
   write_frame_files(run.frame, run.built.scene, out, "", job.files, manifest);
   sessions::write_scene_file(scene, out / "scene.yaml");
   manifest.add("scene.yaml", "the scene sampled, for `score --scene`");
@@ -112,6 +113,7 @@ SampleSummary run_sample_job(const cv::Mat& depth, const render::CameraIntrinsic
       sessions::run_sample(depth, intrinsics, camera_pose, spec_of(job), mask);
   FrameFileOptions files = job.files;
   files.formats.color = files.formats.mask = false;  // a depth image has neither
+  manifest.begin(out);
   write_frame_files(run.frame, run.built.scene, out, "", files, manifest);
   return write_sample(run, job, out, manifest);
 }
