@@ -1,12 +1,10 @@
 #include "graspscope/render/mesh_io.hpp"
 
 #include <assimp/config.h>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <cmath>
 #include <map>
 #include <numeric>
