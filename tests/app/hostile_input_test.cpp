@@ -9,6 +9,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <tuple>
 
 #include "graspscope/core/npy.hpp"
 #include "test_support.hpp"
@@ -339,6 +340,30 @@ TEST(HostileInput, BoundedWorkIsEstimatedAndRefused) {
              "image_height: 8192}\ngrasp_function: {step: 1, angles: 180}\n");
   expect_refused("run " + quoted(dir / "grid.yaml") + " --out " + quoted(out), "grasp-function",
                  "GB", out);
+}
+
+// session --check passes only what run would start: it loads the meshes, finds their stable
+// poses and imports the models.
+TEST(HostileInput, SessionCheckRunsEveryCheckThatNeedsNoRendering) {
+  ScratchDir dir;
+  write_text(dir / "box.obj", kTetrahedron);
+  ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
+  write_text(dir / "model.onnx", "not a model");
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"missing.yaml", "scene:\n  objects:\n    - {mesh: none.obj}\n", "no such file"},
+      {"fifo.yaml", "scene:\n  objects:\n    - {mesh: pipe.obj}\n", "not a regular file"},
+      {"pose.yaml", "scene:\n  objects:\n    - {mesh: box.obj, stable_pose: 999}\n",
+       "stable pose 999 does not exist"},
+      {"model.yaml",
+       "scene:\n  objects:\n    - {mesh: box.obj}\nscorer:\n  kind: onnx\n  onnx: {model: "
+       "model.onnx}\n",
+       "model.onnx"}};
+  for (const auto& [name, text, expect] : cases) {
+    write_text(dir / name, text);
+    expect_refused("session --check " + quoted(dir / name), "", expect, dir / "none");
+  }
+  write_text(dir / "good.yaml", "scene:\n  objects:\n    - {mesh: box.obj}\n");
+  EXPECT_EQ(graspscope("session --check " + quoted(dir / "good.yaml")).exit_code, 0);
 }
 
 }  // namespace
