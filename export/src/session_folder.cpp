@@ -112,7 +112,7 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
     if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
     emit(session_figure_name(kind), caption,
-         [&](const fs::path& p) { write_session_figure(kind, data, style, p); });
+         [&, kind = kind](const fs::path& p) { write_session_figure(kind, data, style, p); });
   }
   if (!r.frame.color.empty()) {
     FigureStyle on_color = style;
