@@ -86,8 +86,10 @@ Rows read_csv_rows(const std::filesystem::path& path) {
                                  std::to_string(cells.size()) + " cells, the header has " +
                                  std::to_string(header.size()));
     const double id = parse_number(cells[id_column], path, number);
-    if (id != std::floor(id) || id < 0)
-      throw_file_error(path, "line " + std::to_string(number) + ": id must be an integer >= 0");
+    // Below 2^53 every integer is exact, and the cast to int64 defined (1e69 was neither).
+    if (id != std::floor(id) || id < 0 || id > 9007199254740992.0)
+      throw_file_error(path,
+                       "line " + std::to_string(number) + ": id must be an integer in 0 .. 2^53");
     Row row;
     for (std::size_t c = 0; c < cells.size(); ++c)
       if (static_cast<int>(c) != id_column)
