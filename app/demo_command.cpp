@@ -37,7 +37,7 @@ void add_demo_command(CLI::App& app, Action& action) {
       sessions::SessionSpec spec =
           sessions::read_session_file(asset_dir() / "sessions" / "demo.yaml");
       o->backend->apply(spec.scene.camera);
-      return run_session_folder(std::move(spec), o->seed, o->out, o->json, "demo",
+      return run_session_folder(std::move(spec), o->seed, o->out, o->json, false, "demo",
                                 recorded_options(*cmd));
     };
   });

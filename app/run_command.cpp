@@ -15,6 +15,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   bool json = false;
   std::shared_ptr<BackendOption> backend;
+  bool force = false;
 };
 
 }  // namespace
@@ -32,13 +33,16 @@ void add_run_command(CLI::App& app, Action& action) {
   add_out_option(*cmd, o->out);
   add_seed_option(*cmd, o->seed, "Seed of every random draw (default: the file's `seed`)");
   o->backend = std::make_shared<BackendOption>(*cmd);
+  cmd->add_flag("--force", o->force,
+                "Run a session estimated to need more than 16 GiB (refused otherwise, with the "
+                "estimate)");
   add_json_flag(*cmd, o->json);
   add_threads_option(*cmd);
   cmd->callback([o, cmd, &action] {
     action = [o, cmd] {
       sessions::SessionSpec spec = sessions::read_session_file(o->session);
       o->backend->apply(spec.scene.camera);
-      return run_session_folder(std::move(spec), o->seed, o->out, o->json, "run",
+      return run_session_folder(std::move(spec), o->seed, o->out, o->json, o->force, "run",
                                 recorded_options(*cmd));
     };
   });

@@ -38,7 +38,8 @@ graspscope_add_library(export
   src/session_figures.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
-# Rendering jobs load the OpenGL back-end modules at run time; build them with them.
-if(GRASPSCOPE_RENDER_MODULES)
+# Rendering jobs load the OpenGL back-end modules at run time; build them with them (the fuzz
+# targets render nothing, and their static, non-PIC libraries make no module).
+if(GRASPSCOPE_RENDER_MODULES AND NOT GRASPSCOPE_FUZZ)
   add_dependencies(graspscope_export ${GRASPSCOPE_RENDER_MODULES})
 endif()

@@ -112,7 +112,7 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
     if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
     emit(session_figure_name(kind), caption,
-         [&](const fs::path& p) { write_session_figure(kind, data, style, p); });
+         [&, kind = kind](const fs::path& p) { write_session_figure(kind, data, style, p); });
   }
   if (!r.frame.color.empty()) {
     FigureStyle on_color = style;
@@ -150,7 +150,8 @@ SessionFolder write_session_folder(const sessions::SessionResults& r, const fs::
   SessionFolder folder;
   folder.timings = r.timings;
   Clock::time_point start = Clock::now();
-  fs::create_directories(out);
+  create_output_folder(out);
+  manifest.begin(out);
   nlohmann::json files = write_frame(r, out, manifest);
   if (!r.sample.edges.empty()) write_sampler_edges(r.sample.edges, out, manifest, files);
   if (r.grasp_function) write_grasp_function_grids(*r.grasp_function, out, manifest, files);

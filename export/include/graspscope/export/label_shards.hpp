@@ -1,7 +1,7 @@
 // Label shards beside a Dex-Net dataset's tensors, as autolab_core's TensorDataset reads them:
 // tensors/<field>_%05d.npz (int32 arr_0, one value a datapoint, -1 for none), one for every shard,
-// and the field added to config.json. All or nothing: every shard is written under a temporary
-// name first and renamed only once all are written, config.json last.
+// and the field added to config.json. All or nothing: every shard and config.json are staged
+// beside their places and moved there together (StagedFiles).
 #pragma once
 
 #include <cstdint>
