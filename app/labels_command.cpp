@@ -51,6 +51,10 @@ void print_warnings(const std::vector<std::string>& warnings) {
 }
 
 int run_export(const LabelsOptions& o) {
+  if (o.out.empty() && o.format != "tensor")
+    throw Error("--out: the folder for --format " + o.format +
+                " (only tensor writes beside the "
+                "dataset)");
   const serve::LabelChoice choice = choice_of(o);
   auto store = open_store(o.store);
   std::vector<std::string> warnings;
@@ -185,7 +189,8 @@ void add_labels_command(CLI::App& app, Action& action) {
                                       "or the majority's (--consensus majority)");
   out->add_option("STORE", options->store, "The label store")->required();
   add_out_option(*out, options->out,
-                 "Where csv and npy files go (tensor writes beside each dataset)");
+                 "Where csv and npy files go (tensor writes beside each dataset instead)")
+      ->required(false);
   out->add_option("--format", options->format, "csv, npy or tensor")
       ->capture_default_str()
       ->check(CLI::IsMember({"csv", "npy", "tensor"}));
