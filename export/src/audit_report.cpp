@@ -142,9 +142,10 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
     overlays::write_metric_histogram(histogram, out / "method_edges.png");
     manifest.add("metric_histogram.png", "the metric of the grasps not in collision, threshold");
     manifest.add("method_edges.png", "the same with each binning method's edges");
-    figures.insert(figures.end(),
-                   {{"metric_histogram.png", "the metric of the grasps not in collision (Figure 3.3)"},
-                    {"method_edges.png", "each binning method's edges (Figure 3.8)"}});
+    figures.insert(
+        figures.end(),
+        {{"metric_histogram.png", "the metric of the grasps not in collision (Figure 3.3)"},
+         {"method_edges.png", "each binning method's edges (Figure 3.8)"}});
   }
   counts.log_y = true;  // collisions dwarf the other classes
   overlays::write_class_counts(counts, out / "class_counts.png");
@@ -164,10 +165,11 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
                                  {"audit", j},
                                  {"dataset_id", nullptr},
                                  {"figures", figures_json(shown)}};
-  write_file_atomically(out / "report.html",
-                        report_viewer_page("graspscope audit",
-                                           {{std::string("runs/") + kReportRunId + "/audit", answer}},
-                                           std::string("audit/") + kReportRunId));
+  write_file_atomically(
+      out / "report.html",
+      report_viewer_page("graspscope audit",
+                         {{std::string("runs/") + kReportRunId + "/audit", answer}},
+                         std::string("audit/") + kReportRunId));
   manifest.add("report.html", "the audit in the viewer, offline, with the figures");
 }
 

@@ -8,11 +8,11 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
-#include "graspscope/overlays/confusion_figure.hpp"
-#include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/export/confusion_samples_file.hpp"
 #include "graspscope/export/viewer_data.hpp"
 #include "graspscope/export/viewer_page.hpp"
+#include "graspscope/overlays/confusion_figure.hpp"
+#include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/sessions/datapoint_image.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
 #include "html_page.hpp"
@@ -39,7 +39,8 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
     const NpyArray& a = loaded.arrays.at(field);
     const std::size_t rows = loaded.rows;
     for (std::size_t id : wanted)
-      if (id >= first && id < first + rows) images[id] = sessions::datapoint_image(a, id - first, reader.file(shard, field).string());
+      if (id >= first && id < first + rows)
+        images[id] = sessions::datapoint_image(a, id - first, reader.file(shard, field).string());
     first += rows;
   }
   for (std::size_t id : wanted)
@@ -48,7 +49,6 @@ std::map<std::size_t, cv::Mat> dataset_images(const fs::path& dir, const std::st
                                 std::to_string(id) + " is not one of them");
   return images;
 }
-
 
 // report.html: the viewer's confusion page with every answer it asks for embedded: the models'
 // metrics, the figures, and every cell of every model (its first 60 samples, and for the first
@@ -81,7 +81,8 @@ std::string report_page(const std::vector<EvaluatedModel>& models, const Confusi
         answers[run + "/cell?model=" + std::to_string(model) + "&truth=" + std::to_string(t) +
                 "&pred=" + std::to_string(p) + "&per_page=60"] = std::move(cell);
       }
-  return report_viewer_page("graspscope confusion", answers, std::string("confusion/") + kReportRunId);
+  return report_viewer_page("graspscope confusion", answers,
+                            std::string("confusion/") + kReportRunId);
 }
 
 }  // namespace
@@ -129,7 +130,8 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
   for (const EvaluatedModel& m : models) predictions.push_back(m.predictions);
   const ConfusionSamples samples = confusion_samples(predictions, o.ids, o.dataset);
   write_confusion_samples(samples, out / "samples.npz");
-  manifest.add("samples.npz", "each sample's truth, predictions and datapoint index (the viewer's)");
+  manifest.add("samples.npz",
+               "each sample's truth, predictions and datapoint index (the viewer's)");
   std::vector<overlays::ConfusionPanel> panels;
   std::vector<overlays::DifferenceSeries> spread;
   for (const EvaluatedModel& m : models) {
@@ -164,8 +166,9 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
   // A PDF cannot be an <img>: the report then shows the figures' numbers only.
   std::vector<ViewFigure> figures;
   if (o.figure_extension != ".pdf")
-    for (const auto& [file, caption] : {std::pair{heatmap, std::string("the confusion matrices")},
-                                        std::pair{differences, std::string("predicted - true bin")}})
+    for (const auto& [file, caption] :
+         {std::pair{heatmap, std::string("the confusion matrices")},
+          std::pair{differences, std::string("predicted - true bin")}})
       figures.push_back({file, caption, figure_data_uri(out / file)});
   write_file_atomically(out / "report.html",
                         report_page(models, samples, out, figures, o.dataset.has_value()));
