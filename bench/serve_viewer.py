@@ -30,6 +30,9 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "serve"))
 import viewer_in_chromium as browser  # noqa: E402
 
+# Chromium talks to the loopback server only: the tests' flags map every other host to nothing.
+assert "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1" in browser.FLAGS
+
 
 def dataset(folder, shards, rows):
     os.makedirs(f"{folder}/tensors")

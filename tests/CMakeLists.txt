@@ -139,7 +139,8 @@ target_link_libraries(tests_serve PRIVATE graspscope::serve PkgConfig::HTTPLIB o
 target_include_directories(tests_serve PRIVATE ${PROJECT_SOURCE_DIR}/serve/src)
 add_dependencies(tests_serve graspscope ${GRASPSCOPE_RENDER_MODULES})  # the suite makes a demo session
 
-# The viewer's page in Debian's headless Chromium (chromium-driver, python3-selenium): every view,
+# The viewer's page in Debian's headless Chromium (chromium-driver, python3-selenium), started with
+# --host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1 among its flags: every view,
 # and a report.html opened from file://.
 add_test(NAME serve.ViewerInChromium
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/viewer_in_chromium.py

@@ -17,7 +17,7 @@ TEST(ServeCommand, RefusesAMissingFolderAndAnExposedServerWithoutAToken) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("missing"), std::string::npos) << missing.err;
   const auto exposed =
-      testing::run_graspscope("serve " + quoted(dir.path()) + " --host 0.0.0.0 --token none");
+      testing::run_graspscope("serve " + quoted(dir.path()) + " --host 192.0.2.1 --token none");
   EXPECT_EQ(exposed.exit_code, 2);
   EXPECT_NE(exposed.err.find("needs a token"), std::string::npos) << exposed.err;
   EXPECT_EQ(std::count(exposed.err.begin(), exposed.err.end(), '\n'), 1) << exposed.err;

@@ -2,7 +2,6 @@
 // checked against the files it reads, and every kind of bad request answered with a 4xx while it
 // goes on serving.
 #include "graspscope/serve/viewer_server.hpp"
-#include "http_library.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +16,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
+#include "http_library.hpp"
 #include "test_support.hpp"
 
 namespace graspscope {
@@ -355,7 +355,7 @@ TEST(ServeOptions, RefusesWhatWouldExposeOrCannotServe) {
   testing::expect_file_error([&] { o.validate(); }, dir / "missing", "not a folder");
   o.roots = {dir.path()};
   o.store = dir / "labels.sqlite";
-  o.host = "0.0.0.0";
+  o.host = "192.0.2.1";               // a documentation address: refused before anything binds
   EXPECT_THROW(o.validate(), Error);  // beyond this machine with no token
   o.token = kToken;
   EXPECT_NO_THROW(o.validate());
@@ -364,7 +364,7 @@ TEST(ServeOptions, RefusesWhatWouldExposeOrCannotServe) {
   EXPECT_TRUE(serve::is_loopback_host("127.0.0.1"));
   EXPECT_TRUE(serve::is_loopback_host("127.1.2.3"));
   EXPECT_TRUE(serve::is_loopback_host("::1"));
-  EXPECT_FALSE(serve::is_loopback_host("0.0.0.0"));
+  EXPECT_FALSE(serve::is_loopback_host("192.0.2.1"));
   EXPECT_FALSE(serve::is_loopback_host("10.0.0.1"));
   const std::string a = serve::make_access_token(), b = serve::make_access_token();
   EXPECT_EQ(a.size(), 32u);
