@@ -11,5 +11,6 @@ graspscope_add_library(core
   src/progress.cpp
   src/parallel.cpp
   src/manifest.cpp
+  src/shard.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP PkgConfig::LIBDEFLATE TBB::tbb)

@@ -30,7 +30,8 @@ graspscope_add_test_suite(core
   core/progress_test.cpp
   core/parallel_test.cpp
   core/npz_test.cpp
-  core/numeric_file_test.cpp)
+  core/numeric_file_test.cpp
+  core/shard_test.cpp)
 
 graspscope_add_test_suite(render
   render/primitives_test.cpp
