@@ -107,17 +107,6 @@ bool CatalogueEntry::has_artifact(const std::string& path) const {
                      [&](const Artifact& a) { return a.path == path; });
 }
 
-std::string stable_id(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
-
 RunCatalogue::RunCatalogue(std::vector<fs::path> roots) {
   for (const fs::path& root : roots) {
     std::error_code ec;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/stable_id.hpp"
+
 namespace graspscope::serve {
 
 struct Artifact {
@@ -64,8 +66,5 @@ class RunCatalogue {
   };
   std::map<std::filesystem::path, Cached> cache_;
 };
-
-// A 16-hex-digit FNV-1a hash of text.
-std::string stable_id(const std::string& text);
 
 }  // namespace graspscope::serve
