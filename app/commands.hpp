@@ -23,5 +23,6 @@ void add_session_command(CLI::App& app, Action& action);
 void add_figure_command(CLI::App& app, Action& action);
 void add_serve_command(CLI::App& app, Action& action);
 void add_labels_command(CLI::App& app, Action& action);
+void add_batch_command(CLI::App& app, Action& action);
 
 }  // namespace graspscope::app

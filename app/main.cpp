@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   graspscope::app::add_demo_command(app, action);
   graspscope::app::add_serve_command(app, action);
   graspscope::app::add_labels_command(app, action);
+  graspscope::app::add_batch_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,5 +13,6 @@ graspscope_add_library(core
   src/manifest.cpp
   src/shard.cpp
   src/stable_id.cpp
+  src/spelling.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_link_libraries(graspscope_core PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::MINIZIP PkgConfig::LIBDEFLATE TBB::tbb)

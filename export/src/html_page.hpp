@@ -3,7 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 namespace graspscope::exporting {
 
@@ -12,5 +16,12 @@ std::string html_escape(const std::string& text);
 std::string data_uri(const std::string& bytes, const std::string& mime);
 // The data URI of a figure file: image/png, or image/svg+xml for .svg.
 std::string figure_data_uri(const std::filesystem::path& figure);
+
+// A page template with its markers ("{{title}}", ...) replaced: the template holds each once, in
+// the order given, and nothing inserted is ever taken for a marker.
+std::string filled(std::string_view page,
+                   const std::vector<std::pair<std::string_view, std::string_view>>& parts);
+// JSON for a <script type="application/json"> element, safe to inline (no '<' in it).
+std::string script_safe_json(const nlohmann::json& j);
 
 }  // namespace graspscope::exporting

@@ -5,18 +5,12 @@
 #include <sstream>
 
 #include "graspscope/core/atomic_file.hpp"
+#include "csv_cell.hpp"
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
 namespace {
-
-std::string cell(const std::string& text) {
-  if (text.find_first_of(",\"") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 // One line's cells; Error on an unclosed quote.
 std::vector<std::string> cells_of(const std::string& line, const fs::path& path, std::size_t n) {
@@ -51,10 +45,10 @@ void write_human_labels_csv(const std::vector<HumanLabelRow>& rows, const fs::pa
     char time[32];
     std::snprintf(time, sizeof time, "%.3f", r.time);
     const std::string part = std::to_string(r.part), item = std::to_string(r.item);
-    out << r.kind << ',' << cell(r.source) << ',' << r.source_hash << ',' << (datapoint ? part : "")
+    out << r.kind << ',' << csv_cell(r.source) << ',' << r.source_hash << ',' << (datapoint ? part : "")
         << ',' << (datapoint ? item : "") << ',' << (r.index ? std::to_string(*r.index) : "") << ','
         << (datapoint ? "" : part) << ',' << (datapoint ? "" : item) << ',' << r.user << ','
-        << r.value << ',' << cell(r.note) << ',' << cell(tags) << ',' << time << '\n';
+        << r.value << ',' << csv_cell(r.note) << ',' << csv_cell(tags) << ',' << time << '\n';
   }
   write_file_atomically(path, out.str());
 }

@@ -8,37 +8,12 @@
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/spelling.hpp"
 #include "session_fields.hpp"
 
 namespace graspscope::sessions {
 namespace fs = std::filesystem;
 namespace {
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-// " (did you mean 'x'?)" for the nearest of known, when one is within a third of the word.
-std::string did_you_mean(const std::string& word, const std::vector<std::string>& known) {
-  std::string best;
-  std::size_t best_distance = word.size() / 3 + 2;
-  for (const auto& k : known) {
-    const std::size_t d = edit_distance(word, k);
-    if (d < best_distance) best_distance = d, best = k;
-  }
-  return best.empty() ? std::string() : std::string(" (did you mean '").append(best).append("'?)");
-}
 
 std::string join(const std::vector<std::string>& words) {
   std::string list;
@@ -273,11 +248,15 @@ SessionSpec read_session_file(const fs::path& path) {
   } catch (const YAML::ParserException& e) {
     throw Error(path.string() + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
+  return read_session_node(root, path);
+}
+
+SessionSpec read_session_node(const YAML::Node& root, const fs::path& file) {
   if (!root.IsMap() || !root["scene"])
-    throw Error(path.string() + ": scene: missing: the file needs a 'scene:' section");
+    throw Error(file.string() + ": scene: missing: the file needs a 'scene:' section");
   SessionSpec spec;
-  spec.file = path;
-  YamlSessionReader reader(path, root);
+  spec.file = file;
+  YamlSessionReader reader(file, root);
   visit_session(spec, reader);
   reader.finish();
   check_session(spec);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 #include "graspscope/overlays/export.hpp"
 
@@ -11,5 +12,9 @@ namespace graspscope::overlays {
 
 // image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1); written atomically.
 GRASPSCOPE_OVERLAYS_API void write_png(const cv::Mat& image, const std::filesystem::path& path);
+
+// The PNG file scaled down (never up) to at most max_width px wide, as the bytes of a PNG: the
+// thumbnails a batch report embeds. Error naming the file when it is not a readable PNG.
+GRASPSCOPE_OVERLAYS_API std::string png_thumbnail(const std::filesystem::path& png, int max_width);
 
 }  // namespace graspscope::overlays

@@ -19,6 +19,10 @@
 #include "graspscope/sessions/scorer_spec.hpp"
 #include "graspscope/sessions/uniform_sampler.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace graspscope::sessions {
 
 struct SamplerSpec {
@@ -59,6 +63,11 @@ struct SessionSpec {
 // is required, every other key has its default. Error: "FILE:LINE: key.path: what was found and
 // what was expected".
 GRASPSCOPE_SESSIONS_API SessionSpec read_session_file(const std::filesystem::path& path);
+// The same from a mapping already parsed (yaml-cpp), as `file` would hold it: paths relative to
+// file's folder, messages naming file and the lines the nodes were read from. A batch file
+// composes each item's session from its own nodes this way.
+GRASPSCOPE_SESSIONS_API SessionSpec read_session_node(const YAML::Node& root,
+                                                      const std::filesystem::path& file);
 
 // A complete commented session file of every key at its default (`graspscope session
 // --defaults`).

@@ -1,0 +1,126 @@
+#include "graspscope/batch/batch_summary.hpp"
+
+#include <numeric>
+#include <system_error>
+
+#include "graspscope/core/error.hpp"
+#include "graspscope/core/json_file.hpp"
+
+namespace graspscope::batch {
+namespace fs = std::filesystem;
+namespace {
+
+std::optional<nlohmann::json> read_if_there(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  return read_json_file(path);
+}
+
+// What a finished session's results.json says; Error naming the file when it lacks a key.
+void read_session_results(const fs::path& dir, exporting::BatchRow& row) {
+  const fs::path file = dir / "results.json";
+  const nlohmann::json results = read_json_file(file);
+  try {
+    const nlohmann::json& best = results.at("best");
+    row.best_expected = best.at("expected").get<double>();
+    row.best_class = best.at("class").get<int>();
+    const nlohmann::json& iterations = results.at("iterations");
+    row.grasps_sampled = iterations.at(0).at("candidates").size();
+    for (const auto& iteration : iterations) {
+      double sum = 0;
+      std::size_t elites = 0;
+      for (const auto& c : iteration.at("candidates")) {
+        if (!c.at("elite").get<bool>()) continue;
+        sum += c.at("expected").get<double>();
+        ++elites;
+      }
+      // The last iteration refits nothing: its elites are not marked.
+      if (elites > 0) row.elite_expected.push_back(sum / static_cast<double>(elites));
+    }
+    for (const auto& w : results.at("warnings")) row.warnings.push_back(w.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": not a complete results file: " + e.what());
+  }
+}
+
+void read_confusion_metrics(const fs::path& dir, exporting::BatchRow& row) {
+  const fs::path file = dir / "metrics.json";
+  const nlohmann::json metrics = read_json_file(file);
+  try {
+    row.accuracy = metrics.at("accuracy").get<double>();
+    row.mae = metrics.at("mae").get<double>();
+    row.off_by_one = metrics.at("off_by_one").get<double>();
+    row.qwk = metrics.at("qwk").get<double>();
+    row.samples = metrics.at("samples").get<std::size_t>();
+    for (const auto& w : metrics.value("warnings", nlohmann::json::array()))
+      row.warnings.push_back(w.get<std::string>());
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": not a complete metrics file: " + e.what());
+  }
+  std::error_code ec;
+  if (fs::is_regular_file(dir / "confusion.png", ec)) row.figure = row.folder / "confusion.png";
+}
+
+void read_audit(const fs::path& dir, exporting::BatchRow& row) {
+  const fs::path file = dir / "audit.json";
+  const nlohmann::json audit = read_json_file(file);
+  try {
+    row.datapoints = audit.at("count").get<std::uint64_t>();
+    row.damaged_shards = audit.at("damaged").size();
+    row.positives = audit.at("positives").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": not a complete audit file: " + e.what());
+  }
+}
+
+}  // namespace
+
+exporting::BatchReport collect_batch_report(const BatchFolder& folder) {
+  exporting::BatchReport report;
+  report.title = "graspscope batch " + planned_batch_file(folder).filename().string();
+  for (const BatchItem& item : read_plan(folder)) {
+    exporting::BatchRow row;
+    row.id = item.id;
+    row.kind = item_kind_name(item.kind);
+    row.object = item.object;
+    row.scorer = item.scorer;
+    row.description = describe_item(item);
+    row.pose = item.pose;
+    row.seed = item.seed;
+    row.folder = fs::path("items") / item.id;
+    const fs::path dir = folder.item(item.id);
+    if (item_complete(item, folder)) {
+      row.state = "done";
+      if (const auto timings = read_if_there(dir / "timings.json"))
+        row.seconds = timings->value("total_seconds", 0.0);
+      if (item.kind == ItemKind::kSession) {
+        read_session_results(dir, row);
+        row.thumbnail = row.folder / "grasps.png";
+        report.grasps.push_back({item.object, item.scorer, dir / "results.json"});
+      } else if (item.kind == ItemKind::kConfusion) {
+        read_confusion_metrics(dir, row);
+      } else {
+        read_audit(dir, row);
+      }
+    } else if (const auto failure = read_failure(folder, item.id)) {
+      row.state = "failed";
+      row.failure = failure->message;
+      row.exit_code = failure->exit_code;
+      row.seconds = failure->seconds;
+    } else {
+      row.state = "missing";
+    }
+    report.rows.push_back(std::move(row));
+  }
+  return report;
+}
+
+void write_batch_folder_report(const BatchFolder& folder) {
+  const exporting::BatchReport report = collect_batch_report(folder);
+  Manifest manifest("batch report", {{"folder", folder.dir.string()}}, std::nullopt);
+  manifest.begin(folder.dir);
+  exporting::write_batch_report(report, folder.dir, manifest);
+  manifest.write(folder.dir);
+}
+
+}  // namespace graspscope::batch

@@ -1,0 +1,142 @@
+#include "graspscope/export/batch_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "batch_page.hpp"
+#include "csv_cell.hpp"
+#include "graspscope/core/atomic_file.hpp"
+#include "graspscope/core/error.hpp"
+#include "graspscope/overlays/png_file.hpp"
+#include "html_page.hpp"
+
+namespace graspscope::exporting {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kThumbnailWidth = 240;  // px: drawn 120 px wide, sharp on a high-density screen
+
+template <typename T>
+nlohmann::json optional_json(const std::optional<T>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json();
+}
+
+nlohmann::json row_json(const BatchRow& r) {
+  return nlohmann::json{
+      {"id", r.id},
+      {"kind", r.kind},
+      {"object", r.object},
+      {"pose", optional_json(r.pose)},
+      {"scorer", r.scorer},
+      {"seed", optional_json(r.seed)},
+      {"state", r.state},
+      {"folder", r.folder.string()},
+      {"best_expected", optional_json(r.best_expected)},
+      {"best_class", optional_json(r.best_class)},
+      {"elite_expected", r.elite_expected},
+      {"grasps_sampled", optional_json(r.grasps_sampled)},
+      {"accuracy", optional_json(r.accuracy)},
+      {"mae", optional_json(r.mae)},
+      {"off_by_one", optional_json(r.off_by_one)},
+      {"qwk", optional_json(r.qwk)},
+      {"samples", optional_json(r.samples)},
+      {"datapoints", optional_json(r.datapoints)},
+      {"damaged_shards", optional_json(r.damaged_shards)},
+      {"positives", optional_json(r.positives)},
+      {"warnings", r.warnings},
+      {"failure", r.failure.empty() ? nlohmann::json() : nlohmann::json(r.failure)},
+      {"exit_code", optional_json(r.exit_code)},
+      {"seconds", optional_json(r.seconds)}};
+}
+
+std::string number_text(const std::optional<double>& value) {
+  if (!value) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", *value);
+  return text;
+}
+
+template <typename T>
+std::string integer_text(const std::optional<T>& value) {
+  return value ? std::to_string(*value) : std::string();
+}
+
+std::string summary_csv(const BatchReport& report) {
+  std::ostringstream out;
+  out << "id,kind,object,pose,scorer,seed,state,best_expected,best_class,elite_expected,"
+         "grasps_sampled,warnings,accuracy,mae,off_by_one,qwk,samples,datapoints,damaged_shards,"
+         "positives,exit_code,failure,seconds\n";
+  for (const BatchRow& r : report.rows) {
+    std::string elites;
+    for (const double e : r.elite_expected)
+      elites.append(elites.empty() ? "" : ";").append(number_text(e));
+    out << r.id << ',' << r.kind << ',' << csv_cell(r.object) << ',' << integer_text(r.pose) << ','
+        << csv_cell(r.scorer) << ',' << integer_text(r.seed) << ',' << r.state << ','
+        << number_text(r.best_expected) << ',' << integer_text(r.best_class) << ',' << elites << ','
+        << integer_text(r.grasps_sampled) << ',' << r.warnings.size() << ','
+        << number_text(r.accuracy) << ',' << number_text(r.mae) << ',' << number_text(r.off_by_one)
+        << ',' << number_text(r.qwk) << ',' << integer_text(r.samples) << ','
+        << integer_text(r.datapoints) << ',' << integer_text(r.damaged_shards) << ','
+        << integer_text(r.positives) << ',' << integer_text(r.exit_code) << ','
+        << csv_cell(r.failure) << ',' << number_text(r.seconds) << '\n';
+  }
+  return out.str();
+}
+
+std::string counts_text(const BatchReport& report) {
+  std::size_t done = 0, failed = 0, missing = 0;
+  for (const BatchRow& r : report.rows) {
+    done += r.state == "done";
+    failed += r.state == "failed";
+    missing += r.state == "missing";
+  }
+  return std::to_string(report.rows.size()) + " items: " + std::to_string(done) + " done, " +
+         std::to_string(failed) + " failed, " + std::to_string(missing) + " not run";
+}
+
+std::string index_html(const BatchReport& report, const fs::path& dir,
+                       const nlohmann::json& figures) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const BatchRow& r : report.rows) {
+    nlohmann::json j = row_json(r);
+    j["description"] = r.description;
+    j["log"] = (fs::path("logs") / (r.id + ".log")).string();
+    if (r.state == "done") j["report"] = (r.folder / "report.html").string();
+    if (!r.thumbnail.empty())
+      j["thumbnail"] =
+          data_uri(overlays::png_thumbnail(dir / r.thumbnail, kThumbnailWidth), "image/png");
+    if (!r.figure.empty()) j["figure"] = figure_data_uri(dir / r.figure);
+    rows.push_back(std::move(j));
+  }
+  const nlohmann::json data{{"title", report.title},
+                            {"counts", counts_text(report)},
+                            {"rows", rows},
+                            {"figures", figures}};
+  const std::string_view script = batch_page_file("batch.js");
+  GS_CHECK(script.find("</script") == std::string_view::npos, "batch.js can be inlined");
+  const std::string json = script_safe_json(data);
+  const std::string title = html_escape(report.title);
+  return filled(batch_page_file("batch.html"), {{"{{title}}", title},
+                                                {"{{style}}", batch_page_file("batch.css")},
+                                                {"{{data}}", json},
+                                                {"{{script}}", script}});
+}
+
+}  // namespace
+
+void write_batch_report(const BatchReport& report, const fs::path& dir, Manifest& manifest) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const BatchRow& r : report.rows) rows.push_back(row_json(r));
+  write_file_atomically(
+      dir / "summary.json",
+      nlohmann::json{{"schema", kBatchSchema}, {"title", report.title}, {"items", rows}}.dump(2) +
+          "\n");
+  manifest.add("summary.json", std::string(kBatchSchema) + ": one entry per item");
+  write_file_atomically(dir / "summary.csv", summary_csv(report));
+  manifest.add("summary.csv", "one row per item (the columns of summary.json)");
+  const nlohmann::json figures = nlohmann::json::array();
+  write_file_atomically(dir / "index.html", index_html(report, dir, figures));
+  manifest.add("index.html", "the batch report: items, figures across items, models, failures");
+}
+
+}  // namespace graspscope::exporting
