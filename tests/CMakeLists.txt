@@ -129,7 +129,8 @@ graspscope_add_test_suite(app
   app/cli_doc_test.cpp
   app/run_failure_test.cpp
   app/serve_command_test.cpp
-  app/labels_command_test.cpp)
+  app/labels_command_test.cpp
+  app/batch_command_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope ${GRASPSCOPE_RENDER_MODULES})  # the commands that render load them
 

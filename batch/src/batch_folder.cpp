@@ -103,9 +103,13 @@ bool item_complete(const BatchItem& item, const BatchFolder& folder) {
     const std::string subcommand =
         item.kind == ItemKind::kSession ? std::string("run") : item.arguments.front();
     if (made_by.at("subcommand") != subcommand) return false;
-    if (item.kind == ItemKind::kSession &&
-        made_by.at("options").value("session", std::string()) != folder.spec(item.id).string())
-      return false;
+    // Its spec by name (specs/ID.yaml), so that a batch folder moved elsewhere stays complete.
+    if (item.kind == ItemKind::kSession) {
+      const fs::path spec = made_by.at("options").value("session", std::string());
+      if (spec.filename() != folder.spec(item.id).filename() ||
+          spec.parent_path().filename() != "specs")
+        return false;
+    }
     for (const auto& artifact : manifest.at("artifacts"))
       if (!fs::is_regular_file(dir / artifact.at("path").get<std::string>(), ec)) return false;
   } catch (const std::exception&) {

@@ -102,7 +102,9 @@ YAML::Node copy_without(const YAML::Node& map, const std::vector<std::string>& d
   YAML::Node copy(YAML::NodeType::Map);
   for (const auto& entry : map) {
     const std::string key = entry.first.Scalar();
-    if (std::find(drop.begin(), drop.end(), key) == drop.end()) copy[key] = entry.second;
+    // The key node itself too, so that a message about the key names its line.
+    if (std::find(drop.begin(), drop.end(), key) == drop.end())
+      copy.force_insert(entry.first, entry.second);
   }
   return copy;
 }
@@ -212,7 +214,7 @@ class BatchReader {
         for (const std::uint64_t seed : seeds) {
           YAML::Node session = copy_without(template_, {"scene", "scorer", "seed"});
           session["scene"] = scene.scene;
-          if (scorers[s])
+          if (scorers[s].IsMap())
             session["scorer"] = scorers[s];
           else if (std::as_const(template_)["scorer"])
             session["scorer"] = std::as_const(template_)["scorer"];
