@@ -153,3 +153,10 @@ add_test(NAME serve.LabelsSurviveAKilledServer
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/label_durability.py
                  $<TARGET_FILE:graspscope>)
 set_tests_properties(serve.LabelsSurviveAKilledServer PROPERTIES TIMEOUT 300)
+
+# A batch killed with SIGKILL at random moments, then run again: the same item files as one
+# uninterrupted batch, and no item left running.
+add_test(NAME batch.KilledAndRerunEndsAsOneRun
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_kill.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(batch.KilledAndRerunEndsAsOneRun PROPERTIES TIMEOUT 300)
