@@ -152,3 +152,27 @@ add_test(NAME serve.LabelsSurviveAKilledServer
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/label_durability.py
                  $<TARGET_FILE:graspscope>)
 set_tests_properties(serve.LabelsSurviveAKilledServer PROPERTIES TIMEOUT 300)
+
+# A real single-node Slurm on 127.0.0.1 (tests/support/slurm_cluster.py, run as the user running
+# ctest: root in CI), started once before the tests that need it and stopped by PID after the
+# last. A test joins it with graspscope_uses_slurm(TEST...), or, for gtest_discover_tests, with
+# PROPERTIES FIXTURES_REQUIRED slurm ENVIRONMENT SLURM_CONF=${GRASPSCOPE_SLURM_CONF}; its python
+# scripts use tests/support/slurm_jobs.py. Where Slurm cannot run, slurm.StartCluster fails saying
+# why and the tests needing it are not run (they count as failed).
+set(GRASPSCOPE_SLURM_DIR ${CMAKE_BINARY_DIR}/slurm)
+set(GRASPSCOPE_SLURM_CONF ${GRASPSCOPE_SLURM_DIR}/slurm.conf)
+set(slurm_cluster /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/slurm_cluster.py)
+add_test(NAME slurm.StartCluster COMMAND ${slurm_cluster} start ${GRASPSCOPE_SLURM_DIR})
+add_test(NAME slurm.StopCluster COMMAND ${slurm_cluster} stop ${GRASPSCOPE_SLURM_DIR})
+set_tests_properties(slurm.StartCluster PROPERTIES FIXTURES_SETUP slurm TIMEOUT 60)
+set_tests_properties(slurm.StopCluster PROPERTIES FIXTURES_CLEANUP slurm TIMEOUT 60)
+function(graspscope_uses_slurm)
+  set_property(TEST ${ARGN} APPEND PROPERTY FIXTURES_REQUIRED slurm)
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT SLURM_CONF=${GRASPSCOPE_SLURM_CONF})
+endfunction()
+# The cluster runs arrays as a cluster does: one file per task, a failing task FAILED with its exit
+# code, a cancelled and a killed task, the missing indices resubmitted.
+add_test(NAME slurm.ArrayTasksRunFailAndResubmit
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/array_jobs.py)
+set_tests_properties(slurm.ArrayTasksRunFailAndResubmit PROPERTIES TIMEOUT 180)
+graspscope_uses_slurm(slurm.ArrayTasksRunFailAndResubmit)
