@@ -43,6 +43,8 @@ DAEMONS = ("munged", "slurmctld", "slurmd")
 NEEDED = ("munged", "mungekey", "slurmctld", "slurmd", "sbatch", "squeue", "sinfo", "scontrol",
           "scancel")
 START_TIMEOUT_S = 30.0
+# What a node that will not become idle shows (e.g. INVAL: a RealMemory above what slurmd finds).
+REFUSED_NODE_STATES = {"inval", "drain", "drained"}
 STOP_TIMEOUT_S = 10.0
 # Unix socket paths (munged's, slurmd's per-step sockets in the spool) hold at most 107 bytes.
 MAX_DIR_LENGTH = 70
@@ -242,17 +244,25 @@ PartitionName=test Nodes={node_name} Default=YES MaxTime=INFINITE State=UP
         if not exited() and not listening(ctld_port):
             raise ClusterError(f"slurmctld does not listen on 127.0.0.1:{ctld_port} after "
                                f"{START_TIMEOUT_S:.0f} s")
-        idle = False
+        state = None
         if not exited():
             daemons["slurmd"] = self.spawn("slurmd", ["slurmd", "-D", "-N", node_name])
-            idle = wait_until(lambda: exited() or self.node_state() == "idle", START_TIMEOUT_S,
-                              0.02)
+
+            def settled():
+                nonlocal state
+                state = self.node_state()
+                return exited() or state == "idle" or state in REFUSED_NODE_STATES
+
+            wait_until(settled, START_TIMEOUT_S, 0.02)
         if exited():
             name = exited()[0]
             raise ClusterError(f"{name} exited with status {daemons[name].returncode}")
-        if not idle:
+        if state in REFUSED_NODE_STATES:
+            raise ClusterError(f"slurmctld refused the node: sinfo says {state} (the reason is in "
+                               "slurmctld.out)")
+        if state != "idle":
             raise ClusterError(f"the node is not idle after {START_TIMEOUT_S:.0f} s (sinfo says "
-                               f"{self.node_state() or 'nothing'})")
+                               f"{state or 'nothing'})")
 
     def start(self):
         self.check_machine()

@@ -80,6 +80,7 @@ def submit(args, env=None):
 
 
 def states(job_id):
+    _conf()
     answer = subprocess.run(["squeue", "-h", "-t", "all", "-j", str(job_id), "-o", "%i %T"],
                             capture_output=True, text=True, timeout=30)
     if answer.returncode != 0:
@@ -125,6 +126,7 @@ def _own_job_id(job_id, task):
 
 
 def batch_pid(job_id, task, timeout_s=30.0):
+    _conf()
     own = _own_job_id(job_id, task)
     deadline = time.monotonic() + timeout_s
     while True:  # a task is RUNNING for squeue a moment before slurmd has started its script
