@@ -232,16 +232,21 @@ PartitionName=test Nodes={node_name} Default=YES MaxTime=INFINITE State=UP
             conf.write(text)
 
     def node_state(self):
-        answer = subprocess.run(["sinfo", "-h", "-N", "-o", "%T"], capture_output=True, text=True,
-                                env=self.env, timeout=10)
+        try:
+            answer = subprocess.run(["sinfo", "-h", "-N", "-o", "%T"], capture_output=True,
+                                    text=True, env=self.env, timeout=5)
+        except subprocess.TimeoutExpired:
+            return None
         return answer.stdout.strip() if answer.returncode == 0 else None
 
-    def start_slurm(self, node_name, ctld_port):
+    def start_slurm(self, node_name, ctld_port, deadline):
         # slurmd and sinfo each wait a second before retrying a controller not listening yet.
         daemons = {"slurmctld": self.spawn("slurmctld", ["slurmctld", "-D", "-i"])}
         exited = lambda: [n for n, p in daemons.items() if p.poll() is not None]
-        wait_until(lambda: listening(ctld_port) or exited(), START_TIMEOUT_S, 0.01)
-        if not exited() and not listening(ctld_port):
+        left = lambda: max(0.0, deadline - time.monotonic())
+        ctld_pid = daemons["slurmctld"].pid
+        wait_until(lambda: listening(ctld_port, ctld_pid) or exited(), left(), 0.01)
+        if not exited() and not listening(ctld_port, ctld_pid):
             raise ClusterError(f"slurmctld does not listen on 127.0.0.1:{ctld_port} after "
                                f"{START_TIMEOUT_S:.0f} s")
         state = None
@@ -250,10 +255,12 @@ PartitionName=test Nodes={node_name} Default=YES MaxTime=INFINITE State=UP
 
             def settled():
                 nonlocal state
+                if exited():
+                    return True
                 state = self.node_state()
-                return exited() or state == "idle" or state in REFUSED_NODE_STATES
+                return state == "idle" or state in REFUSED_NODE_STATES
 
-            wait_until(settled, START_TIMEOUT_S, 0.02)
+            wait_until(settled, left(), 0.02)
         if exited():
             name = exited()[0]
             raise ClusterError(f"{name} exited with status {daemons[name].returncode}")
@@ -269,13 +276,14 @@ PartitionName=test Nodes={node_name} Default=YES MaxTime=INFINITE State=UP
         self.stop()
         self.empty_dir()
         began = time.monotonic()
+        deadline = began + START_TIMEOUT_S  # for the whole start, tries on new ports included
         self.start_munge()
         node_name, node_line = self.node_line()
         for attempt in range(3):
             ctld_port, slurmd_port = free_ports(2)
             self.write_conf(node_name, node_line, ctld_port, slurmd_port)
             try:
-                self.start_slurm(node_name, ctld_port)
+                self.start_slurm(node_name, ctld_port, deadline)
                 return time.monotonic() - began
             except ClusterError:
                 in_use = "Address already in use" in self.log_tails(lines=1000)
@@ -345,13 +353,24 @@ def free_ports(count):
             probe.close()
 
 
-def listening(port):
-    """True once a socket listens on 127.0.0.1:PORT (read from /proc: a probing connection would
-    make slurmctld log an error)."""
+def listening(port, pid):
+    """True once process PID listens on 127.0.0.1:PORT (read from /proc: a probing connection would
+    make slurmctld log an error, and another process listening there does not count)."""
     wanted = f"0100007F:{port:04X}"
     with open("/proc/net/tcp") as table:
-        return any(fields[1] == wanted and fields[3] == "0A"
-                   for fields in (line.split() for line in table.readlines()[1:]))
+        inodes = {fields[9] for fields in (line.split() for line in table.readlines()[1:])
+                  if fields[1] == wanted and fields[3] == "0A"}
+    try:
+        fds = os.listdir(f"/proc/{pid}/fd")
+    except OSError:
+        return False
+    for fd in fds:
+        try:
+            if os.readlink(f"/proc/{pid}/fd/{fd}") in {f"socket:[{i}]" for i in inodes}:
+                return True
+        except OSError:
+            pass
+    return False
 
 
 def main(argv):
