@@ -109,7 +109,9 @@ nlohmann::json recorded_options(const CLI::App& command) {
   nlohmann::json options = nlohmann::json::object();
   for (const CLI::Option* option : command.get_options()) {
     const std::string& name = option->get_name();
-    if (option->count() > 0 && name != "--help" && name != "--out" && name != "--json")
+    // --threads changes how fast, never what: the same work on any machine records the same.
+    if (option->count() > 0 && name != "--help" && name != "--out" && name != "--json" &&
+        name != "--threads")
       options[name] = option->as<std::string>();
   }
   return options;

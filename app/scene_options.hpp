@@ -53,7 +53,8 @@ class BackendOption {
 };
 
 // The options given on the command line, for manifest.json: all but --out (so a run's manifest is
-// the same wherever it goes), --json (stdout only) and --help.
+// the same wherever it goes), --json (stdout only), --threads (the results do not depend on it)
+// and --help.
 nlohmann::json recorded_options(const CLI::App& command);
 
 }  // namespace graspscope::app

@@ -184,3 +184,10 @@ add_test(NAME batch.KilledAndRerunEndsAsOneRun
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_kill.py
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(batch.KilledAndRerunEndsAsOneRun PROPERTIES TIMEOUT 300)
+# The batch on the single-node Slurm: a 4-shard array and its merge equal to the local batch; a
+# task killed mid-run, then the same command again, completes the batch with nothing lost.
+add_test(NAME batch.OnSlurmEqualsTheLocalBatch
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_on_slurm.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(batch.OnSlurmEqualsTheLocalBatch PROPERTIES TIMEOUT 600)
+graspscope_uses_slurm(batch.OnSlurmEqualsTheLocalBatch)
