@@ -289,8 +289,8 @@ TEST(BatchCommand, TheDefaultsRunAsPrinted) {
   write_text(dir / "example.yaml", defaults.out);
   const auto listed = batch(dir / "example.yaml", dir / "out", "--dry-run --json");
   ASSERT_EQ(listed.exit_code, 0) << listed.err;
-  // box, mug and plate (*.obj) at pose 0 and 1, the cylinder at pose 0; two scorers, two seeds.
-  EXPECT_EQ(nlohmann::json::parse(listed.out)["items"].size(), 28u);
+  // l_shape and sphere (*.off), the mug at poses 0 and 2, the cylinder; two scorers, two seeds.
+  EXPECT_EQ(nlohmann::json::parse(listed.out)["items"].size(), 20u);
 }
 
 TEST(BatchCommand, SlurmDryRunWritesTheArrayAndMergeScripts) {
