@@ -250,6 +250,63 @@ TEST(BatchCommand, ABadBatchFileExitsTwoWithOneLineNamingTheLineAndWritesNothing
   }
 }
 
+// Audits and confusions as items: the models' metrics as the report shows them, against
+// scikit-learn on the same files, and an audit's counts as its audit.json says.
+TEST(BatchCommand, AuditsAndConfusionsAreItemsWithTheirMetrics) {
+  ScratchDir dir;
+  copy_meshes(dir);
+  const auto sampled = testing::run_graspscope("sample " + quoted(dir / "meshes" / "box.obj") +
+                                               " --grasps 40 --out " + quoted(dir / "sampled") +
+                                               " --dataset " + quoted(dir / "ds"));
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  const auto made = testing::run_python(R"(
+import numpy as np, sys
+rng = np.random.default_rng(5)
+truth = rng.integers(0, 6, 300)
+np.save(sys.argv[1] + "/truth.npy", truth)
+np.save(sys.argv[1] + "/a.npy", np.clip(truth + rng.integers(-1, 2, 300), 0, 5))
+np.save(sys.argv[1] + "/b.npy", rng.integers(0, 6, 300))
+)",
+                                        quoted(dir.path()));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  write_text(dir / "batch.yaml",
+             "audits:\n  - {dataset: ds, method: jenks, bootstraps: 2}\n"
+             "confusions:\n  - {name: close, truth: truth.npy, pred: a.npy, classes: 6}\n"
+             "  - {name: random, truth: truth.npy, pred: b.npy, classes: 6}\n");
+  const auto run = batch(dir / "batch.yaml", dir / "out");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json summary = summary_of(dir / "out");
+  ASSERT_EQ(summary["items"].size(), 3u);
+  const auto& audit = summary["items"][0];
+  EXPECT_EQ(audit["kind"], "audit");
+  EXPECT_EQ(audit["datapoints"], 40);
+  EXPECT_EQ(audit["damaged_shards"], 0);
+  const auto audit_json = nlohmann::json::parse(
+      read_text(dir / "out" / audit["folder"].get<std::string>() / "audit.json"));
+  EXPECT_EQ(audit["positives"], audit_json["positives"]);
+  testing::write_text(dir / "summary_items.json", summary["items"].dump());
+  const auto check = testing::run_python(R"(
+import json, numpy as np, sys
+from sklearn.metrics import accuracy_score, cohen_kappa_score, mean_absolute_error
+items = json.load(open(sys.argv[1] + "/summary_items.json"))
+truth = np.load(sys.argv[1] + "/truth.npy")
+for item, pred in zip(items[1:], ["a.npy", "b.npy"]):
+    p = np.load(sys.argv[1] + "/" + pred)
+    assert item["kind"] == "confusion" and item["samples"] == len(truth), item
+    assert abs(item["accuracy"] - accuracy_score(truth, p)) < 1e-12, item
+    assert abs(item["mae"] - mean_absolute_error(truth, p)) < 1e-12, item
+    assert abs(item["off_by_one"] - np.mean(np.abs(truth - p) <= 1)) < 1e-12, item
+    assert abs(item["qwk"] - cohen_kappa_score(truth, p, weights="quadratic")) < 1e-9, item
+print("ok")
+)",
+                                         quoted(dir.path()));
+  EXPECT_EQ(check.out, "ok\n") << check.err;
+  EXPECT_EQ(summary["items"][1]["object"], "close");
+  const std::string page = read_text(dir / "out" / "index.html");
+  // Each model's confusion matrix is embedded beside the table.
+  EXPECT_NE(page.find("\"figure\":\"data:image/png;base64,"), std::string::npos);
+}
+
 // The shard contract through the command: for random N, the parts list every item once.
 TEST(BatchCommand, ShardsPartitionTheItems) {
   ScratchDir dir;
