@@ -21,7 +21,11 @@ graspscope_add_library(overlays
   src/cem_figure.cpp
   src/grasp_function_figure.cpp
   src/png_encoder.cpp
-  src/run_deflate.cpp)
+  src/run_deflate.cpp
+  src/text_block.cpp
+  src/box_stats.cpp
+  src/strip_figure.cpp
+  src/grasp_grid_figure.cpp)
 target_link_libraries(graspscope_overlays
   PUBLIC graspscope::sessions opencv_core
   PRIVATE PkgConfig::CAIRO PkgConfig::LIBDEFLATE)
