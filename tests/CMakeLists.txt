@@ -99,7 +99,10 @@ graspscope_add_test_suite(overlays
   overlays/sampling_figure_test.cpp
   overlays/crop_montage_test.cpp
   overlays/png_file_test.cpp
-  overlays/figure_size_test.cpp)
+  overlays/figure_size_test.cpp
+  overlays/text_block_test.cpp
+  overlays/strip_figure_test.cpp
+  overlays/grasp_grid_figure_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
 target_include_directories(tests_overlays PRIVATE ${PROJECT_SOURCE_DIR}/overlays/src)
 

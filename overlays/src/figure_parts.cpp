@@ -2,7 +2,17 @@
 
 #include <cmath>
 
+#include "graspscope/core/error.hpp"
+
 namespace graspscope::overlays {
+
+Colormap named_colormap(const std::string& name, const std::filesystem::path& out) {
+  try {
+    return Colormap::named(name);
+  } catch (const Error& e) {
+    throw_file_error(out, e.what());
+  }
+}
 
 TextStyle fitted(const std::string& text, TextStyle style, double width) {
   const double w = measure_text(text, style).width;

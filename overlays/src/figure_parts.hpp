@@ -1,11 +1,12 @@
-// Pieces the figures share: printf-style text, text shrunk to fit a width, panel titles
-// "(A) ...", the frames around image panels, crops and their panels' points, and points
-// snapped to a PNG's pixels.
+// Pieces the figures share: printf-style text, colour maps named by a figure's file, text shrunk
+// to fit a width, panel titles "(A) ...", the frames around image panels, crops and their panels'
+// points, and points snapped to a PNG's pixels.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/core/types.hpp>
 #include <string>
 
@@ -22,6 +23,9 @@ std::string format(const char* pattern, Values... values) {
   std::snprintf(text.data(), text.size() + 1, pattern, values...);
   return text;
 }
+
+// Colormap::named(name), its Error naming out.
+Colormap named_colormap(const std::string& name, const std::filesystem::path& out);
 
 // style, its size shrunk (to 6 pt at least) where text would not fit width.
 TextStyle fitted(const std::string& text, TextStyle style, double width);

@@ -236,7 +236,7 @@ GraspGridLayout grasp_grid_layout(const GraspGridFigure& f, const std::filesyste
 
 void write_grasp_grid_figure(const GraspGridFigure& f, const std::filesystem::path& out) {
   validate(f, out);
-  const Colormap map = Colormap::named(f.colormap);
+  const Colormap map = named_colormap(f.colormap, out);
   const Grid g = lay_out(f);
   const GraspGridLayout& l = g.layout;
   const Texts& t = g.texts;

@@ -19,20 +19,20 @@ namespace graspscope::overlays {
 namespace {
 
 // Sizes in points; shares of a group's slot (1 between neighbouring groups).
-constexpr double kNameFont = 9, kMinNameFont = 7, kCountFont = 8, kMinCountFont = 5.5;
+constexpr double kNameFont = 9, kMinNameFont = 7, kUprightFont = 8, kCountFont = 8,
+                 kMinCountFont = 5.5;
 constexpr int kNameLines = 3;
 constexpr double kNameTop = 7;          // under the axis: Axes' tick (3.5) and its pad (3.5)
 constexpr double kUprightLength = 115;  // upright names are elided beyond (1.6 in)
 constexpr double kOuterPad = 5, kCountGap = 3, kSlotGap = 4, kMinSlot = 24;
-// Half a box and the points' spread: shares of the slot, at most kMaxBoxHalf points (one group
-// alone in a wide figure).
-constexpr double kBoxHalf = 0.25, kJitterHalf = 0.2, kMaxBoxHalf = 24, kPointRadius = 2.6;
+// Half a box: a share of the slot, at most kMaxBoxHalf points (one group alone in a wide figure);
+// the points spread over kSpread of it.
+constexpr double kBoxHalf = 0.25, kMaxBoxHalf = 24, kSpread = 0.8, kPointRadius = 2.6;
+// The page's width where the figure's is 0, inches.
+constexpr double kGroupIn = 0.6, kMostGroupIn = 1.0, kAxisIn = 1.3, kLeastIn = 3.2,
+                 kMostAutoIn = 12;
 constexpr Rgb kBoxFill{236, 236, 236}, kBoxInk{70, 70, 70}, kMedian{0, 0, 0};
 constexpr Rgb kPointEdge{50, 50, 50}, kCountInk{90, 90, 90};
-
-double width_in_of(const StripFigure& f) {
-  return f.width_in > 0 ? f.width_in : std::max(3.2, 1.3 + 0.6 * f.groups.size());
-}
 
 void validate(const StripFigure& f, const std::filesystem::path& out) {
   if (f.groups.empty()) throw_file_error(out, "a strip figure needs a group");
@@ -65,11 +65,11 @@ std::pair<double, double> y_range(const StripFigure& f) {
   return {lo - pad, hi + pad};
 }
 
-// The sideways offset of a group's i-th point, in slots: the golden-ratio sequence (the first
-// point in the middle), even for any count and the same for the same input.
+// The sideways offset of a group's i-th point, in half box widths: the golden-ratio sequence
+// (the first point in the middle), even for any count and the same for the same input.
 double jitter(std::size_t i) {
   const double u = std::fmod(0.5 + static_cast<double>(i) * (std::numbers::phi - 1), 1.0);
-  return (2 * u - 1) * kJitterHalf;
+  return (2 * u - 1) * kSpread;
 }
 
 // The figure laid out on a canvas: the axes (content, margins) and where the labels go.
@@ -96,17 +96,17 @@ std::optional<std::vector<TextBlock>> names_across(const StripFigure& f, double 
   return std::nullopt;
 }
 
-// Names upright, one line each, as large as the slot allows, elided beyond kUprightLength or 0.45
+// Names upright, one line each, as large as the slot allows, elided beyond kUprightLength or 0.3
 // of the page's height.
 std::vector<TextBlock> names_upright(const StripFigure& f, double slot, double height_pt) {
   std::vector<TextBlock> names;
   for (const StripGroup& g : f.groups) {
-    TextStyle style{std::min(kNameFont, (slot - kSlotGap) / kLineSpacing)};
+    TextStyle style{std::min(kUprightFont, (slot - kSlotGap) / kLineSpacing)};
     style.h_align = HAlign::kRight;
     style.v_align = VAlign::kCenter;
     style.angle_deg = 90;
     names.push_back(
-        {style, {elide_middle(g.name, style, std::min(kUprightLength, 0.45 * height_pt))}});
+        {style, {elide_middle(g.name, style, std::min(kUprightLength, 0.3 * height_pt))}});
   }
   return names;
 }
@@ -155,9 +155,13 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
                                  l.height_pt / kPointsPerInch));
 
   const double slot = l.plot.width / static_cast<double>(f.groups.size());
+  l.y_lo = lo;
+  l.y_hi = hi;
+  l.box_half_width = kBoxHalf * std::min(slot, kMaxBoxHalf / kBoxHalf);
   const double names_top = l.plot.y + l.plot.height + kNameTop;
   for (std::size_t i = 0; i < f.groups.size(); ++i) {
     const double x = a.x_to_pt(static_cast<double>(i));
+    l.group_x.push_back(x);
     const TextBlock& name = s.names[i];
     if (l.upright_names) {
       const double thick = measure_text("0", name.style).height();
@@ -175,14 +179,11 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
   return s;
 }
 
-void draw_group(Canvas& canvas, const Axes& a, const StripGroup& g, double x, double slot,
+void draw_group(Canvas& canvas, const Axes& a, const StripGroup& g, double x, double half,
                 const StripFigure& f, const Colormap& map) {
   if (g.values.empty()) return;
   cairo_t* cr = canvas.cr();
   const BoxStats b = box_stats(g.values);
-  // Points per slot unit for the box and the spread.
-  const double unit = std::min(slot, kMaxBoxHalf / kBoxHalf);
-  const double half = kBoxHalf * unit;
   const double top = a.y_to_pt(b.q3), bottom = a.y_to_pt(b.q1);
   // Whiskers with caps, the box over them, the median across it.
   for (const auto& [from, to] : {std::pair{b.q3, b.whisker_high}, std::pair{b.q1, b.whisker_low}}) {
@@ -208,7 +209,7 @@ void draw_group(Canvas& canvas, const Axes& a, const StripGroup& g, double x, do
   for (std::size_t i = 0; i < g.values.size(); ++i) {
     const double v = g.values[i];
     cairo_new_sub_path(cr);
-    cairo_arc(cr, x + jitter(i) * unit, a.y_to_pt(v), kPointRadius, 0, 2 * std::numbers::pi);
+    cairo_arc(cr, x + jitter(i) * half, a.y_to_pt(v), kPointRadius, 0, 2 * std::numbers::pi);
     set_source(cr, map.at((v - f.y_min) / (f.y_max - f.y_min)));
     cairo_fill_preserve(cr);
     set_source(cr, kPointEdge);
@@ -217,26 +218,42 @@ void draw_group(Canvas& canvas, const Axes& a, const StripGroup& g, double x, do
   cairo_restore(cr);
 }
 
+// The layout at a page width: measured on a canvas of one pixel an inch, never saved.
+StripFigureLayout measure(const StripFigure& f, double width_in, const std::filesystem::path& out) {
+  Canvas measuring(out, width_in, f.height_in, 1.0);
+  return lay_out(f, measuring, out).layout;
+}
+
+// width_in, or where it is 0: kGroupIn a group and kAxisIn, kLeastIn at least; more a group (to
+// kMostGroupIn, the page to kMostAutoIn) where that keeps the names across the axis.
+double page_width_in(const StripFigure& f, const std::filesystem::path& out) {
+  if (f.width_in > 0) return f.width_in;
+  const double n = static_cast<double>(f.groups.size());
+  const auto width = [&](double group_in) { return std::max(kLeastIn, kAxisIn + n * group_in); };
+  for (double group_in = kGroupIn; group_in <= kMostGroupIn + 1e-9; group_in += 0.05) {
+    if (width(group_in) > kMostAutoIn) break;
+    if (!measure(f, width(group_in), out).upright_names) return width(group_in);
+  }
+  return width(kGroupIn);
+}
+
 }  // namespace
 
 StripFigureLayout strip_figure_layout(const StripFigure& f, const std::filesystem::path& out) {
   validate(f, out);
-  // The layout only measures: a canvas of one pixel an inch stands in, never saved.
-  Canvas measuring(out, width_in_of(f), f.height_in, 1.0);
-  return lay_out(f, measuring, out).layout;
+  return measure(f, page_width_in(f, out), out);
 }
 
 void write_strip_figure(const StripFigure& f, const std::filesystem::path& out) {
   validate(f, out);
-  const Colormap map = Colormap::named(f.colormap);
-  Canvas canvas(out, width_in_of(f), f.height_in, f.dpi);
+  const Colormap map = named_colormap(f.colormap, out);
+  Canvas canvas(out, page_width_in(f, out), f.height_in, f.dpi);
   const Strip s = lay_out(f, canvas, out);
   const StripFigureLayout& l = s.layout;
   s.axes.draw();
-  const double slot = l.plot.width / static_cast<double>(f.groups.size());
   for (std::size_t i = 0; i < f.groups.size(); ++i) {
-    const double x = s.axes.x_to_pt(static_cast<double>(i));
-    draw_group(canvas, s.axes, f.groups[i], x, slot, f, map);
+    const double x = l.group_x[i];
+    draw_group(canvas, s.axes, f.groups[i], x, l.box_half_width, f, map);
     const Rect& name = l.names[i];
     if (l.upright_names)
       canvas.draw_text(x, name.y, s.names[i].lines.front(), s.names[i].style);

@@ -13,7 +13,7 @@ namespace graspscope::overlays {
 
 inline constexpr double kLineSpacing = 1.2;  // of the font size, between baselines
 
-struct TextBlock {
+struct GRASPSCOPE_OVERLAYS_INTERNAL TextBlock {
   TextStyle style;                 // the size set; the caller's alignment and colour
   std::vector<std::string> lines;  // one at least
   bool elided = false;             // "…" stands for some of the text

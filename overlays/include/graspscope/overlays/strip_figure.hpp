@@ -26,7 +26,9 @@ struct StripFigure {
   // The y axis (widened to values outside it); points coloured by colormap from y_min to y_max.
   double y_min = 0, y_max = 1;
   std::string colormap = "viridis";
-  double width_in = 0;  // 0: 1.3 in plus 0.6 in a group, 3.2 in at least
+  // 0: 1.3 in plus 0.6 in a group, 3.2 in at least; up to 1 in a group (12 in all) where that
+  // keeps long names across the axis, rather than upright.
+  double width_in = 0;
   double height_in = 3;
   double dpi = 150;
 };
@@ -35,6 +37,9 @@ struct StripFigure {
 struct StripFigureLayout {
   double width_pt = 0, height_pt = 0;  // the canvas
   Rect plot;                           // the axes' plot area
+  double y_lo = 0, y_hi = 0;           // its y limits: [y_min, y_max] and the values, padded
+  std::vector<double> group_x;         // each group's centre
+  double box_half_width = 0;           // a box spans group_x -/+ this; the points a little less
   // One per group: the box of its name's text under the axis (upright names: their extent),
   // and of its count ("n = 12") between the title and the plot.
   std::vector<Rect> names, counts;
