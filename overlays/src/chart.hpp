@@ -163,6 +163,9 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
 // right of the bar.
 void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
                    const std::string& label);
+// What draw_colorbar draws right of bar: its ticks, their labels and its label, in points.
+GRASPSCOPE_OVERLAYS_INTERNAL Rect colorbar_labels_box(const Rect& bar, double lo, double hi,
+                                                      const std::string& label);
 
 // Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
 // areas share one left and right edge and have heights in proportion to weights (empty: equal).

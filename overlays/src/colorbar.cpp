@@ -3,6 +3,29 @@
 #include "chart.hpp"
 
 namespace graspscope::overlays {
+namespace {
+
+constexpr double kTickFont = 9, kLabelFont = 10;
+constexpr double kTickLength = 3, kTickPad = 5, kLabelPad = 10;  // right of the bar
+
+double widest_tick_label(double lo, double hi) {
+  double widest = 0;
+  for (const Tick& t : linear_ticks(lo, hi, 6))
+    widest = std::max(widest, measure_text(t.label, {kTickFont}).width);
+  return widest;
+}
+
+}  // namespace
+
+Rect colorbar_labels_box(const Rect& bar, double lo, double hi, const std::string& label) {
+  const double tick_h = measure_text("0", {kTickFont}).height();
+  const TextSize text = measure_text(label, {kLabelFont});
+  const double top = std::min(bar.y - tick_h / 2, bar.y + bar.height / 2 - text.width / 2);
+  const double bottom =
+      std::max(bar.y + bar.height + tick_h / 2, bar.y + bar.height / 2 + text.width / 2);
+  return {bar.x + bar.width, top, kLabelPad + widest_tick_label(lo, hi) + text.height(),
+          bottom - top};
+}
 
 void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
                    const std::string& label) {
@@ -18,21 +41,19 @@ void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double 
   canvas.stroke_line(bar.x, y1, x1, y1, black, 0.6);
   canvas.stroke_line(bar.x, bar.y, bar.x, y1, black, 0.6);
   canvas.stroke_line(x1, bar.y, x1, y1, black, 0.6);
-  TextStyle tick{9};
+  TextStyle tick{kTickFont};
   tick.v_align = VAlign::kCenter;
-  double widest = 0;
   for (const Tick& t : linear_ticks(lo, hi, 6)) {
     if (t.label.empty()) continue;
     const double y = y1 - bar.height * (t.value - lo) / (hi - lo);
-    canvas.stroke_line(x1, y, x1 + 3, y, black, 0.6);
-    canvas.draw_text(x1 + 5, y, t.label, tick);
-    widest = std::max(widest, measure_text(t.label, tick).width);
+    canvas.stroke_line(x1, y, x1 + kTickLength, y, black, 0.6);
+    canvas.draw_text(x1 + kTickPad, y, t.label, tick);
   }
-  TextStyle side{10};
+  TextStyle side{kLabelFont};
   side.h_align = HAlign::kCenter;
   side.v_align = VAlign::kTop;
   side.angle_deg = 90;
-  canvas.draw_text(x1 + 10 + widest, bar.y + bar.height / 2, label, side);
+  canvas.draw_text(x1 + kLabelPad + widest_tick_label(lo, hi), bar.y + bar.height / 2, label, side);
 }
 
 }  // namespace graspscope::overlays

@@ -23,7 +23,7 @@ constexpr double kTitleFont = 11, kMinTitleFont = 8, kTitleGap = 6;
 constexpr double kNameFont = 9, kMinNameFont = 6.5, kCaptionFont = 8, kMinCaptionFont = 6;
 constexpr int kColumnLines = 3, kTitleLines = 2, kMaxRowLines = 4;
 constexpr double kMaxRowLabel = 90;  // 1.25 in: longer object names wrap, then shrink or elide
-constexpr double kBarGap = 14, kBarWidth = 10, kMaxBar = 216, kTickFont = 9, kBarLabelFont = 10;
+constexpr double kBarGap = 14, kBarWidth = 10, kMaxBar = 216;
 constexpr char kBarLabel[] = "expected quality";
 // Crops: grasp openings a side, and the least side in image pixels.
 constexpr double kOpenings = 3, kMinCropPixels = 24;
@@ -92,23 +92,6 @@ Texts set_texts(const GraspGridFigure& f, double cell) {
   return t;
 }
 
-// The colour bar's tick labels' width and its label's length and thickness.
-struct BarText {
-  double widest_tick = 0, tick_height = 0, label_length = 0, label_thickness = 0;
-};
-
-BarText bar_text() {
-  BarText b;
-  const TextStyle tick{kTickFont};
-  for (const Tick& t : linear_ticks(0, 1, 6))
-    b.widest_tick = std::max(b.widest_tick, measure_text(t.label, tick).width);
-  b.tick_height = measure_text("0", tick).height();
-  const TextSize label = measure_text(kBarLabel, {kBarLabelFont});
-  b.label_length = label.width;
-  b.label_thickness = label.height();
-  return b;
-}
-
 struct Grid {
   GraspGridLayout layout;
   Texts texts;
@@ -121,13 +104,12 @@ Grid lay_out(const GraspGridFigure& f) {
   Grid g{{}, set_texts(f, cell)};
   Texts& t = g.texts;
   GraspGridLayout& l = g.layout;
-  const BarText bt = bar_text();
   // Across: the row labels, the cells, the colour bar and its labels.
   const double left = kMargin + t.row_label_width + kLabelGap;
   const double bar_x = left + grid_w + kBarGap;
-  const double bar_labels_x = bar_x + kBarWidth + 3;
-  const double bar_labels_w = 7 + bt.widest_tick + bt.label_thickness;
-  l.width_pt = bar_labels_x + bar_labels_w + kMargin;
+  // The bar's labels at no height: as wide as at any, as long as its label.
+  const Rect bar_labels = colorbar_labels_box({bar_x, 0, kBarWidth, 0}, 0, 1, kBarLabel);
+  l.width_pt = bar_labels.x + bar_labels.width + kMargin;
 
   // Down: the title over the cells and the colour bar, the column labels, the rows of cells.
   double top = kMargin;
@@ -167,13 +149,10 @@ Grid lay_out(const GraspGridFigure& f) {
 
   // The colour bar beside the first rows (kMaxBar at most), long enough for its label.
   const double cells_h = rows * row_pitch - kRowGap - kCaptionGap - caption_h;
-  const double least_bar = bt.label_length + 10;
+  const double least_bar = bar_labels.height + 10;
   const double bar_h = std::clamp(cells_h, least_bar, std::max(kMaxBar, least_bar));
-  l.colorbar = {bar_x, grid_top, kBarWidth, bar_h};
-  const double labels_top =
-      std::min(grid_top - bt.tick_height / 2, grid_top + bar_h / 2 - bt.label_length / 2);
-  l.colorbar_labels = {bar_labels_x, labels_top, bar_labels_w,
-                       std::max(bar_h + bt.tick_height, bt.label_length)};
+  l.colorbar = {snapped(bar_x, f.dpi), l.cells.front().y, kBarWidth, bar_h};
+  l.colorbar_labels = colorbar_labels_box(l.colorbar, 0, 1, kBarLabel);
   const double grid_bottom = grid_top + rows * row_pitch - kRowGap;
   l.height_pt = std::max(grid_bottom, l.colorbar_labels.y + l.colorbar_labels.height) + kMargin;
   return g;

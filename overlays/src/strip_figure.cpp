@@ -25,6 +25,9 @@ constexpr int kNameLines = 3;
 constexpr double kNameTop = 7;          // under the axis: Axes' tick (3.5) and its pad (3.5)
 constexpr double kUprightLength = 115;  // upright names are elided beyond (1.6 in)
 constexpr double kOuterPad = 5, kCountGap = 3, kSlotGap = 4, kMinSlot = 24;
+// The y label: set here rather than by the axes, so that it shrinks (then elides) to the plot's
+// height, which names under the axis can make shorter than the label.
+constexpr double kYLabelFont = 11, kMinYLabelFont = 7, kYLabelPad = 4;
 // Half a box: a share of the slot, at most kMaxBoxHalf points (one group alone in a wide figure);
 // the points spread over kSpread of it.
 constexpr double kBoxHalf = 0.25, kMaxBoxHalf = 24, kSpread = 0.8, kPointRadius = 2.6;
@@ -77,6 +80,7 @@ struct Strip {
   Axes axes;
   StripFigureLayout layout;
   std::vector<TextBlock> names, counts;
+  TextBlock y_label;
 };
 
 // Names across the axis, in one size for all (the largest from kNameFont down to kMinNameFont
@@ -112,7 +116,7 @@ std::vector<TextBlock> names_upright(const StripFigure& f, double slot, double h
 }
 
 Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path& out) {
-  Strip s{Axes(canvas), {}, {}, {}};
+  Strip s{Axes(canvas), {}, {}, {}, {}};
   StripFigureLayout& l = s.layout;
   l.width_pt = canvas.width_pt();
   l.height_pt = canvas.height_pt();
@@ -120,7 +124,6 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
   const auto [lo, hi] = y_range(f);
   a.set_y_limits(lo, hi);
   a.set_title(f.title);
-  a.set_y_label(f.y_label);
   a.set_legend(LegendPlace::kNone);
   a.set_x_tick_labels(false);
   std::vector<std::string> categories;
@@ -128,11 +131,15 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
   a.add_grouped_bars(categories, {});  // categories at 0, 1, ... without bars: their ticks
 
   const double count_band = kCountGap + measure_text("0", {kCountFont}).height();
+  const double y_label_room =
+      f.y_label.empty() ? 0 : measure_text("0", {kYLabelFont}).height() + kYLabelPad;
   Margins least{0, 0, a.required_margins().top + count_band, 0};
   // The names' height sets the bottom margin, which can change the y ticks and so the left margin
-  // and the slots the names were set in: settle, the margin only growing, until the names fit it.
-  // Names still changing after a few passes stand upright, which need the same room in any slot.
+  // (the y label left of the tick labels) and the slots the names were set in: settle, the bottom
+  // margin only growing, until the names fit it. Names still changing after a few passes stand
+  // upright, which need the same room in any slot.
   for (int pass = 0;; ++pass) {
+    least.left = a.required_margins().left + y_label_room;
     a.set_min_margins(least);
     l.plot = a.plot_area();
     const double slot = l.plot.width / static_cast<double>(f.groups.size());
@@ -147,8 +154,10 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
     for (const TextBlock& b : s.names)
       names_h = std::max(names_h, l.upright_names ? b.width() : b.height());
     const double bottom = kNameTop + names_h + kOuterPad;
-    if (bottom <= least.bottom + 0.01) break;
-    least.bottom = bottom;
+    const bool left_settled =
+        std::abs(a.required_margins().left + y_label_room - least.left) < 0.01;
+    if (bottom <= least.bottom + 0.01 && left_settled) break;
+    least.bottom = std::max(least.bottom, bottom);
   }
   if (l.plot.height < 2 * kPointRadius + 10)
     throw_file_error(out, format("%.2f in is too short for the plot under its labels",
@@ -158,6 +167,15 @@ Strip lay_out(const StripFigure& f, Canvas& canvas, const std::filesystem::path&
   l.y_lo = lo;
   l.y_hi = hi;
   l.box_half_width = kBoxHalf * std::min(slot, kMaxBoxHalf / kBoxHalf);
+  if (!f.y_label.empty()) {
+    TextStyle style{kYLabelFont};
+    style.h_align = HAlign::kCenter;
+    style.v_align = VAlign::kTop;
+    style.angle_deg = 90;
+    s.y_label = fit_text_block(f.y_label, style, l.plot.height, 1, kMinYLabelFont);
+    const double length = s.y_label.width(), thick = measure_text("0", s.y_label.style).height();
+    l.y_label = {kOuterPad, l.plot.y + (l.plot.height - length) / 2, thick, length};
+  }
   const double names_top = l.plot.y + l.plot.height + kNameTop;
   for (std::size_t i = 0; i < f.groups.size(); ++i) {
     const double x = a.x_to_pt(static_cast<double>(i));
@@ -251,6 +269,9 @@ void write_strip_figure(const StripFigure& f, const std::filesystem::path& out) 
   const Strip s = lay_out(f, canvas, out);
   const StripFigureLayout& l = s.layout;
   s.axes.draw();
+  if (!f.y_label.empty())
+    canvas.draw_text(l.y_label.x, l.y_label.y + l.y_label.height / 2, s.y_label.lines.front(),
+                     s.y_label.style);
   for (std::size_t i = 0; i < f.groups.size(); ++i) {
     const double x = l.group_x[i];
     draw_group(canvas, s.axes, f.groups[i], x, l.box_half_width, f, map);

@@ -152,6 +152,24 @@ GraspGridFigure grid_of(std::size_t rows, std::size_t columns, bool long_names) 
   return f;
 }
 
+// Ink (pixels darker than light grey) outside every box of the layout, each widened by half a
+// frame line (0.3 pt) and a pixel.
+int ink_outside(const PngImage& png, const testing::NamedBoxes& boxes, double dpi) {
+  const double px = dpi / kPointsPerInch;
+  int n = 0;
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x) {
+      const Rgb p = png.at(x, y);
+      if (p.r + p.g + p.b > 3 * 200) continue;
+      bool inside = false;
+      for (const auto& [name, r] : boxes)
+        inside = inside || (x + 1 >= (r.x - 0.3) * px && x <= (r.x + r.width + 0.3) * px + 1 &&
+                            y + 1 >= (r.y - 0.3) * px && y <= (r.y + r.height + 0.3) * px + 1);
+      n += !inside;
+    }
+  return n;
+}
+
 TEST(GraspGridFigure, LabelsCellsAndBarNeverMeetAndStayOnThePage) {
   ScratchDir dir;
   for (std::size_t rows : {1, 2, 12, 20}) {
@@ -198,6 +216,12 @@ TEST(GraspGridFigure, LabelsCellsAndBarNeverMeetAndStayOnThePage) {
   const PngImage png = read_png_image(dir / "long.png");
   EXPECT_EQ(png.width, png_pixels(l.width_pt / kPointsPerInch, f.dpi));
   EXPECT_EQ(png.height, png_pixels(l.height_pt / kPointsPerInch, f.dpi));
+  // What it draws lies in the boxes the layout gives: the layout is the drawing's.
+  EXPECT_EQ(ink_outside(png, boxes_of(l), f.dpi), 0);
+  // And the check sees ink: without the colour bar's labels' box, their ink lies outside.
+  testing::NamedBoxes without = boxes_of(l);
+  std::erase_if(without, [](const auto& b) { return b.first == "colour bar labels"; });
+  EXPECT_GT(ink_outside(png, without, f.dpi), 100);
 }
 
 TEST(GraspGridFigure, SameInputSameBytes) {

@@ -132,7 +132,7 @@ TEST(StripFigure, BoxAndPointsAreDrawnWhereTheLayoutSays) {
 }
 
 testing::NamedBoxes boxes_of(const StripFigureLayout& l) {
-  testing::NamedBoxes boxes{{"plot", l.plot}};
+  testing::NamedBoxes boxes{{"plot", l.plot}, {"y label", l.y_label}};
   for (std::size_t i = 0; i < l.names.size(); ++i) {
     boxes.push_back({"name " + std::to_string(i), l.names[i]});
     boxes.push_back({"count " + std::to_string(i), l.counts[i]});
@@ -157,6 +157,24 @@ StripFigure figure_of(std::size_t groups, bool long_names) {
   return f;
 }
 
+// Ink (pixels darker than light grey) under the axis' ticks that lies in none of the names' boxes,
+// each widened by a pixel.
+int ink_outside_names(const PngImage& png, const StripFigureLayout& l, double dpi) {
+  const double px = dpi / kPointsPerInch;
+  int n = 0;
+  for (int y = static_cast<int>((l.plot.y + l.plot.height + 4) * px) + 1; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x) {
+      const Rgb p = png.at(x, y);
+      if (p.r + p.g + p.b > 3 * 200) continue;
+      bool inside = false;
+      for (const Rect& r : l.names)
+        inside = inside || (x + 1 >= r.x * px && x <= (r.x + r.width) * px + 1 &&
+                            y + 1 >= r.y * px && y <= (r.y + r.height) * px + 1);
+      n += !inside;
+    }
+  return n;
+}
+
 TEST(StripFigure, LabelsNeverMeetAndStayOnThePage) {
   ScratchDir dir;
   for (std::size_t groups : {1, 2, 6, 12, 20}) {
@@ -177,6 +195,10 @@ TEST(StripFigure, LabelsNeverMeetAndStayOnThePage) {
           EXPECT_NEAR(l.names[i].x + l.names[i].width / 2, l.group_x[i], 1e-9) << what;
           EXPECT_NEAR(l.counts[i].x + l.counts[i].width / 2, l.group_x[i], 1e-9) << what;
         }
+        // The y label along the plot, within its height.
+        EXPECT_GE(l.y_label.y, l.plot.y) << what;
+        EXPECT_LE(l.y_label.y + l.y_label.height, l.plot.y + l.plot.height) << what;
+        EXPECT_GT(l.y_label.height, 50) << what;
         // The plot keeps most of the page's height.
         EXPECT_GT(l.plot.height, 0.4 * l.height_pt) << what;
         if (!long_names) {
@@ -195,8 +217,15 @@ TEST(StripFigure, LabelsNeverMeetAndStayOnThePage) {
   const PngImage png = read_png_image(dir / "u.png");
   EXPECT_EQ(png.width, png_pixels(6.4, f.dpi));
   EXPECT_EQ(png.height, png_pixels(3, f.dpi));
-  // Six long names at the width from their count lie across, wrapped.
-  EXPECT_FALSE(strip_figure_layout(figure_of(6, true), dir / "a.png").upright_names);
+  EXPECT_EQ(ink_outside_names(png, l, f.dpi), 0);
+  // Six long names at the width from their count lie across, wrapped, where measured.
+  const StripFigure six = figure_of(6, true);
+  const StripFigureLayout across = strip_figure_layout(six, dir / "a.png");
+  EXPECT_FALSE(across.upright_names);
+  write_strip_figure(six, dir / "a.png");
+  const PngImage a = read_png_image(dir / "a.png");
+  EXPECT_EQ(ink_outside_names(a, across, six.dpi), 0);
+  EXPECT_GT(ink_outside_names(a, l, six.dpi), 100);  // the check sees ink elsewhere
 }
 
 TEST(StripFigure, SameInputSameBytes) {

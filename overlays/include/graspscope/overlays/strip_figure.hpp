@@ -37,9 +37,10 @@ struct StripFigure {
 struct StripFigureLayout {
   double width_pt = 0, height_pt = 0;  // the canvas
   Rect plot;                           // the axes' plot area
-  double y_lo = 0, y_hi = 0;           // its y limits: [y_min, y_max] and the values, padded
-  std::vector<double> group_x;         // each group's centre
-  double box_half_width = 0;           // a box spans group_x -/+ this; the points a little less
+  Rect y_label;  // its text, left of the tick labels (shrunk, then elided, to the plot's height)
+  double y_lo = 0, y_hi = 0;    // its y limits: [y_min, y_max] and the values, padded
+  std::vector<double> group_x;  // each group's centre
+  double box_half_width = 0;    // a box spans group_x -/+ this; the points a little less
   // One per group: the box of its name's text under the axis (upright names: their extent),
   // and of its count ("n = 12") between the title and the plot.
   std::vector<Rect> names, counts;
