@@ -49,7 +49,7 @@ struct GraspGridLayout {
   std::vector<Rect> captions;          // under each cell with an item; empty for the others
   std::vector<Rect> row_labels, column_labels;  // the names' text
   Rect colorbar;                                // the bar itself
-  Rect colorbar_labels;                         // its tick labels and label, right of it
+  Rect colorbar_labels;  // right of it: its ticks, their labels and its label
 };
 
 // Error naming out as write_grasp_grid_figure's (but for the extension and the colour map).

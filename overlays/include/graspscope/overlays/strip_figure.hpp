@@ -47,13 +47,13 @@ struct StripFigureLayout {
   bool upright_names = false;  // names turned to read upwards, as they did not fit across
 };
 
-// Error naming out as write_strip_figure's.
+// Error naming out as write_strip_figure's (but for the colour map).
 GRASPSCOPE_OVERLAYS_API StripFigureLayout strip_figure_layout(const StripFigure& figure,
                                                               const std::filesystem::path& out);
 
 // Error naming out without groups or without any value, for a value or a y limit that is not
 // finite, y_min >= y_max, a size that is not positive (width_in may be 0), a width leaving a group
-// less than 22 pt, an unknown colour map, or an extension other than .png, .svg and .pdf.
+// less than 24 pt, an unknown colour map, or an extension other than .png, .svg and .pdf.
 GRASPSCOPE_OVERLAYS_API void write_strip_figure(const StripFigure& figure,
                                                 const std::filesystem::path& out);
 
