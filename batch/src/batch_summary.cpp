@@ -96,7 +96,6 @@ exporting::BatchReport collect_batch_report(const BatchFolder& folder) {
       if (item.kind == ItemKind::kSession) {
         read_session_results(dir, row);
         row.thumbnail = row.folder / "grasps.png";
-        report.grasps.push_back({item.object, item.scorer, dir / "results.json"});
       } else if (item.kind == ItemKind::kConfusion) {
         read_confusion_metrics(dir, row);
       } else {

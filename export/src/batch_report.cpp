@@ -1,13 +1,19 @@
 #include "graspscope/export/batch_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "batch_page.hpp"
 #include "csv_cell.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/export/saved_session.hpp"
+#include "graspscope/overlays/grasp_grid_figure.hpp"
 #include "graspscope/overlays/png_file.hpp"
+#include "graspscope/overlays/strip_figure.hpp"
 #include "html_page.hpp"
 
 namespace graspscope::exporting {
@@ -122,6 +128,91 @@ std::string index_html(const BatchReport& report, const fs::path& dir,
                                                 {"{{script}}", script}});
 }
 
+// Names in the order they first appear.
+void add_once(std::vector<std::string>& names, const std::string& name) {
+  if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+}
+
+std::string object_and_pose(const BatchRow& r, bool poses_differ) {
+  return poses_differ && r.pose ? r.object + " (pose " + std::to_string(*r.pose) + ")" : r.object;
+}
+
+struct Figure {
+  std::string file, caption;
+};
+
+// The figures across session items; none when no session item is done.
+std::vector<Figure> write_figures(const BatchReport& report, const fs::path& dir,
+                                  Manifest& manifest) {
+  std::vector<const BatchRow*> sessions;
+  std::map<std::string, std::set<int>> poses;
+  for (const BatchRow& r : report.rows) {
+    if (r.kind != "session") continue;
+    sessions.push_back(&r);
+    poses[r.object].insert(r.pose.value_or(0));
+  }
+  const bool any_done = std::any_of(sessions.begin(), sessions.end(),
+                                    [](const BatchRow* r) { return r->state == "done"; });
+  if (!any_done) return {};
+  std::vector<Figure> figures;
+
+  overlays::StripFigure strip;
+  for (const BatchRow* r : sessions) {
+    auto group = std::find_if(strip.groups.begin(), strip.groups.end(),
+                              [&](const overlays::StripGroup& g) { return g.name == r->scorer; });
+    if (group == strip.groups.end()) {
+      strip.groups.push_back({r->scorer, {}});
+      group = strip.groups.end() - 1;
+    }
+    if (r->best_expected) group->values.push_back(*r->best_expected);
+  }
+  strip.title = "best E of each item, by scorer";
+  overlays::write_strip_figure(strip, dir / "best_expected.png");
+  manifest.add("best_expected.png", "the best expected quality of every item, by scorer");
+  figures.push_back({"best_expected.png",
+                     "Best expected quality E of each finished item (one point an object, pose "
+                     "and seed), by scorer; boxes: median, quartiles, whiskers at 1.5 IQR."});
+
+  // One cell per object (and pose) and scorer: its first seed's item.
+  overlays::GraspGridFigure grid;
+  std::map<std::pair<std::string, std::string>, const BatchRow*> first;
+  for (const BatchRow* r : sessions) {
+    const std::string row = object_and_pose(*r, poses[r->object].size() > 1);
+    add_once(grid.rows, row);
+    add_once(grid.columns, r->scorer);
+    first.emplace(std::pair{row, r->scorer}, r);
+  }
+  bool gripper_set = false;
+  for (const std::string& row : grid.rows) {
+    for (const std::string& column : grid.columns) {
+      overlays::GraspGridCell cell;
+      const auto found = first.find({row, column});
+      if (found == first.end()) {
+        cell.note = "not in the batch";
+      } else if (found->second->state != "done") {
+        cell.note = found->second->state == "failed" ? "failed" : "missing";
+      } else {
+        const SavedSession saved = read_saved_session(dir / found->second->folder / "results.json");
+        const sessions::CemCandidate& best = saved.cem.best();
+        cell.depth = saved.depth;
+        cell.intrinsics = saved.intrinsics;
+        cell.grasp = best.grasp;
+        cell.expected = best.quality.expected;
+        cell.quality_class = best.quality.most_likely;
+        if (!gripper_set) grid.gripper = saved.gripper, gripper_set = true;
+      }
+      grid.cells.push_back(std::move(cell));
+    }
+  }
+  grid.title = "best grasp per object and scorer (first seed)";
+  overlays::write_grasp_grid_figure(grid, dir / "final_grasps.png");
+  manifest.add("final_grasps.png", "the best grasp of each object and scorer, first seed");
+  figures.push_back({"final_grasps.png",
+                     "The best grasp found for each object (rows) by each scorer (columns), from "
+                     "the first seed, on the depth image; colour and caption: its E and class."});
+  return figures;
+}
+
 }  // namespace
 
 void write_batch_report(const BatchReport& report, const fs::path& dir, Manifest& manifest) {
@@ -134,7 +225,9 @@ void write_batch_report(const BatchReport& report, const fs::path& dir, Manifest
   manifest.add("summary.json", std::string(kBatchSchema) + ": one entry per item");
   write_file_atomically(dir / "summary.csv", summary_csv(report));
   manifest.add("summary.csv", "one row per item (the columns of summary.json)");
-  const nlohmann::json figures = nlohmann::json::array();
+  nlohmann::json figures = nlohmann::json::array();
+  for (const Figure& f : write_figures(report, dir, manifest))
+    figures.push_back({{"src", figure_data_uri(dir / f.file)}, {"caption", f.caption}});
   write_file_atomically(dir / "index.html", index_html(report, dir, figures));
   manifest.add("index.html", "the batch report: items, figures across items, models, failures");
 }

@@ -122,8 +122,11 @@ print("ok")
     ++thumbnails;
   EXPECT_GE(thumbnails, 8u);
   const std::string manifest = read_text(dir / "out" / "manifest.json");
-  for (const char* name : {"index.html", "summary.csv", "summary.json"})
+  for (const char* name :
+       {"index.html", "summary.csv", "summary.json", "best_expected.png", "final_grasps.png"}) {
     EXPECT_NE(manifest.find(name), std::string::npos) << name;
+    EXPECT_TRUE(fs::is_regular_file(dir / "out" / name)) << name;
+  }
 }
 
 TEST(BatchCommand, ARerunSkipsCompleteItemsAndRunsOnlyWhatIsMissing) {
@@ -197,14 +200,14 @@ TEST(BatchCommand, TheReportIsRebuiltFromTheFolderAloneWithTheSameBytes) {
   const fs::path file = write_batch(dir, kTwoMeshes);
   ASSERT_EQ(batch(file, dir / "out").exit_code, 0);
   std::map<std::string, std::string> written;
-  for (const char* name : {"index.html", "summary.csv", "summary.json"})
-    written[name] = read_text(dir / "out" / name);
+  const std::vector<std::string> report_files = {"index.html", "summary.csv", "summary.json",
+                                                 "best_expected.png", "final_grasps.png"};
+  for (const std::string& name : report_files) written[name] = read_text(dir / "out" / name);
   // Elsewhere, without the batch file or the meshes: the folder alone.
   fs::rename(dir / "out", dir / "moved");
   fs::remove(file);
   fs::remove_all(dir / "meshes");
-  for (const char* name : {"index.html", "summary.csv", "summary.json"})
-    fs::remove(dir / "moved" / name);
+  for (const std::string& name : report_files) fs::remove(dir / "moved" / name);
   const auto report = testing::run_graspscope("batch report " + quoted(dir / "moved"));
   ASSERT_EQ(report.exit_code, 0) << report.err;
   EXPECT_EQ(report.out, (dir / "moved" / "index.html").string() + "\n");

@@ -47,20 +47,16 @@ struct BatchRow {
   std::filesystem::path thumbnail, figure;
 };
 
-// The final grasp of a session item, for the grid of objects x scorers.
-struct BatchGrasp {
-  std::string object, scorer;
-  std::filesystem::path results;  // the item's results.json
-};
-
 struct BatchReport {
   std::string title;           // the batch file's name
   std::vector<BatchRow> rows;  // in the plan's order
-  std::vector<BatchGrasp> grasps;
 };
 
-// Writes index.html, summary.csv, summary.json and the figures across items (best_expected.png,
-// final_grasps.png) into dir, each atomically, and adds them to manifest.
+// Writes index.html, summary.csv, summary.json and, with session items, the figures across items
+// into dir, each atomically, and adds them to manifest: best_expected.png (the best E of every
+// item, a box and strip per scorer) and final_grasps.png (one row per object and pose, one
+// column per scorer: the best grasp of its first seed on its depth image). Error naming a
+// finished item's file that cannot be read.
 GRASPSCOPE_EXPORT_API void write_batch_report(const BatchReport& report,
                                               const std::filesystem::path& dir, Manifest& manifest);
 
