@@ -28,10 +28,12 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "serve"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "support"))
+import headless_chromium  # noqa: E402
 import viewer_in_chromium as browser  # noqa: E402
 
 # Chromium talks to the loopback server only: the tests' flags map every other host to nothing.
-assert "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1" in browser.FLAGS
+assert "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1" in headless_chromium.FLAGS
 
 
 def dataset(folder, shards, rows):
@@ -167,11 +169,7 @@ def main():
         print(f"label_round_trip_p99_ms={1000 * trips[int(len(trips) * 0.99)]:.3f}")
 
         big_id = next(v for k, v in runs.items() if k.endswith("small/big"))
-        options = browser.webdriver.ChromeOptions()
-        options.binary_location = browser.CHROMIUM
-        for flag in browser.FLAGS:
-            options.add_argument(flag)
-        driver = browser.webdriver.Chrome(service=browser.Service(browser.CHROMEDRIVER), options=options)
+        driver = headless_chromium.start_driver()
         try:
             drawn = []
             for _ in range(repeats):

@@ -194,3 +194,10 @@ add_test(NAME batch.OnSlurmEqualsTheLocalBatch
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(batch.OnSlurmEqualsTheLocalBatch PROPERTIES TIMEOUT 600)
 graspscope_uses_slurm(batch.OnSlurmEqualsTheLocalBatch)
+# A batch's index.html in Debian's headless Chromium from file:// (tests/support/headless_chromium.py,
+# --host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1 among its flags): rows, sorting,
+# filters, thumbnails, figures and failures.
+add_test(NAME batch.PageInChromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/batch/batch_page_in_chromium.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(batch.PageInChromium PROPERTIES TIMEOUT 300)

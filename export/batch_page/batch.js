@@ -47,8 +47,6 @@ const columns = [
 ];
 
 function compare(a, b) {
-  const missing = (v) => v === null || v === undefined || v === "";
-  if (missing(a) || missing(b)) return missing(a) - missing(b);
   return typeof a === "number" && typeof b === "number" ? a - b : String(a).localeCompare(String(b));
 }
 
@@ -79,7 +77,10 @@ function itemsSection() {
     });
     if (sortColumn >= 0) {
       const key = columns[sortColumn].sort;
-      rows = rows.slice().sort((a, b) => (descending ? -1 : 1) * compare(key(a), key(b)));
+      const missing = (v) => v === null || v === undefined || v === "";
+      // Rows without the value stay last in either direction.
+      rows = rows.slice().sort((a, b) => missing(key(a)) - missing(key(b)) ||
+        (descending ? -1 : 1) * compare(key(a), key(b)));
     }
     head.querySelectorAll("th").forEach((th, i) => {
       if (i === sortColumn) th.setAttribute("aria-sort", descending ? "descending" : "ascending");

@@ -6,8 +6,10 @@ sees it, what each view shows; then opens a session's report.html from file:// w
 
     /usr/bin/python3 tests/serve/viewer_in_chromium.py GRASPSCOPE [--screenshots DIR]
 
-Every process it starts (the server, the driver, the browser) talks to 127.0.0.1 only and is
-stopped by its PID at the end; the whole run is bounded by a watchdog.
+The browser starts through tests/support/headless_chromium.py, with
+--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1 among its flags. Every process it starts
+(the server, the driver, the browser) talks to 127.0.0.1 only and is stopped by its PID at the
+end; the whole run is bounded by a watchdog.
 """
 import argparse
 import json
@@ -21,22 +23,14 @@ import time
 import urllib.request
 
 import numpy as np
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from headless_chromium import start_driver  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium.webdriver.support.ui import Select, WebDriverWait
 
-CHROMIUM = "/usr/lib/chromium/chromium"
-CHROMEDRIVER = "/usr/lib/chromium/chromedriver"
-FLAGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--no-first-run",
-    "--no-default-browser-check", "--disable-background-networking", "--disable-component-update",
-    "--disable-sync", "--disable-default-apps", "--disable-extensions", "--disable-quic",
-    "--metrics-recording-only", "--password-store=basic", "--use-mock-keychain",
-    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1", "--window-size=1280,800",
-]
 failures = []
 
 
@@ -350,12 +344,7 @@ def main():
             base, token = url.split("/?token=")
             runs = api(base, token, "runs")["runs"]
             by_kind = {r["kind"]: r["id"] for r in runs}
-            options = webdriver.ChromeOptions()
-            options.binary_location = CHROMIUM
-            for flag in FLAGS:
-                options.add_argument(flag)
-            driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
-            driver.set_page_load_timeout(20)
+            driver = start_driver()
             for name, test in (
                     ("index", lambda: test_index(driver, url, runs)),
                     ("session", lambda: test_session(driver, base, token, by_kind["session"], args.screenshots)),
