@@ -116,7 +116,7 @@ exporting::BatchReport collect_batch_report(const BatchFolder& folder) {
 
 void write_batch_folder_report(const BatchFolder& folder) {
   const exporting::BatchReport report = collect_batch_report(folder);
-  Manifest manifest("batch report", {{"folder", folder.dir.string()}}, std::nullopt);
+  Manifest manifest("batch", nlohmann::json::object(), std::nullopt);
   manifest.begin(folder.dir);
   exporting::write_batch_report(report, folder.dir, manifest);
   manifest.write(folder.dir);

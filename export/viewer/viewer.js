@@ -167,6 +167,7 @@ function describe(r) {
   if (r.kind === "dataset") return s.shards + " shards: " + (s.fields || []).join(", ");
   if (r.kind === "audit") return s.count + " datapoints of " + s.dataset;
   if (r.kind === "confusion") return s.samples + " samples" + (s.qwk !== undefined ? ", QWK " + fixed(s.qwk) : "");
+  if (r.kind === "batch") return s.items + " items: " + s.done + " done, " + s.failed + " failed, " + s.missing + " not run";
   if (r.kind === "broken") return s.error;
   return "";
 }

@@ -25,6 +25,7 @@ fs::path main_file(const fs::path& folder, const std::string& kind) {
   if (kind == "confusion") return folder / "metrics.json";
   if (kind == "sample") return folder / "grasps.json";
   if (kind == "score") return folder / "qualities.json";
+  if (kind == "batch") return folder / "summary.json";
   return folder / "manifest.json";
 }
 
@@ -54,6 +55,18 @@ nlohmann::json audit_summary(const nlohmann::json& a) {
           {"collisions", a.value("collisions", 0)},
           {"positives", a.value("positives", 0)},
           {"damaged", a.value("damaged", nlohmann::json::array()).size()}};
+}
+
+// A batch's items by state (batch/batch_summary.hpp writes summary.json).
+nlohmann::json batch_summary(const nlohmann::json& b) {
+  nlohmann::json s = {
+      {"title", b.value("title", "")}, {"items", 0}, {"done", 0}, {"failed", 0}, {"missing", 0}};
+  for (const auto& item : b.at("items")) {
+    s["items"] = s["items"].get<int>() + 1;
+    const std::string state = item.value("state", "missing");
+    if (s.contains(state)) s[state] = s[state].get<int>() + 1;
+  }
+  return s;
 }
 
 nlohmann::json confusion_summary(const nlohmann::json& m) {
@@ -168,6 +181,7 @@ std::optional<CatalogueEntry> RunCatalogue::entry_for(const fs::path& folder,
       }
       if (e.kind == "audit") e.summary = audit_summary(read_json_file(main));
       if (e.kind == "confusion") e.summary = confusion_summary(read_json_file(main));
+      if (e.kind == "batch") e.summary = batch_summary(read_json_file(main));
       if (e.kind == "sample" || e.kind == "score") {
         const nlohmann::json j = read_json_file(main);
         const char* key = e.kind == "sample" ? "grasps" : "qualities";

@@ -153,6 +153,39 @@ TEST_F(ViewerServerTest, AFolderThatAppearsShowsUpOnReload) {
   EXPECT_EQ(get_json("/api/runs").at("runs").size(), before);
 }
 
+// A batch folder is one run of kind batch, its items' state counted from its summary.json, and
+// each of its items is a session of its own.
+TEST_F(ViewerServerTest, ABatchFolderIsIndexedWithItsItems) {
+  const std::size_t before = get_json("/api/runs").at("runs").size();
+  const fs::path batch = folder_->dir / "batch.yaml";
+  testing::write_text(
+      batch,
+      "session:\n  scene:\n    camera: {image_width: 160, image_height: 120, fx: 131.25, "
+      "fy: 131.25, cx: 79.5, cy: 59.5, height: 0.5}\n  sampler: "
+      "{min_distance_from_border: 10}\n  cem: {seeds: 10, samples: 5, iterations: 1}\n"
+      "  grasp_function: {enabled: false}\nobjects:\n  - mesh: " +
+          (testing::source_dir() / "assets/meshes/box.obj").string() + "\nseeds: [0, 1]\n");
+  const auto made = testing::run_graspscope("batch " + quoted(batch) + " --out " +
+                                            quoted(folder_->dir / "runs/later_batch"));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const nlohmann::json runs = get_json("/api/runs").at("runs");
+  EXPECT_EQ(runs.size(), before + 3);  // the batch and its two items
+  const auto found =
+      std::find_if(runs.begin(), runs.end(), [](const auto& r) { return r.at("kind") == "batch"; });
+  ASSERT_NE(found, runs.end()) << runs.dump();
+  EXPECT_EQ(found->at("name"), "runs/later_batch");
+  EXPECT_EQ(found->at("summary").at("items"), 2);
+  EXPECT_EQ(found->at("summary").at("done"), 2);
+  EXPECT_EQ(found->at("summary").at("failed"), 0);
+  const std::size_t items = std::count_if(runs.begin(), runs.end(), [](const auto& r) {
+    return r.at("kind") == "session" &&
+           r.at("name").template get<std::string>().rfind("runs/later_batch/items/", 0) == 0;
+  });
+  EXPECT_EQ(items, 2u);
+  fs::remove_all(folder_->dir / "runs/later_batch");
+  EXPECT_EQ(get_json("/api/runs").at("runs").size(), before);
+}
+
 TEST_F(ViewerServerTest, SessionViewHoldsEveryIterationAndTheImages) {
   const std::string id = id_of("session");
   const nlohmann::json view = get_json("/api/runs/" + id + "/session");
