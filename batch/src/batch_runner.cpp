@@ -90,15 +90,14 @@ class ProgressLine {
 
   void finished(const BatchItem& item, const std::optional<ItemFailure>& failure, double seconds,
                 std::size_t done, std::size_t failed, std::size_t running) {
-    if (!bar_) {
-      if (failure)
-        std::fprintf(stderr, "graspscope: batch: %s %s failed (exit %d): %s\n", item.id.c_str(),
-                     describe_item(item).c_str(), failure->exit_code, failure->message.c_str());
-      else
-        std::fprintf(stderr, "graspscope: batch: %s %s done in %.1f s\n", item.id.c_str(),
-                     describe_item(item).c_str(), seconds);
-      return;
-    }
+    // A failure is always said, on a terminal above the bar (drawn again below it).
+    if (failure)
+      std::fprintf(stderr, "%sgraspscope: batch: %s %s failed (exit %d): %s\n",
+                   bar_ ? "\r\x1b[K" : "", item.id.c_str(), describe_item(item).c_str(),
+                   failure->exit_code, failure->message.c_str());
+    else if (!bar_)
+      std::fprintf(stderr, "graspscope: batch: %s %s done in %.1f s\n", item.id.c_str(),
+                   describe_item(item).c_str(), seconds);
     draw(done, failed, running);
   }
 
