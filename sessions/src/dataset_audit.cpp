@@ -16,45 +16,21 @@
 namespace graspscope::sessions {
 namespace {
 
-using Format = std::pair<NpyType, std::vector<std::size_t>>;
-
-Format format_of(const NpyArray& a) { return {a.type, {a.shape.begin() + 1, a.shape.end()}}; }
-
-std::string format_text(const Format& f) {
+std::string format_text(const FieldFormat& f) {
   std::string text = std::string(npy_descr(f.first)) + " rows of (";
   for (std::size_t i = 0; i < f.second.size(); ++i)
     text += (i ? ", " : "") + std::to_string(f.second[i]);
   return text + ")";
 }
 
-// Sums of mean absolute differences between images, and how many pairs they hold.
-struct ShuffleSums {
-  double consecutive = 0.0, random = 0.0;
-  std::size_t consecutive_pairs = 0, random_pairs = 0;
-  void add(const ShuffleSums& other) {
-    consecutive += other.consecutive;
-    random += other.random;
-    consecutive_pairs += other.consecutive_pairs;
-    random_pairs += other.random_pairs;
-  }
-};
-
 // What one shard gives, read on any thread: its damage, or its formats (one per field read, in
 // the order of the fields read), metric values, collisions and shuffle sums.
 struct ShardPass {
   std::optional<DamagedShard> damage;
   std::size_t rows = 0;
-  std::vector<Format> formats;
+  std::vector<FieldFormat> formats;
   std::vector<double> metric;
   std::vector<std::uint8_t> collided;
-  ShuffleSums shuffle;
-};
-
-// What is kept of a shard that was read whole until the formats are compared: its values are
-// in the audit's metric column from first_row on, its formats in the format table.
-struct ReadShard {
-  std::size_t index = 0;  // into the reader's shards
-  std::size_t rows = 0, first_row = 0;
   ShuffleSums shuffle;
 };
 
@@ -119,9 +95,9 @@ std::vector<std::string> fields_to_read(const TensorDatasetReader& reader, const
 }
 
 // A damaged shard is skipped and counted, or with strict an error.
-void record_damage(bool strict, const DamagedShard& damage, AuditResult& result) {
+void record_damage(bool strict, const DamagedShard& damage, std::vector<DamagedShard>& damaged) {
   if (strict) throw_file_error(damage.file, damage.reason);
-  result.damaged.push_back(damage);
+  damaged.push_back(damage);
 }
 
 // Pass 1 over one shard, the fields read all in memory at once.
@@ -135,8 +111,10 @@ ShardPass read_shard(const TensorDatasetReader& reader, const DatasetShard& shar
     return pass;
   }
   pass.rows = loaded.rows;
-  for (const std::string& field : fields)
-    pass.formats.push_back(format_of(loaded.arrays.at(field)));
+  for (const std::string& field : fields) {
+    const NpyArray& a = loaded.arrays.at(field);
+    pass.formats.emplace_back(a.type, std::vector<std::size_t>(a.shape.begin() + 1, a.shape.end()));
+  }
   const NpyArray& metric = loaded.arrays.at(o.metric);
   if (metric.element_count() != loaded.rows) {
     pass.damage = DamagedShard{shard.number, reader.file(shard, o.metric),
@@ -162,88 +140,68 @@ ShardPass read_shard(const TensorDatasetReader& reader, const DatasetShard& shar
   return pass;
 }
 
-// Pass 1 over every shard: the shards read whole, their formats (shard x field, indices into
-// the distinct formats of each field) and the metric column in result.
-struct FirstPass {
-  std::vector<ReadShard> shards;
-  std::vector<std::vector<Format>> distinct;  // per field
-  std::vector<std::uint32_t> formats;         // shard x field
-};
-
-FirstPass read_every_shard(const TensorDatasetReader& reader,
-                           const std::vector<std::string>& fields, const AuditOptions& o,
-                           bool images, const RandomStream& random, AuditResult& result) {
-  FirstPass first;
-  first.distinct.resize(fields.size());
-  const std::vector<DatasetShard>& shards = reader.shards();
-  const std::size_t in_flight = 2 * static_cast<std::size_t>(thread_count());
-  std::vector<ShardPass> slots(in_flight);
-  Progress progress("audit shards", shards.size(), o.progress);
-  ordered_pipeline(
-      shards.size(), in_flight,
-      [&](std::size_t i) {
-        slots[i % in_flight] =
-            read_shard(reader, shards[i], fields, o, result.collision_flags, images, random);
-      },
-      [&](std::size_t i) {
-        ShardPass pass = std::move(slots[i % in_flight]);
-        progress.advance();
-        if (pass.damage) return record_damage(o.strict, *pass.damage, result);
-        first.shards.push_back({i, pass.rows, result.metric.size(), pass.shuffle});
-        result.metric.insert(result.metric.end(), pass.metric.begin(), pass.metric.end());
-        result.collided.insert(result.collided.end(), pass.collided.begin(), pass.collided.end());
-        for (std::size_t f = 0; f < fields.size(); ++f) {
-          std::vector<Format>& known = first.distinct[f];
-          const auto it = std::find(known.begin(), known.end(), pass.formats[f]);
-          first.formats.push_back(static_cast<std::uint32_t>(it - known.begin()));
-          if (it == known.end()) known.push_back(std::move(pass.formats[f]));
-        }
-      });
-  return first;
+// The files of a shard whose names are not the usual ones.
+std::vector<std::pair<std::uint32_t, std::filesystem::path>> unusual_files(
+    const TensorDatasetReader& reader, const DatasetShard& shard,
+    const std::vector<std::string>& fields) {
+  std::vector<std::pair<std::uint32_t, std::filesystem::path>> files;
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    std::filesystem::path file = reader.file(shard, fields[f]);
+    if (file != TensorDatasetReader::usual_file(reader.dir(), fields[f], shard.number))
+      files.emplace_back(static_cast<std::uint32_t>(f), std::move(file));
+  }
+  return files;
 }
 
-// A field's format is what most of its shards have (among equals, the least in Format order); a
-// shard with another is damaged, named by its first such field. The good shards' values stay in
-// result's metric column, in shard order.
-void keep_majority_formats(const TensorDatasetReader& reader,
-                           const std::vector<std::string>& fields, const FirstPass& first,
-                           bool strict, ShuffleSums& shuffle, AuditResult& result) {
-  const std::size_t nf = fields.size();
+// The file of a shard's field, as the reader named it.
+std::filesystem::path file_of(const AuditPass& pass, const PassShard& shard, std::size_t field) {
+  for (const auto& [f, file] : shard.unusual_files)
+    if (f == field) return file;
+  return TensorDatasetReader::usual_file(pass.dataset, pass.fields[field], shard.number);
+}
+
+// A field's format is what most of its shards have (among equals, the least in FieldFormat
+// order); a shard with another is damaged, named by its first such field. The good shards'
+// values stay in result's metric column, in shard order.
+void keep_majority_formats(const AuditPass& pass, bool strict, ShuffleSums& shuffle,
+                           AuditResult& result) {
+  const std::size_t nf = pass.fields.size();
   std::vector<std::uint32_t> majority(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    const std::vector<Format>& formats = first.distinct[f];
+    const std::vector<FieldFormat>& formats = pass.distinct[f];
     std::vector<std::size_t> votes(formats.size(), 0);
-    for (std::size_t s = 0; s < first.shards.size(); ++s) ++votes[first.formats[s * nf + f]];
+    for (std::size_t s = 0; s < pass.shards.size(); ++s) ++votes[pass.formats[s * nf + f]];
     for (std::uint32_t k = 1; k < formats.size(); ++k)
       if (votes[k] > votes[majority[f]] ||
           (votes[k] == votes[majority[f]] && formats[k] < formats[majority[f]]))
         majority[f] = k;
   }
-  std::size_t kept = 0;  // values moved down over the rejected shards'
-  for (std::size_t s = 0; s < first.shards.size(); ++s) {
-    const ReadShard& shard = first.shards[s];
-    const DatasetShard& d = reader.shards()[shard.index];
-    const std::uint32_t* formats = &first.formats[s * nf];
+  std::size_t first_row = 0;  // of the shard in the pass's metric column
+  std::size_t kept = 0;       // values moved down over the rejected shards'
+  for (std::size_t s = 0; s < pass.shards.size(); ++s) {
+    const PassShard& shard = pass.shards[s];
+    const std::size_t row = first_row;
+    first_row += shard.rows;
+    const std::uint32_t* formats = &pass.formats[s * nf];
     const auto odd = std::mismatch(formats, formats + nf, majority.begin()).first;
     if (odd != formats + nf) {
       const std::size_t f = static_cast<std::size_t>(odd - formats);
       record_damage(strict,
-                    {d.number, reader.file(d, fields[f]),
-                     format_text(first.distinct[f][*odd]) + ", the field's other shards have " +
-                         format_text(first.distinct[f][majority[f]])},
-                    result);
+                    {shard.number, file_of(pass, shard, f),
+                     format_text(pass.distinct[f][*odd]) + ", the field's other shards have " +
+                         format_text(pass.distinct[f][majority[f]])},
+                    result.damaged);
       continue;
     }
-    std::copy_n(result.metric.begin() + shard.first_row, shard.rows, result.metric.begin() + kept);
-    std::copy_n(result.collided.begin() + shard.first_row, shard.rows,
-                result.collided.begin() + kept);
+    std::copy_n(result.metric.begin() + row, shard.rows, result.metric.begin() + kept);
+    std::copy_n(result.collided.begin() + row, shard.rows, result.collided.begin() + kept);
     kept += shard.rows;
-    result.shards.emplace_back(d.number, shard.rows);
+    result.shards.emplace_back(shard.number, shard.rows);
     result.count += shard.rows;
     shuffle.add(shard.shuffle);
     for (std::size_t f = 0; f < nf; ++f) {
-      FieldReport& report = result.fields[fields[f]];
-      const Format& format = first.distinct[f][majority[f]];
+      FieldReport& report = result.fields[pass.fields[f]];
+      const FieldFormat& format = pass.distinct[f][majority[f]];
       report.type = format.first;
       report.datapoint_shape = format.second;
       ++report.shards;
@@ -357,6 +315,9 @@ void read_sample_images(TensorDatasetReader& reader, const std::string& image_fi
     const auto shard =
         std::find_if(reader.shards().begin(), reader.shards().end(),
                      [number = number](const DatasetShard& d) { return d.number == number; });
+    if (shard == reader.shards().end())
+      throw_file_error(reader.dir(), "has no shard " + std::to_string(number) +
+                                         " any more, which the audit read");
     read_shard_samples(reader, *shard, image_field, first_row, rows, samples);
     first_row += rows;
   }
@@ -370,37 +331,101 @@ const MethodReport& AuditResult::method(BinMethod m) const {
   GS_CHECK(false, "every method is audited");
 }
 
-AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& o) {
+void AuditPass::append(AuditPass&& later) {
+  GS_CHECK(later.dataset == dataset && later.fields == fields, "passes over one dataset");
+  const std::size_t nf = fields.size();
+  std::vector<std::vector<std::uint32_t>> index(nf);  // later's formats in this pass's table
+  for (std::size_t f = 0; f < nf; ++f)
+    for (FieldFormat& format : later.distinct[f]) {
+      std::vector<FieldFormat>& known = distinct[f];
+      const auto it = std::find(known.begin(), known.end(), format);
+      index[f].push_back(static_cast<std::uint32_t>(it - known.begin()));
+      if (it == known.end()) known.push_back(std::move(format));
+    }
+  for (std::size_t s = 0; s < later.shards.size(); ++s)
+    for (std::size_t f = 0; f < nf; ++f) formats.push_back(index[f][later.formats[s * nf + f]]);
+  std::move(later.shards.begin(), later.shards.end(), std::back_inserter(shards));
+  std::move(later.damaged.begin(), later.damaged.end(), std::back_inserter(damaged));
+  metric.insert(metric.end(), later.metric.begin(), later.metric.end());
+  collided.insert(collided.end(), later.collided.begin(), later.collided.end());
+}
+
+AuditPass read_audit_pass(const TensorDatasetReader& reader, const AuditOptions& o,
+                          const Shard& part) {
   o.bins.validate("audit");
   keep_large_buffers_in_heap();  // one shard's arrays after another
-  AuditResult result;
-  result.collision_flags = reader.has_field(o.collision_field);
-  const std::vector<std::string> fields = fields_to_read(reader, o, result.collision_flags);
-  const bool images = std::binary_search(fields.begin(), fields.end(), o.image_field);
-  RandomStream random(o.seed);
+  AuditPass pass;
+  pass.dataset = reader.dir();
+  pass.collision_flags = reader.has_field(o.collision_field);
+  pass.fields = fields_to_read(reader, o, pass.collision_flags);
+  const std::size_t nf = pass.fields.size();
+  pass.distinct.resize(nf);
+  const bool images = std::binary_search(pass.fields.begin(), pass.fields.end(), o.image_field);
+  const RandomStream random(o.seed);
+  const std::vector<DatasetShard>& all = reader.shards();
+  const std::span<const DatasetShard> shards(all.data() + part.first(all.size()),
+                                             all.data() + part.last(all.size()));
+  const std::size_t in_flight = 2 * static_cast<std::size_t>(thread_count());
+  std::vector<ShardPass> slots(in_flight);
+  Progress progress("audit shards", shards.size(), o.progress);
+  ordered_pipeline(
+      shards.size(), in_flight,
+      [&](std::size_t i) {
+        slots[i % in_flight] =
+            read_shard(reader, shards[i], pass.fields, o, pass.collision_flags, images, random);
+      },
+      [&](std::size_t i) {
+        ShardPass read = std::move(slots[i % in_flight]);
+        progress.advance();
+        if (read.damage) return record_damage(o.strict, *read.damage, pass.damaged);
+        pass.shards.push_back({shards[i].number, read.rows, read.shuffle,
+                               unusual_files(reader, shards[i], pass.fields)});
+        pass.metric.insert(pass.metric.end(), read.metric.begin(), read.metric.end());
+        pass.collided.insert(pass.collided.end(), read.collided.begin(), read.collided.end());
+        for (std::size_t f = 0; f < nf; ++f) {
+          std::vector<FieldFormat>& known = pass.distinct[f];
+          const auto it = std::find(known.begin(), known.end(), read.formats[f]);
+          pass.formats.push_back(static_cast<std::uint32_t>(it - known.begin()));
+          if (it == known.end()) known.push_back(std::move(read.formats[f]));
+        }
+      });
+  return pass;
+}
 
-  // Pass 1: the fields read of every shard, a few shards in memory at a time.
-  const FirstPass first = read_every_shard(reader, fields, o, images, random, result);
+AuditResult finish_audit(AuditPass pass, const AuditOptions& o, TensorDatasetReader* images) {
+  o.bins.validate("audit");
+  AuditResult result;
+  result.collision_flags = pass.collision_flags;
+  result.damaged = std::move(pass.damaged);
+  result.metric = std::move(pass.metric);
+  result.collided = std::move(pass.collided);
   ShuffleSums shuffle;
-  keep_majority_formats(reader, fields, first, o.strict, shuffle, result);
+  keep_majority_formats(pass, o.strict, shuffle, result);
   if (result.count == 0)
-    throw_file_error(reader.dir(), "no readable shard left (" +
+    throw_file_error(pass.dataset, "no readable shard left (" +
                                        std::to_string(result.damaged.size()) + " damaged)");
   result.shuffle = shuffle_check(shuffle);
 
   const MetricColumn column{result.metric, result.collided};
   count_metric_values(column, o.bins.threshold, result);
+  RandomStream random(o.seed);
   result.methods =
-      bin_with_every_method(column, o, reader.dir().string() + ": " + o.metric, random);
+      bin_with_every_method(column, o, pass.dataset.string() + ": " + o.metric, random);
 
   // Random samples of each class of the chosen method, read in a second pass over just the
   // shards that hold them.
-  if (images && o.samples_per_class > 0) {
+  const bool read_images =
+      std::binary_search(pass.fields.begin(), pass.fields.end(), o.image_field);
+  if (images && read_images && o.samples_per_class > 0) {
     result.samples = pick_class_samples(result.method(o.bins.method).binning, column,
                                         o.samples_per_class, random);
-    read_sample_images(reader, o.image_field, result.shards, result.samples);
+    read_sample_images(*images, o.image_field, result.shards, result.samples);
   }
   return result;
+}
+
+AuditResult audit_dataset(TensorDatasetReader& reader, const AuditOptions& o) {
+  return finish_audit(read_audit_pass(reader, o), o, &reader);
 }
 
 }  // namespace graspscope::sessions

@@ -74,7 +74,12 @@ std::size_t TensorDatasetReader::field_index(const std::string& field) const {
 fs::path TensorDatasetReader::file(const DatasetShard& shard, const std::string& field) const {
   const auto unusual = unusual_names_.find({shard.index, field_index(field)});
   if (unusual != unusual_names_.end()) return unusual->second;
-  return dir_ / "tensors" / file_name(field, shard.number);
+  return usual_file(dir_, field, shard.number);
+}
+
+fs::path TensorDatasetReader::usual_file(const fs::path& dir, const std::string& field,
+                                         int number) {
+  return dir / "tensors" / file_name(field, number);
 }
 
 TensorDatasetReader::Loaded TensorDatasetReader::load(

@@ -1,12 +1,14 @@
 // Auditing a Dex-Net tensor dataset before training on it (thesis 3.3.2, 4.2, 4.4): read every
 // shard of every field (or of the fields asked for) once, on all cores (a pool of readers
 // feeding the checks in shard order, so results do not depend on the number of threads, and a
-// few shards in memory at a time; each shard then costs some 40 bytes besides its metric
+// few shards in memory at a time; each shard then costs some 60 bytes besides its metric
 // values); report the fields, the damage, the collisions,
 // positives and non-finite metric values; bin the metric with every method side by side (edges,
 // counts, GVF, edge stability); check the shuffle (consecutive images within a shard against
 // random pairs: hierarchical, unshuffled data has consecutive images far more alike); and pick
-// random samples of each class for a montage.
+// random samples of each class for a montage. The reading (pass 1) can run in parts, one process
+// each (`audit --shard I/N`): the parts' passes, appended in shard order, finish into exactly
+// the audit of the whole.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/shard.hpp"
 #include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/quality_bins.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
@@ -92,5 +95,59 @@ struct GRASPSCOPE_SESSIONS_API AuditResult {
 // fields), no shard is left, or (strict) at the first damaged shard.
 GRASPSCOPE_SESSIONS_API AuditResult audit_dataset(TensorDatasetReader& reader,
                                                   const AuditOptions& options);
+
+// A field's format in a shard: its dtype and the shape of one datapoint.
+using FieldFormat = std::pair<NpyType, std::vector<std::size_t>>;
+
+// Sums of mean absolute differences between images, and how many pairs they hold.
+struct ShuffleSums {
+  double consecutive = 0.0, random = 0.0;
+  std::size_t consecutive_pairs = 0, random_pairs = 0;
+  void add(const ShuffleSums& other) {
+    consecutive += other.consecutive;
+    random += other.random;
+    consecutive_pairs += other.consecutive_pairs;
+    random_pairs += other.random_pairs;
+  }
+};
+
+// A shard that pass 1 read whole; its formats are still to be compared with the other shards'.
+struct PassShard {
+  int number = 0;
+  std::size_t rows = 0;
+  ShuffleSums shuffle;
+  // Its files (field index, path) whose names are not <field>_%05d.npz (e.g. _000001.npz): the
+  // file a format damage names.
+  std::vector<std::pair<std::uint32_t, std::filesystem::path>> unusual_files;
+};
+
+// Pass 1 over some of a dataset's shards (all of them, or the part of a Shard): everything the
+// rest of the audit needs, the shards in order.
+struct GRASPSCOPE_SESSIONS_API AuditPass {
+  std::filesystem::path dataset;                   // as given
+  std::vector<std::string> fields;                 // the fields read, sorted
+  bool collision_flags = false;                    // the dataset has options.collision_field
+  std::vector<std::vector<FieldFormat>> distinct;  // per field: the formats its shards have
+  std::vector<std::uint32_t> formats;              // shard x field: an index into distinct
+  std::vector<PassShard> shards;                   // read whole
+  std::vector<DamagedShard> damaged;               // at reading
+  std::vector<double> metric;                      // of shards, one after another
+  std::vector<std::uint8_t> collided;
+  // Appends the pass over the shards that follow this one's, of the same dataset and fields.
+  void append(AuditPass&& later);
+};
+
+// Pass 1 over the dataset shards that part holds (the shards in number order, split as
+// Shard::first/last say). Errors as audit_dataset's, but an empty part is no error.
+GRASPSCOPE_SESSIONS_API AuditPass read_audit_pass(const TensorDatasetReader& reader,
+                                                  const AuditOptions& options,
+                                                  const Shard& part = {});
+
+// The rest of the audit from the pass over every shard: the formats compared (a shard whose
+// format is not its field's majority is damaged), the counts, every binning method with its
+// stability, the shuffle check, and the class samples, whose images are read from images (the
+// dataset; none: no samples). Errors as audit_dataset's.
+GRASPSCOPE_SESSIONS_API AuditResult finish_audit(AuditPass pass, const AuditOptions& options,
+                                                 TensorDatasetReader* images);
 
 }  // namespace graspscope::sessions

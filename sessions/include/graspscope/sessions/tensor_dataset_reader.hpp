@@ -39,6 +39,9 @@ class GRASPSCOPE_SESSIONS_API TensorDatasetReader {
   bool has_field(const std::string& field) const;
   // The shard's file of the field (DIR/tensors/<field>_NNNNN.npz), whether or not it exists.
   std::filesystem::path file(const DatasetShard& shard, const std::string& field) const;
+  // DIR/tensors/<field>_%05d.npz: the file's name unless the dataset wrote it with more digits.
+  static std::filesystem::path usual_file(const std::filesystem::path& dir,
+                                          const std::string& field, int number);
 
   // One shard's arrays for the given fields (all when empty); a damaged shard gives no arrays and
   // its damage: file and reason.
