@@ -27,6 +27,7 @@ graspscope_add_library(export
   src/score_job.cpp
   src/binning_json.cpp
   src/audit_report.cpp
+  src/audit_part.cpp
   src/class_predictions_file.cpp
   src/confusion_json.cpp
   src/confusion_report.cpp

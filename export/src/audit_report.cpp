@@ -112,6 +112,7 @@ void write_class_samples(const sessions::AuditResult& a, const sessions::AuditOp
 void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOptions& o,
                         const fs::path& dataset, const std::vector<fs::path>& labels,
                         const fs::path& out, Manifest& manifest) {
+  manifest.begin(out);
   nlohmann::json j = audit_json(a, o, dataset);
   nlohmann::json written = nlohmann::json::array();
   for (const auto& l : labels) written.push_back(l.string());
