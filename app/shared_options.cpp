@@ -56,4 +56,13 @@ CLI::Option* add_threads_option(CLI::App& command) {
       ->check(CLI::Range(0, 1024));
 }
 
+CLI::Option* add_shard_option(CLI::App& command, std::optional<Shard>& shard,
+                              const std::string& help) {
+  return command
+      .add_option_function<std::string>(
+          "--shard", [&shard](const std::string& text) { shard = parse_shard(text, "--shard"); },
+          help)
+      ->type_name("I/N");
+}
+
 }  // namespace graspscope::app

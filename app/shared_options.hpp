@@ -1,12 +1,14 @@
 // The options every subcommand shares, declared once (DESIGN.md's CLI contract): --out DIR where
 // it writes, --json for a machine-readable summary on stdout, --seed N where anything is random,
-// --threads N where work runs on all cores.
+// --threads N where work runs on all cores, --shard I/N where a job runs in parts.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "graspscope/core/shard.hpp"
 
 namespace graspscope::app {
 
@@ -27,5 +29,11 @@ CLI::Option* add_seed_option(CLI::App& command, std::optional<std::uint64_t>& se
 // --threads N: the size of the process's thread pool (graspscope/core/parallel.hpp), set when
 // the option is parsed; 0 or absent: every core. Results do not depend on it.
 CLI::Option* add_threads_option(CLI::App& command);
+
+// --shard I/N: do only part I of N contiguous, balanced parts of the command's items
+// (graspscope/core/shard.hpp; a Slurm array task's $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT),
+// set when the option is parsed; absent: all of them. help says what the items are.
+CLI::Option* add_shard_option(CLI::App& command, std::optional<Shard>& shard,
+                              const std::string& help);
 
 }  // namespace graspscope::app
