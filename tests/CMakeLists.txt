@@ -122,6 +122,7 @@ graspscope_add_test_suite(app
   app/score_command_test.cpp
   app/bins_command_test.cpp
   app/audit_command_test.cpp
+  app/audit_merge_test.cpp
   app/confusion_command_test.cpp
   app/run_command_test.cpp
   app/figure_command_test.cpp
