@@ -277,50 +277,64 @@ std::vector<ClassSamples> pick_class_samples(const Binning& binning, const Metri
   return samples;
 }
 
-// The images (the first channel) of the samples among rows first_row .. first_row + rows - 1,
-// the rows of one shard; the shard is read only when it holds any.
-void read_shard_samples(TensorDatasetReader& reader, const DatasetShard& shard,
+// Whether a sample's row is among rows first_row .. first_row + rows - 1, the rows of one shard.
+bool holds_sample(const std::vector<ClassSamples>& samples, std::size_t first_row,
+                  std::size_t rows) {
+  return std::any_of(samples.begin(), samples.end(), [&](const ClassSamples& s) {
+    return std::any_of(s.rows.begin(), s.rows.end(),
+                       [&](std::size_t r) { return r >= first_row && r < first_row + rows; });
+  });
+}
+
+// The images (the first channel) of the samples in one shard's rows; each sample's slot is
+// written by the one shard that holds its row.
+void read_shard_samples(const TensorDatasetReader& reader, const DatasetShard& shard,
                         const std::string& image_field, std::size_t first_row, std::size_t rows,
                         std::vector<ClassSamples>& samples) {
-  const auto in_shard = [&](std::size_t r) { return r >= first_row && r < first_row + rows; };
-  if (std::none_of(samples.begin(), samples.end(), [&](const ClassSamples& s) {
-        return std::any_of(s.rows.begin(), s.rows.end(), in_shard);
-      }))
-    return;
   const auto loaded = reader.load(shard, {image_field});
   const NpyArray& array = loaded.arrays.at(image_field);
   const std::vector<double> v = npy_as_doubles(array);
   const int h = array.shape.size() > 1 ? static_cast<int>(array.shape[1]) : 1;
   const int w = array.shape.size() > 2 ? static_cast<int>(array.shape[2]) : 1;
   const std::size_t size = v.size() / rows;
-  for (auto& s : samples) {
-    if (s.images.size() < s.rows.size()) s.images.resize(s.rows.size());
+  for (auto& s : samples)
     for (std::size_t k = 0; k < s.rows.size(); ++k) {
-      if (!in_shard(s.rows[k])) continue;
+      if (s.rows[k] < first_row || s.rows[k] >= first_row + rows) continue;
       cv::Mat image(h, w, CV_32FC1);
       const double* src = &v[(s.rows[k] - first_row) * size];
       for (int p = 0; p < h * w; ++p)
         image.at<float>(p / w, p % w) = static_cast<float>(src[p * (size / (h * w))]);
       s.images[k] = image;
     }
-  }
 }
 
-// The second pass, over the good shards in the audited order.
-void read_sample_images(TensorDatasetReader& reader, const std::string& image_field,
+// The second pass, over just the good shards that hold samples, on all cores.
+void read_sample_images(const TensorDatasetReader& reader, const std::string& image_field,
                         const std::vector<std::pair<int, std::size_t>>& shards,
                         std::vector<ClassSamples>& samples) {
+  struct Holder {
+    const DatasetShard* shard;
+    std::size_t first_row, rows;
+  };
+  std::vector<Holder> holders;
   std::size_t first_row = 0;
   for (const auto& [number, rows] : shards) {
-    const auto shard =
-        std::find_if(reader.shards().begin(), reader.shards().end(),
-                     [number = number](const DatasetShard& d) { return d.number == number; });
-    if (shard == reader.shards().end())
-      throw_file_error(reader.dir(), "has no shard " + std::to_string(number) +
-                                         " any more, which the audit read");
-    read_shard_samples(reader, *shard, image_field, first_row, rows, samples);
+    if (holds_sample(samples, first_row, rows)) {
+      const auto shard =
+          std::find_if(reader.shards().begin(), reader.shards().end(),
+                       [number = number](const DatasetShard& d) { return d.number == number; });
+      if (shard == reader.shards().end())
+        throw_file_error(reader.dir(), "has no shard " + std::to_string(number) +
+                                           " any more, which the audit read");
+      holders.push_back({&*shard, first_row, rows});
+    }
     first_row += rows;
   }
+  for (auto& s : samples) s.images.resize(s.rows.size());
+  parallel_for(holders.size(), [&](std::size_t i) {
+    read_shard_samples(reader, *holders[i].shard, image_field, holders[i].first_row,
+                       holders[i].rows, samples);
+  });
 }
 
 }  // namespace
