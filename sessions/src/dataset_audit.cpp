@@ -293,19 +293,27 @@ void read_shard_samples(const TensorDatasetReader& reader, const DatasetShard& s
                         std::vector<ClassSamples>& samples) {
   const auto loaded = reader.load(shard, {image_field});
   const NpyArray& array = loaded.arrays.at(image_field);
-  const std::vector<double> v = npy_as_doubles(array);
   const int h = array.shape.size() > 1 ? static_cast<int>(array.shape[1]) : 1;
   const int w = array.shape.size() > 2 ? static_cast<int>(array.shape[2]) : 1;
-  const std::size_t size = v.size() / rows;
-  for (auto& s : samples)
-    for (std::size_t k = 0; k < s.rows.size(); ++k) {
-      if (s.rows[k] < first_row || s.rows[k] >= first_row + rows) continue;
-      cv::Mat image(h, w, CV_32FC1);
-      const double* src = &v[(s.rows[k] - first_row) * size];
-      for (int p = 0; p < h * w; ++p)
-        image.at<float>(p / w, p % w) = static_cast<float>(src[p * (size / (h * w))]);
-      s.images[k] = image;
-    }
+  const std::size_t size = array.element_count() / rows;
+  // Depth images are float32 in Dex-Net datasets: read in place; other types are converted.
+  const auto copy = [&](const auto* values) {
+    for (auto& s : samples)
+      for (std::size_t k = 0; k < s.rows.size(); ++k) {
+        if (s.rows[k] < first_row || s.rows[k] >= first_row + rows) continue;
+        cv::Mat image(h, w, CV_32FC1);
+        const auto* src = &values[(s.rows[k] - first_row) * size];
+        for (int p = 0; p < h * w; ++p)
+          image.at<float>(p / w, p % w) = static_cast<float>(src[p * (size / (h * w))]);
+        s.images[k] = image;
+      }
+  };
+  if (array.type == NpyType::kFloat32) {
+    copy(array.values<float>().data());
+  } else {
+    const std::vector<double> v = npy_as_doubles(array);
+    copy(v.data());
+  }
 }
 
 // The second pass, over just the good shards that hold samples, on all cores.
