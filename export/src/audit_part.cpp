@@ -49,8 +49,11 @@ sessions::AuditOptions options_from(const nlohmann::json& j, const fs::path& fil
   o.strict = j.at("strict").get<bool>();
   o.fields = j.at("fields").get<std::vector<std::string>>();
   o.bins.validate(file.string() + ": options");
-  if (o.bootstraps < 0 || o.samples_per_class < 0)
-    throw_file_error(file, "options.bootstraps and options.samples_per_class must be >= 0");
+  if (o.bootstraps < 0 || o.bootstraps > 1000 || o.samples_per_class < 0 ||
+      o.samples_per_class > 64)
+    throw_file_error(file,
+                     "options.bootstraps must be in 0 .. 1000 and "
+                     "options.samples_per_class in 0 .. 64, as audit takes them");
   return o;
 }
 
