@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <random>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -162,6 +163,63 @@ TEST(DatasetAudit, OneThreadAndSeveralGiveTheSameAudit) {
   EXPECT_EQ(one.shuffle.ratio, three.shuffle.ratio);
   EXPECT_EQ(one.methods[2].binning.edges, three.methods[2].binning.edges);
   EXPECT_EQ(one.methods[2].stability.label_change, three.methods[2].stability.label_change);
+}
+
+// The passes over the parts of any split, appended in shard order, finish into the audit of the
+// whole: formats judged over every part (shards 6 and 7 hold a float64 metric, the majority
+// within the last part of 3), damage at reading (shard 2), samples and shuffle sums.
+TEST(DatasetAudit, PassesOverPartsFinishIntoTheWholeAudit) {
+  testing::ScratchDir dir;
+  write_dataset(dir.path(), 8, 40, true);
+  const fs::path t = dir / "tensors";
+  testing::write_text(t / shard_file("collision_free", 2), "not a zip");
+  const std::vector<double> wide(40, 0.001);
+  for (int s : {6, 7})
+    write_npz(t / shard_file("robust_ferrari_canny", s),
+              {{"arr_0", make_npy(NpyType::kFloat64, {40}, wide.data())}});
+  AuditOptions o;
+  o.bootstraps = 2;
+  o.samples_per_class = 3;
+  TensorDatasetReader reader(dir.path());
+  const AuditResult whole = audit_dataset(reader, o);
+  ASSERT_EQ(whole.damaged.size(), 3u);
+  for (std::size_t n = 1; n <= 10; ++n) {
+    SCOPED_TRACE("N = " + std::to_string(n));
+    AuditPass pass = read_audit_pass(reader, o, Shard{0, n});
+    for (std::size_t i = 1; i < n; ++i) pass.append(read_audit_pass(reader, o, Shard{i, n}));
+    const AuditResult a = finish_audit(std::move(pass), o, &reader);
+    EXPECT_EQ(a.count, whole.count);
+    EXPECT_EQ(a.shards, whole.shards);
+    EXPECT_EQ(a.metric, whole.metric);
+    EXPECT_EQ(a.collided, whole.collided);
+    EXPECT_EQ(a.collisions, whole.collisions);
+    EXPECT_EQ(a.positives, whole.positives);
+    ASSERT_EQ(a.damaged.size(), whole.damaged.size());
+    for (std::size_t d = 0; d < a.damaged.size(); ++d) {
+      EXPECT_EQ(a.damaged[d].shard, whole.damaged[d].shard);
+      EXPECT_EQ(a.damaged[d].file, whole.damaged[d].file);
+      EXPECT_EQ(a.damaged[d].reason, whole.damaged[d].reason);
+    }
+    ASSERT_EQ(a.fields.size(), whole.fields.size());
+    for (const auto& [name, f] : whole.fields) {
+      EXPECT_EQ(a.fields.at(name).type, f.type) << name;
+      EXPECT_EQ(a.fields.at(name).shards, f.shards) << name;
+    }
+    EXPECT_EQ(a.shuffle.consecutive, whole.shuffle.consecutive);
+    EXPECT_EQ(a.shuffle.random, whole.shuffle.random);
+    ASSERT_EQ(a.methods.size(), whole.methods.size());
+    for (std::size_t m = 0; m < a.methods.size(); ++m) {
+      EXPECT_EQ(a.methods[m].binning.edges, whole.methods[m].binning.edges);
+      EXPECT_EQ(a.methods[m].stability.label_change, whole.methods[m].stability.label_change);
+    }
+    ASSERT_EQ(a.samples.size(), whole.samples.size());
+    for (std::size_t c = 0; c < a.samples.size(); ++c) {
+      EXPECT_EQ(a.samples[c].rows, whole.samples[c].rows);
+      ASSERT_EQ(a.samples[c].images.size(), whole.samples[c].images.size());
+      for (std::size_t k = 0; k < a.samples[c].images.size(); ++k)
+        EXPECT_EQ(cv::norm(a.samples[c].images[k], whole.samples[c].images[k], cv::NORM_INF), 0);
+    }
+  }
 }
 
 TEST(DatasetAudit, FieldsReadOnlyTheNamedOnesWithTheMetricAndCollisions) {
