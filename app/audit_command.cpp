@@ -95,11 +95,13 @@ int run_part(const AuditCommandOptions& o, const CLI::App& command) {
   exporting::write_audit_part(part, o.out, manifest);
   manifest.write(o.out);
   const std::size_t m = part.dataset_shards;
-  const nlohmann::json j = {
-      {"schema", "graspscope.audit-part/1"}, {"dataset", o.dataset},
-      {"part", part.shard.text()},           {"first", part.shard.first(m)},
-      {"last", part.shard.last(m)},          {"shards", part.pass.shards.size()},
-      {"damaged", part.pass.damaged.size()}, {"datapoints", part.pass.metric.size()}};
+  const nlohmann::json j = {{"dataset", o.dataset},
+                            {"part", part.shard.text()},
+                            {"first", part.shard.first(m)},
+                            {"last", part.shard.last(m)},
+                            {"shards", part.pass.shards.size()},
+                            {"damaged", part.pass.damaged.size()},
+                            {"datapoints", part.pass.metric.size()}};
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -128,8 +130,7 @@ int run_merge(const MergeCommandOptions& o, const CLI::App& command) {
   std::vector<exporting::AuditPart> parts;
   for (const std::string& folder : o.parts) parts.push_back(exporting::read_audit_part(folder));
   exporting::AuditPart merged = exporting::merge_audit_parts(std::move(parts));
-  sessions::AuditOptions& options = merged.options;
-  options.progress = !o.json && Progress::stderr_is_terminal();
+  const sessions::AuditOptions& options = merged.options;
   const std::filesystem::path dataset = merged.pass.dataset;
   const auto& fields = merged.pass.fields;
   const bool images = options.samples_per_class > 0 &&
@@ -159,6 +160,7 @@ void add_merge_command(CLI::App& audit, Action& action) {
   add_out_option(*cmd, options->out, "Write audit.json, figures and report.html here");
   cmd->add_flag("--write-labels", options->write_labels,
                 "Write label shards of the parts' --method beside the dataset, as audit does");
+  add_threads_option(*cmd);
   add_json_flag(*cmd, options->json, "Print audit.json");
   cmd->callback(
       [options, cmd, &action] { action = [options, cmd] { return run_merge(*options, *cmd); }; });
