@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "asset_dir.hpp"
@@ -24,8 +25,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct BatchOptions {
-  std::string file, out, shard, report_dir;
-  int jobs = 0;
+  std::string file, out, report_dir;
+  std::optional<Shard> shard;
+  int jobs = 0, threads = 0;
   bool dry_run = false, json = false, defaults = false, slurm = false;
   batch::SlurmOptions slurm_options;
   std::size_t shards = 0;
@@ -115,8 +117,8 @@ int run_on_slurm(const std::vector<batch::BatchItem>& items, const batch::BatchF
 int run_batch(BatchOptions& o) {
   const batch::BatchSpec spec = batch::read_batch_file(o.file);
   const batch::BatchFolder folder{fs::absolute(o.out).lexically_normal()};
-  const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard, "--shard");
-  if (o.slurm && !o.shard.empty()) throw Error("--slurm and --shard: choose one");
+  const Shard shard = o.shard.value_or(Shard{});
+  if (o.slurm && o.shard) throw Error("--slurm and --shard: choose one");
   if (o.dry_run && !o.slurm) {
     return print_dry_run(spec.items, folder, shard, o.json);
   }
@@ -126,11 +128,11 @@ int run_batch(BatchOptions& o) {
   runner.executable = own_executable();
   runner.shard = shard;
   runner.jobs = o.jobs > 0 ? o.jobs : cores();
-  runner.threads_per_item = std::max(1, cores() / runner.jobs);
+  runner.threads_per_item = o.threads > 0 ? o.threads : std::max(1, cores() / runner.jobs);
   runner.progress_bar = Progress::stderr_is_terminal();
   const batch::RunnerSummary summary = batch::run_items(spec.items, folder, runner);
   // One shard of several leaves the report to the merge (`batch report`).
-  const bool whole = o.shard.empty();
+  const bool whole = !o.shard;
   if (whole) batch::write_batch_folder_report(folder);
   if (o.json) {
     std::cout << nlohmann::json{{"out", folder.dir.string()},
@@ -169,9 +171,13 @@ void add_batch_command(CLI::App& app, Action& action) {
       ->check(non_empty_path());
   cmd->add_option("--jobs", o->jobs, "Items at once, each a process (default: the cores)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--shard", o->shard,
-                  "Run only part I of N of the items (I/N, from 0): a Slurm array task's part; "
-                  "the report is left to `batch report`");
+  cmd->add_option("--threads", o->threads,
+                  "Threads of each item (default: the cores / --jobs); the results are the same "
+                  "for any number")
+      ->check(CLI::Range(1, 1024));
+  add_shard_option(*cmd, o->shard,
+                   "Run only part I of N of the items (from 0): a Slurm array task's part; the "
+                   "report is left to `batch report`");
   cmd->add_flag("--dry-run", o->dry_run,
                 "List the items and whether each is complete, run nothing; with --slurm, write "
                 "and print the scripts without submitting");

@@ -10,6 +10,7 @@
 #include "csv_cell.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/overlays/grasp_grid_figure.hpp"
 #include "graspscope/overlays/png_file.hpp"
@@ -102,16 +103,24 @@ std::string counts_text(const BatchReport& report) {
 
 std::string index_html(const BatchReport& report, const fs::path& dir,
                        const nlohmann::json& figures) {
+  // The images on all cores, each row's into its own slot.
+  std::vector<std::string> thumbnails(report.rows.size()), figures_of(report.rows.size());
+  parallel_for(report.rows.size(), [&](std::size_t i) {
+    const BatchRow& r = report.rows[i];
+    if (!r.thumbnail.empty())
+      thumbnails[i] =
+          data_uri(overlays::png_thumbnail(dir / r.thumbnail, kThumbnailWidth), "image/png");
+    if (!r.figure.empty()) figures_of[i] = figure_data_uri(dir / r.figure);
+  });
   nlohmann::json rows = nlohmann::json::array();
-  for (const BatchRow& r : report.rows) {
+  for (std::size_t i = 0; i < report.rows.size(); ++i) {
+    const BatchRow& r = report.rows[i];
     nlohmann::json j = row_json(r);
     j["description"] = r.description;
     j["log"] = (fs::path("logs") / (r.id + ".log")).string();
     if (r.state == "done") j["report"] = (r.folder / "report.html").string();
-    if (!r.thumbnail.empty())
-      j["thumbnail"] =
-          data_uri(overlays::png_thumbnail(dir / r.thumbnail, kThumbnailWidth), "image/png");
-    if (!r.figure.empty()) j["figure"] = figure_data_uri(dir / r.figure);
+    if (!thumbnails[i].empty()) j["thumbnail"] = std::move(thumbnails[i]);
+    if (!figures_of[i].empty()) j["figure"] = std::move(figures_of[i]);
     rows.push_back(std::move(j));
   }
   const nlohmann::json data{{"title", report.title},

@@ -10,6 +10,7 @@
 #include "figure_parts.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "png_encoder.hpp"
 
 namespace graspscope::overlays {
 
@@ -27,33 +28,39 @@ void write_png(const cv::Mat& image, const std::filesystem::path& path) {
   write_surface_png(surface.get(), path);
 }
 
-std::string png_thumbnail(const std::filesystem::path& png, int max_width) {
-  require_readable_file(png);
-  const Surface source(cairo_image_surface_create_from_png(png.c_str()), &cairo_surface_destroy);
-  if (cairo_surface_status(source.get()) != CAIRO_STATUS_SUCCESS)
-    throw_file_error(png, "is not a readable PNG image");
-  const int width = cairo_image_surface_get_width(source.get());
-  const int height = cairo_image_surface_get_height(source.get());
-  const double scale = width > max_width ? static_cast<double>(max_width) / width : 1.0;
-  const Surface thumbnail =
-      make_surface(std::max(1, static_cast<int>(std::lround(width * scale))),
-                   std::max(1, static_cast<int>(std::lround(height * scale))));
-  const Context cr = make_context(thumbnail.get());
+namespace {
+
+// source drawn at scale onto a new white surface of its scaled size.
+Surface scaled(cairo_surface_t* source, double scale, cairo_filter_t filter) {
+  const int width = cairo_image_surface_get_width(source);
+  const int height = cairo_image_surface_get_height(source);
+  Surface out = make_surface(std::max(1, static_cast<int>(std::lround(width * scale))),
+                             std::max(1, static_cast<int>(std::lround(height * scale))));
+  const Context cr = make_context(out.get());
   cairo_set_source_rgb(cr.get(), 1, 1, 1);
   cairo_paint(cr.get());
   cairo_scale(cr.get(), scale, scale);
-  cairo_set_source_surface(cr.get(), source.get(), 0, 0);
-  cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
+  cairo_set_source_surface(cr.get(), source, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr.get()), filter);
   cairo_paint(cr.get());
-  std::string bytes;
-  cairo_surface_write_to_png_stream(
-      thumbnail.get(),
-      [](void* out, const unsigned char* data, unsigned int size) {
-        static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), size);
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &bytes);
-  return bytes;
+  return out;
+}
+
+}  // namespace
+
+std::string png_thumbnail(const std::filesystem::path& png, int max_width) {
+  require_readable_file(png);
+  Surface image(cairo_image_surface_create_from_png(png.c_str()), &cairo_surface_destroy);
+  if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS)
+    throw_file_error(png, "is not a readable PNG image");
+  // Halvings, each a bilinear average of 2 x 2 pixels, then one bilinear step to the width: as
+  // smooth as cairo's box filter at a fraction of its time.
+  while (cairo_image_surface_get_width(image.get()) >= 2 * max_width)
+    image = scaled(image.get(), 0.5, CAIRO_FILTER_BILINEAR);
+  const int width = cairo_image_surface_get_width(image.get());
+  if (width > max_width)
+    image = scaled(image.get(), static_cast<double>(max_width) / width, CAIRO_FILTER_BILINEAR);
+  return encode_png(image.get(), 0);
 }
 
 }  // namespace graspscope::overlays
