@@ -85,7 +85,7 @@ int run_on_slurm(const std::vector<batch::BatchItem>& items, const batch::BatchF
               << "\n";
   }
   if (s.submitted.empty()) {
-    batch::write_batch_folder_report(folder);
+    batch::write_batch_folder_report(folder, own_executable());
     if (!o.json)
       std::printf("every item is complete: nothing to submit; report: %s\n",
                   report_path(folder).c_str());
@@ -133,7 +133,7 @@ int run_batch(BatchOptions& o) {
   const batch::RunnerSummary summary = batch::run_items(spec.items, folder, runner);
   // One shard of several leaves the report to the merge (`batch report`).
   const bool whole = !o.shard;
-  if (whole) batch::write_batch_folder_report(folder);
+  if (whole) batch::write_batch_folder_report(folder, own_executable());
   if (o.json) {
     std::cout << nlohmann::json{{"out", folder.dir.string()},
                                 {"shard", shard.text()},
@@ -212,7 +212,7 @@ void add_batch_command(CLI::App& app, Action& action) {
     action = [o, report] {
       if (report->parsed()) {
         const batch::BatchFolder folder{fs::absolute(o->report_dir).lexically_normal()};
-        batch::write_batch_folder_report(folder);
+        batch::write_batch_folder_report(folder, own_executable());
         std::cout << report_path(folder) << "\n";
         return 0;
       }

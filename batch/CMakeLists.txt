@@ -4,5 +4,6 @@ graspscope_add_library(batch
   src/batch_folder.cpp
   src/batch_runner.cpp
   src/batch_summary.cpp
-  src/slurm_submission.cpp)
+  src/slurm_submission.cpp
+  src/child_process.cpp)
 target_link_libraries(graspscope_batch PUBLIC graspscope::export PRIVATE yaml-cpp)

@@ -1,5 +1,6 @@
 #include "graspscope/batch/batch_folder.hpp"
 
+#include <functional>
 #include <system_error>
 
 #include "graspscope/core/atomic_file.hpp"
@@ -23,7 +24,8 @@ void write_if_changed(const fs::path& path, const std::string& text) {
 }
 
 ItemKind kind_named(const std::string& name, const fs::path& plan) {
-  for (const ItemKind k : {ItemKind::kSession, ItemKind::kAudit, ItemKind::kConfusion})
+  for (const ItemKind k :
+       {ItemKind::kSession, ItemKind::kAudit, ItemKind::kConfusion, ItemKind::kAuditPart})
     if (name == item_kind_name(k)) return k;
   throw Error(plan.string() + ": items: unknown kind '" + name + "'");
 }
@@ -39,7 +41,9 @@ void write_plan(const BatchSpec& spec, const BatchFolder& folder) {
                      {"scorer", item.scorer},
                      {"pose", item.pose ? nlohmann::json(*item.pose) : nlohmann::json()},
                      {"seed", item.seed ? nlohmann::json(*item.seed) : nlohmann::json()},
-                     {"arguments", item.arguments}};
+                     {"arguments", item.arguments},
+                     {"group", item.group},
+                     {"part", item.part}};
     items.push_back(std::move(j));
     if (item.kind == ItemKind::kSession) write_if_changed(folder.spec(item.id), item.session_yaml);
   }
@@ -65,6 +69,8 @@ std::vector<BatchItem> read_plan(const BatchFolder& folder) {
       if (!j.at("pose").is_null()) item.pose = j["pose"].get<int>();
       if (!j.at("seed").is_null()) item.seed = j["seed"].get<std::uint64_t>();
       item.arguments = j.at("arguments").get<std::vector<std::string>>();
+      item.group = j.at("group").get<std::string>();
+      item.part = j.at("part").get<std::string>();
       items.push_back(std::move(item));
     }
   } catch (const nlohmann::json::exception& e) {
@@ -93,29 +99,32 @@ std::vector<std::string> item_command(const BatchItem& item, const BatchFolder& 
   return command;
 }
 
-bool item_complete(const BatchItem& item, const BatchFolder& folder) {
-  const fs::path dir = folder.item(item.id);
+bool output_complete(const fs::path& dir, const std::string& subcommand,
+                     const std::function<bool(const nlohmann::json&)>& made_by_check) {
   std::error_code ec;
   if (!fs::is_regular_file(dir / "manifest.json", ec)) return false;
   try {
     const nlohmann::json manifest = read_json_file(dir / "manifest.json");
     const nlohmann::json& made_by = manifest.at("made_by");
-    const std::string subcommand =
-        item.kind == ItemKind::kSession ? std::string("run") : item.arguments.front();
     if (made_by.at("subcommand") != subcommand) return false;
-    // Its spec by name (specs/ID.yaml), so that a batch folder moved elsewhere stays complete.
-    if (item.kind == ItemKind::kSession) {
-      const fs::path spec = made_by.at("options").value("session", std::string());
-      if (spec.filename() != folder.spec(item.id).filename() ||
-          spec.parent_path().filename() != "specs")
-        return false;
-    }
+    if (made_by_check && !made_by_check(made_by)) return false;
     for (const auto& artifact : manifest.at("artifacts"))
       if (!fs::is_regular_file(dir / artifact.at("path").get<std::string>(), ec)) return false;
   } catch (const std::exception&) {
-    return false;  // unreadable or not a manifest: the item runs again
+    return false;  // unreadable or not a manifest: the output is made again
   }
   return true;
+}
+
+bool item_complete(const BatchItem& item, const BatchFolder& folder) {
+  if (item.kind != ItemKind::kSession)
+    return output_complete(folder.item(item.id), item.arguments.front());
+  // Its spec by name (specs/ID.yaml), so that a batch folder moved elsewhere stays complete.
+  const fs::path spec_name = folder.spec(item.id).filename();
+  return output_complete(folder.item(item.id), "run", [&](const nlohmann::json& made_by) {
+    const fs::path spec = made_by.at("options").value("session", std::string());
+    return spec.filename() == spec_name && spec.parent_path().filename() == "specs";
+  });
 }
 
 void write_failure(const BatchFolder& folder, const std::string& id, const ItemFailure& failure) {

@@ -13,6 +13,7 @@
 #include "graspscope/batch/batch_spec.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/shard.hpp"
 #include "graspscope/core/spelling.hpp"
 #include "graspscope/core/stable_id.hpp"
 #include "graspscope/sessions/session_spec.hpp"
@@ -38,7 +39,8 @@ const std::vector<ItemOption> kAuditOptions = {{"dataset", true, false, false, t
                                                {"samples"},
                                                {"seed"},
                                                {"fields", false, true},
-                                               {"strict", false, false, true}};
+                                               {"strict", false, false, true},
+                                               {"parts"}};
 const std::vector<ItemOption> kConfusionOptions = {{"name"},
                                                    {"truth", true, false, false, true},
                                                    {"pred", true, false, false, true},
@@ -127,6 +129,23 @@ std::vector<fs::path> expand_glob(const Source& source, const YAML::Node& node,
   std::sort(files.begin(), files.end());
   if (files.empty()) source.fail(node, at, "'" + pattern.string() + "' matches no file");
   return files;
+}
+
+// What a folder input (a dataset) holds: its files' names and sizes, so that a dataset changed
+// in place makes new items.
+std::string listing_id(const fs::path& folder) {
+  std::vector<std::string> entries;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(folder, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    entries.push_back(it->path().lexically_relative(folder).string() + "\t" +
+                      std::to_string(it->file_size(ec)));
+  }
+  std::sort(entries.begin(), entries.end());
+  std::string text;
+  for (const auto& e : entries) text.append(e).append(1, '\n');
+  return stable_id(text);
 }
 
 YAML::Node load_yaml(const fs::path& path) {
@@ -387,6 +406,18 @@ class BatchReader {
     return scorers;
   }
 
+  std::size_t read_parts(const YAML::Node& node, const std::string& at) const {
+    try {
+      const long long parts = node.as<long long>();
+      if (parts >= 2 && parts <= static_cast<long long>(kMaxParts))
+        return static_cast<std::size_t>(parts);
+    } catch (const YAML::Exception&) {
+    }
+    source_.fail(node, at,
+                 "expected the number of parts of the audit, an integer in [2, " +
+                     std::to_string(kMaxParts) + "]");
+  }
+
   std::vector<std::uint64_t> read_seeds(const YAML::Node& node) {
     if (!node) {
       std::uint64_t seed = 0;
@@ -426,6 +457,7 @@ class BatchReader {
       item.kind = kind;
       item.arguments = {subcommand};
       std::string inputs;
+      std::size_t parts = 0;
       for (const ItemOption& o : options) {
         const YAML::Node value = entry[o.key];
         if (!value) {
@@ -449,7 +481,8 @@ class BatchReader {
           if (!fs::exists(path, ec))
             source_.fail(value, where, "'" + path.string() + "' does not exist");
           text = path.string();
-          if (fs::is_regular_file(path, ec)) inputs.append(stable_id(read_file(path)));
+          inputs.append(fs::is_regular_file(path, ec) ? stable_id(read_file(path))
+                                                      : listing_id(path));
         }
         if (o.key == "dataset" && kind == ItemKind::kAudit) {
           item.arguments.insert(item.arguments.begin() + 1, text);
@@ -458,6 +491,10 @@ class BatchReader {
         }
         if (o.key == "name") {
           item.object = text;
+          continue;
+        }
+        if (o.key == "parts") {
+          parts = read_parts(value, where);
           continue;
         }
         if (o.flag) {
@@ -470,10 +507,27 @@ class BatchReader {
       if (item.object.empty()) item.object = fs::path(entry["pred"].Scalar()).stem().string();
       std::string all;
       for (const auto& a : item.arguments) all.append(a).append(1, '\0');
+      // An audit in parts is not the same item as the audit in one piece.
+      if (parts > 0) all.append("parts ").append(std::to_string(parts));
       item.id = stable_id(all + inputs);
       const auto [it, fresh] = made_by.emplace(item.id, at);
       if (!fresh) source_.fail(node[i], at, "the same " + subcommand + " as " + it->second);
-      spec.items.push_back(std::move(item));
+      if (parts == 0) {
+        spec.items.push_back(std::move(item));
+        continue;
+      }
+      // The audit in parts (`audit --shard I/N`), joined by `audit merge` when the report is
+      // written; the whole audit's id names the group.
+      for (std::size_t part = 0; part < parts; ++part) {
+        BatchItem piece = item;
+        piece.kind = ItemKind::kAuditPart;
+        piece.group = item.id;
+        piece.part = Shard{part, parts}.text();
+        piece.arguments.push_back("--shard");
+        piece.arguments.push_back(piece.part);
+        piece.id = stable_id(all + inputs + piece.part);
+        spec.items.push_back(std::move(piece));
+      }
     }
   }
 
@@ -494,6 +548,8 @@ const char* item_kind_name(ItemKind kind) {
       return "audit";
     case ItemKind::kConfusion:
       return "confusion";
+    case ItemKind::kAuditPart:
+      return "audit part";
   }
   return "";
 }
@@ -502,6 +558,7 @@ std::string describe_item(const BatchItem& item) {
   std::string text = item.kind == ItemKind::kSession ? std::string()
                                                      : std::string(item_kind_name(item.kind)) + " ";
   text.append(item.object);
+  if (!item.part.empty()) text.append(", part ").append(item.part);
   if (item.pose) text.append(", pose ").append(std::to_string(*item.pose));
   if (!item.scorer.empty()) text.append(", ").append(item.scorer);
   if (item.seed) text.append(", seed ").append(std::to_string(*item.seed));

@@ -1,8 +1,12 @@
 #include "graspscope/batch/batch_summary.hpp"
 
+#include <sys/wait.h>
+
 #include <numeric>
 #include <system_error>
 
+#include "child_process.hpp"
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 
@@ -73,49 +77,104 @@ void read_audit(const fs::path& dir, exporting::BatchRow& row) {
   }
 }
 
+exporting::BatchRow row_of(const BatchItem& item) {
+  exporting::BatchRow row;
+  row.id = item.id;
+  row.kind = item_kind_name(item.kind);
+  row.object = item.object;
+  row.scorer = item.scorer;
+  row.description = describe_item(item);
+  row.pose = item.pose;
+  row.seed = item.seed;
+  return row;
+}
+
+// What a finished output says, or why it failed, or that it has not run.
+void read_state(ItemKind kind, const std::string& id, bool complete, const fs::path& dir,
+                const BatchFolder& folder, exporting::BatchRow& row) {
+  if (complete) {
+    row.state = "done";
+    if (const auto timings = read_if_there(dir / "timings.json"))
+      row.seconds = timings->value("total_seconds", 0.0);
+    if (kind == ItemKind::kSession) {
+      read_session_results(dir, row);
+      row.thumbnail = row.folder / "grasps.png";
+    } else if (kind == ItemKind::kConfusion) {
+      read_confusion_metrics(dir, row);
+    } else if (kind == ItemKind::kAudit) {
+      read_audit(dir, row);
+    }
+  } else if (const auto failure = read_failure(folder, id)) {
+    row.state = "failed";
+    row.failure = failure->message;
+    row.exit_code = failure->exit_code;
+    row.seconds = failure->seconds;
+  } else {
+    row.state = "missing";
+  }
+}
+
+// The audit whose parts end at items[last]: joined by `graspscope audit merge` into merged/GROUP
+// once every part is complete (and kept: the parts of a group never change), else not run.
+exporting::BatchRow merged_audit(const std::vector<BatchItem>& items, std::size_t last,
+                                 const BatchFolder& folder, const fs::path& executable) {
+  const BatchItem& part = items[last];
+  BatchItem whole;
+  whole.kind = ItemKind::kAudit;
+  whole.id = part.group;
+  whole.object = part.object;
+  exporting::BatchRow row = row_of(whole);
+  row.folder = fs::path("merged") / part.group;
+  const fs::path dir = folder.merged(part.group);
+  std::vector<std::string> command = {executable.string(), "audit", "merge"};
+  bool parts_complete = true;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].kind != ItemKind::kAuditPart || items[i].group != part.group) continue;
+    parts_complete = parts_complete && item_complete(items[i], folder);
+    command.push_back(folder.item(items[i].id).string());
+  }
+  command.insert(command.end(), {"--out", dir.string()});
+  bool complete = output_complete(dir, "audit merge");
+  if (!complete && parts_complete) {
+    std::error_code ec;
+    fs::remove(folder.failure(whole.id), ec);
+    const Captured merge = run_captured(command, "");
+    write_file_atomically(folder.log(whole.id), merge.out);
+    complete = merge.exited_with(0) && output_complete(dir, "audit merge");
+    if (!complete) {
+      std::string message = merge.out;
+      while (!message.empty() && message.back() == '\n') message.pop_back();
+      message = message.substr(message.find_last_of('\n') + 1);
+      write_failure(folder, whole.id,
+                    {WIFEXITED(merge.status) ? WEXITSTATUS(merge.status) : 1, message, 0.0});
+    }
+  }
+  read_state(ItemKind::kAudit, whole.id, complete, dir, folder, row);
+  return row;
+}
+
 }  // namespace
 
-exporting::BatchReport collect_batch_report(const BatchFolder& folder) {
+exporting::BatchReport collect_batch_report(const BatchFolder& folder, const fs::path& executable) {
   exporting::BatchReport report;
   report.title = "graspscope batch " + planned_batch_file(folder).filename().string();
-  for (const BatchItem& item : read_plan(folder)) {
-    exporting::BatchRow row;
-    row.id = item.id;
-    row.kind = item_kind_name(item.kind);
-    row.object = item.object;
-    row.scorer = item.scorer;
-    row.description = describe_item(item);
-    row.pose = item.pose;
-    row.seed = item.seed;
+  const std::vector<BatchItem> items = read_plan(folder);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const BatchItem& item = items[i];
+    exporting::BatchRow row = row_of(item);
     row.folder = fs::path("items") / item.id;
-    const fs::path dir = folder.item(item.id);
-    if (item_complete(item, folder)) {
-      row.state = "done";
-      if (const auto timings = read_if_there(dir / "timings.json"))
-        row.seconds = timings->value("total_seconds", 0.0);
-      if (item.kind == ItemKind::kSession) {
-        read_session_results(dir, row);
-        row.thumbnail = row.folder / "grasps.png";
-      } else if (item.kind == ItemKind::kConfusion) {
-        read_confusion_metrics(dir, row);
-      } else {
-        read_audit(dir, row);
-      }
-    } else if (const auto failure = read_failure(folder, item.id)) {
-      row.state = "failed";
-      row.failure = failure->message;
-      row.exit_code = failure->exit_code;
-      row.seconds = failure->seconds;
-    } else {
-      row.state = "missing";
-    }
+    read_state(item.kind, item.id, item_complete(item, folder), folder.item(item.id), folder, row);
     report.rows.push_back(std::move(row));
+    // After an audit's last part: the whole audit, its parts joined.
+    if (item.kind == ItemKind::kAuditPart &&
+        (i + 1 == items.size() || items[i + 1].group != item.group))
+      report.rows.push_back(merged_audit(items, i, folder, executable));
   }
   return report;
 }
 
-void write_batch_folder_report(const BatchFolder& folder) {
-  const exporting::BatchReport report = collect_batch_report(folder);
+void write_batch_folder_report(const BatchFolder& folder, const fs::path& executable) {
+  const exporting::BatchReport report = collect_batch_report(folder, executable);
   Manifest manifest("batch", nlohmann::json::object(), std::nullopt);
   manifest.begin(folder.dir);
   exporting::write_batch_report(report, folder.dir, manifest);

@@ -1,13 +1,8 @@
 #include "graspscope/batch/slurm_submission.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 
+#include "child_process.hpp"
 #include "graspscope/batch/batch_runner.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
@@ -23,51 +18,12 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
-struct Captured {
-  int status = 0;
-  std::string out;
-};
-
-// Runs argv (found on PATH) with stdout and stderr into one pipe; RunError when it cannot start.
-Captured run_captured(const std::vector<std::string>& command) {
-  int pipe_fds[2];
-  if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
-    throw RunError(std::string("cannot run ") + command.front() + ": " + std::strerror(errno));
-  std::vector<std::string> args = command;
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(pipe_fds[1], STDOUT_FILENO);
-    ::dup2(pipe_fds[1], STDERR_FILENO);
-    ::execvp(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(pipe_fds[1]);
-  Captured captured;
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) break;
-    captured.out.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(pipe_fds[0]);
-  if (pid < 0)
-    throw RunError(std::string("cannot run ") + command.front() + ": " + std::strerror(errno));
-  while (::waitpid(pid, &captured.status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(captured.status) && WEXITSTATUS(captured.status) == 127)
-    throw RunError(command.front() + " was not found: is Slurm's client installed (slurm-client)?");
-  return captured;
-}
-
 // sbatch --parsable prints "ID" or "ID;CLUSTER".
 std::string submit(const std::vector<std::string>& command) {
-  const Captured c = run_captured(command);
+  const Captured c = run_captured(command, "is Slurm's client installed (slurm-client)?");
   std::string out = c.out;
   while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
-  if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0 || out.empty())
+  if (!c.exited_with(0) || out.empty())
     throw RunError("sbatch refused the batch: " + (out.empty() ? std::string("no output") : out));
   const std::string id = out.substr(out.find_last_of('\n') + 1);
   return id.substr(0, id.find(';'));

@@ -310,6 +310,45 @@ print("ok")
   EXPECT_NE(page.find("\"figure\":\"data:image/png;base64,"), std::string::npos);
 }
 
+// An audit given `parts: N` runs as N items of `audit --shard I/N`, joined by `audit merge` when
+// the report is written: the same audit.json as the audit in one piece.
+TEST(BatchCommand, AnAuditInPartsIsJoinedIntoTheWholeAudit) {
+  ScratchDir dir;
+  copy_meshes(dir);
+  const auto sampled = testing::run_graspscope("sample " + quoted(dir / "meshes" / "box.obj") +
+                                               " --grasps 40 --out " + quoted(dir / "sampled") +
+                                               " --dataset " + quoted(dir / "ds"));
+  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  write_text(dir / "batch.yaml",
+             "audits:\n  - {dataset: ds, bootstraps: 3}\n  - {dataset: ds, bootstraps: 3, "
+             "parts: 3}\n");
+  const auto run = batch(dir / "batch.yaml", dir / "out", "--jobs 2");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json summary = summary_of(dir / "out");
+  ASSERT_EQ(summary["items"].size(), 5u);  // the whole audit, 3 parts, their merge
+  const auto& whole = summary["items"][0];
+  const auto& merged = summary["items"][4];
+  for (int i = 1; i <= 3; ++i) EXPECT_EQ(summary["items"][i]["kind"], "audit part");
+  EXPECT_EQ(merged["kind"], "audit");
+  EXPECT_EQ(merged["state"], "done") << merged.dump();
+  EXPECT_EQ(merged["folder"].get<std::string>().rfind("merged/", 0), 0u);
+  EXPECT_EQ(merged["datapoints"], whole["datapoints"]);
+  EXPECT_TRUE(read_text(dir / "out" / merged["folder"].get<std::string>() / "audit.json") ==
+              read_text(dir / "out" / whole["folder"].get<std::string>() / "audit.json"));
+  // A part lost after the merge: the merge stays; the part runs again on the next batch.
+  fs::remove_all(dir / "out" / summary["items"][2]["folder"].get<std::string>());
+  const auto report = testing::run_graspscope("batch report " + quoted(dir / "out"));
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const nlohmann::json after = summary_of(dir / "out");
+  EXPECT_EQ(after["items"][2]["state"], "missing");
+  EXPECT_EQ(after["items"][4]["state"], "done");
+  write_text(dir / "bad.yaml", "audits:\n  - {dataset: ds, parts: 1}\n");
+  const auto one_part = batch(dir / "bad.yaml", dir / "out2");
+  EXPECT_EQ(one_part.exit_code, 2);
+  EXPECT_NE(one_part.err.find("audits[0].parts: expected the number of parts"), std::string::npos)
+      << one_part.err;
+}
+
 // The shard contract through the command: for random N, the parts list every item once.
 TEST(BatchCommand, ShardsPartitionTheItems) {
   ScratchDir dir;

@@ -4,7 +4,9 @@
    batch (timings aside);
 2. a task killed mid-run leaves its shard's unfinished items missing in the merged report; the
    same command again submits only the shards with missing items and completes the batch with
-   nothing lost.
+   nothing lost;
+3. an audit in parts runs as array tasks and the merge job joins it: the same audit.json as the
+   audit in one piece.
 
 Usage: batch_on_slurm.py GRASPSCOPE SOURCE_DIR   (SLURM_CONF set by the fixture)
 """
@@ -108,7 +110,28 @@ def main():
         assert set(states.values()) == {"COMPLETED"}, (states, logs(resubmitted))
         assert summary_without_timings(killed) == summary_without_timings(local)
         same_item_files(killed, local)
-        print(f"ok: {len(shard_states)} items through Slurm, one task killed and resubmitted")
+
+        # 3. An audit in two parts beside the audit in one piece.
+        sampled = graspscope("sample", os.path.join(scratch, "meshes", "box.obj"), "--grasps", "40",
+                             "--out", os.path.join(scratch, "sampled"), "--dataset",
+                             os.path.join(scratch, "ds"))
+        assert sampled.returncode == 0, sampled.stderr
+        audits = os.path.join(scratch, "audits.yaml")
+        with open(audits, "w") as f:
+            f.write("audits:\n  - {dataset: ds, bootstraps: 3}\n"
+                    "  - {dataset: ds, bootstraps: 3, parts: 2}\n")
+        third = submit(audits, os.path.join(scratch, "audited"))
+        states = wait_for(third)
+        assert set(states.values()) == {"COMPLETED"}, (states, logs(third))
+        with open(os.path.join(scratch, "audited", "summary.json")) as f:
+            rows = json.load(f)["items"]
+        assert [r["kind"] for r in rows] == ["audit", "audit part", "audit part", "audit"], rows
+        assert all(r["state"] == "done" for r in rows), rows
+        whole, merged = (open(os.path.join(scratch, "audited", r["folder"], "audit.json"), "rb").read()
+                         for r in (rows[0], rows[3]))
+        assert whole == merged, "the joined parts differ from the audit in one piece"
+        print(f"ok: {len(shard_states)} items through Slurm, one task killed and resubmitted; "
+              "an audit in parts joined by the merge job")
 
 
 if __name__ == "__main__":

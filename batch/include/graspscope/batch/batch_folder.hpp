@@ -1,9 +1,11 @@
 // A batch's output folder: batch.json (the items, in order: the plan every shard and the report
 // read), specs/ID.yaml (each session item's resolved session), items/ID/ (each item's own output
-// folder), failures/ID.json (why an item failed, until it succeeds) and logs/ID.log (its stderr).
+// folder), failures/ID.json (why an item failed, until it succeeds), logs/ID.log (its stderr)
+// and merged/GROUP/ (an audit in parts, joined).
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -25,6 +27,8 @@ struct BatchFolder {
     return dir / "failures" / (id + ".json");
   }
   std::filesystem::path log(const std::string& id) const { return dir / "logs" / (id + ".log"); }
+  // The whole audit of an audit in parts, joined by `audit merge`.
+  std::filesystem::path merged(const std::string& group) const { return dir / "merged" / group; }
 };
 
 // Writes batch.json and the specs (atomically; unchanged files are left alone, so shards that
@@ -41,8 +45,13 @@ GRASPSCOPE_BATCH_API std::filesystem::path planned_batch_file(const BatchFolder&
 GRASPSCOPE_BATCH_API std::vector<std::string> item_command(const BatchItem& item,
                                                            const BatchFolder& folder);
 
-// Whether the item's folder holds a complete run of it: a manifest.json of the item's
-// subcommand (a run's names its spec file) whose every artifact is there.
+// Whether dir holds a complete output of subcommand: its manifest.json (made_by as check
+// accepts, when given) and every artifact that lists.
+GRASPSCOPE_BATCH_API bool output_complete(
+    const std::filesystem::path& dir, const std::string& subcommand,
+    const std::function<bool(const nlohmann::json& made_by)>& check = {});
+// Whether the item's folder holds a complete run of it: output_complete of the item's
+// subcommand (a run's names the item's spec file).
 GRASPSCOPE_BATCH_API bool item_complete(const BatchItem& item, const BatchFolder& folder);
 
 // What failures/ID.json records.

@@ -14,8 +14,10 @@
 
 namespace graspscope::batch {
 
-enum class ItemKind { kSession, kAudit, kConfusion };
-// "session", "audit", "confusion"
+// An audit part is `audit DATASET --shard I/N` of an audit given `parts: N`: the parts are
+// joined by `audit merge` when the report is written.
+enum class ItemKind { kSession, kAudit, kConfusion, kAuditPart };
+// "session", "audit", "confusion", "audit part"
 GRASPSCOPE_BATCH_API const char* item_kind_name(ItemKind kind);
 
 struct BatchItem {
@@ -31,7 +33,12 @@ struct BatchItem {
   std::string session_yaml;
   // An audit or confusion item: the subcommand and its arguments, without --out.
   std::vector<std::string> arguments;
+  // An audit part: the whole audit's id (the folder of its merge) and "I/N".
+  std::string group, part;
 };
+
+// An audit in parts has at most this many.
+inline constexpr std::size_t kMaxParts = 1000;
 
 // "box, pose 0, analytic, seed 1": the item in words, for progress lines and messages.
 GRASPSCOPE_BATCH_API std::string describe_item(const BatchItem& item);
