@@ -261,10 +261,14 @@ class BatchReader {
   }
 
   // What the files an item reads hold, so that an edited mesh or model makes a new item.
-  static std::string inputs_text(const sessions::SessionSpec& s) {
+  std::string inputs_text(const sessions::SessionSpec& s) {
     std::string text;
     const auto add = [&](const fs::path& path) {
-      if (!path.empty()) text.append(1, '\0').append(stable_id(read_file(path)));
+      if (path.empty()) return;
+      auto known = content_ids_.find(path);  // each file read once, however many items use it
+      if (known == content_ids_.end())
+        known = content_ids_.emplace(path, stable_id(read_file(path))).first;
+      text.append(1, '\0').append(known->second);
     };
     for (const auto& object : s.scene.objects) add(object.mesh);
     add(s.sampler.grasps);
@@ -536,6 +540,7 @@ class BatchReader {
   YAML::Node template_;
   bool template_from_file_ = false;
   YAML::Node sample_scene_;  // a scene to check scorers against: the first object's
+  std::map<fs::path, std::string> content_ids_;  // input file -> the id of its contents
 };
 
 }  // namespace

@@ -53,7 +53,8 @@ pid_t start_item(const std::vector<std::string>& command, const RunnerOptions& o
                  const fs::path& log) {
   std::vector<std::string> args = {options.executable.string()};
   args.insert(args.end(), command.begin(), command.end());
-  if (command.front() == "run") {  // audit and confusion take their work as given
+  // A confusion computes on one thread; sessions and audits on the item's share of the cores.
+  if (command.front() == "run" || command.front() == "audit") {
     args.push_back("--threads");
     args.push_back(std::to_string(options.threads_per_item));
   }
