@@ -132,6 +132,12 @@ graspscope_add_test_suite(app
   app/labels_command_test.cpp)
 target_link_libraries(tests_app PRIVATE graspscope::render graspscope::overlays)
 add_dependencies(tests_app graspscope ${GRASPSCOPE_RENDER_MODULES})  # the commands that render load them
+# The models of assets/models score through `score --model` as a numpy forward pass of their
+# ONNX graphs (python3-onnx) does, and assets/sessions/models.yaml names them as trained.
+add_test(NAME app.ShippedModels
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/shipped_models.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.ShippedModels PROPERTIES TIMEOUT 300)
 
 graspscope_add_test_suite(serve
   serve/viewer_server_test.cpp
