@@ -70,14 +70,16 @@ SlurmSubmission submit_to_slurm(const std::vector<BatchItem>& items, const Batch
   s.array_script = dir / "array.sbatch";
   s.merge_script = dir / "merge.sbatch";
   // The shard count is written out, not $SLURM_ARRAY_TASK_COUNT: a rerun submits only some
-  // indices, and each must still name its part of the same N.
+  // indices, and each must still name its part of the same N. A task runs one item a CPU it was
+  // given, each on one thread, so that it computes on its allocation and no more.
   std::string array =
       header("graspscope-batch", s.log_folder / "array_%A_%a.out", o.cpus_per_task, o);
   array += "# Task I of the array runs part I of " + std::to_string(s.shards) +
            " of the batch's items; items already complete are skipped.\n";
   array += "exec " + quoted(o.executable.string()) + " batch " + quoted(o.batch_file.string()) +
            " --out " + quoted(folder.dir.string()) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
-           std::to_string(s.shards) + "\" --jobs " + std::to_string(o.cpus_per_task) + "\n";
+           std::to_string(s.shards) + "\" --jobs " + std::to_string(o.cpus_per_task) +
+           " --threads 1\n";
   std::string merge = header("graspscope-batch-report", s.log_folder / "merge_%j.out", 1, o);
   merge += "# After every task of the array, failed or not: the report of what is there.\n";
   merge += "exec " + quoted(o.executable.string()) + " batch report " +

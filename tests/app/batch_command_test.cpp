@@ -403,7 +403,7 @@ TEST(BatchCommand, SlurmDryRunWritesTheArrayAndMergeScripts) {
   const std::string array = read_text(dir / "out" / "slurm" / "array.sbatch");
   for (const char* line :
        {"#SBATCH --partition=short\n", "#SBATCH --time=0:30:00\n", "#SBATCH --cpus-per-task=2\n",
-        "#SBATCH --mem=2G\n", "--shard \"${SLURM_ARRAY_TASK_ID}/5\" --jobs 2\n"})
+        "#SBATCH --mem=2G\n", "--shard \"${SLURM_ARRAY_TASK_ID}/5\" --jobs 2 --threads 1\n"})
     EXPECT_NE(array.find(line), std::string::npos) << line << "\n" << array;
   const std::string merge = read_text(dir / "out" / "slurm" / "merge.sbatch");
   EXPECT_NE(merge.find(" batch report '" + (dir / "out").string() + "'"), std::string::npos)
