@@ -392,6 +392,22 @@ TEST(BatchCommand, TheDefaultsRunAsPrinted) {
   EXPECT_EQ(nlohmann::json::parse(listed.out)["items"].size(), 20u);
 }
 
+// The shipped batch over the models lists the items its comment promises.
+TEST(BatchCommand, TheShippedModelsBatchListsItsItems) {
+  ScratchDir dir;
+  const auto listed =
+      batch(testing::source_dir() / "assets/batches/models.yaml", dir / "out", "--dry-run --json");
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  const nlohmann::json items = nlohmann::json::parse(listed.out).at("items");
+  EXPECT_EQ(items.size(), 36u);  // 6 scenes (the mug in two poses) x 3 scorers x 2 seeds
+  std::set<std::string> scorers;
+  for (const auto& item : items) {
+    const std::string text = item["item"];
+    scorers.insert(text.substr(text.find(", ", text.find("pose")) + 2));
+  }
+  EXPECT_EQ(scorers.size(), 6u) << "3 scorers x 2 seeds";
+}
+
 TEST(BatchCommand, SlurmDryRunWritesTheArrayAndMergeScripts) {
   ScratchDir dir;
   const fs::path file = write_batch(dir, kTwoMeshes, "seeds: [0, 1, 2]\n");  // 12 items
