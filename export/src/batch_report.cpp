@@ -164,6 +164,11 @@ std::vector<Figure> write_figures(const BatchReport& report, const fs::path& dir
                                     [](const BatchRow* r) { return r->state == "done"; });
   if (!any_done) return {};
   std::vector<Figure> figures;
+  const auto publish = [&](const std::string& file, const std::string& kind,
+                           const std::string& caption) {
+    manifest.add(file, kind);
+    figures.push_back({file, caption});
+  };
 
   overlays::StripFigure strip;
   for (const BatchRow* r : sessions) {
@@ -177,10 +182,9 @@ std::vector<Figure> write_figures(const BatchReport& report, const fs::path& dir
   }
   strip.title = "best E of each item, by scorer";
   overlays::write_strip_figure(strip, dir / "best_expected.png");
-  manifest.add("best_expected.png", "the best expected quality of every item, by scorer");
-  figures.push_back({"best_expected.png",
-                     "Best expected quality E of each finished item (one point an object, pose "
-                     "and seed), by scorer; boxes: median, quartiles, whiskers at 1.5 IQR."});
+  publish("best_expected.png", "the best expected quality of every item, by scorer",
+          "Best expected quality E of each finished item (one point an object, pose and seed), "
+          "by scorer; boxes: median, quartiles, whiskers at 1.5 IQR.");
 
   // One cell per object (and pose) and scorer: its first seed's item.
   overlays::GraspGridFigure grid;
@@ -215,10 +219,9 @@ std::vector<Figure> write_figures(const BatchReport& report, const fs::path& dir
   }
   grid.title = "best grasp per object and scorer (first seed)";
   overlays::write_grasp_grid_figure(grid, dir / "final_grasps.png");
-  manifest.add("final_grasps.png", "the best grasp of each object and scorer, first seed");
-  figures.push_back({"final_grasps.png",
-                     "The best grasp found for each object (rows) by each scorer (columns), from "
-                     "the first seed, on the depth image; colour and caption: its E and class."});
+  publish("final_grasps.png", "the best grasp of each object and scorer, first seed",
+          "The best grasp found for each object (rows) by each scorer (columns), from the first "
+          "seed, on the depth image; colour and caption: its E and class.");
   return figures;
 }
 

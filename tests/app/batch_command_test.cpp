@@ -42,6 +42,16 @@ void copy_meshes(const ScratchDir& dir) {
     fs::copy_file(testing::source_dir() / "assets/meshes" / mesh, dir / "meshes" / mesh);
 }
 
+// dir/ds: a Dex-Net dataset of 40 grasps on the box, as `sample --dataset` writes it.
+::testing::AssertionResult sample_dataset(const ScratchDir& dir) {
+  copy_meshes(dir);
+  const auto sampled = testing::run_graspscope("sample " + quoted(dir / "meshes" / "box.obj") +
+                                               " --grasps 40 --out " + quoted(dir / "sampled") +
+                                               " --dataset " + quoted(dir / "ds"));
+  if (sampled.exit_code == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << sampled.err;
+}
+
 fs::path write_batch(const ScratchDir& dir, const std::string& objects,
                      const std::string& more = "seeds: [0]\n") {
   copy_meshes(dir);
@@ -257,11 +267,7 @@ TEST(BatchCommand, ABadBatchFileExitsTwoWithOneLineNamingTheLineAndWritesNothing
 // scikit-learn on the same files, and an audit's counts as its audit.json says.
 TEST(BatchCommand, AuditsAndConfusionsAreItemsWithTheirMetrics) {
   ScratchDir dir;
-  copy_meshes(dir);
-  const auto sampled = testing::run_graspscope("sample " + quoted(dir / "meshes" / "box.obj") +
-                                               " --grasps 40 --out " + quoted(dir / "sampled") +
-                                               " --dataset " + quoted(dir / "ds"));
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  ASSERT_TRUE(sample_dataset(dir));
   const auto made = testing::run_python(R"(
 import numpy as np, sys
 rng = np.random.default_rng(5)
@@ -314,11 +320,7 @@ print("ok")
 // the report is written: the same audit.json as the audit in one piece.
 TEST(BatchCommand, AnAuditInPartsIsJoinedIntoTheWholeAudit) {
   ScratchDir dir;
-  copy_meshes(dir);
-  const auto sampled = testing::run_graspscope("sample " + quoted(dir / "meshes" / "box.obj") +
-                                               " --grasps 40 --out " + quoted(dir / "sampled") +
-                                               " --dataset " + quoted(dir / "ds"));
-  ASSERT_EQ(sampled.exit_code, 0) << sampled.err;
+  ASSERT_TRUE(sample_dataset(dir));
   write_text(dir / "batch.yaml",
              "audits:\n  - {dataset: ds, bootstraps: 3}\n  - {dataset: ds, bootstraps: 3, "
              "parts: 3}\n");

@@ -7,30 +7,16 @@ Usage: batch_kill.py GRASPSCOPE SOURCE_DIR
 import json
 import os
 import random
-import shutil
 import signal
 import subprocess
 import sys
 import tempfile
 import time
 
+from small_batch import write_small_batch
+
 GRASPSCOPE, SOURCE = sys.argv[1], sys.argv[2]
 TIMEOUT = 120  # seconds for any one batch
-
-BATCH = """session:
-  scene:
-    camera: {image_width: 160, image_height: 120, fx: 131.25, fy: 131.25, cx: 79.5, cy: 59.5, height: 0.5}
-  sampler: {min_distance_from_border: 10}
-  cem: {seeds: 20, samples: 10, iterations: 2}
-  grasp_function: {enabled: false}
-objects:
-  - mesh: meshes/*
-scorers:
-  - {name: robust, kind: analytic, analytic: {samples: 5}}
-  - {name: nominal, kind: analytic, analytic: {samples: 1}}
-seeds: [0, 1, 2]
-"""
-
 
 def run_batch(batch, out):
     return subprocess.run([GRASPSCOPE, "batch", batch, "--out", out, "--jobs", "2"],
@@ -108,12 +94,7 @@ def summary_without_timings(out):
 
 def main():
     with tempfile.TemporaryDirectory() as scratch:
-        os.mkdir(os.path.join(scratch, "meshes"))
-        for mesh in ("box.obj", "cylinder.stl"):
-            shutil.copy(os.path.join(SOURCE, "assets/meshes", mesh), os.path.join(scratch, "meshes"))
-        batch = os.path.join(scratch, "batch.yaml")
-        with open(batch, "w") as f:
-            f.write(BATCH)
+        batch = write_small_batch(scratch, SOURCE)
         once, killed = os.path.join(scratch, "once"), os.path.join(scratch, "killed")
         done = run_batch(batch, once)
         assert done.returncode == 0, done.stderr

@@ -12,7 +12,6 @@ Usage: batch_on_slurm.py GRASPSCOPE SOURCE_DIR   (SLURM_CONF set by the fixture)
 """
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -23,7 +22,8 @@ GRASPSCOPE, SOURCE = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(SOURCE, "tests", "support"))
 sys.path.insert(0, os.path.join(SOURCE, "tests", "batch"))
 import slurm_jobs  # noqa: E402
-from batch_kill import BATCH, item_files, summary_without_timings  # noqa: E402
+from batch_kill import item_files, summary_without_timings  # noqa: E402
+from small_batch import write_small_batch  # noqa: E402
 
 TIMEOUT = 120
 
@@ -70,12 +70,7 @@ def states_of(out):
 def main():
     assert os.environ.get("SLURM_CONF"), "SLURM_CONF is not set: run this under the ctest fixture"
     with tempfile.TemporaryDirectory() as scratch:
-        os.mkdir(os.path.join(scratch, "meshes"))
-        for mesh in ("box.obj", "cylinder.stl"):
-            shutil.copy(os.path.join(SOURCE, "assets/meshes", mesh), os.path.join(scratch, "meshes"))
-        batch = os.path.join(scratch, "batch.yaml")
-        with open(batch, "w") as f:
-            f.write(BATCH)
+        batch = write_small_batch(scratch, SOURCE)
         local = os.path.join(scratch, "local")
         done = graspscope("batch", batch, "--out", local, "--jobs", "2")
         assert done.returncode == 0, done.stderr

@@ -9,7 +9,6 @@ state, thumbnails and figures that load, the failures table with each reason.
 import argparse
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -21,20 +20,8 @@ from selenium.webdriver.support.ui import Select
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from headless_chromium import start_driver  # noqa: E402
+from small_batch import write_small_batch  # noqa: E402
 
-BATCH = """session:
-  scene:
-    camera: {image_width: 160, image_height: 120, fx: 131.25, fy: 131.25, cx: 79.5, cy: 59.5, height: 0.5}
-  sampler: {min_distance_from_border: 10}
-  cem: {seeds: 20, samples: 10, iterations: 2}
-  grasp_function: {enabled: false}
-objects:
-  - mesh: meshes/*
-scorers:
-  - {name: robust, kind: analytic, analytic: {samples: 5}}
-  - {name: nominal, kind: analytic, analytic: {samples: 1}}
-seeds: [0, 1]
-"""
 failures = []
 
 
@@ -64,12 +51,8 @@ def main():
     watchdog.daemon = True
     watchdog.start()
     with tempfile.TemporaryDirectory() as root:
-        os.mkdir(f"{root}/meshes")
-        for mesh in ("box.obj", "cylinder.stl", "plate.stl"):  # the 5 mm plate fails to sample
-            shutil.copy(f"{args.source}/assets/meshes/{mesh}", f"{root}/meshes")
-        with open(f"{root}/batch.yaml", "w") as f:
-            f.write(BATCH)
-        run = subprocess.run([args.graspscope, "batch", f"{root}/batch.yaml", "--out", f"{root}/out"],
+        batch = write_small_batch(root, args.source, with_plate=True)  # the plate fails to sample
+        run = subprocess.run([args.graspscope, "batch", batch, "--out", f"{root}/out"],
                              capture_output=True, text=True, timeout=180)
         check(run.returncode == 1, f"the batch with a failing object exits 1 ({run.returncode})")
         with open(f"{root}/out/summary.json") as f:
@@ -77,7 +60,7 @@ def main():
         driver = start_driver(1400, 900)
         try:
             driver.get(f"file://{root}/out/index.html")
-            check(len(rows(driver)) == len(items) == 12, f"a row per item ({len(rows(driver))})")
+            check(len(rows(driver)) == len(items) == 18, f"a row per item ({len(rows(driver))})")
             ids = [r.get_attribute("data-id") for r in rows(driver)]
             check(ids == [i["id"] for i in items], "rows in the plan's order")
 
@@ -109,17 +92,17 @@ def main():
             search = driver.find_element(By.CSS_SELECTOR, "input[type=search]")
             search.send_keys("cylinder nominal")
             objects = column(driver, "object")
-            check(len(objects) == 2 and set(objects) == {"cylinder"} and set(column(driver, "scorer")) == {"nominal"},
+            check(len(objects) == 3 and set(objects) == {"cylinder"} and set(column(driver, "scorer")) == {"nominal"},
                   f"the text filter keeps the cylinder's nominal items ({objects})")
             search.clear()
             search.send_keys(" ")
             Select(driver.find_element(By.CSS_SELECTOR, "select[aria-label=state]")).select_by_value("failed")
             failed = [i for i in items if i["state"] == "failed"]
-            check(len(rows(driver)) == len(failed) == 4, f"the state filter keeps the failed ({len(rows(driver))})")
+            check(len(rows(driver)) == len(failed) == 6, f"the state filter keeps the failed ({len(rows(driver))})")
             check(set(column(driver, "object")) == {"plate"}, "the failed items are the plate's")
 
             reasons = [r.text for r in driver.find_elements(By.CSS_SELECTOR, "#failures-table tbody tr")]
-            check(len(reasons) == 4 and all("no antipodal grasps" in r for r in reasons),
+            check(len(reasons) == 6 and all("no antipodal grasps" in r for r in reasons),
                   "the failures table gives each reason")
             contents = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#contents a")]
             check(contents == ["Items", "Across items", "Failures"], f"the contents ({contents})")
