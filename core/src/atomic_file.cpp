@@ -44,6 +44,21 @@ void require_replaceable(const fs::path& path) {
                                "an output file would replace it");
 }
 
+// Whether pid names a process that can still write: one that exists and has not exited. A killed
+// writer stays a zombie until its parent (or PID 1, late on some machines) reaps it, and a
+// zombie writes nothing more.
+bool writer_running(long long pid) {
+  if (pid <= 0 || pid > std::numeric_limits<pid_t>::max()) return false;
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!stat || !std::getline(stat, text)) return true;  // no /proc: trust kill()
+  const std::size_t name_end = text.rfind(')');
+  if (name_end == std::string::npos || name_end + 2 >= text.size()) return true;
+  const char state = text[name_end + 2];
+  return state != 'Z' && state != 'X';
+}
+
 }  // namespace
 
 void create_output_folder(const fs::path& folder) {
@@ -107,10 +122,7 @@ void remove_stale_temporaries(const fs::path& folder) {
     std::smatch m;
     const std::string name = entry.path().filename().string();
     if (!entry.is_regular_file(ec) || !std::regex_match(name, m, temporary)) continue;
-    const long long pid = std::stoll(m[1].str());
-    const bool gone = pid > std::numeric_limits<pid_t>::max() ||
-                      (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
-    if (gone) fs::remove(entry.path(), ec);
+    if (!writer_running(std::stoll(m[1].str()))) fs::remove(entry.path(), ec);
   }
 }
 

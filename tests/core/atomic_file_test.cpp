@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <fstream>
+#include <string>
 
 #include "graspscope/core/error.hpp"
 #include "test_support.hpp"
@@ -111,6 +114,33 @@ TEST(AtomicFile, AnOutputFolderThatCannotBeMadeIsARunError) {
 }
 
 // Label shards into a dataset: all of them or none.
+// A writer's temporary file stays while the writer runs and goes once it has exited, also while
+// it is a zombie that nothing has reaped yet (as a killed item of a batch is, for a while).
+TEST(AtomicFile, StaleTemporariesOfExitedWritersAreRemoved) {
+  ScratchDir dir;
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  // Until waitpid below the child is a zombie.
+  for (int i = 0; i < 200; ++i) {
+    std::ifstream stat("/proc/" + std::to_string(child) + "/stat");
+    std::string text;
+    std::getline(stat, text);
+    if (text.find(") Z ") != std::string::npos) break;
+    ::usleep(10000);
+  }
+  const fs::path zombie = dir / (".cem.tmp" + std::to_string(child) + "_3.png");
+  const fs::path running = dir / (".cem.tmp" + std::to_string(::getpid()) + "_4.png");
+  const fs::path other = dir / "cem.png";
+  for (const fs::path& p : {zombie, running, other}) testing::write_text(p, "x");
+  remove_stale_temporaries(dir.path());
+  EXPECT_FALSE(fs::exists(zombie));
+  EXPECT_TRUE(fs::exists(running));
+  EXPECT_TRUE(fs::exists(other));
+  int status = 0;
+  ::waitpid(child, &status, 0);
+}
+
 TEST(StagedFiles, AppearTogetherOrNotAtAll) {
   ScratchDir dir;
   write_file_atomically(dir / "a.npz", "old");
