@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "graspscope/core/atomic_file.hpp"
 #include "csv_cell.hpp"
+#include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::exporting {
@@ -45,10 +45,11 @@ void write_human_labels_csv(const std::vector<HumanLabelRow>& rows, const fs::pa
     char time[32];
     std::snprintf(time, sizeof time, "%.3f", r.time);
     const std::string part = std::to_string(r.part), item = std::to_string(r.item);
-    out << r.kind << ',' << csv_cell(r.source) << ',' << r.source_hash << ',' << (datapoint ? part : "")
-        << ',' << (datapoint ? item : "") << ',' << (r.index ? std::to_string(*r.index) : "") << ','
-        << (datapoint ? "" : part) << ',' << (datapoint ? "" : item) << ',' << r.user << ','
-        << r.value << ',' << csv_cell(r.note) << ',' << csv_cell(tags) << ',' << time << '\n';
+    out << r.kind << ',' << csv_cell(r.source) << ',' << r.source_hash << ','
+        << (datapoint ? part : "") << ',' << (datapoint ? item : "") << ','
+        << (r.index ? std::to_string(*r.index) : "") << ',' << (datapoint ? "" : part) << ','
+        << (datapoint ? "" : item) << ',' << r.user << ',' << r.value << ',' << csv_cell(r.note)
+        << ',' << csv_cell(tags) << ',' << time << '\n';
   }
   write_file_atomically(path, out.str());
 }
