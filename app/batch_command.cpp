@@ -30,7 +30,6 @@ struct BatchOptions {
   int jobs = 0, threads = 0;
   bool dry_run = false, json = false, defaults = false, slurm = false;
   batch::SlurmOptions slurm_options;
-  std::size_t shards = 0;
 };
 
 fs::path own_executable() {
@@ -68,7 +67,6 @@ int run_on_slurm(const std::vector<batch::BatchItem>& items, const batch::BatchF
                  BatchOptions& o) {
   o.slurm_options.executable = own_executable();
   o.slurm_options.batch_file = fs::absolute(o.file).lexically_normal();
-  o.slurm_options.shards = o.shards;
   o.slurm_options.dry_run = o.dry_run;
   const batch::SlurmSubmission s = batch::submit_to_slurm(items, folder, o.slurm_options);
   if (o.json) {
@@ -184,7 +182,7 @@ void add_batch_command(CLI::App& app, Action& action) {
   cmd->add_flag("--slurm", o->slurm,
                 "Submit the items as a Slurm array (DIR/slurm/array.sbatch) and the report as a "
                 "job after it (merge.sbatch)");
-  cmd->add_option("--shards", o->shards,
+  cmd->add_option("--shards", o->slurm_options.shards,
                   "Slurm: the array's tasks N (default: one per item, at most 1000)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--partition", o->slurm_options.partition, "Slurm: the partition");

@@ -335,10 +335,14 @@ class BatchReader {
     }
     name_meshes(meshes);
     for (auto& [file, choice] : meshes) {
-      // Its keys checked where they were written, with the batch file's lines.
-      YAML::Node probe(YAML::NodeType::Map);
-      probe["scene"] = choice.scene;
-      sessions::read_session_node(probe, source_.file);
+      // Under a session file's template the items are read as that file: the object's keys are
+      // checked first here, so that a message names the batch file's line. An inline template
+      // is the batch file already.
+      if (template_from_file_) {
+        YAML::Node probe(YAML::NodeType::Map);
+        probe["scene"] = choice.scene;
+        sessions::read_session_node(probe, source_.file);
+      }
       choices.push_back(std::move(choice));
     }
     return choices;

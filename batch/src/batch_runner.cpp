@@ -12,8 +12,8 @@
 #include <cstring>
 #include <deque>
 #include <map>
-#include <string_view>
 
+#include "child_process.hpp"
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/progress.hpp"
@@ -28,26 +28,6 @@ struct Running {
   std::size_t item = 0;
   Clock::time_point start;
 };
-
-// The last line the item printed on stderr: graspscope's one-line reason for exit 1 or 2.
-std::string last_line(const fs::path& log) {
-  std::string text;
-  try {
-    text = read_file(log);
-  } catch (const std::exception&) {
-    return "";
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
-    text.pop_back();
-  const std::size_t start = text.find_last_of('\n');
-  std::string line = start == std::string::npos ? text : text.substr(start + 1);
-  // A progress line redrawn with \r: its last state.
-  if (const std::size_t cr = line.find_last_of('\r'); cr != std::string::npos)
-    line = line.substr(cr + 1);
-  const std::string_view own = "graspscope: ";
-  if (line.rfind(own, 0) == 0) line.erase(0, own.size());
-  return line;
-}
 
 pid_t start_item(const std::vector<std::string>& command, const RunnerOptions& options,
                  const fs::path& log) {
@@ -178,7 +158,12 @@ RunnerSummary run_items(const std::vector<BatchItem>& items, const BatchFolder& 
                                 " (" + strsignal(WTERMSIG(status)) + ")",
                             seconds};
     } else if (WEXITSTATUS(status) != 0) {
-      std::string message = last_line(folder.log(item.id));
+      std::string message;
+      try {
+        message = reason_line(read_file(folder.log(item.id)));
+      } catch (const std::exception&) {
+        // no log: the exit code below says what is known
+      }
       if (message.empty()) message = "exited with " + std::to_string(WEXITSTATUS(status));
       failure = ItemFailure{WEXITSTATUS(status), message, seconds};
     } else if (!item_complete(item, folder)) {

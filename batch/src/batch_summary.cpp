@@ -114,40 +114,38 @@ void read_state(ItemKind kind, const std::string& id, bool complete, const fs::p
   }
 }
 
-// The audit whose parts end at items[last]: joined by `graspscope audit merge` into merged/GROUP
-// once every part is complete (and kept: the parts of a group never change), else not run.
-exporting::BatchRow merged_audit(const std::vector<BatchItem>& items, std::size_t last,
-                                 const BatchFolder& folder, const fs::path& executable) {
-  const BatchItem& part = items[last];
+// The parts of one audit given `parts: N`, as the plan lists them (one after another).
+struct AuditParts {
+  std::string group, object;
+  std::vector<std::string> folders;
+  bool complete = true;  // every part's folder is complete
+};
+
+// The whole audit of parts: joined by `graspscope audit merge` into merged/GROUP once every part
+// is complete (and kept: the parts of a group never change), else not run.
+exporting::BatchRow merged_audit(const AuditParts& parts, const BatchFolder& folder,
+                                 const fs::path& executable) {
   BatchItem whole;
   whole.kind = ItemKind::kAudit;
-  whole.id = part.group;
-  whole.object = part.object;
+  whole.id = parts.group;
+  whole.object = parts.object;
   exporting::BatchRow row = row_of(whole);
-  row.folder = fs::path("merged") / part.group;
-  const fs::path dir = folder.merged(part.group);
-  std::vector<std::string> command = {executable.string(), "audit", "merge"};
-  bool parts_complete = true;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (items[i].kind != ItemKind::kAuditPart || items[i].group != part.group) continue;
-    parts_complete = parts_complete && item_complete(items[i], folder);
-    command.push_back(folder.item(items[i].id).string());
-  }
-  command.insert(command.end(), {"--out", dir.string()});
+  row.folder = fs::path("merged") / parts.group;
+  const fs::path dir = folder.merged(parts.group);
   bool complete = output_complete(dir, "audit merge");
-  if (!complete && parts_complete) {
+  if (!complete && parts.complete) {
+    std::vector<std::string> command = {executable.string(), "audit", "merge"};
+    command.insert(command.end(), parts.folders.begin(), parts.folders.end());
+    command.insert(command.end(), {"--out", dir.string()});
     std::error_code ec;
     fs::remove(folder.failure(whole.id), ec);
     const Captured merge = run_captured(command, "");
     write_file_atomically(folder.log(whole.id), merge.out);
     complete = merge.exited_with(0) && output_complete(dir, "audit merge");
-    if (!complete) {
-      std::string message = merge.out;
-      while (!message.empty() && message.back() == '\n') message.pop_back();
-      message = message.substr(message.find_last_of('\n') + 1);
-      write_failure(folder, whole.id,
-                    {WIFEXITED(merge.status) ? WEXITSTATUS(merge.status) : 1, message, 0.0});
-    }
+    if (!complete)
+      write_failure(
+          folder, whole.id,
+          {WIFEXITED(merge.status) ? WEXITSTATUS(merge.status) : 1, reason_line(merge.out), 0.0});
   }
   read_state(ItemKind::kAudit, whole.id, complete, dir, folder, row);
   return row;
@@ -159,16 +157,21 @@ exporting::BatchReport collect_batch_report(const BatchFolder& folder, const fs:
   exporting::BatchReport report;
   report.title = "graspscope batch " + planned_batch_file(folder).filename().string();
   const std::vector<BatchItem> items = read_plan(folder);
+  AuditParts parts;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const BatchItem& item = items[i];
     exporting::BatchRow row = row_of(item);
     row.folder = fs::path("items") / item.id;
-    read_state(item.kind, item.id, item_complete(item, folder), folder.item(item.id), folder, row);
+    const bool complete = item_complete(item, folder);
+    read_state(item.kind, item.id, complete, folder.item(item.id), folder, row);
     report.rows.push_back(std::move(row));
+    if (item.kind != ItemKind::kAuditPart) continue;
+    if (parts.group != item.group) parts = AuditParts{item.group, item.object, {}, true};
+    parts.folders.push_back(folder.item(item.id).string());
+    parts.complete = parts.complete && complete;
     // After an audit's last part: the whole audit, its parts joined.
-    if (item.kind == ItemKind::kAuditPart &&
-        (i + 1 == items.size() || items[i + 1].group != item.group))
-      report.rows.push_back(merged_audit(items, i, folder, executable));
+    if (i + 1 == items.size() || items[i + 1].group != item.group)
+      report.rows.push_back(merged_audit(parts, folder, executable));
   }
   return report;
 }

@@ -6,10 +6,23 @@
 
 #include <cerrno>
 #include <cstring>
+#include <string_view>
 
 #include "graspscope/core/error.hpp"
 
 namespace graspscope::batch {
+
+std::string reason_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
+    text.pop_back();
+  const std::size_t start = text.find_last_of('\n');
+  std::string line = start == std::string::npos ? text : text.substr(start + 1);
+  if (const std::size_t cr = line.find_last_of('\r'); cr != std::string::npos)
+    line = line.substr(cr + 1);
+  const std::string_view own = "graspscope: ";
+  if (line.rfind(own, 0) == 0) line.erase(0, own.size());
+  return line;
+}
 
 bool Captured::exited_with(int code) const {
   return WIFEXITED(status) && WEXITSTATUS(status) == code;
