@@ -28,21 +28,7 @@ int run(const FigureOptions& o) {
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
   const exporting::SavedSession& s = saved.front();
-  exporting::SessionFigureData data;
-  data.depth = s.depth;
-  data.color = s.color;
-  data.intrinsics = s.intrinsics;
-  data.gripper = s.gripper;
-  data.cem = &s.cem;
-  data.sample = s.sample.edges.empty() ? nullptr : &s.sample;
-  data.grasp_function = s.grasp_function ? &*s.grasp_function : nullptr;
-  // The session's settings as results.json saved them; the defaults where it has none.
-  const nlohmann::json gf =
-      s.results.value("/session/grasp_function"_json_pointer, nlohmann::json::object());
-  if (const auto sigma = gf.find("sigma"); sigma != gf.end() && sigma->is_number())
-    data.kernel_sigma = sigma->get<double>();
-  if (const auto off = gf.find("include_off_object"); off != gf.end() && off->is_boolean())
-    data.include_off_object = off->get<bool>();
+  const exporting::SessionFigureData data = exporting::session_figure_data(s);
   if (compare) {
     // Each session's run, and its second scorer's when it compared two.
     std::vector<const sessions::CemResult*> runs;
@@ -92,17 +78,7 @@ void add_figure_command(CLI::App& app, Action& action) {
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
       ->delimiter(',');
-  cmd->add_option("--size", o->style.size,
-                  "W or W,H in inches (each 1 to 1000): the figure as wide as W, narrower when "
-                  "it would be taller than H (default: the figure's own size)")
-      ->delimiter(',')
-      ->expected(1, 2)
-      ->check(CLI::Range(1.0, 1000.0));
-  cmd->add_option("--dpi", o->style.dpi, "Dots per inch of a PNG")
-      ->capture_default_str()
-      ->check(CLI::Range(30.0, 1200.0));
-  cmd->add_option("--cmap", o->style.colormap, "Colour map of expected quality")
-      ->capture_default_str();
+  add_figure_style_options(*cmd, o->style);
   auto& glyph = o->style.glyph;
   cmd->add_option("--line-width", glyph.line_width, "grasps: the glyphs' line width, points")
       ->capture_default_str()

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "graspscope/core/shard.hpp"
+#include "graspscope/export/session_figures.hpp"
 
 namespace graspscope::app {
 
@@ -35,5 +36,10 @@ CLI::Option* add_threads_option(CLI::App& command);
 // set when the option is parsed; absent: all of them. help says what the items are.
 CLI::Option* add_shard_option(CLI::App& command, std::optional<Shard>& shard,
                               const std::string& help);
+
+// The options of every figure: --size column|text|W|W,H (inches), --font-size PT, --dpi and
+// --cmap, into style. A size without --font-size sets the paper's smallest text
+// (overlays::kPaperFontPt).
+void add_figure_style_options(CLI::App& command, exporting::FigureStyle& style);
 
 }  // namespace graspscope::app

@@ -9,6 +9,7 @@ graspscope_add_library(overlays
   src/sampling_figure.cpp
   src/crop_montage.cpp
   src/canvas.cpp
+  src/page_layout.cpp
   src/figure_size.cpp
   src/ticks.cpp
   src/histogram_bins.cpp

@@ -91,6 +91,7 @@ add_dependencies(tests_sessions graspscope_sessions ${GRASPSCOPE_RENDER_MODULES}
 graspscope_add_test_suite(overlays
   overlays/colormap_test.cpp
   overlays/canvas_test.cpp
+  overlays/page_layout_test.cpp
   overlays/chart_test.cpp
   overlays/quality_figure_test.cpp
   overlays/cem_figure_test.cpp
@@ -103,7 +104,7 @@ graspscope_add_test_suite(overlays
   overlays/text_block_test.cpp
   overlays/strip_figure_test.cpp
   overlays/grasp_grid_figure_test.cpp)
-target_link_libraries(tests_overlays PRIVATE graspscope::overlays)
+target_link_libraries(tests_overlays PRIVATE graspscope::overlays PkgConfig::CAIRO)
 target_include_directories(tests_overlays PRIVATE ${PROJECT_SOURCE_DIR}/overlays/src)
 
 graspscope_add_test_suite(export
@@ -111,6 +112,7 @@ graspscope_add_test_suite(export
   export/binning_json_test.cpp
   export/qualities_file_test.cpp
   export/viewer_page_test.cpp
+  export/figure_layout_test.cpp
   export/confusion_samples_file_test.cpp)
 target_link_libraries(tests_export PRIVATE graspscope::export)
 target_include_directories(tests_export PRIVATE ${PROJECT_SOURCE_DIR}/export/src)

@@ -73,6 +73,24 @@ Montage montage_of(const SessionFigureData& d) {
 
 }  // namespace
 
+SessionFigureData session_figure_data(const SavedSession& s) {
+  SessionFigureData data;
+  data.depth = s.depth;
+  data.color = s.color;
+  data.intrinsics = s.intrinsics;
+  data.gripper = s.gripper;
+  data.cem = &s.cem;
+  data.sample = s.sample.edges.empty() ? nullptr : &s.sample;
+  data.grasp_function = s.grasp_function ? &*s.grasp_function : nullptr;
+  const nlohmann::json gf =
+      s.results.value("/session/grasp_function"_json_pointer, nlohmann::json::object());
+  if (const auto sigma = gf.find("sigma"); sigma != gf.end() && sigma->is_number())
+    data.kernel_sigma = sigma->get<double>();
+  if (const auto off = gf.find("include_off_object"); off != gf.end() && off->is_boolean())
+    data.include_off_object = off->get<bool>();
+  return data;
+}
+
 const char* session_figure_name(SessionFigure figure) {
   switch (figure) {
     case SessionFigure::kGrasps:

@@ -188,6 +188,8 @@ void Canvas::save() {
     if (format_ == Format::kSvg) bytes_ = renumber_svg_ids(bytes_);
   }
   write_file_atomically(file_, bytes_);
+  if (LayoutRecorder* recorder = LayoutRecorder::active())
+    recorder->add({file_, width_pt(), height_pt(), std::move(layout_)});
 }
 
 void Canvas::fill_rect(const Rect& rect, Rgb color) {
@@ -262,12 +264,40 @@ void Canvas::draw_text(double x_pt, double y_pt, std::string_view utf8, const Te
   cairo_save(cr_);
   cairo_translate(cr_, x_pt, y_pt);
   cairo_rotate(cr_, -style.angle_deg * std::numbers::pi / 180.0);
+  if (!text.empty())
+    layout_.push_back({.kind = BoxKind::kText,
+                       .rect = page_box({dx, dy - size.ascent, size.width, size.height()}),
+                       .label = text,
+                       .size_pt = style.size_pt,
+                       .within = style.within});
   select_font(cr_, style);
   set_source(cr_, style.color);
   cairo_move_to(cr_, dx, dy);
   cairo_show_text(cr_, text.c_str());
   cairo_new_path(cr_);
   cairo_restore(cr_);
+}
+
+void Canvas::mark(BoxKind kind, const Rect& rect, std::string label) {
+  layout_.push_back({.kind = kind, .rect = page_box(rect), .label = std::move(label)});
+}
+
+Rect Canvas::page_box(const Rect& r) const {
+  // A PNG's device units are its pixels; the page is in points.
+  const double points_per_unit = format_ == Format::kPng ? kPointsPerInch / dpi_ : 1.0;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool first = true;
+  for (const auto& [x, y] :
+       {std::pair{r.x, r.y}, std::pair{r.x + r.width, r.y}, std::pair{r.x, r.y + r.height},
+        std::pair{r.x + r.width, r.y + r.height}}) {
+    double dx = x, dy = y;
+    cairo_user_to_device(cr_, &dx, &dy);
+    dx *= points_per_unit, dy *= points_per_unit;
+    x0 = first ? dx : std::min(x0, dx), x1 = first ? dx : std::max(x1, dx);
+    y0 = first ? dy : std::min(y0, dy), y1 = first ? dy : std::max(y1, dy);
+    first = false;
+  }
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 PngImage read_png_image(const std::filesystem::path& path) {

@@ -1,6 +1,7 @@
 #include "graspscope/overlays/figure_size.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -10,15 +11,23 @@
 namespace graspscope::overlays {
 namespace {
 
-std::string size_error(std::span<const double> size) {
-  char text[64];
+// The smallest page any knob gives is the text and margins alone (the knob near 0): the size
+// named is what the figure needs at the least, rounded up to a tenth of an inch.
+std::string size_error(std::span<const double> size, const PageSize& least) {
+  char text[160];
+  const double w = std::ceil(least.width_pt / kPointsPerInch * 10) / 10;
+  const double h = std::ceil(least.height_pt / kPointsPerInch * 10) / 10;
   if (size.size() == 2)
-    std::snprintf(text, sizeof text, "%g x %g", size[0], size[1]);
+    std::snprintf(text, sizeof text,
+                  "size: the figure's text and margins do not fit %g x %g in; the smallest size "
+                  "that holds them is %g,%g",
+                  size[0], size[1], std::max(w, size[0]), std::max(h, size[1]));
   else
-    std::snprintf(text, sizeof text, "%g", size[0]);
-  return std::string("size: the figure does not fit ")
-      .append(text)
-      .append(" in: its text and margins alone are larger");
+    std::snprintf(text, sizeof text,
+                  "size: the figure's text and margins do not fit %g in wide; the smallest width "
+                  "that holds them is %g",
+                  size[0], w);
+  return text;
 }
 
 }  // namespace
@@ -54,7 +63,7 @@ double fit_to_size(const MeasurePage& measure, double knob, std::span<const doub
     k1 = next > 0 ? next : k1 / (1 + g1);
   }
   for (int pass = 0; fit == 0; ++pass) {  // nothing fits yet: smaller until something does
-    if (pass == 8) throw Error(size_error(size));
+    if (pass == 8) throw Error(size_error(size, measure(knob * 1e-4)));
     k1 = (too_big > 0 ? too_big : knob) / 2;
     try_knob(k1);
   }

@@ -99,7 +99,7 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
   // Held by the height: the CEM grid's legend wraps onto more lines as it narrows, so its height
   // steps; the figure is the largest that is no taller than asked.
-  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 300,2 --dpi 100 --out " +
+  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 100,2 --dpi 100 --out " +
                            quoted(path("tall.png")))
                 .exit_code,
             0);
@@ -132,10 +132,13 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
              "nope");
   expect_bad("figure cem --in " + results() + " --out " + quoted(path("c.gif")), "c.gif");
   expect_bad("figure cem --in " + results() + " --size 3,1 --out " + quoted(path("c.png")),
-             "size: the figure does not fit 3 x 1 in: its text and margins alone are larger");
-  // A tenth of an inch drew a tiny PNG: sizes are 1 to 1000 inches.
+             "size: the figure's text and margins do not fit 3 x 1 in; the smallest size that "
+             "holds them is");
+  // A tenth of an inch drew a tiny PNG: sizes are 1 to 100 inches.
   expect_bad("figure cem --in " + results() + " --size 0.1 --out " + quoted(path("c.png")),
-             "--size: Value 0.1 not in range");
+             "--size: each side is 1 to 100 inches, got 0.1");
+  expect_bad("figure cem --in " + results() + " --size page --out " + quoted(path("c.png")),
+             "--size: expected column, text, W or W,H in inches, got 'page'");
   write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
   expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
              "not a session's results.json");

@@ -257,9 +257,13 @@ TEST(FigureSize, BadSizesAndSizesTooSmallAreErrors) {
   expect_error({1, 2, 3}, bad);
   expect_error({-1}, bad);
   expect_error({3, 0}, bad);
-  expect_error({2}, "size: the figure does not fit 2 in: its text and margins alone are larger");
+  // The least page, 200 x 100 pt, is 2.78 x 1.39 in: named rounded up to a tenth.
+  expect_error({2},
+               "size: the figure's text and margins do not fit 2 in wide; the smallest width that "
+               "holds them is 2.8");
   expect_error({3, 0.5},
-               "size: the figure does not fit 3 x 0.5 in: its text and margins alone are larger");
+               "size: the figure's text and margins do not fit 3 x 0.5 in; the smallest size "
+               "that holds them is 3,1.4");
 }
 
 }  // namespace

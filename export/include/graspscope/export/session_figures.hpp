@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graspscope/export/export.hpp"
+#include "graspscope/export/saved_session.hpp"
 #include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
@@ -33,6 +34,11 @@ struct SessionFigureData {
   bool include_off_object = true;
 };
 
+// A saved session's figure data: its images, camera, gripper, run, seeds and grasp function, with
+// the grasp function's settings as results.json saved them (the defaults where it has none).
+// Points into saved, which must outlive it.
+GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& saved);
+
 struct FigureStyle {
   std::string colormap = "viridis";
   double dpi = 150;
@@ -40,6 +46,9 @@ struct FigureStyle {
   // own size. The figures lay their text out in points, so the size is found by measuring their
   // layouts (overlays::fit_to_size), without drawing.
   std::vector<double> size;
+  // The smallest text, points; 0: the figure's own sizes (overlays::kPaperFontPt where a size
+  // is asked).
+  double font_pt = 0;
   // The grasps figure: its glyphs, each grasp's class beside it, the colour image behind.
   overlays::GlyphStyle glyph;
   bool class_labels = false;

@@ -11,6 +11,7 @@
 
 #include "graspscope/overlays/colormap.hpp"
 #include "graspscope/overlays/export.hpp"
+#include "graspscope/overlays/page_layout.hpp"
 
 // cairo's own declarations, so that this header does not need cairo's include path.
 typedef struct _cairo cairo_t;
@@ -20,10 +21,6 @@ namespace graspscope::overlays {
 
 inline constexpr double kPointsPerInch = 72.0;
 inline constexpr char kFontFamily[] = "DejaVu Sans";
-
-struct Rect {  // points on the canvas, y down
-  double x = 0, y = 0, width = 0, height = 0;
-};
 
 enum class LineStyle { kSolid, kDashed, kDotted };  // dashes as matplotlib's, scaled by width
 
@@ -39,6 +36,9 @@ struct TextStyle {
   HAlign h_align = HAlign::kLeft;
   VAlign v_align = VAlign::kBaseline;
   double angle_deg = 0.0;  // counter-clockwise on the page, about the anchor point
+  // Drawn on purpose within a panel or a legend (an id beside a grasp, a caption in a cell): the
+  // page's layout lets it lie inside one (page_layout.hpp).
+  bool within = false;
 };
 
 // Unrotated, in points: width is the advance, ascent and descent the font's (both >= 0).
@@ -88,6 +88,11 @@ class GRASPSCOPE_OVERLAYS_API Canvas {
 
   void draw_text(double x_pt, double y_pt, std::string_view utf8, const TextStyle& style);
 
+  // Marks a region of the page (in cr()'s current user units) as a panel, colour bar or legend
+  // of the figure's layout, named by label; texts are marked as they are drawn. A LayoutRecorder
+  // on this thread receives the page's layout when it is saved (page_layout.hpp).
+  void mark(BoxKind kind, const Rect& rect, std::string label);
+
  private:
   enum class Format { kPng, kSvg, kPdf };
   static Format format_of(const std::filesystem::path& path);  // Error naming it otherwise
@@ -100,6 +105,10 @@ class GRASPSCOPE_OVERLAYS_API Canvas {
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
   bool saved_ = false;
+  std::vector<LayoutBox> layout_;  // what was drawn where, in page points
+
+  // The page box (points) around user-space rectangle r under cr()'s current transformation.
+  Rect page_box(const Rect& r) const;
 };
 
 // A PNG read back (through cairo) as opaque pixels, row-major.

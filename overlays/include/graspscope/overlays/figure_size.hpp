@@ -9,6 +9,12 @@
 
 namespace graspscope::overlays {
 
+// A paper's widths, inches: one column of a two-column page, and the whole text width.
+inline constexpr double kColumnWidthIn = 3.5;
+inline constexpr double kTextWidthIn = 7.0;
+// The smallest text of a figure drawn at a paper's size, points (the journals' minimum is 6).
+inline constexpr double kPaperFontPt = 7.0;
+
 struct PageSize {  // points
   double width_pt = 0, height_pt = 0;
 };
