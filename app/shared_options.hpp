@@ -9,7 +9,7 @@
 #include <string>
 
 #include "graspscope/core/shard.hpp"
-#include "graspscope/export/session_figures.hpp"
+#include "graspscope/export/figure_style.hpp"
 
 namespace graspscope::app {
 

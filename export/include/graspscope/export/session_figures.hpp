@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "graspscope/export/export.hpp"
+#include "graspscope/export/figure_style.hpp"
 #include "graspscope/export/saved_session.hpp"
-#include "graspscope/overlays/glyph_style.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
 #include "graspscope/sessions/grasp_function.hpp"
@@ -39,21 +39,6 @@ struct SessionFigureData {
 // Points into saved, which must outlive it.
 GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& saved);
 
-struct FigureStyle {
-  std::string colormap = "viridis";
-  double dpi = 150;
-  // W or W,H inches: as wide as W, narrower when it would be taller than H; empty: the figure's
-  // own size. The figures lay their text out in points, so the size is found by measuring their
-  // layouts (overlays::fit_to_size), without drawing.
-  std::vector<double> size;
-  // The smallest text, points; 0: the figure's own sizes (overlays::kPaperFontPt where a size
-  // is asked).
-  double font_pt = 0;
-  // The grasps figure: its glyphs, each grasp's class beside it, the colour image behind.
-  overlays::GlyphStyle glyph;
-  bool class_labels = false;
-  bool on_color = false;
-};
 
 // Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another
 // extension or missing data (a session without a grasp function, without sampled seeds).

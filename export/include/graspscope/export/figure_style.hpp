@@ -1,0 +1,29 @@
+// How a figure is drawn, whatever its kind: its size on the paper, its smallest text, its DPI and
+// colour map, and the options of the kinds that have them; one for `run`, `demo` and
+// `graspscope figure`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graspscope/overlays/glyph_style.hpp"
+
+namespace graspscope::exporting {
+
+struct FigureStyle {
+  std::string colormap = "viridis";
+  double dpi = 150;
+  // W or W,H inches: as wide as W, narrower when it would be taller than H; empty: the figure's
+  // own size. The figures lay their text out in points, so the size is found by measuring their
+  // layouts (overlays::fit_to_size), without drawing.
+  std::vector<double> size;
+  // The smallest text, points; 0: the figure's own sizes (overlays::kPaperFontPt where a size
+  // is asked).
+  double font_pt = 0;
+  // The grasps figure: its glyphs, each grasp's class beside it, the colour image behind.
+  overlays::GlyphStyle glyph;
+  bool class_labels = false;
+  bool on_color = false;
+};
+
+}  // namespace graspscope::exporting
