@@ -145,6 +145,10 @@ add_test(NAME app.ShippedModels
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/shipped_models.py
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.ShippedModels PROPERTIES TIMEOUT 300)
+add_test(NAME app.RunKilledPartWay
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/run_killed.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.RunKilledPartWay PROPERTIES TIMEOUT 300)
 
 graspscope_add_test_suite(serve
   serve/viewer_server_test.cpp

@@ -23,22 +23,36 @@ bool inside_folder(const std::string& path) {
   return true;
 }
 
+// The artifacts a manifest (or a replacing list) names inside its folder, added to paths once
+// each; a file graspscope did not write lists nothing.
+void add_listed_artifacts(const std::filesystem::path& file, std::vector<std::string>& paths) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return;
+  try {
+    const nlohmann::json listed = read_json_file(file);
+    for (const auto& a : listed.at("artifacts")) {
+      const std::string path = a.at("path").get<std::string>();
+      if (inside_folder(path) && path != "manifest.json" &&
+          std::find(paths.begin(), paths.end(), path) == paths.end())
+        paths.push_back(path);
+    }
+  } catch (const std::exception&) {
+    // Not a file graspscope wrote: it lists nothing to replace.
+  }
+}
+
 }  // namespace
 
 void Manifest::begin(const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
+  const fs::path manifest = dir / "manifest.json", replacing = dir / kReplacingFile;
+  add_listed_artifacts(replacing, earlier_);
+  add_listed_artifacts(manifest, earlier_);
   std::error_code ec;
-  const fs::path manifest = dir / "manifest.json";
   if (fs::is_regular_file(manifest, ec)) {
-    try {
-      const nlohmann::json old = read_json_file(manifest);
-      for (const auto& a : old.at("artifacts")) {
-        const std::string path = a.at("path").get<std::string>();
-        if (inside_folder(path) && path != "manifest.json") earlier_.push_back(path);
-      }
-    } catch (const std::exception&) {
-      // Not a manifest graspscope wrote: it lists nothing to replace.
-    }
+    nlohmann::json artifacts = nlohmann::json::array();
+    for (const std::string& path : earlier_) artifacts.push_back({{"path", path}});
+    write_json_file(replacing, {{"artifacts", artifacts}});
     fs::remove(manifest, ec);
   }
   remove_stale_temporaries(dir);
@@ -66,6 +80,8 @@ void Manifest::write(const std::filesystem::path& dir) const {
       std::filesystem::remove(dir / path, ec);
   }
   write_json_file(dir / "manifest.json", to_json());
+  std::error_code ec;
+  std::filesystem::remove(dir / kReplacingFile, ec);
 }
 
 }  // namespace graspscope

@@ -69,5 +69,35 @@ TEST(Manifest, ARunReplacesTheEarlierRunsFilesAndKeepsOthers) {
   EXPECT_EQ(read_json_file(dir / "manifest.json")["artifacts"].size(), 1u);
 }
 
+// A run that begins and dies before its manifest leaves the folder without one, but hands the
+// earlier run's list on: the next run to finish there still removes the earlier run's files.
+TEST(Manifest, AKilledRunHandsTheEarlierRunsFilesOnToTheNext) {
+  testing::ScratchDir dir;
+  Manifest earlier("run", {}, 0);
+  for (const char* name : {"results.json", "heatmap.png"}) {
+    write_file_atomically(dir / name, "old");
+    earlier.add(name, "x");
+  }
+  earlier.write(dir.path());
+  write_file_atomically(dir / "notes.txt", "the user's");
+
+  Manifest killed("run", {}, 0);
+  killed.begin(dir.path());  // and never written
+  EXPECT_FALSE(std::filesystem::exists(dir / "manifest.json"));
+  ASSERT_TRUE(std::filesystem::exists(dir / Manifest::kReplacingFile));
+  Manifest killed_again("run", {}, 0);
+  killed_again.begin(dir.path());
+
+  Manifest run("run", {}, 0);
+  run.begin(dir.path());
+  write_file_atomically(dir / "results.json", "new");
+  run.add("results.json", "x");
+  run.write(dir.path());
+  EXPECT_FALSE(std::filesystem::exists(dir / "heatmap.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / Manifest::kReplacingFile));
+  EXPECT_EQ(testing::read_text(dir / "results.json"), "new");
+  EXPECT_EQ(testing::read_text(dir / "notes.txt"), "the user's");
+}
+
 }  // namespace
 }  // namespace graspscope
