@@ -6,7 +6,7 @@
 set(fuzz_targets
   npy npz numeric_file session_yaml scene_yaml intrinsics transform grasps_json qualities_json
   results_json bins_json predictions class_predictions depth_image mesh_header mesh_load
-  onnx_inputs)
+  onnx_inputs serve_requests)
 # What each target reads through: the libraries, and the room whose private header it includes.
 set(fuzz_link_npy core)
 set(fuzz_link_npz core)
@@ -25,6 +25,7 @@ set(fuzz_link_depth_image render)
 set(fuzz_link_mesh_header render)
 set(fuzz_link_mesh_load render)
 set(fuzz_link_onnx_inputs sessions)
+set(fuzz_link_serve_requests serve)
 
 if(GRASPSCOPE_FUZZ)
   add_custom_target(fuzz_all)

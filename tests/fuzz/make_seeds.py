@@ -131,6 +131,8 @@ def make(binary, work):
                  "grasp_function_smoothed.npy", "grasp_function_angle.npy"):
         shutil.copy(os.path.join(out, name), companions)
 
+    make_serve_requests(binary, out)
+
     sample = os.path.join(work, "sample")
     run(binary, "sample", os.path.join(MESHES, "box.obj"), "--out", sample, "--grasps", "5",
         "--seed", "1")
@@ -219,6 +221,94 @@ def make(binary, work):
                     "models", models], check=True)
     for name in ("six.onnx", "nhwc.onnx", "binary.onnx", "named_batch.onnx"):
         put("onnx_inputs", name, read(os.path.join(models, name)))
+
+
+def make_serve_requests(binary, session_out):
+    """The viewer server's fixture, serve_requests/root (the tiny session's run, a Dex-Net dataset
+    of two shards, its audit), and requests of every route, good and bad, in which
+    @SESSION-RUN-ID@, @DATASET-RUN-ID@, @AUDIT-RUN-ID@@@ (as long as an id) and @TOKEN@ stand for
+    what the target fills in."""
+    root = os.path.join(HERE, "serve_requests", "root")
+    shutil.rmtree(root, ignore_errors=True)
+    shutil.copytree(session_out, os.path.join(root, "session"))
+    tensors = os.path.join(root, "dataset", "tensors")
+    os.makedirs(tensors)
+    rng = np.random.default_rng(4)
+    for shard in range(2):
+        free = (rng.uniform(size=12) > 0.2).astype(np.uint32)
+        metric = np.where(free == 1, rng.uniform(0, 0.01, 12), 0).astype(np.float32)
+        images = np.full((12, 32, 32, 1), 0.7, np.float32)
+        images[:, 10:22, 12:20, 0] = 0.65
+        for field, array in (("robust_ferrari_canny", metric), ("collision_free", free),
+                             ("depth_ims_tf_table", images)):
+            np.savez_compressed(os.path.join(tensors, "%s_%05d.npz" % (field, shard)),
+                                arr_0=array)
+    subprocess.run([binary, "audit", "dataset", "--out", "audit", "--seed", "1"], cwd=root,
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # The runs' data without their figures and pages (they change with every look of a figure),
+    # each manifest listing what is kept.
+    for run_folder in ("session", "audit"):
+        folder = os.path.join(root, run_folder)
+        with open(os.path.join(folder, "manifest.json")) as f:
+            manifest = json.load(f)
+        kept = [a for a in manifest["artifacts"]
+                if not a["path"].endswith((".png", ".svg", ".pdf", ".html", "timings.json")) or
+                a["path"] == "color.png"]
+        for a in manifest["artifacts"]:
+            if a not in kept and os.path.exists(os.path.join(folder, a["path"])):
+                os.remove(os.path.join(folder, a["path"]))
+        manifest["artifacts"] = kept
+        with open(os.path.join(folder, "manifest.json"), "w") as f:
+            json.dump(manifest, f, indent=2)
+
+    def get(path, headers="X-Graspscope-Token: @TOKEN@\r\n"):
+        return "GET %s HTTP/1.1\r\nHost: 127.0.0.1\r\n%s\r\n" % (path, headers)
+
+    def post(path, body, headers="X-Graspscope-Token: @TOKEN@\r\n",
+             kind="application/json"):
+        return ("POST %s HTTP/1.1\r\nHost: 127.0.0.1\r\n%sContent-Type: %s\r\n"
+                "Content-Length: %d\r\n\r\n%s" % (path, headers, kind, len(body), body))
+
+    requests = {
+        "index": get("/"),
+        "runs": get("/api/runs"),
+        "runs_by_cookie": get("/api/runs", "Cookie: graspscope_token=@TOKEN@\r\n"),
+        "runs_by_query": get("/api/runs?token=@TOKEN@", ""),
+        "run": get("/api/runs/@SESSION-RUN-ID@"),
+        "session": get("/api/runs/@SESSION-RUN-ID@/session"),
+        "depth": get("/api/runs/@SESSION-RUN-ID@/depth.png"),
+        "crop": get("/api/runs/@SESSION-RUN-ID@/crop.png?run=0&grasp=1"),
+        "file": get("/api/runs/@SESSION-RUN-ID@/files/results.json"),
+        "file_traversal": get("/api/runs/@SESSION-RUN-ID@/files/%2e%2e/%2e%2e/etc/passwd"),
+        "labels_of_session": get("/api/runs/@SESSION-RUN-ID@/labels"),
+        "dataset": get("/api/runs/@DATASET-RUN-ID@/dataset"),
+        "bins": get("/api/runs/@DATASET-RUN-ID@/bins?method=jenks&classes=4&metric=robust_ferrari_canny"),
+        "threshold": get("/api/runs/@DATASET-RUN-ID@/bins?method=threshold&threshold=0.002"),
+        "datapoints": get("/api/runs/@DATASET-RUN-ID@/datapoints?method=percentile&classes=3&class=1"
+                          "&order=edge&page=0&per_page=5"),
+        "filtered": get("/api/runs/@DATASET-RUN-ID@/datapoints?filter=robust_ferrari_canny%20%3E%200.004"
+                        "%20and%20not%20(collision_free%20%3D%3D%200)&order=random&seed=3"),
+        "datapoint": get("/api/runs/@DATASET-RUN-ID@/datapoint.png?index=5&field=depth_ims_tf_table"),
+        "audit": get("/api/runs/@AUDIT-RUN-ID@@@/audit"),
+        "label": post("/api/labels", '{"run": "@DATASET-RUN-ID@", "index": 2, "value": "3", '
+                      '"note": "edge", "tags": ["a"]}'),
+        "label_grasp": post("/api/labels", '{"run": "@SESSION-RUN-ID@", "part": 0, "grasp": 1, '
+                            '"value": "good", "user": "other"}'),
+        "undo": post("/api/labels/undo", '{"run": "@DATASET-RUN-ID@", "index": 2}'),
+        "label_wrong_type": post("/api/labels", "run=1", kind="text/plain"),
+        "label_other_origin": post("/api/labels", '{"run": "@DATASET-RUN-ID@", "index": 1}',
+                                   "X-Graspscope-Token: @TOKEN@\r\nOrigin: http://evil\r\n"),
+        "no_token": get("/api/runs", ""),
+        "foreign_host": get("/api/runs").replace("Host: 127.0.0.1", "Host: evil.example"),
+        "chunked": ("POST /api/labels HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                    "X-Graspscope-Token: @TOKEN@\r\nContent-Type: application/json\r\n"
+                    "Transfer-Encoding: chunked\r\n\r\n5\r\n{\"run\r\n0\r\n\r\n"),
+        "keep_alive_twice": get("/api/runs") + get("/api/runs/@AUDIT-RUN-ID@@@"),
+        "long_length": post("/api/labels", "{}").replace("Content-Length: 2",
+                                                         "Content-Length: 99999999999"),
+    }
+    for name, text in requests.items():
+        put("serve_requests", name + ".http", text)
 
 
 if __name__ == "__main__":

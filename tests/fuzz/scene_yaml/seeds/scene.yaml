@@ -2,7 +2,7 @@
 scene:
   objects:
     - name: ''
-      mesh: '/work/wt-reliable/assets/meshes/box.obj'
+      mesh: '/work/main/assets/meshes/box.obj'
       scale: 1
       fit_size: 0
       stable_pose: 0
@@ -17,6 +17,7 @@ scene:
     fy: 525
     cx: 319.5
     cy: 239.5
+    backend: auto
   noise:
     enabled: false
     gamma_shape: 1000

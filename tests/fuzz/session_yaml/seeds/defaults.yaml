@@ -20,6 +20,7 @@ scene:                            # objects on a table seen by a camera (require
     fy: 525                       # focal length along y; a number of pixels in (0, 1000000]
     cx: 319.5                     # principal point x; a number of pixels in [-1000000, 1000000]
     cy: 239.5                     # principal point y; a number of pixels in [-1000000, 1000000]
+    backend: auto                 # the renderer: auto (EGL, else OSMesa, else raycast), egl, osmesa, raycast (no GL) (auto | osmesa | egl | raycast)
   noise:                          # Dex-Net 2.0's depth-camera noise on the rendered depth
     enabled: false                # apply the noise
     gamma_shape: 1000             # shape of the multiplicative Gamma factor; a number > 0
