@@ -1,10 +1,11 @@
 # The README's two commands: `make demo` and `make test`. Both install what they need first.
-# `make fuzz` builds the fuzz targets with clang in a folder of their own and runs each for
-# FUZZ_SECONDS (scripts/fuzz); FUZZ_TARGETS picks some of them.
+# `make fuzz` builds the fuzz targets with clang in a folder of their own and runs each until it
+# has had FUZZ_SECONDS of CPU time, FUZZ_JOBS at once (scripts/fuzz); FUZZ_TARGETS picks some.
 BUILD_DIR ?= build
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 180
 FUZZ_TARGETS ?=
+FUZZ_JOBS ?= 1
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DGRASPSCOPE_WERROR=ON
 
@@ -42,7 +43,7 @@ fuzz: fuzz-deps
 	  -DGRASPSCOPE_BUILD_TESTS=OFF -DGRASPSCOPE_BUILD_BENCH=OFF -DBUILD_SHARED_LIBS=OFF \
 	  > $(FUZZ_BUILD_DIR).configure.log 2>&1 || (cat $(FUZZ_BUILD_DIR).configure.log; exit 1)
 	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS) --target fuzz_all
-	@FUZZ_BUILD_DIR=$(FUZZ_BUILD_DIR) scripts/fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	@FUZZ_BUILD_DIR=$(FUZZ_BUILD_DIR) FUZZ_JOBS=$(FUZZ_JOBS) scripts/fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 install: build
 	@cmake --install $(BUILD_DIR) --prefix $(or $(PREFIX),/usr/local)
