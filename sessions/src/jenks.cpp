@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <ranges>
 
 #include "graspscope/core/error.hpp"
 
@@ -138,6 +137,24 @@ class MonotoneStarts {
   std::vector<std::uint64_t> words_;
 };
 
+// The starts from .. to - 1 as SMAWK's first columns. (std::views::iota does not compile with
+// clang 14 over libstdc++ 12, the fuzz build's pair.)
+struct Starts {
+  std::size_t from = 0, to = 0;
+  struct Iterator {
+    std::size_t at;
+    std::size_t operator*() const { return at; }
+    Iterator& operator++() {
+      ++at;
+      return *this;
+    }
+    bool operator!=(const Iterator& other) const { return at != other.at; }
+  };
+  Iterator begin() const { return {from}; }
+  Iterator end() const { return {to}; }
+  std::size_t size() const { return to - from; }
+};
+
 // One row of the programme, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), for rows lo .. hi over
 // starts j in [jlo, jhi], in place: `row` holds D[q-1] on entry and D[q] on return. Bisection at
 // the top (the best start of the middle row splits the rest into two independent halves, solved
@@ -185,7 +202,7 @@ class RowSolver {
   void leaf(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
     leaf_lo_ = lo;
     best_.assign(hi - lo + 1, 0);
-    smawk(lo, 1, hi - lo + 1, std::views::iota(jlo, jhi + 1), 0);
+    smawk(lo, 1, hi - lo + 1, Starts{jlo, jhi + 1}, 0);
     // Descending, so that the entry each row reads (its start - 1 < the row) is still D[q-1].
     for (std::size_t i = hi + 1; i-- > lo;) {
       const std::size_t j = best_[i - lo];
@@ -204,7 +221,7 @@ class RowSolver {
     // REDUCE: at most `count` columns can hold a row's leftmost minimum.
     std::vector<Index>& kept = reduced_[depth];
     kept.clear();
-    if (std::ranges::size(columns) <= count) {
+    if (columns.size() <= count) {
       for (std::size_t c : columns) kept.push_back(static_cast<Index>(c));
     } else {
       for (std::size_t c : columns) {
