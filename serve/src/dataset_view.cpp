@@ -135,8 +135,10 @@ cv::Mat DatasetView::image(std::size_t index, const std::string& field) {
   auto found = std::find_if(images_.begin(), images_.end(),
                             [&](const auto& entry) { return entry.first == key; });
   if (found == images_.end()) {
-    const auto shard = std::find_if(reader_.shards().begin(), reader_.shards().end(),
-                                    [&](const auto& s) { return s.number == number; });
+    // The shard's number by copy: clang 14 (the fuzz build's) cannot capture a binding.
+    const auto shard =
+        std::find_if(reader_.shards().begin(), reader_.shards().end(),
+                     [number = number](const auto& s) { return s.number == number; });
     auto loaded = reader_.load(*shard, {field});
     if (loaded.damaged_file)
       throw ApiError(404, loaded.damaged_file->string() + ": " + loaded.damage);
