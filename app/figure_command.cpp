@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/export/dataset_figures.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "graspscope/overlays/colormap.hpp"
@@ -21,6 +22,16 @@ struct FigureOptions {
 };
 
 int run(const FigureOptions& o) {
+  // The audit's and the confusion's figures, from audit.json and metrics.json.
+  if (const auto dataset = exporting::find_dataset_figure(o.kind)) {
+    if (o.inputs.size() != 1)
+      throw Error("--in: the " + o.kind + " figure draws one " +
+                  (exporting::is_audit_figure(*dataset) ? "audit.json" : "metrics.json"));
+    overlays::Colormap::named(o.style.colormap);  // an Error listing the names
+    exporting::redraw_dataset_figure(*dataset, o.inputs.front(), o.style, o.out);
+    std::cout << o.out << "\n";
+    return 0;
+  }
   const bool compare = o.kind == "compare";
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
@@ -67,13 +78,21 @@ void add_figure_command(CLI::App& app, Action& action) {
       "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
       "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
       "function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops). The output's extension picks PNG, SVG "
-      "or PDF.");
-  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap or crops")
+      "crops (the best candidates' aligned crops). From an audit's audit.json: histogram (the "
+      "metric with the threshold), edges (each binning method's edges), counts (grasps per "
+      "class), samples (crops of each class, from the audited dataset); from a confusion's "
+      "metrics.json: confusion (the matrices), differences (predicted - true bin). The "
+      "output's extension picks PNG, SVG or PDF.");
+  cmd->add_option("kind", o->kind,
+                  "grasps, sampling, cem, compare, heatmap, crops, histogram, edges, counts, "
+                  "samples, confusion or differences")
       ->required()
-      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops"}));
+      ->check(
+          CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "histogram",
+                         "edges", "counts", "samples", "confusion", "differences"}));
   cmd->add_option("--in", o->inputs,
-                  "A session's results.json (compare: one that compared scorers, or several)")
+                  "A session's results.json (compare: one that compared scorers, or several); "
+                  "an audit.json or metrics.json, or the folder holding it")
       ->required();
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")

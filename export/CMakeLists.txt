@@ -38,6 +38,7 @@ graspscope_add_library(export
   src/score_job.cpp
   src/binning_json.cpp
   src/audit_report.cpp
+  src/dataset_figures.cpp
   src/audit_part.cpp
   src/class_predictions_file.cpp
   src/confusion_json.cpp

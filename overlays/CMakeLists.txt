@@ -15,6 +15,7 @@ graspscope_add_library(overlays
   src/histogram_bins.cpp
   src/axes.cpp
   src/stack_vertically.cpp
+  src/chart_page.cpp
   src/colorbar.cpp
   src/label_figures.cpp
   src/confusion_figure.cpp

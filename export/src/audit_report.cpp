@@ -8,15 +8,20 @@
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npz.hpp"
 #include "graspscope/export/binning_json.hpp"
+#include "graspscope/export/dataset_figures.hpp"
 #include "graspscope/export/label_shards.hpp"
 #include "graspscope/export/viewer_data.hpp"
 #include "graspscope/export/viewer_page.hpp"
-#include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/overlays/label_figures.hpp"
 #include "html_page.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
+namespace {
+
+constexpr int kHistogramBins = 100;  // of the metric histogram
+
+}  // namespace
 
 std::string label_field(sessions::BinMethod method) {
   std::string name = std::string("binned_") + sessions::bin_method_name(method);
@@ -41,27 +46,61 @@ nlohmann::json audit_json(const sessions::AuditResult& a, const sessions::AuditO
     j["stability"] = edge_stability_json(m.stability);
     methods[sessions::bin_method_name(m.binning.method)] = j;
   }
-  return {{"schema", "graspscope.audit/1"},
-          {"dataset", dataset.string()},
-          {"metric", o.metric},
-          {"count", a.count},
-          {"shards", a.shards.size()},
-          {"collisions", a.collisions},
-          {"collisions_from", a.collision_flags ? o.collision_field + " == 0" : "metric == 0"},
-          {"positives", a.positives},
-          {"threshold", o.bins.threshold},
-          {"nonfinite", a.nonfinite},
-          {"fields", fields},
-          {"damaged", damaged},
-          {"methods", methods},
-          {"labels_method", sessions::bin_method_name(o.bins.method)},
-          {"shuffle",
-           {{"measured", a.shuffle.measured},
-            {"image_field", o.image_field},
-            {"consecutive", a.shuffle.consecutive},
-            {"random", a.shuffle.random},
-            {"ratio", a.shuffle.ratio},
-            {"flagged", a.shuffle.flagged}}}};
+  nlohmann::json j = {
+      {"schema", "graspscope.audit/1"},
+      {"dataset", dataset.string()},
+      {"metric", o.metric},
+      {"count", a.count},
+      {"shards", a.shards.size()},
+      {"collisions", a.collisions},
+      {"collisions_from", a.collision_flags ? o.collision_field + " == 0" : "metric == 0"},
+      {"positives", a.positives},
+      {"threshold", o.bins.threshold},
+      {"nonfinite", a.nonfinite},
+      {"fields", fields},
+      {"damaged", damaged},
+      {"methods", methods},
+      {"labels_method", sessions::bin_method_name(o.bins.method)},
+      {"shuffle",
+       {{"measured", a.shuffle.measured},
+        {"image_field", o.image_field},
+        {"consecutive", a.shuffle.consecutive},
+        {"random", a.shuffle.random},
+        {"ratio", a.shuffle.ratio},
+        {"flagged", a.shuffle.flagged}}}};
+  // What the figures are redrawn from (dataset_figures.hpp): the histogram of the metric of the
+  // grasps not in collision, and where each class sample lies in the dataset.
+  std::vector<double> values;
+  for (std::size_t i = 0; i < a.metric.size(); ++i)
+    if (std::isfinite(a.metric[i]) && !a.collided[i]) values.push_back(a.metric[i]);
+  if (!values.empty()) {
+    const overlays::MetricBins bins =
+        overlays::metric_bins(values, kHistogramBins, false, dataset.string());
+    j["histogram"] = {{"edges", bins.edges}, {"counts", bins.counts}};
+  }
+  if (!a.samples.empty()) {
+    std::vector<std::pair<int, std::size_t>> starts;  // a good shard's number, its first row
+    std::size_t first = 0;
+    for (const auto& [number, rows] : a.shards) starts.emplace_back(number, first), first += rows;
+    const sessions::Binning& binning = a.method(o.bins.method).binning;
+    nlohmann::json classes = nlohmann::json::array();
+    for (const sessions::ClassSamples& c : a.samples) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const std::size_t row : c.rows) {
+        const auto shard = std::prev(std::upper_bound(
+            starts.begin(), starts.end(), row,
+            [](std::size_t r, const std::pair<int, std::size_t>& s) { return r < s.second; }));
+        list.push_back({{"row", row}, {"shard", shard->first}, {"index", row - shard->second}});
+      }
+      classes.push_back(
+          {{"label", c.label}, {"value", binning.class_values[c.label]}, {"samples", list}});
+    }
+    j["class_samples"] = {{"method", sessions::bin_method_name(o.bins.method)},
+                          {"image_field", o.image_field},
+                          {"per_class", o.samples_per_class},
+                          {"classes", classes}};
+  }
+  return j;
 }
 
 std::vector<fs::path> write_label_shards(const sessions::AuditResult& a,
@@ -78,37 +117,6 @@ std::vector<fs::path> write_label_shards(const sessions::AuditResult& a,
   return exporting::write_label_shards(dataset, label_field(o.bins.method), shards);
 }
 
-namespace {
-
-void write_class_samples(const sessions::AuditResult& a, const sessions::AuditOptions& o,
-                         const fs::path& png) {
-  const sessions::Binning& binning = a.method(o.bins.method).binning;
-  std::vector<cv::Mat> crops;
-  std::vector<std::string> captions;
-  const int columns = std::max(o.samples_per_class, 1);
-  for (const auto& s : a.samples) {
-    char caption[64];
-    std::snprintf(caption, sizeof caption, "class %d (%.1f)", s.label,
-                  binning.class_values[s.label]);
-    for (int k = 0; k < columns; ++k) {
-      const bool have = k < static_cast<int>(s.images.size());
-      crops.push_back(have ? s.images[k] : cv::Mat());
-      std::string text;
-      if (have && k == 0) text = caption;
-      if (have && k > 0) text.append("#").append(std::to_string(s.rows[k]));
-      captions.push_back(text);
-    }
-  }
-  overlays::CropMontageOptions montage;
-  montage.columns = columns;
-  overlays::write_crop_montage(crops, captions,
-                               std::string("random samples per class, ") +
-                                   sessions::bin_method_name(o.bins.method) + ", one row a class",
-                               montage, png);
-}
-
-}  // namespace
-
 void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOptions& o,
                         const fs::path& dataset, const std::vector<fs::path>& labels,
                         const fs::path& out, Manifest& manifest) {
@@ -121,26 +129,13 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
   manifest.add("audit.json", "counts, fields, damage, every binning method, shuffle check");
   std::vector<std::pair<std::string, std::string>> figures;  // file, caption
   // The metric of the grasps not in collision, with the threshold (thesis Figure 3.3) and with
-  // every method's edges (Figure 3.8), and the grasps per class of every method.
-  overlays::MetricHistogram histogram;
-  histogram.metric = o.metric;
-  for (std::size_t i = 0; i < a.metric.size(); ++i)
-    if (std::isfinite(a.metric[i]) && !a.collided[i]) histogram.values.push_back(a.metric[i]);
-  histogram.collisions = a.collisions;
-  histogram.threshold = o.bins.threshold;
-  overlays::ClassCounts counts;
-  counts.classes = overlays::class_value_labels(o.bins.classes);
-  for (const auto& m : a.methods) {
-    if (m.binning.method == sessions::BinMethod::kThreshold) continue;
-    const std::string name = sessions::bin_method_name(m.binning.method);
-    counts.methods.push_back({name, {m.binning.counts.begin(), m.binning.counts.end()}});
-    histogram.edge_sets.push_back({name, m.binning.edges});
-  }
-  if (!histogram.values.empty()) {
-    overlays::MetricHistogram plain = histogram;
-    plain.edge_sets.clear();
-    overlays::write_metric_histogram(plain, out / "metric_histogram.png");
-    overlays::write_metric_histogram(histogram, out / "method_edges.png");
+  // every method's edges (Figure 3.8), the grasps per class of every method and the class
+  // samples, drawn from audit.json as `graspscope figure` redraws them.
+  const FigureStyle style;
+  const fs::path source = out / "audit.json";
+  if (j.contains("histogram")) {
+    write_dataset_figure(DatasetFigure::kHistogram, j, source, style, out / "metric_histogram.png");
+    write_dataset_figure(DatasetFigure::kEdges, j, source, style, out / "method_edges.png");
     manifest.add("metric_histogram.png", "the metric of the grasps not in collision, threshold");
     manifest.add("method_edges.png", "the same with each binning method's edges");
     figures.insert(
@@ -148,12 +143,14 @@ void write_audit_folder(const sessions::AuditResult& a, const sessions::AuditOpt
         {{"metric_histogram.png", "the metric of the grasps not in collision (Figure 3.3)"},
          {"method_edges.png", "each binning method's edges (Figure 3.8)"}});
   }
-  counts.log_y = true;  // collisions dwarf the other classes
-  overlays::write_class_counts(counts, out / "class_counts.png");
+  write_dataset_figure(DatasetFigure::kCounts, j, source, style, out / "class_counts.png");
   manifest.add("class_counts.png", "grasps per class of each binning method");
   figures.emplace_back("class_counts.png", "grasps per class of each binning method");
-  if (!a.samples.empty()) {
-    write_class_samples(a, o, out / "class_samples.png");
+  if (j.contains("class_samples")) {
+    ClassSampleImages images;
+    for (const sessions::ClassSamples& c : a.samples) images.push_back(c.images);
+    write_dataset_figure(DatasetFigure::kSamples, j, source, style, out / "class_samples.png",
+                         &images);
     manifest.add("class_samples.png", "random samples of each class (labels method)");
     figures.emplace_back("class_samples.png", "random samples of each class");
   }

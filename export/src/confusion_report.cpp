@@ -9,9 +9,9 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/export/confusion_samples_file.hpp"
+#include "graspscope/export/dataset_figures.hpp"
 #include "graspscope/export/viewer_data.hpp"
 #include "graspscope/export/viewer_page.hpp"
-#include "graspscope/overlays/confusion_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
 #include "graspscope/sessions/datapoint_image.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
@@ -124,7 +124,8 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
     images = dataset_images(*o.dataset, o.image_field, wanted);
   }
 
-  write_json_file(out / "metrics.json", confusion_report_json(models));
+  const nlohmann::json metrics = confusion_report_json(models);
+  write_json_file(out / "metrics.json", metrics);
   manifest.add("metrics.json", "confusion matrices and ordinal metrics");
   std::vector<sessions::ClassPredictions> predictions;
   for (const EvaluatedModel& m : models) predictions.push_back(m.predictions);
@@ -132,19 +133,16 @@ void write_confusion_folder(const std::vector<EvaluatedModel>& models,
   write_confusion_samples(samples, out / "samples.npz");
   manifest.add("samples.npz",
                "each sample's truth, predictions and datapoint index (the viewer's)");
-  std::vector<overlays::ConfusionPanel> panels;
-  std::vector<overlays::DifferenceSeries> spread;
-  for (const EvaluatedModel& m : models) {
-    panels.push_back({m.name, m.metrics.counts, m.metrics.accuracy, m.metrics.mae, m.metrics.qwk});
-    spread.push_back({m.name, m.metrics.difference_counts});
-  }
-  overlays::ConfusionFigureOptions figure;
-  figure.dpi = o.dpi;
+  // Drawn from metrics.json as `graspscope figure confusion|differences` redraws them.
+  FigureStyle style;
+  style.dpi = o.dpi;
   const std::string heatmap = "confusion" + o.figure_extension;
   const std::string differences = "differences" + o.figure_extension;
-  overlays::write_confusion_figure(panels, figure, out / heatmap);
+  write_dataset_figure(DatasetFigure::kConfusion, metrics, out / "metrics.json", style,
+                       out / heatmap);
   manifest.add(heatmap, "annotated confusion heatmap (thesis Figure 4.11)");
-  overlays::write_difference_figure(spread, out / differences, o.dpi);
+  write_dataset_figure(DatasetFigure::kDifferences, metrics, out / "metrics.json", style,
+                       out / differences);
   manifest.add(differences, "predicted - true bin, the spread around the diagonal");
   if (o.dataset) {
     create_output_folder(out / "cells");

@@ -21,6 +21,7 @@ constexpr double kTickLength = 3.5, kMinorTickLength = 2, kTickPad = 3.5, kLabel
 constexpr double kOuterPad = 5, kTitlePad = 6, kSpineWidth = 0.8;
 constexpr double kLegendInset = 6, kLegendPad = 5, kSwatchWidth = 16, kSwatchGap = 5;
 constexpr double kSlantDeg = 30;
+constexpr double kArrowLength = 14, kArrowHead = 4.5, kArrowGap = 2;  // points
 constexpr Rgb kInk{0, 0, 0}, kGrid{229, 229, 229}, kLegendBorder{204, 204, 204};
 
 double log10_safe(double v) {
@@ -182,7 +183,7 @@ Axes::Layout Axes::layout() const {
   Layout l;
   l.x = content_x();
   l.y = content_y();
-  const TextStyle tick_style{.size_pt = kTickFont};
+  const TextStyle tick_style{.size_pt = font(kTickFont)};
   const double tick_height = measure_text("0", tick_style).height();
   const auto width_of = [&](const std::string& s) { return measure_text(s, tick_style).width; };
 
@@ -198,6 +199,7 @@ Axes::Layout Axes::layout() const {
     // The legend may need headroom above the data, which changes the y ticks.
     const std::pair<double, double> previous_y = l.y;
     l.y = content_y();
+    make_arrow_room(l);
     place_legend(l);
 
     // y ticks: about one per 22 pt of height.
@@ -240,7 +242,7 @@ Axes::Layout Axes::layout() const {
     for (const Tick& t : l.y_ticks) widest_y = std::max(widest_y, width_of(t.label));
     need.left += widest_y;
     if (!y_label_.empty())
-      need.left += kLabelPad + measure_text(y_label_, {.size_pt = kLabelFont}).height();
+      need.left += kLabelPad + measure_text(y_label_, {.size_pt = font(kLabelFont)}).height();
     need.bottom = kOuterPad + kTickLength;
     const double sin_a = std::sin(kSlantDeg * std::numbers::pi / 180);
     const double cos_a = std::cos(kSlantDeg * std::numbers::pi / 180);
@@ -261,13 +263,13 @@ Axes::Layout Axes::layout() const {
       need.bottom += kTickPad + label_height;
     }
     if (!x_label_.empty())
-      need.bottom += kLabelPad + measure_text(x_label_, {.size_pt = kLabelFont}).height();
+      need.bottom += kLabelPad + measure_text(x_label_, {.size_pt = font(kLabelFont)}).height();
     need.top = kOuterPad + tick_height / 2;  // the top y tick label reaches above the plot
     double header = 0;
-    if (!title_.empty()) header = measure_text(title_, {.size_pt = kTitleFont}).height();
+    if (!title_.empty()) header = measure_text(title_, {.size_pt = font(kTitleFont)}).height();
     if (!letter_.empty())
-      header =
-          std::max(header, measure_text(letter_, {.size_pt = kLetterFont, .bold = true}).height());
+      header = std::max(
+          header, measure_text(letter_, {.size_pt = font(kLetterFont), .bold = true}).height());
     if (header > 0) need.top = std::max(need.top, kOuterPad + header + kTitlePad);
     const bool same = std::abs(need.left - m.left) < 0.01 &&
                       std::abs(need.right - m.right) < 0.01 && std::abs(need.top - m.top) < 0.01 &&
@@ -291,6 +293,39 @@ std::vector<Tick> Axes::x_ticks() const { return layout().x_ticks; }
 std::vector<Tick> Axes::y_ticks() const { return layout().y_ticks; }
 double Axes::x_to_pt(double x) const { return layout().map_x(x, x_scale_); }
 double Axes::y_to_pt(double y) const { return layout().map_y(y, y_scale_); }
+
+double Axes::bar_top_at(double x) const {
+  double top = 0;
+  for (const Bars& b : bars_) {
+    for (std::size_t i = 0; i < b.heights.size(); ++i)
+      if (b.edges[i] <= x && x <= b.edges[i + 1] && std::isfinite(b.heights[i]))
+        top = std::max(top, b.heights[i]);
+  }
+  return top;
+}
+
+// The y range grows (unless fixed) so that an arrow's label, an arrow of kArrowLength and a gap
+// fit above the bars under it.
+void Axes::make_arrow_room(Layout& l) const {
+  if (y_fixed_) return;
+  const Rect& p = l.plot;
+  for (const auto& [index, box] : line_label_boxes(l)) {
+    const VLine& v = vlines_[index];
+    if (!v.arrow) continue;
+    const double bar = bar_top_at(v.x);
+    if (y_scale_ == Scale::kLog10 && !(bar > 0)) continue;
+    // The share of the plot height, from the bottom, that the bar may reach.
+    const double free =
+        (p.y + p.height - (box.y + box.height + kArrowLength + 2 * kArrowGap)) / p.height;
+    if (free < 0.1) continue;  // no room at this height: the arrow is as long as it can be
+    if (y_scale_ == Scale::kLog10) {
+      const double a = std::log10(l.y.first), t = (std::log10(bar) - a) / free;
+      l.y.second = std::max(l.y.second, std::pow(10.0, a + t));
+    } else {
+      l.y.second = std::max(l.y.second, l.y.first + (bar - l.y.first) / free);
+    }
+  }
+}
 
 std::vector<Rect> Axes::data_rects(const Layout& l) const {
   const Rect& p = l.plot;
@@ -337,9 +372,11 @@ std::vector<std::pair<std::size_t, Rect>> Axes::line_label_boxes(const Layout& l
     if (v.label.empty() || (x_scale_ == Scale::kLog10 && !(v.x > 0))) continue;
     const double x = l.map_x(v.x, x_scale_);
     if (x < p.x || x > right) continue;
-    const TextSize size = measure_text(v.label, {.size_pt = kLineLabelFont});
+    const TextSize size = measure_text(v.label, {.size_pt = font(kLineLabelFont)});
     const bool on_right = x + 3 + size.width <= right - 2;
     Rect box{on_right ? x + 3 : x - 3 - size.width, p.y + 3, size.width, size.height()};
+    if (v.arrow)  // centred over the arrow, kept inside the plot
+      box.x = std::clamp(x - size.width / 2, p.x + 2, std::max(p.x + 2, right - 2 - size.width));
     while (std::any_of(boxes.begin(), boxes.end(),
                        [&](const auto& other) { return intersects(box, other.second); }))
       box.y += size.height() + 2;
@@ -352,10 +389,9 @@ std::vector<std::pair<std::size_t, Rect>> Axes::line_label_boxes(const Layout& l
 // crosses the fewest lines and line labels and, among those, needs the least headroom above the
 // data to cover none of it; the y limit grows by that headroom unless it was fixed. Where no
 // corner can be kept clear, the one covering the least data area.
-void Axes::place_legend(Layout& l) const {
-  l.legend = Rect{};
-  if (legend_.empty() || legend_place_ == LegendPlace::kNone) return;
-  const TextStyle text_style{.size_pt = kLegendFont};
+std::pair<double, double> Axes::legend_size() const {
+  if (legend_.empty() || legend_place_ == LegendPlace::kNone) return {0, 0};
+  const TextStyle text_style{.size_pt = font(kLegendFont)};
   const double row = measure_text("0", text_style).height() * 1.25;
   const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
     return e.kind != LegendEntry::kText;
@@ -363,14 +399,46 @@ void Axes::place_legend(Layout& l) const {
   double widest = 0;
   for (const LegendEntry& e : legend_)
     widest = std::max(widest, measure_text(e.text, text_style).width);
-  const double w = 2 * kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0) + widest;
-  const double h = 2 * kLegendPad + row * legend_.size();
+  return {2 * kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0) + widest,
+          2 * kLegendPad + row * legend_.size()};
+}
+
+std::pair<double, double> Axes::min_plot_size() const {
+  const Layout l = layout();
+  const auto [legend_w, legend_h] = legend_size();
+  double width = std::max(60.0, legend_w > 0 ? legend_w + 2 * kLegendInset : 0.0);
+  // A corner legend leaves 30 % of the plot under it for the bars (place_legend).
+  double height = std::max(40.0, legend_h > 0 ? (legend_h + kLegendInset + 3) / 0.7 : 0.0);
+  const TextStyle line_style{.size_pt = font(kLineLabelFont)};
+  for (const VLine& v : vlines_) {
+    if (v.label.empty()) continue;
+    const TextSize size = measure_text(v.label, line_style);
+    width = std::max(width, size.width + 6);
+    if (v.arrow) height = std::max(height, size.height() + kArrowLength + 2 * kArrowGap + 20);
+  }
+  if (!title_.empty()) {
+    // The title is centred over the plot, clear of the panel letter at the frame's left.
+    const double title_w = measure_text(title_, {.size_pt = font(kTitleFont)}).width;
+    double letter_right = 0;
+    if (!letter_.empty())
+      letter_right =
+          kOuterPad - l.margins.left + 4 +
+          measure_text("(" + letter_ + ")", {.size_pt = font(kLetterFont), .bold = true}).width;
+    width = std::max(width, title_w + 2 * std::max(0.0, letter_right));
+  }
+  return {width, height};
+}
+
+void Axes::place_legend(Layout& l) const {
+  l.legend = Rect{};
+  const auto [w, h] = legend_size();
+  if (w <= 0) return;
   const Rect& p = l.plot;
   const double right = p.x + p.width, bottom = p.y + p.height;
-  const std::array<Rect, 4> corners{{{right - kLegendInset - w, p.y + kLegendInset, w, h},
-                                     {p.x + kLegendInset, p.y + kLegendInset, w, h},
-                                     {p.x + kLegendInset, bottom - kLegendInset - h, w, h},
-                                     {right - kLegendInset - w, bottom - kLegendInset - h, w, h}}};
+  std::array<Rect, 4> corners{{{right - kLegendInset - w, p.y + kLegendInset, w, h},
+                               {p.x + kLegendInset, p.y + kLegendInset, w, h},
+                               {p.x + kLegendInset, bottom - kLegendInset - h, w, h},
+                               {right - kLegendInset - w, bottom - kLegendInset - h, w, h}}};
   std::vector<std::size_t> candidates;
   switch (legend_place_) {
     case LegendPlace::kUpperRight:
@@ -410,7 +478,11 @@ void Axes::place_legend(Layout& l) const {
   };
   std::vector<Choice> feasible;
   for (std::size_t c : candidates) {
-    const Rect& box = corners[c];
+    Rect& box = corners[c];
+    // An upper corner goes down below the line labels it would cover.
+    for (const auto& label : labels)
+      if (c < 2 && intersects(box, label.second))
+        box.y = std::max(box.y, label.second.y + label.second.height + 3);
     Choice choice{c, 0, 0};
     for (const VLine& v : vlines_) {
       if (x_scale_ == Scale::kLog10 && !(v.x > 0)) continue;
@@ -483,6 +555,7 @@ void Axes::draw() const {
   draw_spines_and_ticks(l);
   draw_labels(l);
   if (l.legend.width > 0) draw_legend(l);
+  canvas_->mark(BoxKind::kPanel, l.plot, title_.empty() ? y_label_ : title_);
   cairo_restore(cr);
 }
 
@@ -543,10 +616,26 @@ void Axes::draw_data(const Layout& l) const {
       cairo_fill(cr);
     }
   }
-  for (const VLine& v : vlines_) {
+  const auto labels = line_label_boxes(l);
+  for (std::size_t i = 0; i < vlines_.size(); ++i) {
+    const VLine& v = vlines_[i];
     if (x_scale_ == Scale::kLog10 && !(v.x > 0)) continue;
     const double x = l.map_x(v.x, x_scale_);
-    canvas_->stroke_line(x, p.y, x, bottom, v.color, v.width_pt, v.style);
+    if (!v.arrow) {
+      canvas_->stroke_line(x, p.y, x, bottom, v.color, v.width_pt, v.style);
+      continue;
+    }
+    double tail = p.y + kArrowGap;
+    for (const auto& [index, box] : labels)
+      if (index == i) tail = box.y + box.height + kArrowGap;
+    const double tip = std::max(tail + kArrowHead + 2, y_of(bar_top_at(v.x)) - kArrowGap);
+    canvas_->stroke_line(x, tail, x, tip - kArrowHead, v.color, v.width_pt);
+    set_source(cr, v.color);
+    cairo_move_to(cr, x, tip);
+    cairo_line_to(cr, x - kArrowHead * 0.55, tip - kArrowHead);
+    cairo_line_to(cr, x + kArrowHead * 0.55, tip - kArrowHead);
+    cairo_close_path(cr);
+    cairo_fill(cr);
   }
   cairo_restore(cr);
 }
@@ -560,7 +649,10 @@ void Axes::draw_line_labels(const Layout& l) const {
     cairo_rectangle(cr, box.x - 1.5, box.y - 0.5, box.width + 3, box.height + 1);
     cairo_fill(cr);
     canvas_->draw_text(box.x, box.y, v.label,
-                       {.size_pt = kLineLabelFont, .color = v.color, .v_align = VAlign::kTop});
+                       {.size_pt = font(kLineLabelFont),
+                        .color = v.color,
+                        .v_align = VAlign::kTop,
+                        .within = true});
   }
 }
 
@@ -577,7 +669,7 @@ void Axes::draw_spines_and_ticks(const Layout& l) const {
   cairo_line_to(cr, right, bottom);
   cairo_stroke(cr);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  const TextStyle tick_style{.size_pt = kTickFont};
+  const TextStyle tick_style{.size_pt = font(kTickFont)};
   for (const Tick& t : l.y_ticks) {
     const double y = l.map_y(t.value, y_scale_);
     if (y < p.y - 0.01 || y > bottom + 0.01) continue;
@@ -615,11 +707,11 @@ void Axes::draw_labels(const Layout& l) const {
   if (!x_label_.empty()) {
     canvas_->draw_text(
         p.x + p.width / 2, p.y + p.height + l.margins.bottom - kOuterPad, x_label_,
-        {.size_pt = kLabelFont, .h_align = HAlign::kCenter, .v_align = VAlign::kBottom});
+        {.size_pt = font(kLabelFont), .h_align = HAlign::kCenter, .v_align = VAlign::kBottom});
   }
   if (!y_label_.empty()) {
     canvas_->draw_text(p.x - l.margins.left + kOuterPad, p.y + p.height / 2, y_label_,
-                       {.size_pt = kLabelFont,
+                       {.size_pt = font(kLabelFont),
                         .h_align = HAlign::kCenter,
                         .v_align = VAlign::kTop,
                         .angle_deg = 90});
@@ -628,24 +720,26 @@ void Axes::draw_labels(const Layout& l) const {
   if (!title_.empty()) {
     canvas_->draw_text(
         p.x + p.width / 2, header_top, title_,
-        {.size_pt = kTitleFont, .h_align = HAlign::kCenter, .v_align = VAlign::kTop});
+        {.size_pt = font(kTitleFont), .h_align = HAlign::kCenter, .v_align = VAlign::kTop});
   }
   if (!letter_.empty()) {
     canvas_->draw_text(frame_.x + kOuterPad, header_top, "(" + letter_ + ")",
-                       {.size_pt = kLetterFont, .bold = true, .v_align = VAlign::kTop});
+                       {.size_pt = font(kLetterFont), .bold = true, .v_align = VAlign::kTop});
   }
 }
 
 // The legend, where place_legend put it.
 void Axes::draw_legend(const Layout& l) const {
   cairo_t* cr = canvas_->cr();
-  const TextStyle text_style{.size_pt = kLegendFont, .v_align = VAlign::kCenter};
+  const TextStyle text_style{
+      .size_pt = font(kLegendFont), .v_align = VAlign::kCenter, .within = true};
   const double row = measure_text("0", text_style).height() * 1.25;
   const bool swatches = std::any_of(legend_.begin(), legend_.end(), [](const LegendEntry& e) {
     return e.kind != LegendEntry::kText;
   });
   const double text_x = kLegendPad + (swatches ? kSwatchWidth + kSwatchGap : 0);
   const Rect& box = l.legend;
+  canvas_->mark(BoxKind::kLegend, box, "legend");
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_rectangle(cr, box.x, box.y, box.width, box.height);
   cairo_fill_preserve(cr);

@@ -12,6 +12,7 @@
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
 #include "graspscope/overlays/export.hpp"
+#include "graspscope/overlays/figure_size.hpp"
 
 namespace graspscope::overlays {
 
@@ -42,6 +43,9 @@ struct VLine {
   double width_pt = 1.0;
   std::string label;   // small text at the top of the line, inside the plot; none when empty
   std::string legend;  // its legend entry; none when empty
+  // An arrow from its label (above it, centred on x) down to the bars under x, as the threshold
+  // of the thesis's Figure 3.3, instead of a line across the plot; the y range grows to hold it.
+  bool arrow = false;
 };
 
 // One bar per category, side by side with the other series' bars; one legend entry.
@@ -97,6 +101,11 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   void set_y_grid(bool shown) { y_grid_ = shown; }                // light lines; on by default
   void set_y_integer(bool integer) { y_integer_ = integer; }  // counts: no ticks between integers
   void set_legend(LegendPlace place) { legend_place_ = place; }
+  // The text sizes in proportion, the smallest (line labels, 9 pt) at smallest_pt: tick labels
+  // 10, axis labels 11, title 12, legend 9.5 and panel letter 13 pt at 9. 0: matplotlib's sizes.
+  void set_smallest_text(double smallest_pt) {
+    text_scale_ = smallest_pt > 0 ? smallest_pt / 9 : 1;
+  }
 
   void add_bars(Bars bars);
   void add_vline(VLine line);
@@ -110,6 +119,9 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   Margins required_margins() const;
   void set_min_margins(Margins margins) { min_margins_ = margins; }  // for aligning panels
   Rect plot_area() const;
+  // The smallest plot area, points, that holds the legend and the line labels inside it and
+  // the title over it (with the margins: the smallest frame that holds all the text).
+  std::pair<double, double> min_plot_size() const;
   std::pair<double, double> x_limits() const;
   std::pair<double, double> y_limits() const;
   std::vector<Tick> x_ticks() const;
@@ -117,6 +129,8 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   double x_to_pt(double x) const;  // data -> canvas points
   double y_to_pt(double y) const;
 
+  // Draws everything, and marks the plot area as a panel (named by the title, else the y label)
+  // and the legend as a legend of the page's layout.
   void draw() const;
 
  private:
@@ -129,6 +143,11 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
     double width_pt = 1.0;
   };
   Layout layout() const;
+  void make_arrow_room(Layout& l) const;
+  std::pair<double, double> legend_size() const;  // points; 0 x 0 without a legend
+  double font(double base_pt) const { return base_pt * text_scale_; }
+  // The tallest bar (any series) under data x, or the baseline.
+  double bar_top_at(double x) const;
   std::pair<double, double> content_x() const;
   std::pair<double, double> content_y() const;
   std::vector<Rect> data_rects(const Layout& l) const;  // bars and lines, in points
@@ -150,6 +169,7 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   std::pair<double, double> x_limits_{0, 1}, y_limits_{0, 1};
   bool x_tick_labels_ = true, y_grid_ = true, y_integer_ = false;
   LegendPlace legend_place_ = LegendPlace::kBest;
+  double text_scale_ = 1;
   Margins min_margins_;
   std::vector<Bars> bars_;
   std::vector<VLine> vlines_;
@@ -173,5 +193,20 @@ GRASPSCOPE_OVERLAYS_INTERNAL Rect colorbar_labels_box(const Rect& bar, double lo
 GRASPSCOPE_OVERLAYS_INTERNAL void stack_vertically(std::span<Axes* const> panels, Rect area,
                                                    double gap_pt = 0,
                                                    std::span<const double> weights = {});
+
+// The smallest page, points, that holds panels stacked as stack_vertically(panels, page, gap_pt,
+// weights) stacks them, each with the room its text needs (Axes::min_plot_size) and a few points
+// to spare. Call after adding the panels' content and stacking them on the own page.
+GRASPSCOPE_OVERLAYS_INTERNAL PageSize stacked_min_page(std::span<Axes* const> panels, double gap_pt,
+                                                       std::span<const double> weights = {});
+
+struct ChartPage {  // inches
+  double width_in = 0, height_in = 0;
+};
+// A chart's page at size (figure_size.hpp: W or W,H inches): as wide as W and as high as H, or in
+// own's proportions without H, and never smaller than least (points; a size that is becomes the
+// Error of fit_to_size naming the smallest size that holds it). Empty size: own.
+GRASPSCOPE_OVERLAYS_INTERNAL ChartPage fit_chart_page(std::span<const double> size, ChartPage own,
+                                                      PageSize least, double dpi);
 
 }  // namespace graspscope::overlays

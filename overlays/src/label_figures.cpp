@@ -17,6 +17,7 @@ namespace {
 
 constexpr Rgb kContextBars{199, 199, 199};  // the histogram behind a method's edges
 constexpr double kTopPanelIn = 3.2, kMethodPanelIn = 1.3, kStandaloneIn = 4.8;
+constexpr double kPanelGap = 6;  // points between stacked panels
 
 std::string format_value(double value) {
   char text[32];
@@ -29,15 +30,16 @@ std::string plural(std::uint64_t n, const std::string& one, const std::string& m
 }
 
 void validate(const MetricHistogram& h, const std::filesystem::path& out) {
-  if (h.values.empty()) throw_file_error(out, "no metric values to draw");
-  for (std::size_t i = 0; i < h.values.size(); ++i) {
-    if (!std::isfinite(h.values[i])) {
-      std::ostringstream text;
-      text << "metric value " << i << " is " << h.values[i] << "; expected finite values";
-      throw_file_error(out, text.str());
-    }
-  }
-  if (h.bins < 1) throw_file_error(out, "bins is " + std::to_string(h.bins) + "; expected >= 1");
+  const MetricBins& b = h.bins;
+  if (b.edges.size() < 2 || b.counts.size() + 1 != b.edges.size() ||
+      !std::is_sorted(b.edges.begin(), b.edges.end()) || !(b.edges.front() < b.edges.back()) ||
+      !std::all_of(b.edges.begin(), b.edges.end(), [](double e) { return std::isfinite(e); }))
+    throw_file_error(out, "the histogram needs n + 1 ascending finite edges for n counts");
+  if (!std::all_of(b.counts.begin(), b.counts.end(),
+                   [](double c) { return std::isfinite(c) && c >= 0; }))
+    throw_file_error(out, "the histogram's counts must be finite and >= 0");
+  if (h.log_x && !(b.edges.front() > 0))
+    throw_file_error(out, "a log x axis needs histogram edges > 0");
   if (h.threshold && !std::isfinite(*h.threshold))
     throw_file_error(out, "the threshold is not finite");
   for (const EdgeSet& set : h.edge_sets) {
@@ -52,42 +54,9 @@ void validate(const MetricHistogram& h, const std::filesystem::path& out) {
 // The values that a log x axis can place are those > 0.
 bool placeable(const MetricHistogram& h, double v) { return !h.log_x || v > 0; }
 
-struct Bins {
-  double lo = 0, hi = 0;  // the placeable values' range, widened where it is a point
-  std::vector<double> edges, counts;
-  std::uint64_t unplaced = 0;  // values a log x axis cannot place
-};
-
-// Bins over the placeable values' range.
-Bins bins_of(const MetricHistogram& h, const std::filesystem::path& out) {
-  Bins b;
-  b.lo = std::numeric_limits<double>::infinity();
-  b.hi = -b.lo;
-  for (double v : h.values) {
-    if (!placeable(h, v)) {
-      ++b.unplaced;
-      continue;
-    }
-    b.lo = std::min(b.lo, v);
-    b.hi = std::max(b.hi, v);
-  }
-  if (!std::isfinite(b.lo)) throw_file_error(out, "no metric value > 0 to draw on a log x axis");
-  if (b.hi <= b.lo) {
-    if (h.log_x) {
-      b.lo /= 2, b.hi *= 2;
-    } else {
-      const double half = b.lo == 0 ? 0.5 : std::abs(b.lo) * 0.1;
-      b.lo -= half, b.hi += half;
-    }
-  }
-  b.edges = h.log_x ? log_edges(b.lo, b.hi, h.bins) : linear_edges(b.lo, b.hi, h.bins);
-  b.counts = histogram_counts(h.values, b.edges);
-  return b;
-}
-
 // One x range for every panel: the bins, the threshold and every edge that can be placed.
-std::pair<double, double> shared_x_limits(const MetricHistogram& h, const Bins& b) {
-  double x_lo = b.lo, x_hi = b.hi;
+std::pair<double, double> shared_x_limits(const MetricHistogram& h) {
+  double x_lo = h.bins.edges.front(), x_hi = h.bins.edges.back();
   const auto widen = [&](double v) {
     if (placeable(h, v)) x_lo = std::min(x_lo, v), x_hi = std::max(x_hi, v);
   };
@@ -108,6 +77,7 @@ std::vector<Axes> panels_of(Canvas& canvas, const MetricHistogram& h,
   axes.reserve(panels);
   for (std::size_t i = 0; i < panels; ++i) {
     Axes& a = axes.emplace_back(canvas);
+    a.set_smallest_text(h.font_pt);
     a.set_x_scale(h.log_x ? Scale::kLog10 : Scale::kLinear);
     if (h.log_y) a.set_y_scale(Scale::kLog10);
     a.set_x_limits(x_limits.first, x_limits.second);
@@ -122,14 +92,24 @@ std::vector<Axes> panels_of(Canvas& canvas, const MetricHistogram& h,
 }
 
 // The histogram with the threshold (thesis Figure 3.3).
-void add_histogram(Axes& top, const MetricHistogram& h, const Bins& b) {
-  const std::uint64_t total = h.values.size() + h.collisions;
+void add_histogram(Axes& top, const MetricHistogram& h) {
+  const MetricBins& b = h.bins;
+  std::uint64_t placed = 0;
+  for (double c : b.counts) placed += static_cast<std::uint64_t>(c);
+  const std::uint64_t values = placed + b.unplaced;
+  const std::uint64_t total = values + h.collisions;
   top.set_title(h.title.empty() ? h.metric + " of " + plural(total, "grasp", "grasps") : h.title);
-  top.add_bars({b.edges, b.counts, tab10(0),
-                plural(h.values.size(), "grasp", "grasps") + " not in collision"});
+  top.add_bars(
+      {b.edges, b.counts, tab10(0), plural(values, "grasp", "grasps") + " not in collision"});
   if (h.threshold && placeable(h, *h.threshold)) {
-    const std::string label = "threshold " + format_value(*h.threshold);
-    top.add_vline({*h.threshold, Rgb{0, 0, 0}, LineStyle::kDashed, 1.2, label, ""});
+    VLine arrow{*h.threshold,
+                Rgb{0, 0, 0},
+                LineStyle::kSolid,
+                1.0,
+                "threshold " + format_value(*h.threshold),
+                ""};
+    arrow.arrow = true;
+    top.add_vline(std::move(arrow));
   }
   top.add_legend_text(h.collisions == 0 ? std::string("no collisions (metric 0)")
                                         : plural(h.collisions, "collision", "collisions") +
@@ -141,9 +121,9 @@ void add_histogram(Axes& top, const MetricHistogram& h, const Bins& b) {
 }
 
 // Method m's panel (thesis Figure 3.8): its edges over the same histogram.
-void add_edge_set(Axes& a, const MetricHistogram& h, std::size_t m, const Bins& b) {
+void add_edge_set(Axes& a, const MetricHistogram& h, std::size_t m) {
   const EdgeSet& set = h.edge_sets[m];
-  a.add_bars({b.edges, b.counts, kContextBars, ""});
+  a.add_bars({h.bins.edges, h.bins.counts, kContextBars, ""});
   std::size_t hidden = 0;
   bool named = false;  // the first line drawn carries the method's legend entry
   for (double edge : set.edges) {
@@ -164,24 +144,70 @@ void add_edge_set(Axes& a, const MetricHistogram& h, std::size_t m, const Bins& 
 
 }  // namespace
 
+MetricBins metric_bins(const std::vector<double>& values, int bins, bool log_x,
+                       const std::string& what) {
+  if (values.empty()) throw Error(what + ": no metric values to draw");
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      std::ostringstream text;
+      text << what << ": metric value " << i << " is " << values[i] << "; expected finite values";
+      throw Error(text.str());
+    }
+  }
+  if (bins < 1) throw Error(what + ": bins is " + std::to_string(bins) + "; expected >= 1");
+  MetricBins b;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double v : values) {
+    if (log_x && !(v > 0)) {
+      ++b.unplaced;
+      continue;
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (!std::isfinite(lo)) throw Error(what + ": no metric value > 0 to draw on a log x axis");
+  if (hi <= lo) {
+    if (log_x) {
+      lo /= 2, hi *= 2;
+    } else {
+      const double half = lo == 0 ? 0.5 : std::abs(lo) * 0.1;
+      lo -= half, hi += half;
+    }
+  }
+  b.edges = log_x ? log_edges(lo, hi, bins) : linear_edges(lo, hi, bins);
+  b.counts = histogram_counts(values, b.edges);
+  return b;
+}
+
 void write_metric_histogram(const MetricHistogram& h, const std::filesystem::path& out) {
   validate(h, out);
-  const Bins bins = bins_of(h, out);
-  const double height_in =
-      h.height_in > 0 ? h.height_in
+  const ChartPage own{
+      h.width_in, h.height_in > 0
+                      ? h.height_in
                       : (h.edge_sets.empty() ? kStandaloneIn
-                                             : kTopPanelIn + kMethodPanelIn * h.edge_sets.size());
-  Canvas canvas(out, h.width_in, height_in, h.dpi);
-  std::vector<Axes> axes = panels_of(canvas, h, shared_x_limits(h, bins));
-  add_histogram(axes.front(), h, bins);
-  for (std::size_t m = 0; m < h.edge_sets.size(); ++m) add_edge_set(axes[m + 1], h, m, bins);
-
-  std::vector<Axes*> stack;
-  for (Axes& a : axes) stack.push_back(&a);
-  std::vector<double> weights(axes.size(), 1.0);
+                                             : kTopPanelIn + kMethodPanelIn * h.edge_sets.size())};
+  std::vector<double> weights(1 + h.edge_sets.size(), 1.0);
   weights[0] = 2;  // the histogram itself
-  stack_vertically(stack, Rect{0, 0, canvas.width_pt(), canvas.height_pt()}, 2, weights);
-  for (const Axes& a : axes) a.draw();
+  // The panels with their content, stacked on the canvas's page.
+  const auto build = [&](Canvas& canvas) {
+    std::vector<Axes> axes = panels_of(canvas, h, shared_x_limits(h));
+    add_histogram(axes.front(), h);
+    for (std::size_t m = 0; m < h.edge_sets.size(); ++m) add_edge_set(axes[m + 1], h, m);
+    std::vector<Axes*> stack;
+    for (Axes& a : axes) stack.push_back(&a);
+    stack_vertically(stack, Rect{0, 0, canvas.width_pt(), canvas.height_pt()}, kPanelGap, weights);
+    return axes;
+  };
+  ChartPage page = own;
+  if (!h.size.empty()) {
+    Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
+    std::vector<Axes> axes = build(probe);
+    std::vector<Axes*> stack;
+    for (Axes& a : axes) stack.push_back(&a);
+    page = fit_chart_page(h.size, own, stacked_min_page(stack, kPanelGap, weights), h.dpi);
+  }
+  Canvas canvas(out, page.width_in, page.height_in, h.dpi);
+  for (const Axes& a : build(canvas)) a.draw();
   canvas.save();
 }
 
@@ -214,15 +240,27 @@ void write_class_counts(const ClassCounts& c, const std::filesystem::path& out) 
     series.push_back({method.method, tab10(m + 1),
                       std::vector<double>(method.counts.begin(), method.counts.end())});
   }
-  Canvas canvas(out, c.width_in, c.height_in, c.dpi);
-  Axes axes(canvas);
-  if (c.log_y) axes.set_y_scale(Scale::kLog10);
-  axes.set_title(c.title);
-  axes.set_x_label(c.x_label);
-  axes.set_y_label("grasps");
-  axes.set_y_integer(true);
-  axes.add_grouped_bars(std::move(classes), std::move(series));
-  axes.draw();
+  const auto build = [&](Canvas& canvas) {
+    Axes axes(canvas);
+    axes.set_smallest_text(c.font_pt);
+    if (c.log_y) axes.set_y_scale(Scale::kLog10);
+    axes.set_title(c.title);
+    axes.set_x_label(c.x_label);
+    axes.set_y_label("grasps");
+    axes.set_y_integer(true);
+    axes.add_grouped_bars(classes, series);
+    return axes;
+  };
+  const ChartPage own{c.width_in, c.height_in};
+  ChartPage page = own;
+  if (!c.size.empty()) {
+    Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
+    Axes axes = build(probe);
+    Axes* const stack[] = {&axes};
+    page = fit_chart_page(c.size, own, stacked_min_page(stack, 0), c.dpi);
+  }
+  Canvas canvas(out, page.width_in, page.height_in, c.dpi);
+  build(canvas).draw();
   canvas.save();
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "graspscope/core/json_file.hpp"
+#include "graspscope/export/dataset_figures.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "graspscope/overlays/canvas.hpp"
@@ -34,6 +36,40 @@ void draw_session_figure(SessionFigure figure, const SavedSession& saved, const 
   write_session_figure(figure, session_figure_data(saved), style, out);
 }
 
+// An audit of a dataset that `sample --dataset` wrote, and a confusion of two models on 6 classes:
+// the folders the audit's and the confusion's figures are drawn from, made once.
+const fs::path& dataset_outputs() {
+  static const ScratchDir* const dir = [] {
+    auto* d = new ScratchDir;
+    const fs::path mesh = testing::source_dir() / "assets/meshes/box.obj";
+    const auto sampled =
+        run_graspscope("sample " + quoted(mesh) + " --grasps 400 --gripper-width 0.08 --out " +
+                       quoted(*d / "sampled") + " --dataset " + quoted(*d / "ds"));
+    EXPECT_EQ(sampled.exit_code, 0) << sampled.err;
+    const auto audit =
+        run_graspscope("audit " + quoted(*d / "ds") + " --out " + quoted(*d / "audit"));
+    EXPECT_EQ(audit.exit_code, 0) << audit.err;
+    const auto made = testing::run_python(R"(
+import sys, numpy as np
+rng = np.random.default_rng(3)
+t = rng.integers(0, 6, 1500)
+np.save(sys.argv[1] + "/truth.npy", t)
+for name, spread in (("gudnt", 1.2), ("guant", 0.7)):
+    p = np.clip(np.rint(t + rng.normal(0, spread, t.size)), 0, 5).astype(np.int64)
+    np.save(sys.argv[1] + "/" + name + ".npy", p)
+)",
+                                          quoted(d->path()));
+    EXPECT_EQ(made.exit_code, 0) << made.err;
+    const auto confusion =
+        run_graspscope("confusion --truth " + quoted(*d / "truth.npy") + " --pred " +
+                       quoted(*d / "gudnt.npy") + " --pred2 " + quoted(*d / "guant.npy") +
+                       " --names GUDNT,GUANT --out " + quoted(*d / "confusion"));
+    EXPECT_EQ(confusion.exit_code, 0) << confusion.err;
+    return d;
+  }();
+  return dir->path();
+}
+
 std::vector<FigureKind> figure_kinds() {
   std::vector<FigureKind> kinds;
   for (const SessionFigure f :
@@ -50,6 +86,15 @@ std::vector<FigureKind> figure_kinds() {
                                  {saved.scorer_name, saved.comparison->first},
                                  {&saved.cem, &saved.comparison->second}, style, out);
        }});
+  for (const DatasetFigure f :
+       {DatasetFigure::kHistogram, DatasetFigure::kEdges, DatasetFigure::kCounts,
+        DatasetFigure::kSamples, DatasetFigure::kConfusion, DatasetFigure::kDifferences})
+    kinds.push_back({dataset_figure_name(f),
+                     [f](const SavedSession&, const FigureStyle& style, const fs::path& out) {
+                       redraw_dataset_figure(
+                           f, dataset_outputs() / (is_audit_figure(f) ? "audit" : "confusion"),
+                           style, out);
+                     }});
   return kinds;
 }
 
@@ -89,7 +134,12 @@ TEST_F(FigureLayout, EveryKindAtEverySizeKeepsItsBoxesApartOnThePage) {
       style.font_pt = paper.font_pt;
       const fs::path out = *dir_ / (kind.name + "-" + paper.name + ".png");
       overlays::LayoutRecorder recorder;
-      kind.draw(*saved_, style, out);
+      try {
+        kind.draw(*saved_, style, out);
+      } catch (const std::exception& e) {  // the other kinds and sizes still run
+        ADD_FAILURE() << kind.name << " at " << paper.name << ": " << e.what();
+        continue;
+      }
       ASSERT_EQ(recorder.pages().size(), 1u) << kind.name;
       const overlays::PageLayout& page = recorder.pages().front();
       if (!paper.size.empty()) {

@@ -1,5 +1,5 @@
 // Charts and the label figures: nice ticks and their labels, histogram bins against numpy,
-// bars and lines at the pixels their values map to, stacked panels, the threshold line of the
+// bars and lines at the pixels their values map to, stacked panels, the threshold arrow of the
 // metric histogram found in the written PNG, grouped bars in proportion, nothing drawn against the
 // figure's edge, and the errors.
 #include "chart.hpp"
@@ -255,27 +255,32 @@ BarSpan blue_bar_span(const PngImage& image) {
   return span;
 }
 
-// The column of the dashed black line: the one within the bars with the most dark pixels.
-int dark_column(const PngImage& image, const BarSpan& span, int rows) {
-  int best = -1, best_count = 0;
+// The column of the threshold's arrow: the one within the bars with the longest run of dark
+// pixels above them (a glyph of the text is shorter than the arrow).
+int arrow_column(const PngImage& image, const BarSpan& span) {
+  int best = -1, best_run = 0;
   for (int x = span.first + 2; x < span.last - 1; ++x) {
-    int count = 0;
-    for (int y = span.row - rows; y < span.row; ++y) count += dark(image.at(x, y));
-    if (count > best_count) best_count = count, best = x;
+    int run = 0;
+    for (int y = 0; y < span.row; ++y) {
+      run = dark(image.at(x, y)) ? run + 1 : 0;
+      if (run > best_run) best_run = run, best = x;
+    }
   }
   return best;
 }
 
-TEST(MetricHistogram, ThresholdLineIsAtItsValue) {
+TEST(MetricHistogram, ThresholdArrowIsAtItsValue) {
   ScratchDir dir;
   for (const bool log_x : {false, true}) {
     MetricHistogram h;
     const int n = 20000;
     const double lo = log_x ? 1e-4 : 0.0, hi = log_x ? 1e-1 : 0.01;
+    std::vector<double> values;
     for (int i = 0; i < n; ++i) {
       const double t = static_cast<double>(i) / (n - 1);
-      h.values.push_back(log_x ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t);
+      values.push_back(log_x ? lo * std::pow(hi / lo, t) : lo + (hi - lo) * t);
     }
+    h.bins = metric_bins(values, 100, log_x, "test");
     h.collisions = 1234;
     h.log_x = log_x;
     const std::filesystem::path out = dir / "histogram.png";
@@ -289,7 +294,7 @@ TEST(MetricHistogram, ThresholdLineIsAtItsValue) {
     // The bars run from lo (left edge of the first column) to hi (right edge of the last).
     const double t = log_x ? std::log(0.002 / lo) / std::log(hi / lo) : (0.002 - lo) / (hi - lo);
     const double expected = span.first + t * (span.last + 1 - span.first);
-    const int column = dark_column(image, span, 200);
+    const int column = arrow_column(image, span);
     EXPECT_NEAR(column + 0.5, expected, 2.0) << (log_x ? "log x" : "linear x");
     expect_white_border(image);
   }
@@ -298,7 +303,9 @@ TEST(MetricHistogram, ThresholdLineIsAtItsValue) {
 TEST(MetricHistogram, EachEdgeSetGetsAPanelInItsColour) {
   ScratchDir dir;
   MetricHistogram h;
-  for (int i = 0; i < 1000; ++i) h.values.push_back(0.01 * i / 999.0);
+  std::vector<double> values;
+  for (int i = 0; i < 1000; ++i) values.push_back(0.01 * i / 999.0);
+  h.bins = metric_bins(values, 100, false, "test");
   h.edge_sets = {{"percentile", {0.002, 0.004, 0.006, 0.008}}, {"jenks", {0.003, 0.005}}};
   write_metric_histogram(h, dir / "edges.png");
   const PngImage image = read_png_image(dir / "edges.png");
@@ -319,11 +326,21 @@ TEST(MetricHistogram, EachEdgeSetGetsAPanelInItsColour) {
 TEST(MetricHistogram, BadInputIsAnErrorNamingTheFile) {
   ScratchDir dir;
   const std::filesystem::path out = dir / "histogram.png";
+  const auto bins_error = [](const std::vector<double>& values, const std::string& expected) {
+    try {
+      metric_bins(values, 100, false, "audit.json");
+      ADD_FAILURE() << "no error for " << expected;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("audit.json: " + expected), std::string::npos)
+          << e.what();
+    }
+  };
+  bins_error({}, "no metric values");
+  bins_error({0.1, 0.2, std::nan(""), 0.3}, "metric value 2 is nan");
   MetricHistogram h;
-  testing::expect_file_error([&] { write_metric_histogram(h, out); }, out, "no metric values");
-  h.values = {0.1, 0.2, std::nan(""), 0.3};
-  testing::expect_file_error([&] { write_metric_histogram(h, out); }, out, "metric value 2 is nan");
-  h.values = {0.1, 0.2};
+  testing::expect_file_error([&] { write_metric_histogram(h, out); }, out,
+                             "n + 1 ascending finite edges");
+  h.bins = metric_bins({0.1, 0.2}, 10, false, "test");
   h.edge_sets = {{"jenks", {0.2, 0.1}}};
   testing::expect_file_error([&] { write_metric_histogram(h, out); }, out,
                              "edges of method \"jenks\" must be finite and ascending");

@@ -30,9 +30,14 @@ struct ConfusionFigureOptions {
   std::string colormap = "viridis";
   double panel_width_in = 5.0;  // per model; the height follows
   double dpi = 100;
+  // W or W,H inches (figure_size.hpp): the models side by side where their cells then hold
+  // their text, else in rows; empty: panel_width_in a model.
+  std::vector<double> size;
+  double font_pt = 0;  // the smallest text (the cells'), points; 0: the figure's own sizes
 };
 
-// Error naming out for an unknown extension, panels of other sizes, or no panel.
+// Error naming out for an unknown extension, panels of other sizes, or no panel; "size: ..."
+// naming the smallest size that holds the text where the size cannot.
 GRASPSCOPE_OVERLAYS_API void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
                                                     const ConfusionFigureOptions& options,
                                                     const std::filesystem::path& out);
@@ -42,8 +47,16 @@ struct DifferenceSeries {
   std::vector<double> counts;  // samples by predicted - true, from -(K-1) to K-1
 };
 
+struct DifferenceFigureOptions {
+  double dpi = 100;
+  std::vector<double> size;  // as ConfusionFigureOptions's; empty: 6.4 x 4 in
+  double font_pt = 0;
+};
+
+// Error naming out for an unknown extension, no series or series of other lengths; "size: ..."
+// where the size cannot hold the text.
 GRASPSCOPE_OVERLAYS_API void write_difference_figure(const std::vector<DifferenceSeries>& series,
-                                                     const std::filesystem::path& out,
-                                                     double dpi = 100);
+                                                     const DifferenceFigureOptions& options,
+                                                     const std::filesystem::path& out);
 
 }  // namespace graspscope::overlays
