@@ -103,7 +103,8 @@ graspscope_add_test_suite(overlays
   overlays/figure_size_test.cpp
   overlays/text_block_test.cpp
   overlays/strip_figure_test.cpp
-  overlays/grasp_grid_figure_test.cpp)
+  overlays/grasp_grid_figure_test.cpp
+  overlays/confusion_figure_test.cpp)
 target_link_libraries(tests_overlays PRIVATE graspscope::overlays PkgConfig::CAIRO)
 target_include_directories(tests_overlays PRIVATE ${PROJECT_SOURCE_DIR}/overlays/src)
 
@@ -203,6 +204,13 @@ add_test(NAME batch.OnSlurmEqualsTheLocalBatch
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(batch.OnSlurmEqualsTheLocalBatch PROPERTIES TIMEOUT 600)
 graspscope_uses_slurm(batch.OnSlurmEqualsTheLocalBatch)
+# The audit's and the confusion's report.html copied alone into an empty folder: no link to a
+# file beside it, every figure shown in Debian's headless Chromium from file://, the same bytes for
+# the same input.
+add_test(NAME export.DatasetReportsAreSelfContainedInChromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/export/dataset_reports_in_chromium.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(export.DatasetReportsAreSelfContainedInChromium PROPERTIES TIMEOUT 300)
 # A batch's index.html in Debian's headless Chromium from file:// (tests/support/headless_chromium.py,
 # --host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1 among its flags): rows, sorting,
 # filters, thumbnails, figures and failures.

@@ -1,7 +1,7 @@
 // graspscope confusion against scikit-learn (Debian's python3-sklearn) on the same data: the
 // matrix and its normalisations, accuracy, per-class precision/recall/F1/support, both weighted
 // kappas, MAE, off-by-one, and the calibration table recomputed in numpy; inputs as ids,
-// probabilities and logits; bad inputs.
+// probabilities and logits; the figures redrawn from metrics.json as drawn; bad inputs.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -160,6 +160,19 @@ print("ok")
 )",
                                           quoted(dir_ / "out_png"));
   EXPECT_EQ(report.out, "ok\n") << report.err;
+  // `graspscope figure` redraws both figures from metrics.json (or its folder) with the same
+  // style to the same bytes, in every format.
+  for (const char* format : {"png", "svg", "pdf"})
+    for (const std::string kind : {"confusion", "differences"}) {
+      const fs::path drawn = dir_ / (std::string("out_") + format) / (kind + "." + format);
+      const fs::path again = dir_ / ("again_" + kind + "." + format);
+      const std::string in = kind == "confusion" ? "/metrics.json" : "";
+      const auto r = run_graspscope("figure " + kind + " --in " +
+                                    quoted(dir_ / (std::string("out_") + format + in)) +
+                                    " --dpi 100 --out " + quoted(again));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_TRUE(testing::read_text(again) == testing::read_text(drawn)) << kind << " " << format;
+    }
   // The vector outputs render back.
   EXPECT_EQ(testing::run_command("rsvg-convert -o " + quoted(dir_ / "back.png") + " " +
                                  quoted(dir_ / "out_svg/confusion.svg"))
