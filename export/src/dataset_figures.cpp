@@ -338,7 +338,11 @@ void redraw_dataset_figure(DatasetFigure figure, const fs::path& in, const Figur
   if (audit && !has_schema(saved, "graspscope.audit/1"))
     throw_file_error(file, std::string("is not an audit.json (schema graspscope.audit/1): the ") +
                                dataset_figure_name(figure) + " figure is drawn from one");
-  write_dataset_figure(figure, saved, file, style, out);
+  try {
+    write_dataset_figure(figure, saved, file, style, out);
+  } catch (const nlohmann::json::exception& e) {  // a value of another type than written
+    throw_file_error(file, std::string("holds a value of the wrong type: ") + e.what());
+  }
 }
 
 }  // namespace graspscope::exporting

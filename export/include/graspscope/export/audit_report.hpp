@@ -1,6 +1,6 @@
 // The output folder of `audit`: audit.json (schema graspscope.audit/1), the figures (the metric
 // histogram with the threshold, thesis Figure 3.3; with each method's edges, Figure 3.8; class
-// counts per method; random samples per class, Figure 4.3's kind), report.html linking them, and
+// counts per method; random samples per class, Figure 4.3's kind), report.html embedding them, and
 // optionally label shards beside the dataset (tensors/binned_<method>_NNNNN.npz, int32 arr_0).
 #pragma once
 

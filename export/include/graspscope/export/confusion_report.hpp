@@ -1,7 +1,7 @@
 // The output folder of `confusion`: metrics.json, the annotated confusion heatmap (one panel per
 // model on one colour scale), the spread of predicted - true, and with sample ids and a Dex-Net
-// tensor dataset a montage of the samples in every cell (cells/true_T_pred_P.png), linked from
-// each cell of report.html.
+// tensor dataset a montage of the samples in every cell (cells/true_T_pred_P.png), embedded in
+// each cell of report.html with the figures (the page shows them with no file beside it).
 #pragma once
 
 #include <filesystem>
