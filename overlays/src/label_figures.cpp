@@ -121,25 +121,23 @@ void add_histogram(Axes& top, const MetricHistogram& h) {
 }
 
 // Method m's panel (thesis Figure 3.8): its edges over the same histogram.
+// The method's name and edges head its panel, where a legend inside it would cover an edge.
 void add_edge_set(Axes& a, const MetricHistogram& h, std::size_t m) {
   const EdgeSet& set = h.edge_sets[m];
   a.add_bars({h.bins.edges, h.bins.counts, kContextBars, ""});
   std::size_t hidden = 0;
-  bool named = false;  // the first line drawn carries the method's legend entry
   for (double edge : set.edges) {
-    if (!placeable(h, edge)) {
+    if (placeable(h, edge))
+      a.add_vline({edge, tab10(m + 1), LineStyle::kSolid, 1.3, "", ""});
+    else
       ++hidden;
-      continue;
-    }
-    a.add_vline({edge, tab10(m + 1), LineStyle::kSolid, 1.3, "",
-                 named ? "" : set.method + " (" + plural(set.edges.size(), "edge", "edges") + ")"});
-    named = true;
   }
-  if (!named && !set.edges.empty())
-    a.add_legend_text(set.method + " (" + plural(set.edges.size(), "edge", "edges") + ")");
-  if (set.edges.empty()) a.add_legend_text(set.method + " (no edges)");
+  std::string title =
+      set.method + ": " +
+      (set.edges.empty() ? std::string("no edges") : plural(set.edges.size(), "edge", "edges"));
   if (hidden > 0)
-    a.add_legend_text(plural(hidden, "edge", "edges") + " \u2264 0 not shown (log x)");
+    title += ", " + format_count(static_cast<std::int64_t>(hidden)) + " \u2264 0 not shown";
+  a.set_title(title);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace graspscope::overlays {
 // method keeps its colour across the audit's figures when both list the methods in one order.
 
 struct EdgeSet {
-  std::string method;         // "percentile", "log", "jenks", ... : the panel's legend
+  std::string method;         // "percentile", "log", "jenks", ... : heads its panel
   std::vector<double> edges;  // class boundaries in metric units, ascending
 };
 
