@@ -201,6 +201,7 @@ void draw_cell(Canvas& canvas, const GraspGridCell& c, const Rect& box, double s
 void draw_empty_cell(Canvas& canvas, const GraspGridCell& c, const Rect& box) {
   draw_frame(canvas, box, kEmptyFrame);
   TextStyle note{kNameFont, false, kNoteInk, HAlign::kCenter, VAlign::kCenter};
+  note.within = true;  // said in the empty cell
   const std::string text = c.note.empty() ? "missing" : c.note;
   canvas.draw_text(box.x + box.width / 2, box.y + box.height / 2,
                    elide_middle(text, note, box.width - 4), note);
@@ -225,6 +226,8 @@ void write_grasp_grid_figure(const GraspGridFigure& f, const std::filesystem::pa
   for (std::size_t i = 0; i < f.cells.size(); ++i) {
     const GraspGridCell& c = f.cells[i];
     const Rect& box = l.cells[i];
+    canvas.mark(BoxKind::kPanel, box,
+                f.rows[i / f.columns.size()] + ", " + f.columns[i % f.columns.size()]);
     if (c.depth.empty()) {
       draw_empty_cell(canvas, c, box);
       continue;
@@ -241,6 +244,7 @@ void write_grasp_grid_figure(const GraspGridFigure& f, const std::filesystem::pa
     const Rect& box = l.row_labels[r];
     draw_text_block(canvas, box.x + box.width, box.y, t.rows[r]);
   }
+  canvas.mark(BoxKind::kColorbar, l.colorbar, kBarLabel);
   draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, kBarLabel);
   canvas.save();
 }

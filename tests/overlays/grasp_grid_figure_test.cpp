@@ -211,7 +211,17 @@ TEST(GraspGridFigure, LabelsCellsAndBarNeverMeetAndStayOnThePage) {
   }
   // Drawn at the size measured, with long names.
   const GraspGridFigure f = grid_of(3, 6, true);
+  LayoutRecorder recorder;
   write_grasp_grid_figure(f, dir / "long.png");
+  // The page as drawn: cells marked as panels, the colour bar as one, the text apart from them.
+  ASSERT_EQ(recorder.pages().size(), 1u);
+  std::size_t panels = 0, bars = 0;
+  for (const LayoutBox& b : recorder.pages().front().boxes)
+    panels += b.kind == BoxKind::kPanel, bars += b.kind == BoxKind::kColorbar;
+  EXPECT_EQ(panels, 18u);
+  EXPECT_EQ(bars, 1u);
+  for (const std::string& problem : layout_problems(recorder.pages().front()))
+    ADD_FAILURE() << problem;
   const GraspGridLayout l = grasp_grid_layout(f, dir / "long.png");
   const PngImage png = read_png_image(dir / "long.png");
   EXPECT_EQ(png.width, png_pixels(l.width_pt / kPointsPerInch, f.dpi));
