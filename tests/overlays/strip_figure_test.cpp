@@ -213,7 +213,14 @@ TEST(StripFigure, LabelsNeverMeetAndStayOnThePage) {
   const StripFigureLayout l = strip_figure_layout(f, dir / "u.png");
   EXPECT_TRUE(l.upright_names);
   EXPECT_GT(l.names[0].height, l.names[0].width);
-  write_strip_figure(f, dir / "u.png");
+  {
+    LayoutRecorder recorder;
+    write_strip_figure(f, dir / "u.png");
+    // The page as drawn: the plot a panel, every text apart from it and the others.
+    ASSERT_EQ(recorder.pages().size(), 1u);
+    for (const std::string& problem : layout_problems(recorder.pages().front()))
+      ADD_FAILURE() << problem;
+  }
   const PngImage png = read_png_image(dir / "u.png");
   EXPECT_EQ(png.width, png_pixels(6.4, f.dpi));
   EXPECT_EQ(png.height, png_pixels(3, f.dpi));
