@@ -10,6 +10,7 @@
 #include "cairo_image.hpp"
 #include "chart.hpp"
 #include "graspscope/core/error.hpp"
+#include "text_block.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -266,7 +267,11 @@ Axes::Layout Axes::layout() const {
       need.bottom += kLabelPad + measure_text(x_label_, {.size_pt = font(kLabelFont)}).height();
     need.top = kOuterPad + tick_height / 2;  // the top y tick label reaches above the plot
     double header = 0;
-    if (!title_.empty()) header = measure_text(title_, {.size_pt = font(kTitleFont)}).height();
+    if (!title_.empty()) {
+      const std::size_t lines = title_lines(l).size();
+      header = (lines - 1) * kLineSpacing * font(kTitleFont) +
+               measure_text(title_, {.size_pt = font(kTitleFont)}).height();
+    }
     if (!letter_.empty())
       header = std::max(
           header, measure_text(letter_, {.size_pt = font(kLetterFont), .bold = true}).height());
@@ -283,6 +288,21 @@ Axes::Layout Axes::layout() const {
   }
   l.natural = m;
   return l;
+}
+
+// How far the panel letter reaches into the plot's width from its left, points (0: not at all).
+double Axes::letter_clearance(const Layout& l) const {
+  if (letter_.empty()) return 0;
+  const double right =
+      frame_.x + kOuterPad + 4 +
+      measure_text("(" + letter_ + ")", {.size_pt = font(kLetterFont), .bold = true}).width;
+  return std::max(0.0, right - l.plot.x);
+}
+
+// The title in lines as wide as the plot, less the letter's clearance on both sides.
+std::vector<std::string> Axes::title_lines(const Layout& l) const {
+  if (title_.empty()) return {};
+  return wrap_text(title_, {.size_pt = font(kTitleFont)}, l.plot.width - 2 * letter_clearance(l));
 }
 
 Margins Axes::required_margins() const { return layout().natural; }
@@ -408,7 +428,7 @@ std::pair<double, double> Axes::min_plot_size() const {
   const auto [legend_w, legend_h] = legend_size();
   double width = std::max(60.0, legend_w > 0 ? legend_w + 2 * kLegendInset : 0.0);
   // A corner legend leaves 30 % of the plot under it for the bars (place_legend).
-  double height = std::max(40.0, legend_h > 0 ? (legend_h + kLegendInset + 3) / 0.7 : 0.0);
+  double height = std::max(24.0, legend_h > 0 ? (legend_h + kLegendInset + 3) / 0.7 : 0.0);
   const TextStyle line_style{.size_pt = font(kLineLabelFont)};
   for (const VLine& v : vlines_) {
     if (v.label.empty()) continue;
@@ -417,14 +437,12 @@ std::pair<double, double> Axes::min_plot_size() const {
     if (v.arrow) height = std::max(height, size.height() + kArrowLength + 2 * kArrowGap + 20);
   }
   if (!title_.empty()) {
-    // The title is centred over the plot, clear of the panel letter at the frame's left.
-    const double title_w = measure_text(title_, {.size_pt = font(kTitleFont)}).width;
-    double letter_right = 0;
-    if (!letter_.empty())
-      letter_right =
-          kOuterPad - l.margins.left + 4 +
-          measure_text("(" + letter_ + ")", {.size_pt = font(kLetterFont), .bold = true}).width;
-    width = std::max(width, title_w + 2 * std::max(0.0, letter_right));
+    // The title, wrapped, is centred over the plot, clear of the panel letter at the frame's left.
+    const TextStyle title_style{.size_pt = font(kTitleFont)};
+    double widest = 0;  // of its pieces that no line can break
+    for (const std::string& piece : wrap_text(title_, title_style, 0))
+      widest = std::max(widest, measure_text(piece, title_style).width);
+    width = std::max(width, widest + 2 * letter_clearance(l));
   }
   return {width, height};
 }
@@ -717,9 +735,10 @@ void Axes::draw_labels(const Layout& l) const {
                         .angle_deg = 90});
   }
   const double header_top = p.y - l.margins.top + kOuterPad;
-  if (!title_.empty()) {
+  const std::vector<std::string> title = title_lines(l);
+  for (std::size_t i = 0; i < title.size(); ++i) {
     canvas_->draw_text(
-        p.x + p.width / 2, header_top, title_,
+        p.x + p.width / 2, header_top + i * kLineSpacing * font(kTitleFont), title[i],
         {.size_pt = font(kTitleFont), .h_align = HAlign::kCenter, .v_align = VAlign::kTop});
   }
   if (!letter_.empty()) {

@@ -144,6 +144,8 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   };
   Layout layout() const;
   void make_arrow_room(Layout& l) const;
+  double letter_clearance(const Layout& l) const;
+  std::vector<std::string> title_lines(const Layout& l) const;
   std::pair<double, double> legend_size() const;  // points; 0 x 0 without a legend
   double font(double base_pt) const { return base_pt * text_scale_; }
   // The tallest bar (any series) under data x, or the baseline.

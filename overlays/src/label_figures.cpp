@@ -111,9 +111,9 @@ void add_histogram(Axes& top, const MetricHistogram& h) {
     arrow.arrow = true;
     top.add_vline(std::move(arrow));
   }
-  top.add_legend_text(h.collisions == 0 ? std::string("no collisions (metric 0)")
-                                        : plural(h.collisions, "collision", "collisions") +
-                                              " (metric 0) not shown");
+  top.add_legend_text(h.collisions == 0 ? std::string("no collisions")
+                                        : format_count(static_cast<std::int64_t>(h.collisions)) +
+                                              " in collision, not shown");
   if (b.unplaced > 0)
     top.add_legend_text(plural(b.unplaced, "value", "values") + " \u2264 0 not shown (log x)");
   if (h.threshold && !placeable(h, *h.threshold))
