@@ -18,6 +18,8 @@ namespace {
 constexpr Rgb kContextBars{199, 199, 199};  // the histogram behind a method's edges
 constexpr double kTopPanelIn = 3.2, kMethodPanelIn = 1.3, kStandaloneIn = 4.8;
 constexpr double kPanelGap = 6;  // points between stacked panels
+// The narrowest column of method panels side by side, points: narrower, their edges crowd.
+constexpr double kMinColumnPt = 2.5 * kPointsPerInch;
 
 std::string format_value(double value) {
   char text[32];
@@ -69,10 +71,12 @@ std::pair<double, double> shared_x_limits(const MetricHistogram& h) {
                  : std::pair{x_lo - pad, x_hi + pad};
 }
 
-// The histogram and a panel per edge set, sharing the x axis, which only the last one labels.
+// The histogram and a panel per edge set, sharing the x axis. The method panels lie in columns
+// under the histogram, a method a row in each; the last of each column labels the x axis (and the
+// histogram too where the columns are more than one, since it spans them).
 std::vector<Axes> panels_of(Canvas& canvas, const MetricHistogram& h,
-                            std::pair<double, double> x_limits) {
-  const std::size_t panels = 1 + h.edge_sets.size();
+                            std::pair<double, double> x_limits, std::size_t columns) {
+  const std::size_t methods = h.edge_sets.size(), panels = 1 + methods;
   std::vector<Axes> axes;
   axes.reserve(panels);
   for (std::size_t i = 0; i < panels; ++i) {
@@ -83,12 +87,48 @@ std::vector<Axes> panels_of(Canvas& canvas, const MetricHistogram& h,
     a.set_x_limits(x_limits.first, x_limits.second);
     a.set_y_label("grasps");
     a.set_y_integer(true);
-    const bool last = i + 1 == panels;
-    a.set_x_tick_labels(last);
+    const bool last = i == 0 ? methods == 0 : i - 1 + columns >= methods;
+    a.set_x_tick_labels(last || (i == 0 && columns > 1));
     if (last) a.set_x_label(h.units.empty() ? h.metric : h.metric + " (" + h.units + ")");
     if (panels > 1) a.set_panel_letter(std::string(1, static_cast<char>('A' + i % 26)));
   }
   return axes;
+}
+
+// Where the panels lie on page: stacked (columns 1), or the histogram over the method panels'
+// columns, each column stacked; with the smallest page that holds their text.
+PageSize arrange(std::vector<Axes>& axes, const Rect& page, std::size_t columns) {
+  std::vector<Axes*> all;
+  for (Axes& a : axes) all.push_back(&a);
+  if (columns == 1) {
+    std::vector<double> weights(axes.size(), 1.0);
+    weights[0] = 2;  // the histogram itself
+    stack_vertically(all, page, kPanelGap, weights);
+    return stacked_min_page(all, kPanelGap, weights);
+  }
+  const std::size_t rows = (axes.size() - 1 + columns - 1) / columns;
+  const double top_h = (page.height - rows * kPanelGap) * 2 / (2.0 + rows);
+  const double column_w = (page.width - (columns - 1) * kPanelGap) / columns;
+  stack_vertically(std::span(all).first(1), {page.x, page.y, page.width, top_h});
+  PageSize least = stacked_min_page(std::span(all).first(1), 0);
+  double columns_w = (columns - 1) * kPanelGap, columns_h = 0;
+  for (std::size_t c = 0; c < columns; ++c) {
+    std::vector<Axes*> column;
+    for (std::size_t i = 1 + c; i < axes.size(); i += columns) column.push_back(all[i]);
+    const double y = page.y + top_h + kPanelGap;
+    stack_vertically(column,
+                     {page.x + c * (column_w + kPanelGap), y, column_w, page.y + page.height - y},
+                     kPanelGap);
+    const PageSize one = stacked_min_page(column, kPanelGap);
+    columns_w += one.width_pt;
+    columns_h = std::max(columns_h, one.height_pt);
+  }
+  // The histogram gets 2 / (2 + rows) of the height left by the gaps, each row of methods 1.
+  const double gaps = rows * kPanelGap;
+  const double height =
+      std::max(least.height_pt * (2.0 + rows) / 2 + gaps,
+               (columns_h + kPanelGap - 2 * gaps / (2.0 + rows)) * (2.0 + rows) / rows);
+  return {std::max({least.width_pt, columns_w, columns * kMinColumnPt}), height};
 }
 
 // The histogram with the threshold (thesis Figure 3.3).
@@ -179,33 +219,48 @@ MetricBins metric_bins(const std::vector<double>& values, int bins, bool log_x,
 
 void write_metric_histogram(const MetricHistogram& h, const std::filesystem::path& out) {
   validate(h, out);
-  const ChartPage own{
-      h.width_in, h.height_in > 0
-                      ? h.height_in
-                      : (h.edge_sets.empty() ? kStandaloneIn
-                                             : kTopPanelIn + kMethodPanelIn * h.edge_sets.size())};
-  std::vector<double> weights(1 + h.edge_sets.size(), 1.0);
-  weights[0] = 2;  // the histogram itself
-  // The panels with their content, stacked on the canvas's page.
-  const auto build = [&](Canvas& canvas) {
-    std::vector<Axes> axes = panels_of(canvas, h, shared_x_limits(h));
+  const std::size_t methods = h.edge_sets.size();
+  // The own page of the panels in columns: the histogram, and 1.3 in a row of methods.
+  const auto own_of = [&](std::size_t columns) {
+    const std::size_t rows = (methods + columns - 1) / columns;
+    return ChartPage{h.width_in,
+                     h.height_in > 0
+                         ? h.height_in
+                         : (methods == 0 ? kStandaloneIn : kTopPanelIn + kMethodPanelIn * rows)};
+  };
+  // The panels with their content, arranged on the canvas's page.
+  const auto build = [&](Canvas& canvas, std::size_t columns, PageSize* least) {
+    std::vector<Axes> axes = panels_of(canvas, h, shared_x_limits(h), columns);
     add_histogram(axes.front(), h);
-    for (std::size_t m = 0; m < h.edge_sets.size(); ++m) add_edge_set(axes[m + 1], h, m);
-    std::vector<Axes*> stack;
-    for (Axes& a : axes) stack.push_back(&a);
-    stack_vertically(stack, Rect{0, 0, canvas.width_pt(), canvas.height_pt()}, kPanelGap, weights);
+    for (std::size_t m = 0; m < methods; ++m) add_edge_set(axes[m + 1], h, m);
+    const PageSize needs =
+        arrange(axes, Rect{0, 0, canvas.width_pt(), canvas.height_pt()}, columns);
+    if (least != nullptr) *least = needs;
     return axes;
   };
-  ChartPage page = own;
-  if (!h.size.empty()) {
+  // At a size, the methods two a row where they fit the width, else one.
+  // Where neither fits, the error of the one as wide as the size that needs the least height.
+  std::size_t columns = 1;
+  ChartPage page = own_of(columns);
+  std::optional<std::pair<double, std::string>> shortest;  // its height, points, and error
+  for (std::size_t c = !h.size.empty() && methods > 1 ? 2 : 1; !h.size.empty(); --c) {
+    const ChartPage own = own_of(c);
     Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
-    std::vector<Axes> axes = build(probe);
-    std::vector<Axes*> stack;
-    for (Axes& a : axes) stack.push_back(&a);
-    page = fit_chart_page(h.size, own, stacked_min_page(stack, kPanelGap, weights), h.dpi);
+    PageSize least;
+    build(probe, c, &least);
+    try {
+      page = fit_chart_page(h.size, own, least, h.dpi);
+      columns = c;
+      break;
+    } catch (const Error& e) {
+      const bool as_wide = least.width_pt <= h.size[0] * kPointsPerInch;
+      if (!shortest || (as_wide && least.height_pt < shortest->first))
+        shortest = {as_wide ? least.height_pt : INFINITY, e.what()};
+      if (c == 1) throw Error(shortest->second);
+    }
   }
   Canvas canvas(out, page.width_in, page.height_in, h.dpi);
-  for (const Axes& a : build(canvas)) a.draw();
+  for (const Axes& a : build(canvas, columns, nullptr)) a.draw();
   canvas.save();
 }
 
