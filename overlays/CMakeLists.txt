@@ -20,6 +20,9 @@ graspscope_add_library(overlays
   src/confusion_figure.cpp
   src/quality_figure.cpp
   src/cem_figure.cpp
+  src/quality_range.cpp
+  src/grasp_labels.cpp
+  src/phrase_lines.cpp
   src/grasp_function_figure.cpp
   src/png_encoder.cpp
   src/run_deflate.cpp

@@ -1,6 +1,7 @@
 #include "graspscope/export/session_figures.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "graspscope/core/error.hpp"
@@ -38,7 +39,55 @@ overlays::CemFigureOptions cem_options(const FigureStyle& style) {
   overlays::CemFigureOptions c;
   c.colormap = style.colormap;
   c.dpi = style.dpi;
+  c.font_pt = style.font_pt;
+  c.range = style.range;
+  c.ids = style.ids;
   return c;
+}
+
+// A CEM figure fitted to style.size by its page's width, from its own: its panels wrap into rows
+// as the page narrows.
+template <typename LayoutOf>
+void fit_cem_to_style(overlays::CemFigureOptions& c, const LayoutOf& layout_of,
+                      const FigureStyle& style) {
+  if (style.size.empty()) return;
+  c.width_in = layout_of().width_pt / overlays::kPointsPerInch;
+  if (style.size.size() == 2) c.height_in = style.size[1];
+  const double own = c.width_in;
+  try {
+    fit_to_style(c.width_in, layout_of, style);
+  } catch (const Error&) {
+    if (style.size.size() != 2) throw;
+    // Narrower pages wrap their panels into more rows and grow taller: the page that holds the
+    // text at W,H is the least tall of those up to W wide (tried down to an inch).
+    overlays::PageSize least{0, 1e30};
+    for (double w = style.size[0]; w >= 1; w *= 0.95) {
+      c.width_in = w;
+      const auto page = layout_of();
+      if (page.height_pt < least.height_pt) least = {page.width_pt, page.height_pt};
+    }
+    c.width_in = own;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "size: the figure's text and margins do not fit %g x %g in; the smallest size "
+                  "that holds them is %g,%g",
+                  style.size[0], style.size[1],
+                  std::ceil(least.width_pt / overlays::kPointsPerInch * 10) / 10,
+                  std::ceil(least.height_pt / overlays::kPointsPerInch * 10) / 10);
+    throw Error(text);
+  }
+}
+
+// The iteration the grasps figure draws: style.iteration's, or the last. Error naming out and
+// the range there is.
+const sessions::CemIteration& drawn_iteration(const sessions::CemResult& cem,
+                                              const FigureStyle& style, const fs::path& out) {
+  if (!style.iteration) return cem.iterations.back();
+  if (*style.iteration >= cem.iterations.size())
+    throw_file_error(out, "--iteration " + std::to_string(*style.iteration) +
+                              " is out of range: the run has iterations 0 (the seeds) to " +
+                              std::to_string(cem.iterations.size() - 1));
+  return cem.iterations[*style.iteration];
 }
 
 // The best candidates of the whole run, best first (ties to the lower id).
@@ -121,7 +170,7 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
   const auto& k = d.intrinsics;
   switch (figure) {
     case SessionFigure::kGrasps: {
-      const sessions::CemIteration& last = d.cem->iterations.back();
+      const sessions::CemIteration& last = drawn_iteration(*d.cem, style, out);
       std::vector<sessions::Grasp2D> grasps;
       std::vector<double> e;
       for (const auto& c : last.candidates) {
@@ -132,27 +181,32 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
       q.colormap = style.colormap;
       q.dpi = style.dpi;
       q.glyph = style.glyph;
+      q.font_pt = style.font_pt;
+      q.range = style.range;
       if (style.class_labels)
         for (const auto& c : last.candidates) q.classes.push_back(c.quality.most_likely);
+      if (style.ids)
+        for (const auto& c : last.candidates) q.ids.push_back(c.id);
       if (style.on_color) {
         if (d.color.empty())
           throw_file_error(out, "the session has no colour image (outputs.frame_files)");
         q.color = d.color;
       }
+      const bool final_one = &last == &d.cem->iterations.back();
       q.title = last.index == 0 ? std::to_string(grasps.size()) + " seeds coloured by E"
-                                : "final iteration: " + std::to_string(grasps.size()) +
-                                      " candidates coloured by E";
+                                : (final_one ? std::string("final iteration: ")
+                                             : "iteration " + std::to_string(last.index) + ": ") +
+                                      std::to_string(grasps.size()) + " candidates coloured by E";
       fit_to_style(
-          q.width_in, [&] { return overlays::quality_figure_layout(d.depth, grasps, k, q); },
+          q.width_in, [&] { return overlays::quality_figure_layout(d.depth, grasps, k, q, e); },
           style);
       overlays::write_quality_figure(d.depth, grasps, e, k, d.gripper, q, out);
       return;
     }
     case SessionFigure::kCem: {
       overlays::CemFigureOptions c = cem_options(style);
-      fit_to_style(
-          c.panel_width_in,
-          [&] { return overlays::cem_figure_layout(d.depth, *d.cem, k, d.gripper, c); }, style);
+      fit_cem_to_style(
+          c, [&] { return overlays::cem_figure_layout(d.depth, *d.cem, k, d.gripper, c); }, style);
       overlays::write_cem_figure(d.depth, *d.cem, k, d.gripper, c, out);
       return;
     }
@@ -200,9 +254,11 @@ void write_comparison_figure(const SessionFigureData& d, const std::vector<std::
                              const std::vector<const sessions::CemResult*>& runs,
                              const FigureStyle& style, const fs::path& out) {
   overlays::CemFigureOptions c = cem_options(style);
-  fit_to_style(
-      c.panel_width_in,
-      [&] { return overlays::cem_comparison_layout(d.depth, runs, d.intrinsics, d.gripper, c); },
+  fit_cem_to_style(
+      c,
+      [&] {
+        return overlays::cem_comparison_layout(d.depth, runs, d.intrinsics, d.gripper, c, names);
+      },
       style);
   overlays::write_cem_comparison_figure(d.depth, names, runs, d.intrinsics, d.gripper, c, out);
 }

@@ -17,9 +17,12 @@
 #include "chart.hpp"
 #include "figure_parts.hpp"
 #include "grasp_glyph.hpp"
+#include "grasp_labels.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "phrase_lines.hpp"
 #include "scale_bar.hpp"
+#include "text_block.hpp"
 
 namespace graspscope::overlays {
 namespace {
@@ -31,7 +34,6 @@ using sessions::CemResult;
 constexpr double kPadPixels = 20;   // image pixels shown around the candidates
 constexpr double kMinAspect = 0.6;  // the crop's short side at least this share of its long side
 constexpr int kMaxColumns = 4;      // snapshot panels in a row of the grid
-constexpr Rgb kBestColor{228, 26, 28};
 constexpr Rgb kOutlierColor{228, 26, 28};
 constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kEliteOutline{0, 0, 0};     // shows on the near (white) objects and the grey table
@@ -49,13 +51,13 @@ constexpr double kCrossLine = 1.4;
 constexpr double kMargin = 10;
 constexpr double kRowLabelBand = 16;  // the comparison's row names, left of the panels
 constexpr double kGap = 8;            // between panels of a row
-constexpr double kTitleBand = 22;     // the figure title
-constexpr double kPanelTitleBand = 15;
-constexpr double kCaptionBand = 18;
+constexpr double kTitleGap = 4;       // under the figure's title and a panel's
+constexpr double kCaptionGap = 4;     // between a panel and its caption
+constexpr double kRowGap = 8;         // under a row of panels and their captions
 constexpr double kBarGap = 12, kBarWidth = 12, kBarRoom = 48;  // colour bar, ticks and label
 constexpr double kLegendLine = 16;
 constexpr double kChipWidth = 20, kChipHeight = 11, kLegendSpacing = 14;
-constexpr double kTitleFont = 11, kPanelFont = 9, kSmallFont = 9;
+constexpr double kTitleFont = 11, kPanelFont = 9, kSmallFont = 9, kNameFont = 10;
 
 std::string panel_letter(std::size_t i) {
   std::string letter;
@@ -104,66 +106,205 @@ cv::Rect crop_of(const Extent& e, const cv::Size& size) {
   return {left, top, right - left, bottom - top};
 }
 
-enum class Marker { kCandidate, kElite, kOutlier, kBest, kNoReturn };
+enum class Marker { kCandidate, kElite, kOutlier, kBest, kNoReturn, kText };
 struct LegendItem {
   Marker marker;
   std::string text;
   double width = 0;  // chip, gap and text, points
 };
 
-struct Plan {
-  CemFigureLayout layout;
-  std::string title;
-  std::vector<LegendItem> legend;
-  std::vector<std::vector<std::size_t>> legend_lines;  // indices into legend
-  double legend_top = 0;
+// The figure's text sizes, points.
+struct Fonts {
+  double title, panel, small, name;
+  double bar;    // 0: the colour bar's own
+  double least;  // no text shrinks below this to fit
 };
 
-// Lays out `panels` panels showing the crop, `columns` a row, the legend wrapped to the width.
-Plan plan_grid(const cv::Mat& depth, const Extent& extent, int panels, int columns, bool row_labels,
-               std::string title, const char* best_text, const CemFigureOptions& o) {
-  const int rows = (panels + columns - 1) / columns;
+Fonts fonts_of(const CemFigureOptions& o) {
+  if (o.font_pt <= 0) return {kTitleFont, kPanelFont, kSmallFont, kNameFont, 0, 6};
+  const double f = o.font_pt, k = f / kSmallFont;
+  return {kTitleFont * k, f, f, kNameFont * k, f, f};
+}
+
+// What a panel says: "(letter) title" above it, caption under it; no letter: an empty cell.
+struct PanelText {
+  std::string letter, title, caption;
+  std::string short_title = {};  // where title takes more than two lines
+};
+
+struct PlannedPanel {
+  TextBlock head, title, caption;  // head: "(A) " in bold; the title right of it
+};
+
+struct RunName {
+  std::string text;
+  TextStyle style;
+  double x = 0, y = 0;
+};
+
+struct Plan {
+  CemFigureLayout layout;
+  Fonts fonts;
+  DrawnRange range;
+  TextBlock title;
+  std::vector<PlannedPanel> texts;  // one per panel
+  std::vector<RunName> names;
+  std::vector<LegendItem> legend;
+  std::vector<std::vector<std::size_t>> legend_lines;  // indices into legend
+  double legend_line = kLegendLine;
+};
+
+TextBlock no_text() { return {TextStyle{}, {""}}; }
+
+// Lays out runs of texts.size() / runs panels (a row of the page holds at most max_columns;
+// names: the runs' names left of their rows, or none) showing the crop, the legend wrapped to
+// the width. bar_room: the colour bar's ticks and label right of it.
+Plan plan_with(const cv::Mat& depth, const Extent& extent, const std::vector<PanelText>& texts,
+               const std::vector<std::string>& names, std::size_t runs, int max_columns,
+               const std::string& title, std::vector<LegendItem> legend, const DrawnRange& range,
+               const CemFigureOptions& o, double bar_room, bool one_row) {
   Plan plan;
+  plan.fonts = fonts_of(o);
+  plan.range = range;
+  const Fonts& f = plan.fonts;
   CemFigureLayout& l = plan.layout;
   l.crop = crop_of(extent, depth.size());
-  l.columns = columns;
-  const double panel_w = o.panel_width_in * kPointsPerInch;
+  l.run_panels = texts.size() / runs;
+  TextStyle name_style{f.name};
+  name_style.bold = true;
+  const double left =
+      kMargin + (names.empty() ? 0 : measure_text(names.front(), name_style).height() + 4);
+  const double fixed = left + kBarGap + kBarWidth + bar_room + kMargin;
+  const int most = std::max(1, std::min(static_cast<int>(l.run_panels), max_columns));
+  double panel_w = o.panel_width_in * kPointsPerInch;
+  l.columns = most;
+  if (o.width_in > 0 && one_row) {
+    panel_w = (o.width_in * kPointsPerInch - fixed - (l.columns - 1) * kGap) / l.columns;
+    panel_w = std::max(panel_w, 1.0);
+  } else if (o.width_in > 0) {
+    const double min_w = kMinCemPanelIn * kPointsPerInch;
+    for (l.columns = most; l.columns > 1; --l.columns)
+      if ((o.width_in * kPointsPerInch - fixed - (l.columns - 1) * kGap) / l.columns >= min_w)
+        break;
+    panel_w =
+        std::max(min_w, (o.width_in * kPointsPerInch - fixed - (l.columns - 1) * kGap) / l.columns);
+  }
   l.scale = panel_w / l.crop.width;
   const double panel_h = l.crop.height * l.scale;
-  const double left = kMargin + (row_labels ? kRowLabelBand : 0);
-  const double grid_w = columns * panel_w + (columns - 1) * kGap;
-  l.width_pt = left + grid_w + kBarGap + kBarWidth + kBarRoom;
-  const double grid_top = kMargin + kTitleBand;
-  for (int i = 0; i < panels; ++i) {
-    const int r = i / columns, c = i % columns;
-    l.panels.push_back({left + c * (panel_w + kGap),
-                        grid_top + r * (kPanelTitleBand + panel_h + kCaptionBand) + kPanelTitleBand,
-                        panel_w, panel_h});
+  l.width_pt = fixed + l.columns * panel_w + (l.columns - 1) * kGap;
+
+  // The legend's items, each its chip and text; the page at least as wide as the widest.
+  plan.legend = std::move(legend);
+  double widest = 0;
+  for (LegendItem& item : plan.legend) {
+    item.width = (item.marker == Marker::kText ? 0 : kChipWidth + 4) +
+                 measure_text(item.text, TextStyle{f.small}).width;
+    widest = std::max(widest, item.width);
+  }
+  l.width_pt = std::max(l.width_pt, left + widest + kMargin);
+  const double text_w = l.width_pt - left - kMargin;
+  for (std::size_t i = 0; i < plan.legend.size(); ++i) {
+    double used = -kLegendSpacing;
+    if (!plan.legend_lines.empty())
+      for (std::size_t j : plan.legend_lines.back()) used += plan.legend[j].width + kLegendSpacing;
+    if (plan.legend_lines.empty() || used + kLegendSpacing + plan.legend[i].width > text_w)
+      plan.legend_lines.emplace_back();
+    plan.legend_lines.back().push_back(i);
+  }
+  plan.legend_line = std::max(kLegendLine, 1.75 * f.small);
+
+  plan.title = fit_text_block(title, TextStyle{f.title}, text_w, 3, f.least);
+  for (const PanelText& t : texts) {
+    PlannedPanel p{no_text(), no_text(), no_text()};
+    if (!t.letter.empty()) {
+      TextStyle bold{f.panel};
+      bold.bold = true;
+      const std::string head = "(" + t.letter + ") ";
+      const double head_w = measure_text(head, bold).width;
+      p.title = phrase_block(t.title, TextStyle{f.panel}, panel_w - head_w, 3, f.least);
+      if (p.title.lines.size() > 2 && !t.short_title.empty())
+        p.title = phrase_block(t.short_title, TextStyle{f.panel}, panel_w - head_w, 3, f.least);
+      bold.size_pt = p.title.style.size_pt;
+      p.head = {bold, {head}};
+    }
+    if (!t.caption.empty())
+      p.caption = phrase_block(t.caption, TextStyle{f.small}, panel_w, 3, f.least);
+    plan.texts.push_back(std::move(p));
+  }
+
+  // Rows of the page, top down: the panels' titles, the panels, their captions.
+  const std::size_t run_rows = (l.run_panels + l.columns - 1) / l.columns;
+  double y = kMargin + plan.title.height() + kTitleGap;
+  l.panels.resize(texts.size());
+  for (std::size_t run = 0; run < runs; ++run) {
+    for (std::size_t row = 0; row < run_rows; ++row) {
+      const std::size_t first = run * l.run_panels + row * l.columns;
+      const std::size_t last = std::min(first + l.columns, (run + 1) * l.run_panels);
+      double title_h = 0, caption_h = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        if (!texts[i].letter.empty()) title_h = std::max(title_h, plan.texts[i].title.height());
+        if (!texts[i].caption.empty())
+          caption_h = std::max(caption_h, plan.texts[i].caption.height() + kCaptionGap);
+      }
+      y += title_h + kTitleGap;
+      for (std::size_t i = first; i < last; ++i)
+        l.panels[i] = {left + (i - first) * (panel_w + kGap), y, panel_w, panel_h};
+      y += panel_h + caption_h + kRowGap;
+    }
+    if (!names.empty()) {
+      const Rect& first = l.panels[run * l.run_panels];
+      const double span = y - kRowGap - first.y;
+      TextStyle style = name_style;
+      style.h_align = HAlign::kCenter;
+      style.v_align = VAlign::kBottom;
+      style.angle_deg = 90;
+      const TextBlock fit = fit_text_block(names[run], style, span, 1, f.least);
+      style.size_pt = fit.style.size_pt;
+      plan.names.push_back({fit.lines.front(), style, first.x - 4, first.y + span / 2});
+    }
   }
   double right = 0, bottom = 0;
   for (const Rect& p : l.panels) right = std::max(right, p.x + p.width);
   for (const Rect& p : l.panels) bottom = std::max(bottom, p.y + p.height);
   l.colorbar = {right + kBarGap, l.panels.front().y, kBarWidth, bottom - l.panels.front().y};
-
-  plan.legend = {{Marker::kCandidate, "candidate"},
-                 {Marker::kElite, "elite (refits the mixture)"},
-                 {Marker::kOutlier, "outlier (dropped by the guard)"},
-                 {Marker::kBest, best_text}};
-  if (has_no_return(depth, l.crop)) plan.legend.push_back({Marker::kNoReturn, "no return"});
-  const double legend_w = l.width_pt - 2 * kMargin;
-  for (std::size_t i = 0; i < plan.legend.size(); ++i) {
-    LegendItem& item = plan.legend[i];
-    item.width = kChipWidth + 4 + measure_text(item.text, TextStyle{kSmallFont}).width;
-    double used = -kLegendSpacing;
-    if (!plan.legend_lines.empty())
-      for (std::size_t j : plan.legend_lines.back()) used += plan.legend[j].width + kLegendSpacing;
-    if (plan.legend_lines.empty() || used + kLegendSpacing + item.width > legend_w)
-      plan.legend_lines.emplace_back();
-    plan.legend_lines.back().push_back(i);
+  double legend_w = 0;
+  for (const auto& line : plan.legend_lines) {
+    double w = -kLegendSpacing;
+    for (std::size_t i : line) w += plan.legend[i].width + kLegendSpacing;
+    legend_w = std::max(legend_w, w);
   }
-  plan.legend_top = grid_top + rows * (kPanelTitleBand + panel_h + kCaptionBand) + 2;
-  l.height_pt = plan.legend_top + plan.legend_lines.size() * kLegendLine + kMargin - 4;
-  plan.title = std::move(title);
+  const double legend_top = y - kRowGap + 4;
+  l.legend = {left, legend_top, legend_w, plan.legend_lines.size() * plan.legend_line};
+  l.height_pt = legend_top + l.legend.height + kMargin - 4;
+  return plan;
+}
+
+// plan_with, with as much room right of the colour bar as its ticks and label take.
+Plan plan_grid(const cv::Mat& depth, const Extent& extent, const std::vector<PanelText>& texts,
+               const std::vector<std::string>& names, std::size_t runs, int max_columns,
+               const std::string& title, const std::vector<LegendItem>& legend,
+               const DrawnRange& range, const CemFigureOptions& o) {
+  const Fonts f = fonts_of(o);
+  double room =
+      colorbar_labels_box({0, 0, kBarWidth, 1e4}, range.lo, range.hi, range.label, f.bar, true)
+          .width;
+  Plan plan;
+  bool one_row = false;
+  for (int pass = 0; pass < 4; ++pass) {
+    plan = plan_with(depth, extent, texts, names, runs, max_columns, title, legend, range, o, room,
+                     one_row);
+    // Held by a height, the wrapped rows are too tall: a row per run of smaller panels.
+    if (!one_row && o.height_in > 0 && plan.layout.height_pt > o.height_in * kPointsPerInch &&
+        plan.layout.columns < std::min(static_cast<int>(plan.layout.run_panels), max_columns)) {
+      one_row = true;
+      continue;
+    }
+    const double needed =
+        colorbar_labels_box(plan.layout.colorbar, range.lo, range.hi, range.label, f.bar, true)
+            .width;
+    if (needed <= room + 1e-9) break;
+    room = needed;
+  }
   return plan;
 }
 
@@ -190,12 +331,18 @@ std::string comparison_title(const std::vector<std::string>& names) {
   return title.append(" through the CEM, coloured by expected quality");
 }
 
-Plan plan_cem(const cv::Mat& depth, const CemResult& cem, const render::CameraIntrinsics& k,
-              const sessions::Gripper& gripper, const CemFigureOptions& o) {
-  const int n = std::max<int>(1, static_cast<int>(cem.iterations.size()));
-  const int columns = std::min(n, kMaxColumns);
-  return plan_grid(depth, extent_of({&cem}, k, gripper), n, columns, false,
-                   o.title.empty() ? grid_title(cem) : o.title, "best grasp", o);
+std::string iteration_text(const CemIteration& it, bool long_form) {
+  std::string text = it.index == 0 ? "seeds: " : "iteration " + std::to_string(it.index) + ": ";
+  if (it.candidates.empty()) return text.append("no candidates");
+  double best = -std::numeric_limits<double>::infinity();
+  for (const CemCandidate& c : it.candidates) best = std::max(best, c.quality.expected);
+  text.append(std::to_string(it.candidates.size()));
+  if (long_form) text.append(it.candidates.size() == 1 ? " candidate" : " candidates");
+  return text.append(format(", best E %.2f", best));
+}
+
+std::string best_caption(const char* what, const CemCandidate& best) {
+  return format("%s (red): depth %.3f m, E = %.3f", what, best.grasp.depth, best.quality.expected);
 }
 
 int comparison_columns(const std::vector<const CemResult*>& runs) {
@@ -205,13 +352,129 @@ int comparison_columns(const std::vector<const CemResult*>& runs) {
   return static_cast<int>(n) + 1;
 }
 
-Plan plan_comparison(const cv::Mat& depth, const std::vector<std::string>& names,
-                     const std::vector<const CemResult*>& runs, const render::CameraIntrinsics& k,
-                     const sessions::Gripper& gripper, const CemFigureOptions& o) {
+// What a CEM figure draws, whichever kind: each panel's texts and the candidates whose ids it
+// may show (null runs: a layout without texts, for the layout functions).
+struct Figure {
+  std::vector<PanelText> texts;
+  std::vector<std::vector<const CemCandidate*>> shown;  // one per panel
+  std::vector<std::string> names;                       // the comparison's runs
+  std::size_t runs = 1;
+  int max_columns = kMaxColumns;
+  std::string title;
+  const char* best_text = "best grasp";
+  std::vector<double> expected;  // every E drawn
+};
+
+std::vector<const CemCandidate*> all_of(const CemIteration& it) {
+  std::vector<const CemCandidate*> all;
+  for (const CemCandidate& c : it.candidates) all.push_back(&c);
+  return all;
+}
+
+Figure grid_figure(const CemResult& cem, const CemFigureOptions& o) {
+  Figure f;
+  f.title = o.title.empty() ? grid_title(cem) : o.title;
+  const std::size_t n = std::max<std::size_t>(1, cem.iterations.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i >= cem.iterations.size()) {
+      f.texts.push_back({panel_letter(i), "", ""});
+      f.shown.emplace_back();
+      continue;
+    }
+    const CemIteration& it = cem.iterations[i];
+    f.texts.push_back({panel_letter(i), iteration_text(it, i == 0),
+                       i + 1 == n ? best_caption("best grasp", cem.best()) : "",
+                       iteration_text(it, false)});
+    f.shown.push_back(all_of(it));
+    for (const CemCandidate& c : it.candidates) f.expected.push_back(c.quality.expected);
+  }
+  return f;
+}
+
+Figure comparison_figure(const std::vector<std::string>& names,
+                         const std::vector<const CemResult*>& runs, const CemFigureOptions& o) {
+  Figure f;
+  f.title = o.title.empty() ? comparison_title(names) : o.title;
+  f.names = names;
+  f.runs = std::max<std::size_t>(1, runs.size());
+  f.best_text = "final grasp";
   const int columns = comparison_columns(runs);
-  return plan_grid(depth, extent_of(runs, k, gripper),
-                   std::max<int>(1, static_cast<int>(runs.size())) * columns, columns, true,
-                   o.title.empty() ? comparison_title(names) : o.title, "final grasp", o);
+  f.max_columns = columns;
+  std::size_t letter = 0;
+  for (std::size_t r = 0; r < f.runs; ++r) {
+    const CemResult* run = r < runs.size() ? runs[r] : nullptr;
+    for (int c = 0; c < columns; ++c) {
+      const std::size_t i = static_cast<std::size_t>(c);
+      if (run == nullptr || run->iterations.empty()) {
+        f.texts.push_back({panel_letter(letter++), "", ""});
+        f.shown.emplace_back();
+      } else if (c + 1 == columns) {
+        const int best_index = run->iterations[run->best_iteration].index;
+        f.texts.push_back({panel_letter(letter++),
+                           run->best_iteration == 0
+                               ? std::string("final grasp (seeds)")
+                               : format("final grasp (iteration %d)", best_index),
+                           best_caption("final", run->best())});
+        f.shown.push_back({&run->best()});
+      } else if (i < run->iterations.size()) {
+        const CemIteration& it = run->iterations[i];
+        f.texts.push_back(
+            {panel_letter(letter++), iteration_text(it, i == 0), "", iteration_text(it, false)});
+        f.shown.push_back(all_of(it));
+        for (const CemCandidate& cand : it.candidates) f.expected.push_back(cand.quality.expected);
+      } else {
+        f.texts.emplace_back();  // an empty cell
+        f.shown.emplace_back();
+      }
+    }
+  }
+  return f;
+}
+
+// The ids of a panel's candidates, best first, at their centres.
+std::vector<GraspLabel> id_labels(const CemFigureLayout& l, std::size_t panel,
+                                  std::vector<const CemCandidate*> shown) {
+  std::stable_sort(shown.begin(), shown.end(), [](const CemCandidate* a, const CemCandidate* b) {
+    return sessions::ranks_above(*a, *b);
+  });
+  std::vector<GraspLabel> labels;
+  for (const CemCandidate* c : shown)
+    labels.push_back({l.to_canvas(panel, c->grasp.center), std::to_string(c->id)});
+  return labels;
+}
+
+std::vector<LegendItem> legend_items(const cv::Mat& depth, const cv::Rect& crop, const Figure& f,
+                                     const std::string& ids_note) {
+  std::vector<LegendItem> legend{{Marker::kCandidate, "candidate"},
+                                 {Marker::kElite, "elite (refits the mixture)"},
+                                 {Marker::kOutlier, "outlier (dropped by the guard)"},
+                                 {Marker::kBest, f.best_text}};
+  if (has_no_return(depth, crop)) legend.push_back({Marker::kNoReturn, "no return"});
+  if (!ids_note.empty()) legend.push_back({Marker::kText, ids_note});
+  return legend;
+}
+
+Plan plan_figure(const cv::Mat& depth, const Extent& extent, const Figure& f,
+                 const CemFigureOptions& o) {
+  const DrawnRange range = drawn_range(o.range, f.expected);
+  const cv::Rect crop = crop_of(extent, depth.size());
+  Plan plan = plan_grid(depth, extent, f.texts, f.names, f.runs, f.max_columns, f.title,
+                        legend_items(depth, crop, f, ""), range, o);
+  if (!o.ids) return plan;
+  // Where the ids find places: the legend says how many did.
+  std::size_t placed = 0, total = 0;
+  for (std::size_t i = 0; i < f.shown.size(); ++i) {
+    const auto labels = id_labels(plan.layout, i, f.shown[i]);
+    total += labels.size();
+    placed += draw_grasp_labels(nullptr, plan.layout.panels[i], labels, TextStyle{plan.fonts.small},
+                                false);
+  }
+  const std::string note =
+      placed == total
+          ? std::string("numbers: the candidates' ids")
+          : format("numbers: candidate ids, %zu of %zu (the others had no room)", placed, total);
+  return plan_grid(depth, extent, f.texts, f.names, f.runs, f.max_columns, f.title,
+                   legend_items(depth, crop, f, note), range, o);
 }
 
 // What both figures check first; Error naming out.
@@ -222,6 +485,14 @@ void check_input(const cv::Mat& depth, const CemFigureOptions& o,
   if (!(o.panel_width_in > 0 && std::isfinite(o.panel_width_in)))
     throw_file_error(out, format("panel_width_in must be a positive number of inches, got %g",
                                  o.panel_width_in));
+  if (!(o.width_in >= 0 && std::isfinite(o.width_in)))
+    throw_file_error(
+        out, format("width_in must be 0 or a positive number of inches, got %g", o.width_in));
+  try {
+    drawn_range(o.range, {});
+  } catch (const Error& e) {
+    throw_file_error(out, e.what());
+  }
 }
 
 // which: how messages name the run ("the CEM result ", "CEM run \"NAME\" ").
@@ -279,24 +550,25 @@ void draw_outlier(cairo_t* cr, double x, double y, double unit) {
 
 void draw_best(cairo_t* cr, const sessions::Grasp2D& g, const render::CameraIntrinsics& k,
                const sessions::Gripper& gripper, double scale) {
-  cairo_set_line_width(cr, kBestLine / scale);
-  set_source(cr, kBestColor);
-  draw_grasp(cr, g, k, gripper);
+  draw_highlight(
+      cr, [&] { draw_grasp(cr, g, k, gripper); }, kBestLine / scale);
 }
 
 // The candidates of one iteration in ascending E, elites outlined, outliers crossed. Elites next
 // to each other in that order with one colour are outlined together, then drawn: where they
 // overlap they merge into one outlined shape.
 void draw_candidates(cairo_t* cr, const CemIteration& it, const Colormap& map,
-                     const render::CameraIntrinsics& k, const sessions::Gripper& gripper,
-                     double scale) {
+                     const DrawnRange& range, const render::CameraIntrinsics& k,
+                     const sessions::Gripper& gripper, double scale) {
   const std::vector<CemCandidate>& cs = it.candidates;
   std::vector<std::size_t> order(cs.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return cs[a].quality.expected < cs[b].quality.expected;
   });
-  const auto color_of = [&](std::size_t i) { return map.at(cs[order[i]].quality.expected); };
+  const auto color_of = [&](std::size_t i) {
+    return map.at(range.t(cs[order[i]].quality.expected));
+  };
   std::vector<GlyphStroke> strokes;
   for (std::size_t begin = 0, end = 0; begin < order.size(); begin = end) {
     const Rgb color = color_of(begin);
@@ -315,30 +587,22 @@ void draw_candidates(cairo_t* cr, const CemIteration& it, const Colormap& map,
     if (c.outlier) draw_outlier(cr, c.grasp.center.x(), c.grasp.center.y(), 1 / scale);
 }
 
-std::string iteration_text(const CemIteration& it, bool long_form) {
-  std::string text = it.index == 0 ? "seeds: " : "iteration " + std::to_string(it.index) + ": ";
-  if (it.candidates.empty()) return text.append("no candidates");
-  double best = -std::numeric_limits<double>::infinity();
-  for (const CemCandidate& c : it.candidates) best = std::max(best, c.quality.expected);
-  text.append(std::to_string(it.candidates.size()));
-  if (long_form || it.index == 0)
-    text.append(it.candidates.size() == 1 ? " candidate" : " candidates");
-  return text.append(format(", best E %.2f", best));
-}
-
-std::string best_caption(const char* what, const CemCandidate& best) {
-  return format("%s (red): depth %.3f m, E = %.3f", what, best.grasp.depth, best.quality.expected);
-}
-
 void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
   cairo_t* cr = canvas.cr();
-  TextStyle text{kSmallFont};
+  canvas.mark(BoxKind::kLegend, plan.layout.legend, "legend");
+  TextStyle text{plan.fonts.small};
   text.v_align = VAlign::kCenter;
+  text.within = true;
   for (std::size_t line = 0; line < plan.legend_lines.size(); ++line) {
-    const double y = plan.legend_top + (line + 0.5) * kLegendLine;
-    double x = plan.layout.panels.front().x;
+    const double y = plan.layout.legend.y + (line + 0.5) * plan.legend_line;
+    double x = plan.layout.legend.x;
     for (std::size_t i : plan.legend_lines[line]) {
       const LegendItem& item = plan.legend[i];
+      if (item.marker == Marker::kText) {
+        canvas.draw_text(x, y, item.text, text);
+        x += item.width + kLegendSpacing;
+        continue;
+      }
       const Rect chip{x, y - kChipHeight / 2, kChipWidth, kChipHeight};
       canvas.fill_rect(chip, item.marker == Marker::kNoReturn ? faded(kNoReturnColor) : kChipColor);
       const double cx = x + kChipWidth / 2;
@@ -363,11 +627,11 @@ void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
           draw_outlier(cr, cx, y, 1);
           break;
         case Marker::kBest:
-          cairo_set_line_width(cr, kBestLine);
-          set_source(cr, kBestColor);
-          draw_legend_glyph(cr, cx, y);
+          draw_highlight(
+              cr, [&] { draw_legend_glyph(cr, cx, y); }, kBestLine);
           break;
         case Marker::kNoReturn:
+        case Marker::kText:
           break;
       }
       cairo_restore(cr);
@@ -377,13 +641,34 @@ void draw_legend(Canvas& canvas, const Plan& plan, const Colormap& map) {
   }
 }
 
-void draw_title_and_bar(Canvas& canvas, const Plan& plan, const Colormap& map) {
+// A panel's frame, its mark on the page, its title above it and its caption under it.
+void draw_panel_texts(Canvas& canvas, const Rect& p, const PanelText& what, const PlannedPanel& t) {
+  if (what.letter.empty()) return;
+  draw_frame(canvas, p);
+  canvas.mark(BoxKind::kPanel, p, "panel " + what.letter);
+  const double top = p.y - kTitleGap - t.title.height();
+  draw_text_block(canvas, p.x, top, t.head);
+  draw_text_block(canvas, p.x + t.head.width(), top, t.title);
+  if (!what.caption.empty()) draw_text_block(canvas, p.x, p.y + p.height + kCaptionGap, t.caption);
+}
+
+// Everything but the image panels' contents: frames, texts, ids, scale bar, colour bar, legend.
+void draw_figure_parts(Canvas& canvas, const Plan& plan, const Figure& f, const Colormap& map,
+                       std::size_t scale_panel, const cv::Mat& depth,
+                       const render::CameraIntrinsics& k, const CemFigureOptions& o) {
   const CemFigureLayout& l = plan.layout;
-  TextStyle title{kTitleFont};
-  title.v_align = VAlign::kTop;
-  canvas.draw_text(l.panels.front().x, kMargin, plan.title,
-                   fitted(plan.title, title, l.width_pt - l.panels.front().x - kMargin));
-  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
+  for (std::size_t i = 0; i < l.panels.size(); ++i) {
+    draw_panel_texts(canvas, l.panels[i], f.texts[i], plan.texts[i]);
+    if (o.ids)
+      draw_grasp_labels(&canvas, l.panels[i], id_labels(l, i, f.shown[i]),
+                        TextStyle{plan.fonts.small}, false);
+  }
+  draw_scale_bar(canvas, l.panels[scale_panel], depth, l.crop, l.scale, k, o.font_pt);
+  for (const RunName& name : plan.names) canvas.draw_text(name.x, name.y, name.text, name.style);
+  draw_text_block(canvas, l.panels.front().x, kMargin, plan.title);
+  draw_colorbar(canvas, l.colorbar, map, plan.range.lo, plan.range.hi, plan.range.label,
+                plan.fonts.bar, true);
+  draw_legend(canvas, plan, map);
 }
 
 }  // namespace
@@ -395,14 +680,19 @@ Eigen::Vector2d CemFigureLayout::to_canvas(std::size_t panel, const Eigen::Vecto
 CemFigureLayout cem_figure_layout(const cv::Mat& depth, const sessions::CemResult& cem,
                                   const render::CameraIntrinsics& k,
                                   const sessions::Gripper& gripper, const CemFigureOptions& o) {
-  return plan_cem(depth, cem, k, gripper, o).layout;
+  return plan_figure(depth, extent_of({&cem}, k, gripper), grid_figure(cem, o), o).layout;
 }
 
 CemFigureLayout cem_comparison_layout(const cv::Mat& depth,
                                       const std::vector<const sessions::CemResult*>& runs,
                                       const render::CameraIntrinsics& k,
-                                      const sessions::Gripper& gripper, const CemFigureOptions& o) {
-  return plan_comparison(depth, std::vector<std::string>(runs.size()), runs, k, gripper, o).layout;
+                                      const sessions::Gripper& gripper, const CemFigureOptions& o,
+                                      const std::vector<std::string>& given) {
+  std::vector<std::string> names = given;
+  if (names.empty())
+    for (std::size_t i = 0; i < runs.size(); ++i) names.push_back("run " + std::to_string(i + 1));
+  return plan_figure(depth, extent_of(runs, k, gripper), comparison_figure(names, runs, o), o)
+      .layout;
 }
 
 void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
@@ -410,8 +700,9 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
                       const CemFigureOptions& o, const std::filesystem::path& out) {
   check_input(depth, o, out);
   check_run(cem, out, "the CEM result ");
-  const Colormap map = Colormap::named(o.colormap);
-  const Plan plan = plan_cem(depth, cem, k, gripper, o);
+  const Colormap map = named_colormap(o.colormap, out);
+  const Figure f = grid_figure(cem, o);
+  const Plan plan = plan_figure(depth, extent_of({&cem}, k, gripper), f, o);
   const CemFigureLayout& l = plan.layout;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
@@ -419,24 +710,13 @@ void write_cem_figure(const cv::Mat& depth, const sessions::CemResult& cem,
 
   const std::size_t last = cem.iterations.size() - 1;
   for (std::size_t i = 0; i <= last; ++i) {
-    const Rect& p = l.panels[i];
-    enter_depth_panel(cr, l, p, background);
-    draw_candidates(cr, cem.iterations[i], map, k, gripper, l.scale);
+    enter_depth_panel(cr, l, l.panels[i], background);
+    draw_candidates(cr, cem.iterations[i], map, plan.range, k, gripper, l.scale);
     if (i == last) draw_best(cr, cem.best().grasp, k, gripper, l.scale);
     cairo_restore(cr);
-    draw_frame(canvas, p);
-    draw_panel_title(canvas, p, panel_letter(i), iteration_text(cem.iterations[i], i == 0),
-                     kPanelFont);
   }
   // One scale bar for all the panels, which share the crop and the scale: in the last.
-  const Rect& p = l.panels[last];
-  draw_scale_bar(canvas, p, depth, l.crop, l.scale, k);
-  TextStyle caption{kSmallFont};
-  caption.v_align = VAlign::kTop;
-  const std::string text = best_caption("best grasp", cem.best());
-  canvas.draw_text(p.x, p.y + p.height + 4, text, fitted(text, caption, p.width));
-  draw_title_and_bar(canvas, plan, map);
-  draw_legend(canvas, plan, map);
+  draw_figure_parts(canvas, plan, f, map, last, depth, k, o);
   canvas.save();
 }
 
@@ -455,54 +735,27 @@ void write_cem_comparison_figure(const cv::Mat& depth, const std::vector<std::st
     if (!runs[r]) throw_file_error(out, which + "is missing (null)");
     check_run(*runs[r], out, which);
   }
-  const Colormap map = Colormap::named(o.colormap);
-  const Plan plan = plan_comparison(depth, names, runs, k, gripper, o);
+  const Colormap map = named_colormap(o.colormap, out);
+  const Figure f = comparison_figure(names, runs, o);
+  const Plan plan = plan_figure(depth, extent_of(runs, k, gripper), f, o);
   const CemFigureLayout& l = plan.layout;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   const FadedDepth background = faded_depth(depth, l.crop);
 
-  std::size_t letter = 0;
-  TextStyle caption{kSmallFont};
-  caption.v_align = VAlign::kTop;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const CemResult& run = *runs[r];
-    const auto panel = [&](std::size_t c) -> const Rect& { return l.panels[r * l.columns + c]; };
+    const auto panel = [&](std::size_t c) -> const Rect& { return l.panels[r * l.run_panels + c]; };
     for (std::size_t i = 0; i < run.iterations.size(); ++i) {
       enter_depth_panel(cr, l, panel(i), background);
-      draw_candidates(cr, run.iterations[i], map, k, gripper, l.scale);
+      draw_candidates(cr, run.iterations[i], map, plan.range, k, gripper, l.scale);
       cairo_restore(cr);
-      draw_frame(canvas, panel(i));
-      draw_panel_title(canvas, panel(i), panel_letter(letter++),
-                       iteration_text(run.iterations[i], i == 0), kPanelFont);
     }
-    const Rect& final_panel = panel(l.columns - 1);
-    enter_depth_panel(cr, l, final_panel, background);
+    enter_depth_panel(cr, l, panel(l.run_panels - 1), background);
     draw_best(cr, run.best().grasp, k, gripper, l.scale);
     cairo_restore(cr);
-    draw_frame(canvas, final_panel);
-    draw_panel_title(canvas, final_panel, panel_letter(letter++),
-                     run.best_iteration == 0 ? std::string("final grasp (seeds)")
-                                             : format("final grasp (iteration %d)",
-                                                      run.iterations[run.best_iteration].index),
-                     kPanelFont);
-    if (r + 1 == runs.size()) draw_scale_bar(canvas, final_panel, depth, l.crop, l.scale, k);
-    const std::string text = best_caption("final", run.best());
-    canvas.draw_text(final_panel.x, final_panel.y + final_panel.height + 4, text,
-                     fitted(text, caption, final_panel.width));
-
-    // The run's name along the left of its row, reading upwards.
-    const Rect& first = panel(0);
-    TextStyle name{10};
-    name.bold = true;
-    name.h_align = HAlign::kCenter;
-    name.v_align = VAlign::kBottom;
-    name.angle_deg = 90;
-    canvas.draw_text(first.x - 4, first.y + first.height / 2, names[r],
-                     fitted(names[r], name, first.height));
   }
-  draw_title_and_bar(canvas, plan, map);
-  draw_legend(canvas, plan, map);
+  draw_figure_parts(canvas, plan, f, map, l.panels.size() - 1, depth, k, o);
   canvas.save();
 }
 

@@ -158,14 +158,17 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   std::vector<LegendEntry> legend_;  // in the order added
 };
 
-// A vertical colour bar in bar (points): the map from lo (bottom) to hi (top), 1-2-5 ticks on
-// its right labelled in 9 pt, and label along its right side, reading upwards. Needs about 45 pt
-// right of the bar.
+// A vertical colour bar in bar (points), marked on the page as the colour bar: the map from lo
+// (bottom) to hi (top), 1-2-5 ticks on its right (as many as its height holds, 6 at most)
+// labelled in 9 pt, and label along its right side in 10 pt, reading upwards (wrap_label: wrapped
+// onto more lines where it is longer than the bar). font_pt > 0: ticks and label in font_pt.
+// Needs about 45 pt right of the bar (colorbar_labels_box says how much).
 void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
-                   const std::string& label);
+                   const std::string& label, double font_pt = 0, bool wrap_label = false);
 // What draw_colorbar draws right of bar: its ticks, their labels and its label, in points.
 GRASPSCOPE_OVERLAYS_INTERNAL Rect colorbar_labels_box(const Rect& bar, double lo, double hi,
-                                                      const std::string& label);
+                                                      const std::string& label, double font_pt = 0,
+                                                      bool wrap_label = false);
 
 // Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
 // areas share one left and right edge and have heights in proportion to weights (empty: equal).

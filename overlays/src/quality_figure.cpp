@@ -10,15 +10,17 @@
 #include "chart.hpp"
 #include "figure_parts.hpp"
 #include "grasp_glyph.hpp"
+#include "grasp_labels.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
+#include "phrase_lines.hpp"
 #include "scale_bar.hpp"
+#include "text_block.hpp"
 
 namespace graspscope::overlays {
 namespace {
 
 constexpr double kPadPixels = 40;  // image pixels shown around the grasps
-constexpr Rgb kBestColor{228, 26, 28};
 
 // The part of the image the grasps cover, padded, within the image.
 cv::Rect grasp_region(const std::vector<sessions::Grasp2D>& grasps,
@@ -38,24 +40,80 @@ cv::Rect grasp_region(const std::vector<sessions::Grasp2D>& grasps,
 }
 
 // Layout, points.
-constexpr double kTop = 30, kBottom = 30, kLeft = 10, kBarRoom = 70, kBarGap = 12, kBarWidth = 12;
+constexpr double kMargin = 10, kTitleGap = 8, kCaptionGap = 8, kBarGap = 12, kBarWidth = 12;
+constexpr double kTitleFont = 11, kCaptionFont = 10, kLabelFont = 7;
+
+struct Fonts {
+  double title, caption, label, bar, least;  // bar 0: the colour bar's own
+};
+Fonts fonts_of(const QualityFigureOptions& o) {
+  if (o.font_pt <= 0) return {kTitleFont, kCaptionFont, kLabelFont, 0, 6};
+  const double f = o.font_pt;
+  return {std::max(f, kTitleFont * f / kCaptionFont), f, f, f, f};
+}
+
+std::string title_of(const std::vector<sessions::Grasp2D>& grasps, const QualityFigureOptions& o) {
+  return o.title.empty() ? std::to_string(grasps.size()) + " grasps coloured by expected quality"
+                         : o.title;
+}
+
+std::string caption_of(double depth, double e) {
+  return format("best grasp (red): depth %.3f m, E = %.3f", depth, e);
+}
+
+struct Plan {
+  QualityFigureLayout layout;
+  Fonts fonts;
+  DrawnRange range;
+  TextBlock title, caption;
+};
+
+// caption: the best grasp's, or empty. The digits of DejaVu Sans are of one width, so any E and
+// depth give the caption's size.
+Plan plan_of(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
+             const render::CameraIntrinsics& k, const QualityFigureOptions& o,
+             const std::vector<double>& expected, const std::string& caption) {
+  Plan plan;
+  plan.fonts = fonts_of(o);
+  plan.range = drawn_range(o.range, expected);
+  QualityFigureLayout& l = plan.layout;
+  l.crop = grasp_region(grasps, k, depth.size());
+  const double width = o.width_in * kPointsPerInch;
+  double room = 0;
+  for (int pass = 0; pass < 3; ++pass) {  // the bar's label wraps as the panel gets shorter
+    const double bar_h = pass == 0 ? 1e4 : l.colorbar.height;
+    const double needed = colorbar_labels_box({0, 0, kBarWidth, bar_h}, plan.range.lo,
+                                              plan.range.hi, plan.range.label, plan.fonts.bar, true)
+                              .width;
+    if (pass > 0 && needed <= room + 1e-9) break;
+    room = needed;
+    const double panel_w = std::max(kMinQualityPanelIn * kPointsPerInch,
+                                    width - 2 * kMargin - kBarGap - kBarWidth - room);
+    l.width_pt = 2 * kMargin + panel_w + kBarGap + kBarWidth + room;
+    l.scale = panel_w / l.crop.width;
+    plan.title = fit_text_block(title_of(grasps, o), TextStyle{plan.fonts.title},
+                                l.width_pt - 2 * kMargin, 3, plan.fonts.least);
+    const double top = kMargin + plan.title.height() + kTitleGap;
+    l.panel = {kMargin, top, panel_w, l.crop.height * l.scale};
+    l.colorbar = {kMargin + panel_w + kBarGap, top, kBarWidth, l.panel.height};
+    plan.caption = caption.empty() ? TextBlock{TextStyle{}, {}}
+                                   : phrase_block(caption, TextStyle{plan.fonts.caption}, panel_w,
+                                                  3, plan.fonts.least);
+    l.height_pt = top + l.panel.height +
+                  (caption.empty() ? 0 : kCaptionGap + plan.caption.height()) + kMargin;
+  }
+  return plan;
+}
 
 }  // namespace
 
 QualityFigureLayout quality_figure_layout(const cv::Mat& depth,
                                           const std::vector<sessions::Grasp2D>& grasps,
                                           const render::CameraIntrinsics& k,
-                                          const QualityFigureOptions& o) {
-  QualityFigureLayout l;
-  l.crop = grasp_region(grasps, k, depth.size());
-  l.width_pt = o.width_in * kPointsPerInch;
-  const double panel_w = l.width_pt - kLeft - kBarRoom;
-  l.scale = panel_w / l.crop.width;
-  const double panel_h = l.crop.height * l.scale;
-  l.panel = {kLeft, kTop, panel_w, panel_h};
-  l.colorbar = {kLeft + panel_w + kBarGap, kTop, kBarWidth, panel_h};
-  l.height_pt = kTop + panel_h + kBottom;
-  return l;
+                                          const QualityFigureOptions& o,
+                                          const std::vector<double>& expected) {
+  const bool best = o.highlight_best && !grasps.empty();
+  return plan_of(depth, grasps, k, o, expected, best ? caption_of(0, 0) : "").layout;
 }
 
 void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Grasp2D>& grasps,
@@ -66,10 +124,24 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
     throw_file_error(out, "one expected quality per grasp is needed");
   if (!o.classes.empty() && o.classes.size() != grasps.size())
     throw_file_error(out, "one class per grasp is needed for the class labels");
+  if (!o.ids.empty() && o.ids.size() != grasps.size())
+    throw_file_error(out, "one id per grasp is needed for the id labels");
   if (!o.color.empty() && (o.color.type() != CV_8UC3 || o.color.size() != depth.size()))
     throw_file_error(out, "the colour image must be 8-bit BGR of the depth image's size");
-  const Colormap map = Colormap::named(o.colormap);
-  const QualityFigureLayout l = quality_figure_layout(depth, grasps, k, o);
+  const Colormap map = named_colormap(o.colormap, out);
+  std::vector<std::size_t> order(grasps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
+  const bool best = o.highlight_best && !grasps.empty();
+  Plan plan;
+  try {
+    plan = plan_of(depth, grasps, k, o, expected,
+                   best ? caption_of(grasps[order.back()].depth, expected[order.back()]) : "");
+  } catch (const Error& e) {
+    throw_file_error(out, e.what());
+  }
+  const QualityFigureLayout& l = plan.layout;
   const cv::Rect& roi = l.crop;
   const Rect& panel = l.panel;
   const double scale = l.scale;
@@ -88,53 +160,37 @@ void write_quality_figure(const cv::Mat& depth, const std::vector<sessions::Gras
   // Faded, so that the dark end of the colour map stands out on far depths too.
   cairo_set_source_rgba(cr, 1, 1, 1, kDepthFade);
   cairo_paint(cr);
-  std::vector<std::size_t> order(grasps.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return expected[a] < expected[b]; });
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   std::vector<GlyphStroke> strokes;
   for (std::size_t i : order)
-    strokes.push_back({&grasps[i], map.at(expected[i]), o.glyph.line_width / scale});
+    strokes.push_back({&grasps[i], map.at(plan.range.t(expected[i])), o.glyph.line_width / scale});
   draw_grasps(cr, strokes, k, gripper, o.glyph);
-  const bool best = o.highlight_best && !grasps.empty();
-  if (best) {
-    cairo_set_line_width(cr, 2 * o.glyph.line_width / scale);
-    set_source(cr, kBestColor);
-    draw_grasp(cr, grasps[order.back()], k, gripper, o.glyph);
-  }
-  cairo_restore(cr);
-  // Class labels in points beside each centre, over everything (text does not scale with pixels).
-  if (!o.classes.empty()) {
-    TextStyle label{7};
-    label.v_align = VAlign::kCenter;
-    for (std::size_t i : order) {
-      const Eigen::Vector2d c = grasps[i].center;
-      if (!roi.contains(cv::Point(static_cast<int>(c.x()), static_cast<int>(c.y())))) continue;
-      canvas.draw_text(panel.x + (c.x() - roi.x) * scale + 4, panel.y + (c.y() - roi.y) * scale,
-                       std::to_string(o.classes[i]), label);
-    }
-  }
-  draw_frame(canvas, panel);
-  draw_scale_bar(canvas, panel, depth, roi, scale, k);
-
-  TextStyle title{11};
-  title.v_align = VAlign::kBottom;
-  canvas.draw_text(panel.x, panel.y - 8,
-                   o.title.empty()
-                       ? std::to_string(grasps.size()) + " grasps coloured by expected quality"
-                       : o.title,
-                   title);
   if (best) {
     const sessions::Grasp2D& g = grasps[order.back()];
-    char caption[96];
-    std::snprintf(caption, sizeof caption, "best grasp (red): depth %.3f m, E = %.3f", g.depth,
-                  expected[order.back()]);
-    TextStyle text{10};
-    text.v_align = VAlign::kTop;
-    canvas.draw_text(panel.x, panel.y + panel.height + 8, caption, text);
+    draw_highlight(
+        cr, [&] { draw_grasp(cr, g, k, gripper, o.glyph); }, 2 * o.glyph.line_width / scale);
   }
-  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
+  cairo_restore(cr);
+  draw_frame(canvas, panel);
+  canvas.mark(BoxKind::kPanel, panel, "image");
+  // Labels in points beside each centre, best first (text does not scale with pixels).
+  if (!o.classes.empty() || !o.ids.empty()) {
+    std::vector<GraspLabel> labels;
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      const std::size_t i = *it;
+      std::string text = o.ids.empty() ? "" : std::to_string(o.ids[i]);
+      if (!o.classes.empty()) text += (text.empty() ? "" : ": ") + std::to_string(o.classes[i]);
+      const Eigen::Vector2d& c = grasps[i].center;
+      labels.push_back(
+          {{panel.x + (c.x() - roi.x) * scale, panel.y + (c.y() - roi.y) * scale}, text});
+    }
+    draw_grasp_labels(&canvas, panel, labels, TextStyle{plan.fonts.label}, true);
+  }
+  draw_scale_bar(canvas, panel, depth, roi, scale, k, o.font_pt);
+  draw_text_block(canvas, panel.x, kMargin, plan.title);
+  if (best) draw_text_block(canvas, panel.x, panel.y + panel.height + kCaptionGap, plan.caption);
+  draw_colorbar(canvas, l.colorbar, map, plan.range.lo, plan.range.hi, plan.range.label,
+                plan.fonts.bar, true);
   canvas.save();
 }
 

@@ -97,15 +97,16 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
   EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
-  // Held by the height: the CEM grid's legend wraps onto more lines as it narrows, so its height
-  // steps; the figure is the largest that is no taller than asked.
-  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 100,2 --dpi 100 --out " +
+  // Held by the height: the CEM grid's legend and titles wrap onto more lines as it narrows, so
+  // its height steps; the figure is the largest that is no taller than asked. (2 in no longer
+  // holds its 7 pt text, which does not shrink: 3 in.)
+  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 100,3 --dpi 100 --out " +
                            quoted(path("tall.png")))
                 .exit_code,
             0);
   const auto tall = overlays::read_png_image(path("tall.png"));
-  EXPECT_LE(tall.height, 201);
-  EXPECT_GT(tall.height, 170);
+  EXPECT_LE(tall.height, 301);
+  EXPECT_GT(tall.height, 255);
   // The sampling figure by its width, the crops by their cells' size: both to the width asked.
   for (const std::string kind : {"sampling", "crops"}) {
     const auto sized = run_graspscope("figure " + kind + " --in " + results() +

@@ -16,6 +16,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/page_layout.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::overlays {
@@ -182,6 +183,61 @@ TEST(CemFigure, GridWrapsAtFourPanelsAndNamesItsPanels) {
                                  testing::quoted(dir / "grid.svg"))
                 .exit_code,
             0);
+}
+
+// A run of the seeds and three iterations, side by side on the table.
+CemResult four_iterations() {
+  CemResult cem;
+  for (int i = 0; i < 4; ++i) {
+    CemIteration it;
+    it.index = i;
+    it.candidates = {candidate(280 + 20 * i, 240, 0.2 * i), candidate(300, 260 + 5 * i, 0.1)};
+    it.candidates[0].id = 2 * i, it.candidates[1].id = 2 * i + 1;
+    cem.iterations.push_back(it);
+  }
+  cem.best_iteration = 3;
+  return cem;
+}
+
+TEST(CemFigure, AtAColumnsWidthFourPanelsWrapTwoByTwoAndNothingMeets) {
+  testing::ScratchDir dir;
+  const cv::Mat depth = scene();
+  const CemResult cem = four_iterations();
+  for (const double width : {3.5, 7.0}) {
+    CemFigureOptions o;
+    o.width_in = width;
+    o.font_pt = 7;
+    const CemFigureLayout l = cem_figure_layout(depth, cem, kCamera, kGripper, o);
+    EXPECT_NEAR(l.width_pt, width * kPointsPerInch, 1e-6);
+    ASSERT_EQ(l.panels.size(), 4u);
+    if (width == 3.5) {
+      // 2 x 2: panels 0 and 2 share a column, 0 and 1 a row, the second row below the first.
+      EXPECT_EQ(l.columns, 2);
+      EXPECT_DOUBLE_EQ(l.panels[2].x, l.panels[0].x);
+      EXPECT_DOUBLE_EQ(l.panels[3].x, l.panels[1].x);
+      EXPECT_DOUBLE_EQ(l.panels[1].y, l.panels[0].y);
+      EXPECT_DOUBLE_EQ(l.panels[3].y, l.panels[2].y);
+      EXPECT_GT(l.panels[2].y, l.panels[1].y + l.panels[1].height);
+    } else {
+      EXPECT_EQ(l.columns, 4);  // a row of four panels over an inch wide
+      for (const Rect& p : l.panels) EXPECT_DOUBLE_EQ(p.y, l.panels[0].y);
+    }
+    for (const Rect& p : l.panels) EXPECT_GE(p.width, kMinCemPanelIn * kPointsPerInch);
+    LayoutRecorder recorder;
+    write_cem_figure(depth, cem, kCamera, kGripper, o, dir / "grid.png");
+    ASSERT_EQ(recorder.pages().size(), 1u);
+    const PageLayout& page = recorder.pages().front();
+    EXPECT_EQ(layout_problems(page, 7), std::vector<std::string>{}) << width;
+    std::size_t panels = 0, bars = 0, legends = 0;
+    for (const LayoutBox& b : page.boxes) {
+      panels += b.kind == BoxKind::kPanel;
+      bars += b.kind == BoxKind::kColorbar;
+      legends += b.kind == BoxKind::kLegend;
+    }
+    EXPECT_EQ(panels, 4u);
+    EXPECT_EQ(bars, 1u);
+    EXPECT_EQ(legends, 1u);
+  }
 }
 
 TEST(CemFigure, SameInputGivesSameBytesAndSvgAndPdfRenderBack) {

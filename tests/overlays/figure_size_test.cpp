@@ -159,7 +159,8 @@ std::vector<SizedKind> sized_kinds() {
        }},
       {"compare", CemFigureOptions{}.panel_width_in,
        [=](double w) {
-         return page_of(cem_comparison_layout(depth, runs, kCamera, kGripper, cem_options(w)));
+         return page_of(
+             cem_comparison_layout(depth, runs, kCamera, kGripper, cem_options(w), {"one", "two"}));
        },
        [=](double w, const fs::path& out) {
          write_cem_comparison_figure(depth, {"one", "two"}, runs, kCamera, kGripper, cem_options(w),

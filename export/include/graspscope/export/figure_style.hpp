@@ -3,10 +3,13 @@
 // `graspscope figure`.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "graspscope/overlays/glyph_style.hpp"
+#include "graspscope/overlays/quality_range.hpp"
 
 namespace graspscope::exporting {
 
@@ -24,6 +27,12 @@ struct FigureStyle {
   overlays::GlyphStyle glyph;
   bool class_labels = false;
   bool on_color = false;
+  // grasps, cem, compare (and seeds): E's range over the colour map (--vmin/--vmax, or fitted to
+  // the E drawn), and each grasp's id beside it.
+  overlays::QualityRange range;
+  bool ids = false;
+  // grasps: the CEM iteration drawn (0: the seeds); empty: the last.
+  std::optional<std::size_t> iteration;
 };
 
 }  // namespace graspscope::exporting
