@@ -18,10 +18,23 @@ struct FigureOptions {
   std::vector<std::string> names;
   std::string out;
   exporting::FigureStyle style;
+  bool range_fixed = false;  // --vmin or --vmax given
 };
+
+// --vmin, --vmax and --auto-range: one colour range of E, or an Error naming the option.
+void check_range(const exporting::FigureStyle& style, bool fixed) {
+  if (style.range.fit_to_data && fixed)
+    throw Error("--auto-range fits the colour range to the data: give it or --vmin/--vmax");
+  if (!(style.range.vmin < style.range.vmax))
+    throw Error("--vmin/--vmax: the colour range of E needs vmin < vmax, got " +
+                std::to_string(style.range.vmin) + " to " + std::to_string(style.range.vmax));
+}
 
 int run(const FigureOptions& o) {
   const bool compare = o.kind == "compare";
+  check_range(o.style, o.range_fixed);
+  if (o.style.iteration && o.kind != "grasps")
+    throw Error("--iteration: only the grasps figure draws one iteration (cem draws them all)");
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
   overlays::Colormap::named(o.style.colormap);  // an Error listing the names
@@ -91,7 +104,24 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_flag("--class-labels", o->style.class_labels, "grasps: each grasp's class beside it");
   cmd->add_flag("--on-color", o->style.on_color,
                 "grasps: on the colour image (color.png of the folder) instead of the depth");
-  cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+  auto* vmin = cmd->add_option("--vmin", o->style.range.vmin,
+                               "grasps, cem, compare: E at the colour map's first colour")
+                   ->capture_default_str();
+  auto* vmax = cmd->add_option("--vmax", o->style.range.vmax,
+                               "grasps, cem, compare: E at the colour map's last colour")
+                   ->capture_default_str();
+  cmd->add_flag("--auto-range", o->style.range.fit_to_data,
+                "grasps, cem, compare: the colour range fitted to the E drawn (the bar says so)");
+  cmd->add_flag(
+      "--ids", o->style.ids,
+      "grasps, cem, compare: each grasp's id beside it (cem, compare: where it has room)");
+  cmd->add_option_function<std::size_t>(
+      "--iteration", [o](std::size_t k) { o->style.iteration = k; },
+      "grasps: draw CEM iteration K's candidates (0: the seeds; default: the last)");
+  cmd->callback([o, vmin, vmax, &action] {
+    o->range_fixed = vmin->count() > 0 || vmax->count() > 0;
+    action = [o] { return run(*o); };
+  });
 }
 
 }  // namespace graspscope::app

@@ -120,6 +120,28 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
             0);
 }
 
+TEST_F(FigureCommand, IterationRangeAndIdsChangeTheGraspsFigure) {
+  // The run has the seeds and 2 iterations: --iteration 2 is the default's last one.
+  auto draw = [](const std::string& args, const std::string& name) {
+    const auto fig =
+        run_graspscope("figure " + args + " --in " + results() + " --out " + quoted(path(name)));
+    EXPECT_EQ(fig.exit_code, 0) << args << ": " << fig.err;
+    return read_text(path(name));
+  };
+  const std::string last = draw("grasps", "g.png");
+  EXPECT_EQ(draw("grasps --iteration 2", "g2.png"), last);
+  EXPECT_NE(draw("grasps --iteration 0", "g0.png"), last);
+  EXPECT_EQ(draw("grasps --vmin 0 --vmax 1", "g01.png"), last);
+  EXPECT_NE(draw("grasps --vmin 0.1 --vmax 0.6", "gv.png"), last);
+  EXPECT_NE(draw("grasps --auto-range", "ga.png"), last);
+  EXPECT_NE(draw("grasps --ids", "gi.png"), last);
+  for (const std::string kind : {"cem", "compare"}) {
+    const std::string in = kind == "compare" ? " --in " + results() : "";
+    EXPECT_NE(draw(kind + in + " --auto-range --ids", kind + "-a.png"),
+              draw(kind + in, kind + "-d.png"));
+  }
+}
+
 TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   auto expect_bad = [](const std::string& args, const std::string& fragment) {
     const auto r = run_graspscope(args);
@@ -140,6 +162,16 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
              "--size: each side is 1 to 100 inches, got 0.1");
   expect_bad("figure cem --in " + results() + " --size page --out " + quoted(path("c.png")),
              "--size: expected column, text, W or W,H in inches, got 'page'");
+  expect_bad("figure grasps --iteration 3 --in " + results() + " --out " + quoted(path("c.png")),
+             "--iteration 3 is out of range: the run has iterations 0 (the seeds) to 2");
+  expect_bad("figure cem --iteration 1 --in " + results() + " --out " + quoted(path("c.png")),
+             "--iteration: only the grasps figure");
+  expect_bad(
+      "figure grasps --vmin 0.6 --vmax 0.2 --in " + results() + " --out " + quoted(path("c.png")),
+      "needs vmin < vmax");
+  expect_bad(
+      "figure grasps --vmin 0.2 --auto-range --in " + results() + " --out " + quoted(path("c.png")),
+      "--auto-range fits the colour range to the data");
   write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
   expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
              "not a session's results.json");

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/page_layout.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::overlays {
@@ -93,6 +96,132 @@ TEST(QualityFigure, OnTheColourImageWithGlyphOptions) {
   EXPECT_THROW(write_quality_figure(depth, {g}, {0.5}, render::primesense_intrinsics(), {}, o,
                                     dir / "x.png"),
                Error);
+}
+
+}  // namespace
+}  // namespace graspscope::overlays
+
+namespace graspscope::overlays {
+namespace {
+
+TEST(QualityFigure, VminVmaxMapEOntoTheColourMapAndAutoRangeSaysSo) {
+  testing::ScratchDir dir;
+  const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  sessions::Grasp2D g;
+  g.center = {320, 240};
+  g.depth = 0.68;
+  QualityFigureOptions o;
+  o.highlight_best = false;
+  o.range = {0.2, 0.4};
+  write_quality_figure(depth, {g}, {0.3}, render::primesense_intrinsics(), {}, o, dir / "r.png");
+  const Colormap viridis = Colormap::named("viridis");
+  // The panel's pixels only: the colour bar holds every colour.
+  const QualityFigureLayout l =
+      quality_figure_layout(depth, {g}, render::primesense_intrinsics(), o);
+  auto in_panel = [&](const PngImage& png, Rgb c) {
+    int n = 0;
+    for (int y = static_cast<int>(l.panel.y * o.dpi / 72) + 2;
+         y < static_cast<int>((l.panel.y + l.panel.height) * o.dpi / 72) - 2; ++y)
+      for (int x = static_cast<int>(l.panel.x * o.dpi / 72) + 2;
+           x < static_cast<int>((l.panel.x + l.panel.width) * o.dpi / 72) - 2; ++x) {
+        const Rgb p = png.at(x, y);
+        n += std::abs(p.r - c.r) + std::abs(p.g - c.g) + std::abs(p.b - c.b) <= 12;
+      }
+    return n;
+  };
+  const PngImage png = read_png_image(dir / "r.png");
+  // E = 0.3 in [0.2, 0.4] takes the map's colour at (0.3 - 0.2) / (0.4 - 0.2) = 0.5.
+  EXPECT_GT(in_panel(png, viridis.at(0.5)), 40);
+  EXPECT_LT(in_panel(png, viridis.at(0.3)), 5);  // not its colour on the default range
+  o.range = {};
+  write_quality_figure(depth, {g}, {0.3}, render::primesense_intrinsics(), {}, o, dir / "d.png");
+  EXPECT_GT(in_panel(read_png_image(dir / "d.png"), viridis.at(0.3)), 40);
+  EXPECT_LT(in_panel(read_png_image(dir / "d.png"), viridis.at(0.5)), 5);
+  // Fitted to E 0.1 and 0.45: the bar's label says so, its ticks stay within the data.
+  o.range.fit_to_data = true;
+  sessions::Grasp2D h = g;
+  h.center = {320, 300};
+  LayoutRecorder recorder;
+  write_quality_figure(depth, {g, h}, {0.1, 0.45}, render::primesense_intrinsics(), {}, o,
+                       dir / "a.png");
+  ASSERT_EQ(recorder.pages().size(), 1u);
+  bool said = false;
+  for (const LayoutBox& b : recorder.pages().front().boxes)
+    said = said || b.label == "expected quality (range fitted to the data)" ||
+           b.label.find("fitted") != std::string::npos;
+  EXPECT_TRUE(said);
+  o.range = {0.5, 0.5};
+  EXPECT_THROW(write_quality_figure(depth, {g}, {0.3}, render::primesense_intrinsics(), {}, o,
+                                    dir / "bad.png"),
+               Error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+}
+
+TEST(QualityFigure, IdsAreDrawnBesideTheirGraspsApartFromEachOther) {
+  testing::ScratchDir dir;
+  const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  std::vector<sessions::Grasp2D> grasps(3);
+  for (int i = 0; i < 3; ++i) {
+    grasps[i].center = {300.0 + 4 * i, 240.0};  // crowded: their labels must move apart
+    grasps[i].depth = 0.68;
+  }
+  QualityFigureOptions o;
+  o.ids = {7, 42, 1234};
+  o.font_pt = 7;
+  LayoutRecorder recorder;
+  write_quality_figure(depth, grasps, {0.2, 0.5, 0.9}, render::primesense_intrinsics(), {}, o,
+                       dir / "ids.png");
+  ASSERT_EQ(recorder.pages().size(), 1u);
+  const PageLayout& page = recorder.pages().front();
+  std::vector<std::string> ids;
+  for (const LayoutBox& b : page.boxes)
+    if (b.kind == BoxKind::kText && b.within) ids.push_back(b.label);
+  std::sort(ids.begin(), ids.end());
+  const auto scale_bar = std::find_if(ids.begin(), ids.end(),
+                                      [](const std::string& s) { return s.find(' ') != s.npos; });
+  if (scale_bar != ids.end()) ids.erase(scale_bar);  // "2 cm"
+  EXPECT_EQ(ids, (std::vector<std::string>{"1234", "42", "7"}));
+  EXPECT_EQ(layout_problems(page, 7), std::vector<std::string>{});
+}
+
+TEST(QualityFigure, TheBestGraspsHighlightStandsOutOnEveryColourMap) {
+  // Its rings (black, white) and core (red): for every colour of every map, one of them is far.
+  auto l1 = [](Rgb a, Rgb b) {
+    return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+  };
+  for (const std::string& name : Colormap::names()) {
+    const Colormap map = Colormap::named(name);
+    for (int i = 0; i < 256; ++i) {
+      const Rgb c = map.at((i + 0.5) / 256);
+      const int far = std::max({l1(c, {0, 0, 0}), l1(c, {255, 255, 255}), l1(c, {228, 26, 28})});
+      EXPECT_GE(far, 300) << name << " at " << i;
+    }
+  }
+  // Drawn under turbo (whose top is a red), the best grasp shows its black and white rings.
+  testing::ScratchDir dir;
+  const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  sessions::Grasp2D g;
+  g.center = {320, 240};
+  g.depth = 0.68;
+  QualityFigureOptions o;
+  o.colormap = "turbo";
+  write_quality_figure(depth, {g}, {1.0}, render::primesense_intrinsics(), {}, o, dir / "t.png");
+  const PngImage png = read_png_image(dir / "t.png");
+  const QualityFigureLayout l =
+      quality_figure_layout(depth, {g}, render::primesense_intrinsics(), o);
+  int white = 0, black = 0, red = 0;
+  for (int y = static_cast<int>(l.panel.y * o.dpi / 72) + 3;
+       y < static_cast<int>((l.panel.y + l.panel.height) * o.dpi / 72) - 3; ++y)
+    for (int x = static_cast<int>(l.panel.x * o.dpi / 72) + 3;
+         x < static_cast<int>((l.panel.x + l.panel.width * 0.6) * o.dpi / 72); ++x) {
+      const Rgb c = png.at(x, y);
+      white += l1(c, {255, 255, 255}) <= 12;
+      black += l1(c, {0, 0, 0}) <= 150;  // the faded table is 345 from black
+      red += l1(c, {228, 26, 28}) <= 12;
+    }
+  EXPECT_GT(white, 10);
+  EXPECT_GT(black, 10);
+  EXPECT_GT(red, 10);
 }
 
 }  // namespace
