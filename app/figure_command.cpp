@@ -80,11 +80,12 @@ void add_figure_command(CLI::App& app, Action& action) {
       "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
       "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
       "function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops). The output's extension picks PNG, SVG "
+      "crops (the best candidates' aligned crops) or seeds (the seeds coloured by their most "
+      "likely class, Figure 5.3). The output's extension picks PNG, SVG "
       "or PDF.");
-  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap or crops")
+  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap, crops or seeds")
       ->required()
-      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops"}));
+      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "seeds"}));
   cmd->add_option("--in", o->inputs,
                   "A session's results.json (compare: one that compared scorers, or several)")
       ->required();

@@ -150,6 +150,8 @@ const char* session_figure_name(SessionFigure figure) {
       return "cem";
     case SessionFigure::kHeatmap:
       return "heatmap";
+    case SessionFigure::kSeeds:
+      return "seeds";
     case SessionFigure::kCrops:
       break;
   }
@@ -159,9 +161,10 @@ const char* session_figure_name(SessionFigure figure) {
 SessionFigure parse_session_figure(const std::string& name) {
   for (const SessionFigure f :
        {SessionFigure::kGrasps, SessionFigure::kSampling, SessionFigure::kCem,
-        SessionFigure::kHeatmap, SessionFigure::kCrops})
+        SessionFigure::kHeatmap, SessionFigure::kCrops, SessionFigure::kSeeds})
     if (name == session_figure_name(f)) return f;
-  throw Error("unknown figure '" + name + "' (expected grasps, sampling, cem, heatmap or crops)");
+  throw Error("unknown figure '" + name +
+              "' (expected grasps, sampling, cem, heatmap, crops or seeds)");
 }
 
 void write_session_figure(SessionFigure figure, const SessionFigureData& d,
@@ -197,6 +200,31 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
                                 : (final_one ? std::string("final iteration: ")
                                              : "iteration " + std::to_string(last.index) + ": ") +
                                       std::to_string(grasps.size()) + " candidates coloured by E";
+      fit_to_style(
+          q.width_in, [&] { return overlays::quality_figure_layout(d.depth, grasps, k, q, e); },
+          style);
+      overlays::write_quality_figure(d.depth, grasps, e, k, d.gripper, q, out);
+      return;
+    }
+    case SessionFigure::kSeeds: {
+      const sessions::CemIteration& seeds = d.cem->iterations.front();
+      std::vector<sessions::Grasp2D> grasps;
+      std::vector<double> e;
+      overlays::QualityFigureOptions q;
+      q.colormap = style.colormap;
+      q.dpi = style.dpi;
+      q.glyph = style.glyph;
+      q.font_pt = style.font_pt;
+      q.color_by_class = true;
+      q.highlight_best = false;
+      for (const auto& c : seeds.candidates) {
+        grasps.push_back(c.grasp);
+        e.push_back(c.quality.expected);
+        q.classes.push_back(c.quality.most_likely);
+        q.class_count = std::max(q.class_count, static_cast<int>(c.quality.p.size()));
+        if (style.ids) q.ids.push_back(c.id);
+      }
+      q.title = std::to_string(grasps.size()) + " seeds coloured by their most likely class";
       fit_to_style(
           q.width_in, [&] { return overlays::quality_figure_layout(d.depth, grasps, k, q, e); },
           style);

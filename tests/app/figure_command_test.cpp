@@ -142,6 +142,15 @@ TEST_F(FigureCommand, IterationRangeAndIdsChangeTheGraspsFigure) {
   }
 }
 
+TEST_F(FigureCommand, SeedsColouredByClass) {
+  for (const std::string size : {"", " --size column"}) {
+    const auto fig = run_graspscope("figure seeds" + size + " --in " + results() + " --out " +
+                                    quoted(path("seeds.png")));
+    ASSERT_EQ(fig.exit_code, 0) << fig.err;
+    EXPECT_NE(read_text(path("seeds.png")), read_text(path("run") / "grasps.png"));
+  }
+}
+
 TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   auto expect_bad = [](const std::string& args, const std::string& fragment) {
     const auto r = run_graspscope(args);

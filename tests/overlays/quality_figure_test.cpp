@@ -226,3 +226,58 @@ TEST(QualityFigure, TheBestGraspsHighlightStandsOutOnEveryColourMap) {
 
 }  // namespace
 }  // namespace graspscope::overlays
+
+namespace graspscope::overlays {
+namespace {
+
+TEST(QualityFigure, ByClassEachClassTakesItsValuesColourAndTheLegendCountsThem) {
+  testing::ScratchDir dir;
+  const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  std::vector<sessions::Grasp2D> grasps(3);
+  for (int i = 0; i < 3; ++i) {
+    grasps[i].center = {250.0 + 60 * i, 240.0};
+    grasps[i].depth = 0.68;
+  }
+  QualityFigureOptions o;
+  o.color_by_class = true;
+  o.class_count = 6;
+  o.classes = {0, 3, 3};
+  o.highlight_best = false;
+  LayoutRecorder recorder;
+  write_quality_figure(depth, grasps, {0.1, 0.5, 0.6}, render::primesense_intrinsics(), {}, o,
+                       dir / "c.png");
+  const PageLayout& page = recorder.pages().at(0);
+  std::vector<std::string> legend;
+  for (const LayoutBox& b : page.boxes)
+    if (b.kind == BoxKind::kText && b.label.rfind("class ", 0) == 0) legend.push_back(b.label);
+  EXPECT_EQ(legend, (std::vector<std::string>{"class 0: 1", "class 1: 0", "class 2: 0",
+                                              "class 3: 2", "class 4: 0", "class 5: 0"}));
+  EXPECT_EQ(layout_problems(page), std::vector<std::string>{});
+  // Class k of 6 takes viridis at k / 5, in the panel; E's colours are not drawn.
+  const QualityFigureLayout l =
+      quality_figure_layout(depth, grasps, render::primesense_intrinsics(), o);
+  EXPECT_EQ(l.colorbar.width, 0);
+  const PngImage png = read_png_image(dir / "c.png");
+  const Colormap viridis = Colormap::named("viridis");
+  auto in_panel = [&](Rgb c) {
+    int n = 0;
+    for (int y = static_cast<int>(l.panel.y * o.dpi / 72) + 2;
+         y < static_cast<int>((l.panel.y + l.panel.height) * o.dpi / 72) - 2; ++y)
+      for (int x = static_cast<int>(l.panel.x * o.dpi / 72) + 2;
+           x < static_cast<int>((l.panel.x + l.panel.width) * o.dpi / 72) - 2; ++x) {
+        const Rgb p = png.at(x, y);
+        n += std::abs(p.r - c.r) + std::abs(p.g - c.g) + std::abs(p.b - c.b) <= 12;
+      }
+    return n;
+  };
+  EXPECT_GT(in_panel(viridis.at(0.0)), 20);
+  EXPECT_GT(in_panel(viridis.at(0.6)), 40);
+  EXPECT_LT(in_panel(viridis.at(0.5)), 5);
+  o.classes = {0, 7, 3};
+  EXPECT_THROW(write_quality_figure(depth, grasps, {0.1, 0.5, 0.6}, render::primesense_intrinsics(),
+                                    {}, o, dir / "bad.png"),
+               Error);
+}
+
+}  // namespace
+}  // namespace graspscope::overlays

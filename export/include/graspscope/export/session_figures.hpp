@@ -17,8 +17,9 @@
 
 namespace graspscope::exporting {
 
-enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops };
-// "grasps", "sampling", "cem", "heatmap", "crops"; parse: Error listing them.
+// kSeeds: the seeds coloured by their most likely class (Figure 5.3).
+enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops, kSeeds };
+// "grasps", "sampling", "cem", "heatmap", "crops", "seeds"; parse: Error listing them.
 GRASPSCOPE_EXPORT_API const char* session_figure_name(SessionFigure figure);
 GRASPSCOPE_EXPORT_API SessionFigure parse_session_figure(const std::string& name);
 
@@ -38,7 +39,6 @@ struct SessionFigureData {
 // the grasp function's settings as results.json saved them (the defaults where it has none).
 // Points into saved, which must outlive it.
 GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& saved);
-
 
 // Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another
 // extension or missing data (a session without a grasp function, without sampled seeds).

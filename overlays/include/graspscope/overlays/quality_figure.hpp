@@ -28,12 +28,19 @@ struct QualityFigureOptions {
   // and the depth's returns, for the scale bar, are used of the depth).
   cv::Mat color;
   GlyphStyle glyph;
-  // One class per grasp, or empty: each grasp labelled with its class beside its centre.
+  // One class per grasp, or empty: each grasp labelled with its class beside its centre (but
+  // where color_by_class colours them by it).
   std::vector<int> classes;
   // One id per grasp, or empty: each grasp labelled with its id beside its centre ("12", or
   // "12: 3" with its class), best first, where it finds a place apart from the others (else
   // where it first fits in the panel).
   std::vector<std::uint64_t> ids;
+  // Each grasp coloured by its class in classes instead of by E (as the thesis's Figure 5.3):
+  // class k of class_count (0: the largest class + 1) takes the map's colour of its value
+  // k / (class_count - 1), and a legend of the classes, each with its count, stands where the
+  // colour bar does.
+  bool color_by_class = false;
+  int class_count = 0;
   std::string title;  // empty: "<N> grasps coloured by expected quality"
   bool highlight_best = true;
   double width_in = 6.4;  // the image panel and its colour bar
@@ -53,6 +60,7 @@ struct QualityFigureLayout {
   double width_pt = 0, height_pt = 0;  // the canvas
   Rect panel;                          // the crop of the image, under the title
   Rect colorbar;                       // right of the panel, its ticks and label right of it
+  Rect legend;  // color_by_class: the classes' legend right of the panel (and no colour bar)
 };
 
 // expected: the grasps' E, where the range is fitted to them (the colour bar's ticks).
