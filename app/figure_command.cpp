@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/export/qualities_figure.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "graspscope/overlays/colormap.hpp"
@@ -38,6 +39,12 @@ int run(const FigureOptions& o) {
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
   overlays::Colormap::named(o.style.colormap);  // an Error listing the names
+  if (o.kind == "grasps" && exporting::is_qualities_file(o.inputs.front())) {
+    if (o.style.iteration) throw Error("--iteration: a score's qualities.json has no iterations");
+    exporting::write_qualities_figure(o.inputs.front(), o.style, o.out);
+    std::cout << o.out << "\n";
+    return 0;
+  }
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
   const exporting::SavedSession& s = saved.front();
@@ -87,7 +94,8 @@ void add_figure_command(CLI::App& app, Action& action) {
       ->required()
       ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "seeds"}));
   cmd->add_option("--in", o->inputs,
-                  "A session's results.json (compare: one that compared scorers, or several)")
+                  "A session's results.json (compare: one that compared scorers, or several; "
+                  "grasps: also a score's qualities.json)")
       ->required();
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")

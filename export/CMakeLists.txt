@@ -47,7 +47,8 @@ graspscope_add_library(export
   src/session_folder.cpp
   src/session_report.cpp
   src/saved_session.cpp
-  src/session_figures.cpp)
+  src/session_figures.cpp
+  src/qualities_figure.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)
 target_include_directories(graspscope_export PRIVATE src)

@@ -1,6 +1,8 @@
 #include "graspscope/export/score_job.hpp"
 
+#include "graspscope/core/npy.hpp"
 #include "graspscope/overlays/quality_figure.hpp"
+#include "graspscope/sessions/grasp_json.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -66,6 +68,14 @@ ScoreSummary run_score_job(const fs::path& grasps_file, const sessions::ScoreSpe
     overlays::write_quality_figure(run.depth, run.grasps.grasps, expected, run.grasps.intrinsics,
                                    run.grasps.gripper, {}, out / "qualities.png");
     manifest.add("qualities.png", "grasps on the depth image coloured by expected quality");
+    // What `graspscope figure grasps --in qualities.json` redraws qualities.png from.
+    sessions::write_grasps_file(run.grasps, out / "grasps.json");
+    manifest.add("grasps.json", "the grasps scored (as GRASPS.json), for redrawing the figure");
+    cv::Mat depth = run.depth.isContinuous() ? run.depth : run.depth.clone();
+    write_npy(out / "depth.npy", NpyType::kFloat32,
+              {static_cast<std::size_t>(depth.rows), static_cast<std::size_t>(depth.cols)},
+              depth.data);
+    manifest.add("depth.npy", "the depth image scored on (float32 H x W, metres)");
   }
   manifest.write(out);
   return summary;

@@ -151,6 +151,33 @@ TEST_F(FigureCommand, SeedsColouredByClass) {
   }
 }
 
+TEST_F(FigureCommand, GraspsOfAScoreFolderRedrawItsQualitiesFigure) {
+  ASSERT_EQ(run_graspscope("sample " + quoted(*dir_ / "box.stl") + " --grasps 20 --out " +
+                           quoted(path("sampled")))
+                .exit_code,
+            0);
+  const auto score = run_graspscope("score " + quoted(path("sampled") / "grasps.json") +
+                                    " --scene " + quoted(path("sampled") / "scene.yaml") +
+                                    " --samples 3 --out " + quoted(path("scored")));
+  ASSERT_EQ(score.exit_code, 0) << score.err;
+  const std::string in = quoted(path("scored") / "qualities.json");
+  // At score's own style (100 dpi), the same bytes as the qualities.png it wrote.
+  auto fig =
+      run_graspscope("figure grasps --dpi 100 --in " + in + " --out " + quoted(path("q.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_EQ(read_text(path("q.png")), read_text(path("scored") / "qualities.png"));
+  fig = run_graspscope("figure grasps --size column --ids --auto-range --in " + in + " --out " +
+                       quoted(path("qc.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_NEAR(overlays::read_png_image(path("qc.png")).width, 3.5 * 150, 2);
+  // Without the depth image beside it, there is nothing to draw on: exit 2, one line.
+  std::filesystem::remove(path("scored") / "depth.npy");
+  const auto bad = run_graspscope("figure grasps --in " + in + " --out " + quoted(path("x.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("depth.npy: is missing"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+}
+
 TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   auto expect_bad = [](const std::string& args, const std::string& fragment) {
     const auto r = run_graspscope(args);
