@@ -50,6 +50,30 @@ std::vector<FigureKind> figure_kinds() {
                                  {saved.scorer_name, saved.comparison->first},
                                  {&saved.cem, &saved.comparison->second}, style, out);
        }});
+  // The CEM figures' options: the colour range fitted to the data (its bar's longer label) and
+  // the ids, drawn only where they have room; the grasps' fixed range.
+  for (const SessionFigure f : {SessionFigure::kCem, SessionFigure::kGrasps, SessionFigure::kSeeds})
+    kinds.push_back({std::string(session_figure_name(f)) + " --auto-range --ids",
+                     [f](const SavedSession& saved, FigureStyle style, const fs::path& out) {
+                       style.range.fit_to_data = true;
+                       style.ids = f == SessionFigure::kCem;
+                       draw_session_figure(f, saved, style, out);
+                     }});
+  kinds.push_back({"grasps --iteration 0 --vmin 0.1 --vmax 0.5",
+                   [](const SavedSession& saved, FigureStyle style, const fs::path& out) {
+                     style.iteration = 0;
+                     style.range = {0.1, 0.5};
+                     draw_session_figure(SessionFigure::kGrasps, saved, style, out);
+                   }});
+  kinds.push_back({"compare --auto-range --ids",
+                   [](const SavedSession& saved, FigureStyle style, const fs::path& out) {
+                     ASSERT_TRUE(saved.comparison.has_value());
+                     style.range.fit_to_data = true;
+                     style.ids = true;
+                     write_comparison_figure(session_figure_data(saved),
+                                             {saved.scorer_name, saved.comparison->first},
+                                             {&saved.cem, &saved.comparison->second}, style, out);
+                   }});
   return kinds;
 }
 
@@ -87,7 +111,10 @@ TEST_F(FigureLayout, EveryKindAtEverySizeKeepsItsBoxesApartOnThePage) {
       FigureStyle style;
       style.size = paper.size;
       style.font_pt = paper.font_pt;
-      const fs::path out = *dir_ / (kind.name + "-" + paper.name + ".png");
+      std::string file = kind.name + "-" + paper.name;
+      for (char& c : file)
+        if (c == ' ') c = '_';
+      const fs::path out = *dir_ / (file + ".png");
       overlays::LayoutRecorder recorder;
       kind.draw(*saved_, style, out);
       ASSERT_EQ(recorder.pages().size(), 1u) << kind.name;
