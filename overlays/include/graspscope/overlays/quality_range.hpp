@@ -21,8 +21,9 @@ struct DrawnRange {
   double t(double e) const { return (e - lo) / (hi - lo); }
 };
 
-// Fitted: lo and hi the extremes of e (finite values), widened by 0.005 each way where they
-// meet (and 0 to 1 when e holds none). Error when vmin >= vmax or either is not finite.
+// Fitted: lo and hi the extremes of e (finite values), widened by 0.005 each way where they are
+// less than 0.01 apart (and 0 to 1 when e holds none). Fixed: Error when vmin >= vmax or either
+// is not finite.
 GRASPSCOPE_OVERLAYS_API DrawnRange drawn_range(const QualityRange& range,
                                                std::span<const double> e);
 
