@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/export/dataset_figures.hpp"
+#include "graspscope/export/qualities_figure.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "graspscope/overlays/colormap.hpp"
@@ -19,7 +20,17 @@ struct FigureOptions {
   std::vector<std::string> names;
   std::string out;
   exporting::FigureStyle style;
+  bool range_fixed = false;  // --vmin or --vmax given
 };
+
+// --vmin, --vmax and --auto-range: one colour range of E, or an Error naming the option.
+void check_range(const exporting::FigureStyle& style, bool fixed) {
+  if (style.range.fit_to_data && fixed)
+    throw Error("--auto-range fits the colour range to the data: give it or --vmin/--vmax");
+  if (!(style.range.vmin < style.range.vmax))
+    throw Error("--vmin/--vmax: the colour range of E needs vmin < vmax, got " +
+                std::to_string(style.range.vmin) + " to " + std::to_string(style.range.vmax));
+}
 
 int run(const FigureOptions& o) {
   // The audit's and the confusion's figures, from audit.json and metrics.json.
@@ -33,9 +44,18 @@ int run(const FigureOptions& o) {
     return 0;
   }
   const bool compare = o.kind == "compare";
+  check_range(o.style, o.range_fixed);
+  if (o.style.iteration && o.kind != "grasps")
+    throw Error("--iteration: only the grasps figure draws one iteration (cem draws them all)");
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
   overlays::Colormap::named(o.style.colormap);  // an Error listing the names
+  if (o.kind == "grasps" && exporting::is_qualities_file(o.inputs.front())) {
+    if (o.style.iteration) throw Error("--iteration: a score's qualities.json has no iterations");
+    exporting::write_qualities_figure(o.inputs.front(), o.style, o.out);
+    std::cout << o.out << "\n";
+    return 0;
+  }
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
   const exporting::SavedSession& s = saved.front();
@@ -78,21 +98,23 @@ void add_figure_command(CLI::App& app, Action& action) {
       "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
       "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
       "function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops). From an audit's audit.json: histogram (the "
+      "crops (the best candidates' aligned crops) or seeds (the seeds coloured by their most "
+      "likely class, Figure 5.3). From an audit's audit.json: histogram (the "
       "metric with the threshold), edges (each binning method's edges), counts (grasps per "
       "class), samples (crops of each class, from the audited dataset); from a confusion's "
       "metrics.json: confusion (the matrices), differences (predicted - true bin). The "
       "output's extension picks PNG, SVG or PDF.");
   cmd->add_option("kind", o->kind,
-                  "grasps, sampling, cem, compare, heatmap, crops, histogram, edges, counts, "
-                  "samples, confusion or differences")
+                  "grasps, sampling, cem, compare, heatmap, crops, seeds, histogram, edges, "
+                  "counts, samples, confusion or differences")
       ->required()
       ->check(
-          CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "histogram",
-                         "edges", "counts", "samples", "confusion", "differences"}));
+          CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "seeds",
+                         "histogram", "edges", "counts", "samples", "confusion", "differences"}));
   cmd->add_option("--in", o->inputs,
-                  "A session's results.json (compare: one that compared scorers, or several); "
-                  "an audit.json or metrics.json, or the folder holding it")
+                  "A session's results.json (compare: one that compared scorers, or several; "
+                  "grasps: also a score's qualities.json); an audit.json or metrics.json, or the "
+                  "folder holding it")
       ->required();
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
@@ -110,7 +132,24 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_flag("--class-labels", o->style.class_labels, "grasps: each grasp's class beside it");
   cmd->add_flag("--on-color", o->style.on_color,
                 "grasps: on the colour image (color.png of the folder) instead of the depth");
-  cmd->callback([o, &action] { action = [o] { return run(*o); }; });
+  auto* vmin = cmd->add_option("--vmin", o->style.range.vmin,
+                               "grasps, cem, compare: E at the colour map's first colour")
+                   ->capture_default_str();
+  auto* vmax = cmd->add_option("--vmax", o->style.range.vmax,
+                               "grasps, cem, compare: E at the colour map's last colour")
+                   ->capture_default_str();
+  cmd->add_flag("--auto-range", o->style.range.fit_to_data,
+                "grasps, cem, compare: the colour range fitted to the E drawn (the bar says so)");
+  cmd->add_flag(
+      "--ids", o->style.ids,
+      "grasps, cem, compare: each grasp's id beside it (cem, compare: where it has room)");
+  cmd->add_option_function<std::size_t>(
+      "--iteration", [o](std::size_t k) { o->style.iteration = k; },
+      "grasps: draw CEM iteration K's candidates (0: the seeds; default: the last)");
+  cmd->callback([o, vmin, vmax, &action] {
+    o->range_fixed = vmin->count() > 0 || vmax->count() > 0;
+    action = [o] { return run(*o); };
+  });
 }
 
 }  // namespace graspscope::app

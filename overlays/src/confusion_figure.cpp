@@ -32,6 +32,7 @@ constexpr char kBarLabel[] = "share of the true bin (%)";
 
 struct Fonts {
   TextStyle title, metrics, tick, cell, axis;
+  double bar = 0;  // the colour bar's text, points; 0: its own sizes
 };
 
 Fonts fonts_of(double font_pt) {
@@ -42,6 +43,7 @@ Fonts fonts_of(double font_pt) {
   f.tick = {.size_pt = kTick * s};
   f.cell = {.size_pt = kCell * s, .h_align = HAlign::kCenter, .within = true};
   f.axis = {.size_pt = kLabel * s, .h_align = HAlign::kCenter};
+  f.bar = font_pt > 0 ? kTick * s : 0;
   return f;
 }
 
@@ -112,7 +114,7 @@ Layout layout_of(const std::vector<ConfusionPanel>& panels, const std::vector<st
   }
   const double row_w = std::min(n, columns) * (panel_w + kGap) - kGap;
   l.bar = {row_w + kPad, header, kBarWidth, grid};
-  const Rect labels = colorbar_labels_box(l.bar, 0.0, 100.0, kBarLabel);
+  const Rect labels = colorbar_labels_box(l.bar, 0.0, 100.0, kBarLabel, f.bar);
   l.width_pt = std::max(labels.x + labels.width, l.bar.x + l.bar.width) + kPad;
   const std::size_t rows = (n + columns - 1) / columns;
   l.height_pt = std::max(rows * (panel_h + kGap) - kGap, labels.y + labels.height + kPad);
@@ -245,8 +247,7 @@ void write_confusion_figure(const std::vector<ConfusionPanel>& panels,
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, options.dpi);
   for (std::size_t m = 0; m < panels.size(); ++m)
     draw_panel(canvas, panels[m], l.panels[m], names, f, map, l.share_format);
-  canvas.mark(BoxKind::kColorbar, l.bar, kBarLabel);
-  draw_colorbar(canvas, l.bar, map, 0.0, 100.0, kBarLabel);
+  draw_colorbar(canvas, l.bar, map, 0.0, 100.0, kBarLabel, f.bar);
   canvas.save();
 }
 

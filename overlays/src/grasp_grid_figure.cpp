@@ -244,7 +244,6 @@ void write_grasp_grid_figure(const GraspGridFigure& f, const std::filesystem::pa
     const Rect& box = l.row_labels[r];
     draw_text_block(canvas, box.x + box.width, box.y, t.rows[r]);
   }
-  canvas.mark(BoxKind::kColorbar, l.colorbar, kBarLabel);
   draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, kBarLabel);
   canvas.save();
 }

@@ -97,15 +97,16 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
   EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
-  // Held by the height: the CEM grid's legend wraps onto more lines as it narrows, so its height
-  // steps; the figure is the largest that is no taller than asked.
-  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 100,2 --dpi 100 --out " +
+  // Held by the height: the CEM grid's legend and titles wrap onto more lines as it narrows, so
+  // its height steps; the figure is the largest that is no taller than asked. (2 in no longer
+  // holds its 7 pt text, which does not shrink: 3 in.)
+  ASSERT_EQ(run_graspscope("figure cem --in " + results() + " --size 100,3 --dpi 100 --out " +
                            quoted(path("tall.png")))
                 .exit_code,
             0);
   const auto tall = overlays::read_png_image(path("tall.png"));
-  EXPECT_LE(tall.height, 201);
-  EXPECT_GT(tall.height, 170);
+  EXPECT_LE(tall.height, 301);
+  EXPECT_GT(tall.height, 255);
   // The sampling figure by its width, the crops by their cells' size: both to the width asked.
   for (const std::string kind : {"sampling", "crops"}) {
     const auto sized = run_graspscope("figure " + kind + " --in " + results() +
@@ -117,6 +118,64 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
                            " --names analytic,again --cmap magma --out " + quoted(path("cmp.png")))
                 .exit_code,
             0);
+}
+
+TEST_F(FigureCommand, IterationRangeAndIdsChangeTheGraspsFigure) {
+  // The run has the seeds and 2 iterations: --iteration 2 is the default's last one.
+  auto draw = [](const std::string& args, const std::string& name) {
+    const auto fig =
+        run_graspscope("figure " + args + " --in " + results() + " --out " + quoted(path(name)));
+    EXPECT_EQ(fig.exit_code, 0) << args << ": " << fig.err;
+    return read_text(path(name));
+  };
+  const std::string last = draw("grasps", "g.png");
+  EXPECT_EQ(draw("grasps --iteration 2", "g2.png"), last);
+  EXPECT_NE(draw("grasps --iteration 0", "g0.png"), last);
+  EXPECT_EQ(draw("grasps --vmin 0 --vmax 1", "g01.png"), last);
+  EXPECT_NE(draw("grasps --vmin 0.1 --vmax 0.6", "gv.png"), last);
+  EXPECT_NE(draw("grasps --auto-range", "ga.png"), last);
+  EXPECT_NE(draw("grasps --ids", "gi.png"), last);
+  for (const std::string kind : {"cem", "compare"}) {
+    const std::string in = kind == "compare" ? " --in " + results() : "";
+    EXPECT_NE(draw(kind + in + " --auto-range --ids", kind + "-a.png"),
+              draw(kind + in, kind + "-d.png"));
+  }
+}
+
+TEST_F(FigureCommand, SeedsColouredByClass) {
+  for (const std::string size : {"", " --size column"}) {
+    const auto fig = run_graspscope("figure seeds" + size + " --in " + results() + " --out " +
+                                    quoted(path("seeds.png")));
+    ASSERT_EQ(fig.exit_code, 0) << fig.err;
+    EXPECT_NE(read_text(path("seeds.png")), read_text(path("run") / "grasps.png"));
+  }
+}
+
+TEST_F(FigureCommand, GraspsOfAScoreFolderRedrawItsQualitiesFigure) {
+  ASSERT_EQ(run_graspscope("sample " + quoted(*dir_ / "box.stl") + " --grasps 20 --out " +
+                           quoted(path("sampled")))
+                .exit_code,
+            0);
+  const auto score = run_graspscope("score " + quoted(path("sampled") / "grasps.json") +
+                                    " --scene " + quoted(path("sampled") / "scene.yaml") +
+                                    " --samples 3 --out " + quoted(path("scored")));
+  ASSERT_EQ(score.exit_code, 0) << score.err;
+  const std::string in = quoted(path("scored") / "qualities.json");
+  // At score's own style (100 dpi), the same bytes as the qualities.png it wrote.
+  auto fig =
+      run_graspscope("figure grasps --dpi 100 --in " + in + " --out " + quoted(path("q.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_EQ(read_text(path("q.png")), read_text(path("scored") / "qualities.png"));
+  fig = run_graspscope("figure grasps --size column --ids --auto-range --in " + in + " --out " +
+                       quoted(path("qc.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_NEAR(overlays::read_png_image(path("qc.png")).width, 3.5 * 150, 2);
+  // Without the depth image beside it, there is nothing to draw on: exit 2, one line.
+  std::filesystem::remove(path("scored") / "depth.npy");
+  const auto bad = run_graspscope("figure grasps --in " + in + " --out " + quoted(path("x.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("depth.npy: is missing"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
 }
 
 TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
@@ -139,6 +198,16 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
              "--size: each side is 1 to 100 inches, got 0.1");
   expect_bad("figure cem --in " + results() + " --size page --out " + quoted(path("c.png")),
              "--size: expected column, text, W or W,H in inches, got 'page'");
+  expect_bad("figure grasps --iteration 3 --in " + results() + " --out " + quoted(path("c.png")),
+             "--iteration 3 is out of range: the run has iterations 0 (the seeds) to 2");
+  expect_bad("figure cem --iteration 1 --in " + results() + " --out " + quoted(path("c.png")),
+             "--iteration: only the grasps figure");
+  expect_bad(
+      "figure grasps --vmin 0.6 --vmax 0.2 --in " + results() + " --out " + quoted(path("c.png")),
+      "needs vmin < vmax");
+  expect_bad(
+      "figure grasps --vmin 0.2 --auto-range --in " + results() + " --out " + quoted(path("c.png")),
+      "--auto-range fits the colour range to the data");
   write_text(path("other.json"), "{\"schema\": \"graspscope.audit/1\"}");
   expect_bad("figure cem --in " + quoted(path("other.json")) + " --out " + quoted(path("c.png")),
              "not a session's results.json");
