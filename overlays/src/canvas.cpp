@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -59,6 +61,126 @@ std::string renumber_svg_ids(const std::string& svg) {
     if (!replaced) out += svg[i++];
   }
   return out;
+}
+
+// SVG text: cairo 1.16 draws text on an SVG surface as glyph outlines, which no editor can edit.
+// So on SVG a draw_text paints a marker where its text goes, in the drawing's order and under the
+// clip in force (a nearly clear fill whose colour numbers the text, as cairo writes it), and
+// save() puts a <text> element in place of each marker, as matplotlib's svg.fonttype = none.
+constexpr double kMarkerAlpha = 1.0 / 128;
+constexpr std::string_view kMarkerStart = "<path style=\" stroke:none;fill-rule:nonzero;fill:rgb(";
+constexpr std::string_view kMarkerEnd = ");fill-opacity:0.0078125;\"";
+
+Rgb marker_color(std::size_t index) {
+  GS_CHECK(index < (1u << 24), "at most 2^24 texts on an SVG page");
+  return {static_cast<std::uint8_t>(index >> 16), static_cast<std::uint8_t>(index >> 8),
+          static_cast<std::uint8_t>(index)};
+}
+
+// The number of the marker whose colour cairo wrote as "R%,G%,B%", or npos.
+std::size_t marker_index(std::string_view percentages) {
+  std::size_t index = 0;
+  for (int channel = 0; channel < 3; ++channel) {
+    const std::size_t end = percentages.find('%');
+    if (end == std::string_view::npos) return std::string_view::npos;
+    const double value = std::strtod(std::string(percentages.substr(0, end)).c_str(), nullptr);
+    index = index * 256 + static_cast<std::size_t>(std::lround(value / 100 * 255));
+    percentages.remove_prefix(std::min(percentages.size(), end + 2));  // "%,"
+  }
+  return index;
+}
+
+// Each marker's <path .../> replaced by the element of its number.
+std::string place_svg_texts(const std::string& svg, const std::vector<std::string>& texts) {
+  std::string out;
+  out.reserve(svg.size() + 64 * texts.size());
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t start = svg.find(kMarkerStart, at);
+    if (start == std::string::npos) break;
+    const std::size_t colour = start + kMarkerStart.size();
+    const std::size_t colour_end = svg.find(kMarkerEnd, colour);
+    const std::size_t line_end = svg.find('\n', colour);
+    if (colour_end == std::string::npos || colour_end > line_end) {  // another translucent fill
+      out.append(svg, at, line_end - at);
+      at = line_end;
+      continue;
+    }
+    const std::size_t index =
+        marker_index(std::string_view(svg).substr(colour, colour_end - colour));
+    GS_CHECK(index < texts.size(), "an SVG text marker numbers a text drawn");
+    const std::size_t element_end = svg.find("/>", colour_end);
+    GS_CHECK(element_end < line_end, "cairo writes a fill on one line");
+    out.append(svg, at, start - at);
+    out += texts[index];
+    at = element_end + 2;
+  }
+  out.append(svg, at, std::string::npos);
+  return out;
+}
+
+// A number for an SVG attribute: at most 3 decimals, no trailing zeros, no "-0".
+std::string svg_number(double value) {
+  char buffer[64];
+  const auto [end, error] =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 3);
+  GS_CHECK(error == std::errc(), "a number fits 64 characters");
+  std::string text(buffer, end);
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  return text == "-0" ? "0" : text;
+}
+
+std::string xml_escaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        // XML 1.0 has no control characters but tab, line feed and carriage return.
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
+          out += "&#xFFFD;";
+        else
+          out += c;
+    }
+  }
+  return out;
+}
+
+// cairo's user-to-page matrix as an SVG transform: a translation and a rotation where it is one.
+std::string svg_transform(const cairo_matrix_t& m) {
+  const std::string translate = "translate(" + svg_number(m.x0) + " " + svg_number(m.y0) + ")";
+  constexpr double kEps = 1e-9;
+  const bool rotation = std::abs(m.xx - m.yy) < kEps && std::abs(m.xy + m.yx) < kEps &&
+                        std::abs(m.xx * m.xx + m.yx * m.yx - 1) < kEps;
+  if (!rotation)
+    return "matrix(" + svg_number(m.xx) + " " + svg_number(m.yx) + " " + svg_number(m.xy) + " " +
+           svg_number(m.yy) + " " + svg_number(m.x0) + " " + svg_number(m.y0) + ")";
+  const double degrees = std::atan2(m.yx, m.xx) * 180 / std::numbers::pi;
+  const std::string angle = svg_number(degrees);
+  return angle == "0" ? translate : translate + " rotate(" + angle + ")";
+}
+
+std::string svg_color(Rgb color) {
+  constexpr char kHex[] = "0123456789abcdef";
+  std::string text = "#";
+  for (const std::uint8_t c : {color.r, color.g, color.b}) {
+    text += kHex[c >> 4];
+    text += kHex[c & 15];
+  }
+  return text;
 }
 
 void check_status(cairo_status_t status, const std::filesystem::path& path, const char* what) {
@@ -185,7 +307,7 @@ void Canvas::save() {
   } else {
     cairo_surface_finish(surface_);
     check_status(cairo_surface_status(surface_), file_, format_ == Format::kSvg ? "SVG" : "PDF");
-    if (format_ == Format::kSvg) bytes_ = renumber_svg_ids(bytes_);
+    if (format_ == Format::kSvg) bytes_ = place_svg_texts(renumber_svg_ids(bytes_), svg_texts_);
   }
   write_file_atomically(file_, bytes_);
   if (LayoutRecorder* recorder = LayoutRecorder::active())
@@ -270,12 +392,49 @@ void Canvas::draw_text(double x_pt, double y_pt, std::string_view utf8, const Te
                        .label = text,
                        .size_pt = style.size_pt,
                        .within = style.within});
-  select_font(cr_, style);
-  set_source(cr_, style.color);
-  cairo_move_to(cr_, dx, dy);
-  cairo_show_text(cr_, text.c_str());
-  cairo_new_path(cr_);
+  if (format_ == Format::kSvg) {
+    if (!text.empty()) draw_svg_text(text, style, size, dx, dy);
+  } else {
+    select_font(cr_, style);
+    set_source(cr_, style.color);
+    cairo_move_to(cr_, dx, dy);
+    cairo_show_text(cr_, text.c_str());
+    cairo_new_path(cr_);
+  }
   cairo_restore(cr_);
+}
+
+void Canvas::draw_svg_text(const std::string& text, const TextStyle& style, const TextSize& size,
+                           double dx, double dy) {
+  // The element, drawn at the anchor (the user space's origin here) with the anchor's alignment,
+  // so that an editor keeps it aligned as the text changes.
+  cairo_matrix_t matrix;
+  cairo_get_matrix(cr_, &matrix);
+  const char* anchor = style.h_align == HAlign::kLeft     ? "start"
+                       : style.h_align == HAlign::kCenter ? "middle"
+                                                          : "end";
+  std::string element = "<text xml:space=\"preserve\" transform=\"" + svg_transform(matrix) +
+                        "\" x=\"0\" y=\"" + svg_number(dy) + "\" font-family=\"" + kFontFamily +
+                        "\" font-size=\"" + svg_number(style.size_pt) + "\"";
+  if (style.bold) element += " font-weight=\"bold\"";
+  element += " fill=\"" + svg_color(style.color) + "\"";
+  if (style.h_align != HAlign::kLeft) {
+    element += " text-anchor=\"";
+    element += anchor;
+    element += '"';
+  }
+  element += '>';
+  element += xml_escaped(text);
+  element += "</text>";
+  // Its marker covers the text's box and a margin for ink beyond it, so that the clip cairo
+  // writes for it (the clip in force cut to the marker) holds the whole text.
+  const double margin = style.size_pt / 2;
+  const Rgb number = marker_color(svg_texts_.size());
+  cairo_set_source_rgba(cr_, number.r / 255.0, number.g / 255.0, number.b / 255.0, kMarkerAlpha);
+  cairo_rectangle(cr_, dx - margin, dy - size.ascent - margin, size.width + 2 * margin,
+                  size.height() + 2 * margin);
+  cairo_fill(cr_);
+  svg_texts_.push_back(std::move(element));
 }
 
 void Canvas::mark(BoxKind kind, const Rect& rect, std::string label) {

@@ -2,11 +2,19 @@
 // each text box, panel, colour bar and legend the canvas recorded lies on the page and apart from
 // the others (overlays::layout_problems), and at a paper's width no text is under 7 pt. The
 // figures are drawn from the demo's saved session, through the writers `run` and `figure` use.
+// Their SVG writes every text the canvas recorded as a <text> element (read back with Python's
+// xml.etree) where the PNG puts it (rendered back by rsvg-convert), their PDF as text pdftotext
+// extracts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "graspscope/export/saved_session.hpp"
@@ -98,6 +106,90 @@ TEST_F(FigureLayout, EveryKindAtEverySizeKeepsItsBoxesApartOnThePage) {
       }
       for (const std::string& problem : overlays::layout_problems(page, paper.font_pt))
         ADD_FAILURE() << kind.name << " at " << paper.name << ": " << problem;
+    }
+  }
+}
+
+// The texts of an SVG's <text> elements, in document order.
+constexpr char kSvgTexts[] = R"(
+import json, sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+print(json.dumps([e.text or '' for e in root.iter('{http://www.w3.org/2000/svg}text')]))
+)";
+
+std::string without_spaces(std::string s) {
+  std::erase_if(s, [](unsigned char c) { return std::isspace(c); });
+  return s;
+}
+
+// How far from the box's most common colour its pixels are, in all and on average where.
+struct Ink {
+  double amount = 0, x = 0, y = 0;
+};
+Ink ink_in(const overlays::PngImage& image, const overlays::Rect& box, double px_per_pt) {
+  const int x0 = std::max(0, static_cast<int>(box.x * px_per_pt) - 2);
+  const int y0 = std::max(0, static_cast<int>(box.y * px_per_pt) - 2);
+  const int x1 = std::min(image.width, static_cast<int>((box.x + box.width) * px_per_pt) + 3);
+  const int y1 = std::min(image.height, static_cast<int>((box.y + box.height) * px_per_pt) + 3);
+  std::map<std::tuple<int, int, int>, int> colours;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) ++colours[{image.at(x, y).r, image.at(x, y).g, image.at(x, y).b}];
+  const auto [r, g, b] = std::max_element(colours.begin(), colours.end(), [](auto& p, auto& q) {
+                           return p.second < q.second;
+                         })->first;
+  Ink ink;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const overlays::Rgb p = image.at(x, y);
+      const double d = std::abs(p.r - r) + std::abs(p.g - g) + std::abs(p.b - b);
+      ink.amount += d, ink.x += d * x, ink.y += d * y;
+    }
+  if (ink.amount > 0) ink.x /= ink.amount, ink.y /= ink.amount;
+  return ink;
+}
+
+TEST_F(FigureLayout, EveryKindWritesItsTextAsSvgTextAndPdfTextWhereThePngPutsIt) {
+  const bool tools = testing::run_command("command -v rsvg-convert pdftotext").exit_code == 0;
+  if (!tools) GTEST_SKIP() << "no rsvg-convert or pdftotext";
+  constexpr double kDpi = 150;
+  for (const FigureKind& kind : figure_kinds()) {
+    FigureStyle style;
+    style.dpi = kDpi;
+    overlays::LayoutRecorder recorder;
+    for (const std::string ext : {".png", ".svg", ".pdf"})
+      kind.draw(*saved_, style, *dir_ / (kind.name + ext));
+    ASSERT_EQ(recorder.pages().size(), 3u) << kind.name;
+    std::vector<std::string> drawn;
+    for (const overlays::LayoutBox& box : recorder.pages()[1].boxes)
+      if (box.kind == overlays::BoxKind::kText) drawn.push_back(box.label);
+    EXPECT_FALSE(drawn.empty()) << kind.name;
+
+    const auto svg = testing::run_python(kSvgTexts, quoted(*dir_ / (kind.name + ".svg")));
+    ASSERT_EQ(svg.exit_code, 0) << svg.err;
+    EXPECT_EQ(nlohmann::json::parse(svg.out).get<std::vector<std::string>>(), drawn) << kind.name;
+    EXPECT_EQ(testing::read_text(*dir_ / (kind.name + ".svg")).find("<symbol"), std::string::npos)
+        << kind.name << ": glyph outlines";
+
+    const auto pdf = testing::run_command("pdftotext -raw -enc UTF-8 " +
+                                          quoted(*dir_ / (kind.name + ".pdf")) + " -");
+    ASSERT_EQ(pdf.exit_code, 0) << pdf.err;
+    const std::string extracted = without_spaces(pdf.out);
+    for (const std::string& text : drawn)
+      EXPECT_NE(extracted.find(without_spaces(text)), std::string::npos)
+          << kind.name << ": \"" << text << "\" not in the PDF's text";
+
+    const auto back =
+        testing::render_back(*dir_ / (kind.name + ".svg"), *dir_ / (kind.name + "-svg.png"), kDpi);
+    ASSERT_EQ(back.exit_code, 0) << back.err;
+    const auto png = overlays::read_png_image(*dir_ / (kind.name + ".png"));
+    const auto svg_png = overlays::read_png_image(*dir_ / (kind.name + "-svg.png"));
+    const double px_per_pt = kDpi / overlays::kPointsPerInch;
+    for (const overlays::LayoutBox& box : recorder.pages()[0].boxes) {
+      if (box.kind != overlays::BoxKind::kText) continue;
+      const Ink a = ink_in(png, box.rect, px_per_pt), b = ink_in(svg_png, box.rect, px_per_pt);
+      EXPECT_NEAR(b.amount / a.amount, 1, 0.3) << kind.name << ": " << box.label;
+      EXPECT_NEAR(b.x, a.x, 1.5) << kind.name << ": " << box.label;
+      EXPECT_NEAR(b.y, a.y, 1.5) << kind.name << ": " << box.label;
     }
   }
 }

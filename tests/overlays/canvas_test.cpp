@@ -1,11 +1,23 @@
 // The figure canvas: PNG size and pHYs chunk (checked chunk by chunk, CRCs included, with
 // Python's zlib), identical bytes for identical drawings in every format, SVG and PDF rendered
-// back by rsvg-convert and pdftoppm, text placement in pixels, and the errors.
+// back by rsvg-convert and pdftoppm, text placement in pixels, SVG text as <text> elements (read
+// back with Python's xml.etree, rendered back where the PNG puts it), PDF text extractable by
+// poppler's pdftotext in embedded subset fonts (pdffonts), and the errors.
 #include "graspscope/overlays/canvas.hpp"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
@@ -187,6 +199,210 @@ TEST(Canvas, TextIsAlignedAndRotatedAboutItsAnchor) {
   EXPECT_NEAR(up.y, 270 - size.width, 3);
   EXPECT_GE(up.x, 40);
   EXPECT_LT(up.x, 40 + size.ascent);
+}
+
+// Texts of every kind a figure draws: aligned, rotated, bold, coloured, under a clip, under a
+// scaled user space, with XML's special characters and non-ASCII; a square drawn over one of them.
+void draw_texts(Canvas& canvas) {
+  canvas.fill_rect({20, 20, 200, 60}, Rgb{31, 119, 180});
+  canvas.draw_text(30, 50, "left <&> \"quoted\" \u2212 0.5", {.size_pt = 12});
+  canvas.draw_text(300, 40, "centre, bold",
+                   {.size_pt = 9,
+                    .bold = true,
+                    .color = {214, 39, 40},
+                    .h_align = HAlign::kCenter,
+                    .v_align = VAlign::kTop});
+  canvas.draw_text(
+      420, 260, "right, up",
+      {.size_pt = 14, .h_align = HAlign::kRight, .v_align = VAlign::kCenter, .angle_deg = 90});
+  canvas.draw_text(200, 200, "tilted 30\u00b0",
+                   {.size_pt = 10, .h_align = HAlign::kCenter, .angle_deg = 30});
+  cairo_t* cr = canvas.cr();
+  cairo_save(cr);
+  cairo_rectangle(cr, 40, 120, 120, 40);
+  cairo_clip(cr);
+  canvas.draw_text(40, 150, "clipped at the right edge of its box", {.size_pt = 16});
+  cairo_restore(cr);
+  cairo_save(cr);
+  cairo_translate(cr, 250, 280);
+  cairo_scale(cr, 2, 2);
+  canvas.draw_text(0, 0, "scaled", {.size_pt = 8, .v_align = VAlign::kBottom});
+  cairo_restore(cr);
+  canvas.draw_text(330, 150, "  covered  ", {.size_pt = 10, .within = true});
+  canvas.fill_rect({320, 130, 30, 30}, Rgb{0, 0, 0});
+  canvas.draw_text(60, 320, "", {});  // nothing to draw
+}
+
+// The SVG's elements in document order: [tag, text, {attributes}], namespaces left out.
+constexpr char kSvgElements[] = R"(
+import json, sys, xml.etree.ElementTree as ET
+out = []
+for e in ET.parse(sys.argv[1]).getroot().iter():
+    attrib = {k.split('}')[-1]: v for k, v in e.attrib.items()}
+    out.append([e.tag.split('}')[-1], e.text or '', attrib])
+print(json.dumps(out))
+)";
+
+TEST(Canvas, SvgTextIsTextElementsInTheOrderDrawn) {
+  ScratchDir dir;
+  LayoutRecorder recorder;
+  Canvas canvas(dir / "text.svg", 6, 4.5);
+  draw_texts(canvas);
+  canvas.save();
+  ASSERT_EQ(recorder.pages().size(), 1u);
+  std::vector<std::string> drawn;
+  for (const LayoutBox& box : recorder.pages()[0].boxes)
+    if (box.kind == BoxKind::kText) drawn.push_back(box.label);
+  ASSERT_EQ(drawn.size(), 7u);
+  const testing::CommandResult result =
+      testing::run_python(kSvgElements, testing::quoted(dir / "text.svg"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json elements = nlohmann::json::parse(result.out);
+  std::vector<std::string> texts;
+  std::size_t covered = 0, cover = 0;  // the positions of the covered text and the square on it
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const std::string tag = elements[i][0];
+    const nlohmann::json& attrib = elements[i][2];
+    EXPECT_NE(tag, "symbol") << "glyph outlines";
+    EXPECT_NE(tag, "use") << "glyph outlines";
+    if (tag == "path" && attrib.value("style", "").find("fill:rgb(0%,0%,0%)") != std::string::npos)
+      cover = i;
+    if (tag != "text") continue;
+    texts.push_back(elements[i][1]);
+    if (texts.back() == "  covered  ") covered = i;
+    EXPECT_EQ(attrib.value("font-family", ""), "DejaVu Sans");
+    EXPECT_EQ(attrib.value("space", ""), "preserve");
+  }
+  EXPECT_EQ(texts, drawn);
+  EXPECT_LT(covered, cover) << "the square drawn over a text lies over it";
+  const auto text_element = [&](const std::string& text) {
+    for (const nlohmann::json& e : elements)
+      if (e[0] == "text" && e[1] == text) return e[2];
+    return nlohmann::json::object();
+  };
+  const nlohmann::json left = text_element("left <&> \"quoted\" \u2212 0.5");
+  EXPECT_EQ(left.value("font-size", ""), "12");
+  EXPECT_EQ(left.value("transform", ""), "translate(30 50)");
+  EXPECT_EQ(left.value("y", ""), "0");
+  EXPECT_FALSE(left.contains("text-anchor"));
+  EXPECT_FALSE(left.contains("font-weight"));
+  const nlohmann::json bold = text_element("centre, bold");
+  EXPECT_EQ(bold.value("font-weight", ""), "bold");
+  EXPECT_EQ(bold.value("fill", ""), "#d62728");
+  EXPECT_EQ(bold.value("text-anchor", ""), "middle");
+  // VAlign::kTop: the baseline one ascent below the anchor.
+  EXPECT_NEAR(std::stod(bold.value("y", "0")), measure_text("centre, bold", {.size_pt = 9}).ascent,
+              1e-3);
+  const nlohmann::json up = text_element("right, up");
+  EXPECT_EQ(up.value("transform", ""), "translate(420 260) rotate(-90)");
+  EXPECT_EQ(up.value("text-anchor", ""), "end");
+  EXPECT_EQ(text_element("tilted 30\u00b0").value("transform", ""),
+            "translate(200 200) rotate(-30)");
+  EXPECT_EQ(text_element("scaled").value("transform", ""), "matrix(2 0 0 2 250 280)");
+}
+
+// The ink of a box of an image: how much is not the box's paper (its most common colour) and where
+// its centre lies, in pixels.
+struct Ink {
+  double amount = 0, x = 0, y = 0;
+};
+Ink ink_in(const PngImage& image, const Rect& px) {
+  const int x0 = std::max(0, static_cast<int>(px.x)), y0 = std::max(0, static_cast<int>(px.y));
+  const int x1 = std::min(image.width, static_cast<int>(std::ceil(px.x + px.width)));
+  const int y1 = std::min(image.height, static_cast<int>(std::ceil(px.y + px.height)));
+  std::map<std::tuple<int, int, int>, int> colours;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) ++colours[{image.at(x, y).r, image.at(x, y).g, image.at(x, y).b}];
+  const auto paper = std::max_element(colours.begin(), colours.end(), [](auto& a, auto& b) {
+                       return a.second < b.second;
+                     })->first;
+  Ink ink;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const Rgb p = image.at(x, y);
+      const double d = std::abs(p.r - std::get<0>(paper)) + std::abs(p.g - std::get<1>(paper)) +
+                       std::abs(p.b - std::get<2>(paper));
+      ink.amount += d, ink.x += d * (x + 0.5), ink.y += d * (y + 0.5);
+    }
+  if (ink.amount > 0) ink.x /= ink.amount, ink.y /= ink.amount;
+  return ink;
+}
+
+TEST(Canvas, SvgTextRendersBackWhereThePngPutsIt) {
+  ScratchDir dir;
+  constexpr double kDpi = 150;
+  LayoutRecorder recorder;
+  for (const std::string ext : {".png", ".svg"}) {
+    Canvas canvas(dir / ("text" + ext), 6, 4.5, kDpi);
+    draw_texts(canvas);
+    canvas.save();
+  }
+  const testing::CommandResult back = testing::render_back(dir / "text.svg", dir / "svg.png", kDpi);
+  if (back.exit_code == 127) GTEST_SKIP() << back.err;
+  ASSERT_EQ(back.exit_code, 0) << back.err;
+  const PngImage png = read_png_image(dir / "text.png"), svg = read_png_image(dir / "svg.png");
+  ASSERT_NEAR(svg.width, png.width, 1);
+  ASSERT_NEAR(svg.height, png.height, 1);
+  const double px = kDpi / kPointsPerInch;
+  for (const LayoutBox& box : recorder.pages()[0].boxes) {
+    if (box.kind != BoxKind::kText || box.label.find("covered") != std::string::npos) continue;
+    const Rect r{box.rect.x * px - 3, box.rect.y * px - 3, box.rect.width * px + 6,
+                 box.rect.height * px + 6};
+    const Ink a = ink_in(png, r), b = ink_in(svg, r);
+    EXPECT_GT(a.amount, 0) << box.label;
+    EXPECT_NEAR(b.amount / a.amount, 1, 0.25) << box.label;
+    EXPECT_NEAR(b.x, a.x, 1.5) << box.label;
+    EXPECT_NEAR(b.y, a.y, 1.5) << box.label;
+  }
+}
+
+TEST(Canvas, PdfTextIsExtractableInEmbeddedSubsetFonts) {
+  ScratchDir dir;
+  LayoutRecorder recorder;
+  Canvas canvas(dir / "text.pdf", 6, 4.5);
+  draw_texts(canvas);
+  canvas.save();
+  if (testing::run_command("command -v pdftotext pdffonts").exit_code != 0)
+    GTEST_SKIP() << "no poppler-utils";
+  const testing::CommandResult text =
+      testing::run_command("pdftotext -raw -enc UTF-8 " + testing::quoted(dir / "text.pdf") + " -");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  const auto squeezed = [](std::string s) {
+    std::erase_if(s, [](unsigned char c) { return std::isspace(c); });
+    return s;
+  };
+  const std::string extracted = squeezed(text.out);
+  for (const LayoutBox& box : recorder.pages()[0].boxes) {
+    // Clipped text stays whole in the PDF's text; the covered one is there too, under the square.
+    if (box.kind != BoxKind::kText) continue;
+    EXPECT_NE(extracted.find(squeezed(box.label)), std::string::npos) << box.label << "\n"
+                                                                      << text.out;
+  }
+  const testing::CommandResult fonts =
+      testing::run_command("pdffonts " + testing::quoted(dir / "text.pdf"));
+  ASSERT_EQ(fonts.exit_code, 0) << fonts.err;
+  // name type encoding emb sub uni object ID, after two lines of heading.
+  std::istringstream lines(fonts.out);
+  std::string line;
+  std::vector<std::string> names;
+  for (int i = 0; std::getline(lines, line); ++i) {
+    if (i < 2) continue;
+    std::istringstream fields(line);
+    std::vector<std::string> f{std::istream_iterator<std::string>(fields), {}};
+    ASSERT_GE(f.size(), 7u) << line;
+    names.push_back(f[0]);
+    EXPECT_EQ(f[f.size() - 5], "yes") << "embedded: " << line;
+    EXPECT_EQ(f[f.size() - 4], "yes") << "a subset: " << line;
+  }
+  // Regular and bold, the regular one in two subsets (Latin-1 and the rest: the minus).
+  std::vector<std::string> faces;
+  for (const std::string& name : names) {
+    EXPECT_EQ(name.find('+'), 6u) << name;  // a subset's tag, ABCDEF+
+    faces.push_back(name.substr(7));
+  }
+  std::sort(faces.begin(), faces.end());
+  EXPECT_EQ(faces, (std::vector<std::string>{"DejaVuSans", "DejaVuSans", "DejaVuSans-Bold"}))
+      << fonts.out;
 }
 
 TEST(Canvas, UnknownExtensionIsAnErrorNamingTheFileAndTheFormats) {

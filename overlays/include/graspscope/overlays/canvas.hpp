@@ -55,8 +55,9 @@ GRASPSCOPE_OVERLAYS_API int png_pixels(double inches, double dpi);
 
 // A figure file being drawn: a page of W x H inches in points, drawn straight onto the file's
 // own surface, chosen by the extension (case-insensitive): .png (raster at the DPI, recorded in
-// its pHYs chunk), .svg or .pdf (vector, fonts embedded). save() writes it; the same drawing
-// gives the same bytes.
+// its pHYs chunk), .svg (vector; every text a <text> element in DejaVu Sans, which editors edit,
+// as matplotlib's svg.fonttype = none) or .pdf (vector; real text in embedded subset fonts).
+// save() writes it; the same drawing gives the same bytes.
 class GRASPSCOPE_OVERLAYS_API Canvas {
  public:
   // matplotlib's default figure: 6.4 x 4.8 in at 100 dpi (640 x 480 px). Error naming the file
@@ -105,7 +106,12 @@ class GRASPSCOPE_OVERLAYS_API Canvas {
   cairo_surface_t* surface_ = nullptr;
   cairo_t* cr_ = nullptr;
   bool saved_ = false;
-  std::vector<LayoutBox> layout_;  // what was drawn where, in page points
+  std::vector<LayoutBox> layout_;       // what was drawn where, in page points
+  std::vector<std::string> svg_texts_;  // an SVG's <text> elements, placed by save()
+
+  // On SVG: the text's element, and its marker drawn with the user space at the anchor.
+  void draw_svg_text(const std::string& text, const TextStyle& style, const TextSize& size,
+                     double dx, double dy);
 
   // The page box (points) around user-space rectangle r under cr()'s current transformation.
   Rect page_box(const Rect& r) const;
