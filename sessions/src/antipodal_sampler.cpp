@@ -6,6 +6,9 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "depth_window.hpp"
 #include "graspscope/core/error.hpp"
@@ -357,6 +360,49 @@ void AntipodalSamplerOptions::validate(const std::string& source) const {
           "normal_sigma must be in (0, 100] pixels");
 }
 
+namespace {
+
+// The sampler's rejections of drawn pairs, the commonest first, each with the option that sets it.
+std::string rejections(const SamplerDiagnostics& d) {
+  std::vector<std::pair<std::size_t, std::string>> counts{
+      {d.rejected_too_close, "too close to a grasp already kept (sampler.min_grasp_distance)"},
+      {d.rejected_border, "centred too near the image border (sampler.min_distance_from_border)"},
+      {d.rejected_depth, "without depth at the centre"},
+      {d.rejected_width, "contacts wider apart in 3-D than the gripper opens"}};
+  std::stable_sort(counts.begin(), counts.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string text;
+  for (const auto& [count, why] : counts) {
+    if (count == 0) continue;
+    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + why;
+  }
+  return text;
+}
+
+// The stage where the grasps ran out: a stage before the draws that left no antipodal pair, or
+// the draws (the pool of antipodal pairs all drawn, or sampler.max_rejection_samples spent) with
+// what rejected them.
+std::string dry_stage(const SamplerDiagnostics& d) {
+  if (d.edge_pixels == 0 && d.edge_pixels_off_mask > 0)
+    return "every edge lies off the object mask";
+  if (d.edge_pixels == 0) return "no edges: the depth image is flat at this threshold";
+  if (d.pairs_within_width == 0)
+    return "every pair of edge points is wider apart than the gripper opening";
+  if (d.pairs_opposed == 0) return "no pair of edge points within the opening faces each other";
+  if (d.pairs_antipodal == 0) return "no pair lies in both friction cones";
+  std::string text = d.draws < d.pairs_antipodal
+                         ? "the draws ran out (" + std::to_string(d.draws) +
+                               " drawn, as many as sampler.max_rejection_samples allows, of " +
+                               std::to_string(d.pairs_antipodal) + " antipodal pairs)"
+                         : "the antipodal pairs ran out (all " + std::to_string(d.pairs_antipodal) +
+                               " drawn, from " + std::to_string(d.edge_pixels) + " edge pixels)";
+  const std::string rejected = rejections(d);
+  if (!rejected.empty()) text += "; rejected: " + rejected;
+  return text;
+}
+
+}  // namespace
+
 std::string SamplerDiagnostics::summary() const {
   std::ostringstream out;
   out << edge_pixels << " edge pixels";
@@ -370,24 +416,14 @@ std::string SamplerDiagnostics::summary() const {
       << " drawn: " << rejected_width << " too wide in 3-D, " << rejected_border
       << " near the border, " << rejected_depth << " without depth, " << rejected_too_close
       << " too close to another; " << accepted << " grasps";
-  if (accepted == 0) {
-    // The stage that dropped everything; among the rejections, the commonest.
-    const std::size_t commonest =
-        std::max({rejected_border, rejected_width, rejected_depth, rejected_too_close});
-    const char* why =
-        edge_pixels == 0 && edge_pixels_off_mask > 0 ? "every edge lies off the object mask"
-        : edge_pixels == 0 ? "no edges: the depth image is flat at this threshold"
-        : pairs_within_width == 0
-            ? "every pair of edge points is wider apart than the gripper opening"
-        : pairs_opposed == 0   ? "no pair of edge points within the opening faces each other"
-        : pairs_antipodal == 0 ? "no pair lies in both friction cones"
-        : commonest == rejected_border ? "the grasp centres lie too close to the image border"
-        : commonest == rejected_width  ? "the contacts are wider than the gripper in 3-D"
-        : commonest == rejected_depth  ? "there is no depth at the grasp centres"
-                                       : "the candidates lie too close to each other";
-    out << " (no grasps: " << why << ")";
-  }
+  if (accepted == 0) out << " (no grasps: " << dry_stage(*this) << ")";
   return out.str();
+}
+
+std::string SamplerDiagnostics::shortfall(std::size_t asked) const {
+  if (accepted >= asked) return "";
+  return std::to_string(accepted) + " of " + std::to_string(asked) +
+         " antipodal grasps asked; the sampler ran dry: " + dry_stage(*this);
 }
 
 nlohmann::json SamplerDiagnostics::to_json() const {

@@ -170,4 +170,20 @@ CemResult run_cem(const std::vector<Grasp2D>& seeds, const std::vector<std::uint
   return result;
 }
 
+std::vector<std::string> cem_shortfalls(const CemResult& result, const CemOptions& options) {
+  std::vector<std::string> lines;
+  for (const CemIteration& it : result.iterations) {
+    if (it.unplaced == 0) continue;
+    const auto asked = static_cast<std::size_t>(options.samples);
+    lines.push_back("CEM iteration " + std::to_string(it.index + 1) + ": " +
+                    std::to_string(asked - it.unplaced) + " of " + std::to_string(asked) +
+                    " candidates (cem.samples) placed; the mixture of iteration " +
+                    std::to_string(it.index) + " ran dry for " + std::to_string(it.unplaced) +
+                    ", each drawn cem.max_resamples = " + std::to_string(options.max_resamples) +
+                    " times with its centre off the image or the objects' mask (" +
+                    std::to_string(it.rejected_draws) + " such draws in all)");
+  }
+  return lines;
+}
+
 }  // namespace graspscope::sessions

@@ -1,5 +1,6 @@
 #include "graspscope/sessions/grasp_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -123,6 +124,7 @@ nlohmann::json grasp_file_json(const GraspFile& file) {
   if (!file.collision_check.empty()) j["collision_check"] = file.collision_check;
   if (!file.unknown_space.empty()) j["unknown_space"] = file.unknown_space;
   if (!file.diagnostics.is_null()) j["diagnostics"] = file.diagnostics;
+  j["warnings"] = file.warnings;
   j["grasps"] = std::move(grasps);
   return j;
 }
@@ -154,6 +156,13 @@ GraspFile read_grasps_file(const std::filesystem::path& path) {
     file.unknown_space = j["unknown_space"].get<std::string>();
   }
   if (j.contains("diagnostics")) file.diagnostics = j["diagnostics"];
+  if (j.contains("warnings")) {
+    const nlohmann::json& warnings = j["warnings"];
+    if (!warnings.is_array() ||
+        !std::all_of(warnings.begin(), warnings.end(), [](auto& w) { return w.is_string(); }))
+      throw_file_error(path, "warnings must be a list of strings");
+    file.warnings = warnings.get<std::vector<std::string>>();
+  }
   std::set<std::int64_t> seen;
   for (std::size_t i = 0; i < file.grasps.size(); ++i) {
     const nlohmann::json& g = j["grasps"][i];

@@ -109,6 +109,11 @@ void sample_frame(SampleRun& run, const SampleSpec& spec) {
         sample_antipodal_grasps(run.frame.depth, run.built.scene.intrinsics, spec.num_grasps,
                                 spec.sampler, spec.gripper.max_opening, random, mask);
   }
+  const auto asked = static_cast<std::size_t>(spec.num_grasps);
+  const std::string shortfall = run.uniform
+                                    ? (spec.uniform.grid ? "" : run.uniform->shortfall(asked))
+                                    : run.sample.diagnostics.shortfall(asked);
+  if (!shortfall.empty()) run.warnings.push_back(shortfall);
   if (const std::size_t holes = run.sample.diagnostics.pixels_without_return; holes > 0)
     run.warnings.push_back(
         std::to_string(holes) + " of " + std::to_string(run.frame.depth.total()) +
@@ -146,6 +151,7 @@ GraspFile SampleRun::grasp_file() const {
     file.unknown_space = unknown_occupied ? "occupied" : "free";
   file.in_collision = in_collision;
   file.diagnostics = uniform ? uniform->to_json() : sample.diagnostics.to_json();
+  file.warnings = warnings;
   return file;
 }
 

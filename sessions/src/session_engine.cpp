@@ -78,6 +78,11 @@ SessionResults run_session(const SessionSpec& spec) {
       seeds = r.sample.grasps;
     }
     for (std::size_t i = 0; i < seeds.size(); ++i) seed_ids.push_back(i);
+    const auto asked = static_cast<std::size_t>(spec.cem.seeds);
+    const std::string shortfall =
+        r.uniform ? (spec.sampler.uniform.grid ? "" : r.uniform->shortfall(asked))
+                  : r.sample.diagnostics.shortfall(asked);
+    if (!shortfall.empty() && !seeds.empty()) r.warnings.push_back("cem.seeds: " + shortfall);
   }
   if (seeds.empty())
     throw SessionFailure("sample", r.uniform
@@ -115,6 +120,7 @@ SessionResults run_session(const SessionSpec& spec) {
   const RandomStream scorer_random = RandomStream(spec.seed).substream(kScorerStream);
   GraspScorer scorer(spec.scorer, scorer_random, r.built.scene, r.frame.depth);
   r.cem = cem_with(scorer, "cem");
+  for (const std::string& line : cem_shortfalls(r.cem, spec.cem)) r.warnings.push_back(line);
   r.classes = scorer.classes();
   r.timings.push_back({"score", scorer.seconds()});
   r.timings.push_back({"cem", seconds_since(start) - scorer.seconds()});
@@ -123,6 +129,8 @@ SessionResults run_session(const SessionSpec& spec) {
     GraspScorer second(spec.compare_scorer, scorer_random, r.built.scene, r.frame.depth);
     r.comparison = ComparedRun{spec.compare_scorer.display_name(), 0, cem_with(second, "compare")};
     r.comparison->classes = second.classes();
+    for (const std::string& line : cem_shortfalls(r.comparison->cem, spec.cem))
+      r.warnings.push_back("compare: " + line);
     stage("compare", start);
   }
 

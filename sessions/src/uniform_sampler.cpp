@@ -26,6 +26,17 @@ std::string UniformSample::summary() const {
          std::to_string(rejected_depth) + " centres without depth";
 }
 
+std::string UniformSample::shortfall(std::size_t asked) const {
+  if (grasps.size() >= asked) return "";
+  return std::to_string(grasps.size()) + " of " + std::to_string(asked) +
+         " uniform grasps asked; " +
+         (rejected_depth > 0 ? std::to_string(rejected_depth) +
+                                   " random centres had no depth within sampler.uniform."
+                                   "depth_window pixels"
+                             : std::string("the image leaves no centre inside sampler.uniform."
+                                           "min_distance_from_border"));
+}
+
 nlohmann::json UniformSample::to_json() const {
   return {{"sampler", "uniform"},
           {"grasps", grasps.size()},

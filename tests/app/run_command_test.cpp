@@ -139,6 +139,29 @@ print("ok")
   EXPECT_EQ(check.out, "ok\n") << check.err;
 }
 
+// Two boxes cannot give 1000 seeds: the run goes on with what the sampler gave, and says so on
+// stderr and in results.json's warnings, naming the stage that ran dry.
+TEST(RunCommand, ASeedShortfallIsAWarning) {
+  ScratchDir dir;
+  write_scene(dir,
+              "scene:\n  objects:\n    - {mesh: box.stl}\n"
+              "cem: {seeds: 1000, samples: 10, iterations: 1}\n"
+              "grasp_function: {enabled: false}\ncompare: {enabled: false}\n");
+  const auto run =
+      run_graspscope("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto results = nlohmann::json::parse(read_text(dir / "out/results.json"));
+  const std::size_t seeds = results["iterations"][0]["candidates"].size();
+  ASSERT_LT(seeds, 1000u);
+  const std::string line = "cem.seeds: " + std::to_string(seeds) +
+                           " of 1000 antipodal grasps asked; the sampler ran dry: ";
+  std::vector<std::string> found;
+  for (const auto& w : results["warnings"])
+    if (w.get<std::string>().rfind(line, 0) == 0) found.push_back(w);
+  ASSERT_EQ(found.size(), 1u) << results["warnings"];
+  EXPECT_NE(run.err.find("graspscope: warning: " + found[0] + "\n"), std::string::npos) << run.err;
+}
+
 TEST(RunCommand, TheSameSessionAndSeedGiveTheSameResultsBytes) {
   ScratchDir dir;
   write_scene(dir, small_session());

@@ -148,6 +148,41 @@ TEST(SampleCommand, NoGraspsSaysWhy) {
       << result.err;
 }
 
+// A box cannot give 1000 grasps: the shortfall is a warning in grasps.json, in the --json summary
+// and (without --json) on stderr, with the stage that ran dry.
+TEST(SampleCommand, AShortfallIsAWarningOnStderrAndInGraspsJson) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.05, 0.04}), dir / "box.stl");
+  const auto result = run_graspscope("sample " + quoted(dir / "box.stl") + " --grasps 1000 --out " +
+                                     quoted(dir / "out") + " --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto summary = nlohmann::json::parse(result.out);
+  const int got = summary["grasps"];
+  ASSERT_LT(got, 1000);
+  const auto grasps = nlohmann::json::parse(testing::read_text(dir / "out/grasps.json"));
+  ASSERT_EQ(grasps["grasps"].size(), static_cast<std::size_t>(got));
+  const std::string line = std::to_string(got) +
+                           " of 1000 antipodal grasps asked; the sampler ran dry: the antipodal "
+                           "pairs ran out";
+  ASSERT_EQ(grasps["warnings"].size(), 1u) << grasps["warnings"];
+  EXPECT_EQ(grasps["warnings"][0].get<std::string>().rfind(line, 0), 0u) << grasps["warnings"];
+  EXPECT_EQ(summary["warnings"], grasps["warnings"]);
+  // Without --json, on stderr.
+  const auto plain = run_graspscope("sample " + quoted(dir / "box.stl") + " --grasps 1000 --out " +
+                                    quoted(dir / "plain"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_NE(plain.err.find("graspscope: warning: " + grasps["warnings"][0].get<std::string>()),
+            std::string::npos)
+      << plain.err;
+  // As many as it can give: no warning.
+  const auto enough = run_graspscope("sample " + quoted(dir / "box.stl") + " --grasps " +
+                                     std::to_string(got) + " --out " + quoted(dir / "enough"));
+  ASSERT_EQ(enough.exit_code, 0) << enough.err;
+  EXPECT_EQ(enough.err.find("warning"), std::string::npos) << enough.err;
+  EXPECT_EQ(nlohmann::json::parse(testing::read_text(dir / "enough/grasps.json"))["warnings"],
+            nlohmann::json::array());
+}
+
 // The uniform sampler spreads grasps on and off the object; which lie on it is checked against
 // the mask numpy reads, and every grasp's depth against the surface under its centre.
 TEST(SampleCommand, UniformSamplerCoversTheImageOnAndOffTheObject) {

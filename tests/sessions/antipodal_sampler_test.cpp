@@ -114,6 +114,51 @@ TEST(AntipodalSampler, DiagnosticsSayWhyNothingWasFound) {
   EXPECT_EQ(d.accepted, 10u);
 }
 
+// One box cannot give 1000 grasps 2.5 px apart: the shortfall says how many it gave and the
+// stage that ran dry, from the stage counts.
+TEST(AntipodalSampler, AShortfallNamesTheStageThatRanDry) {
+  const auto k = render::primesense_intrinsics();
+  const render::Frame frame = render_box({0.03, 0.05, 0.04}, 0.0);
+  RandomStream random(1);
+  const auto all = sample_antipodal_grasps(frame.depth, k, 1000, {}, kOpening, random, frame.mask);
+  const SamplerDiagnostics& d = all.diagnostics;
+  ASSERT_LT(d.accepted, 1000u);
+  ASSERT_GT(d.accepted, 0u);
+  EXPECT_EQ(d.draws, d.pairs_antipodal) << "every pair drawn: " << d.summary();
+  // The box stands well inside the image: closeness alone rejects.
+  ASSERT_EQ(d.rejected_border + d.rejected_depth + d.rejected_width, 0u) << d.summary();
+  EXPECT_EQ(d.shortfall(1000),
+            std::to_string(d.accepted) +
+                " of 1000 antipodal grasps asked; the sampler ran dry: the "
+                "antipodal pairs ran out (all " +
+                std::to_string(d.pairs_antipodal) + " drawn, from " +
+                std::to_string(d.edge_pixels) +
+                " edge pixels); rejected: " + std::to_string(d.rejected_too_close) +
+                " too close to a grasp already kept (sampler.min_grasp_distance)");
+  EXPECT_EQ(d.shortfall(d.accepted), "") << "as many as asked";
+  EXPECT_EQ(d.shortfall(d.accepted - 1), "");
+
+  // Fewer draws allowed than pairs: the draws ran out, and the grasps are fewer still.
+  AntipodalSamplerOptions few;
+  few.max_rejection_samples = 40;
+  const auto some =
+      sample_antipodal_grasps(frame.depth, k, 1000, few, kOpening, random, frame.mask);
+  EXPECT_EQ(some.diagnostics.draws, 40u);
+  EXPECT_NE(
+      some.diagnostics.shortfall(1000).find(
+          "the draws ran out (40 drawn, as many as sampler.max_rejection_samples allows, of " +
+          std::to_string(some.diagnostics.pairs_antipodal) + " antipodal pairs)"),
+      std::string::npos)
+      << some.diagnostics.shortfall(1000);
+
+  // Nothing at all: the stage before the draws that left no pair.
+  cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(0.7));
+  const auto none = sample_antipodal_grasps(flat, k, 10, {}, kOpening, random);
+  EXPECT_EQ(none.diagnostics.shortfall(10),
+            "0 of 10 antipodal grasps asked; the sampler ran dry: no edges: the depth image is "
+            "flat at this threshold");
+}
+
 TEST(AntipodalSampler, BorderDistanceIsEnforced) {
   const auto k = render::primesense_intrinsics();
   AntipodalSamplerOptions o;

@@ -196,6 +196,43 @@ TEST(Cem, DrawsOffTheMaskAreResampled) {
   EXPECT_GT(rejected, 0u);  // the mixture's tails reach past x = 320
 }
 
+// A mask of a few pixels' width and one draw per candidate: most candidates are not placed, and
+// each iteration's shortfall says so from its counts.
+TEST(Cem, CandidatesNotPlacedAreAShortfall) {
+  CemOptions options;
+  options.max_resamples = 1;
+  RandomStream random(2);
+  const std::vector<Grasp2D> seeds = random_seeds(options.seeds, random);
+  std::vector<std::uint64_t> ids(seeds.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  auto score = [](const std::vector<Grasp2D>& grasps, const std::vector<std::uint64_t>&) {
+    std::vector<Quality> q;
+    for (const auto& g : grasps) q.push_back(synthetic_quality(g));
+    return q;
+  };
+  auto accept = [](const Grasp2D& g) { return g.center.x() >= 300 && g.center.x() < 340; };
+  RandomStream cem_random(4);
+  const CemResult r = run_cem(seeds, ids, options, kCamera, 0.05, score, accept, cem_random);
+  const std::vector<std::string> lines = cem_shortfalls(r, options);
+  std::vector<std::string> expected;
+  for (const CemIteration& it : r.iterations) {
+    if (it.unplaced == 0) continue;
+    // One draw each: every draw rejected is a candidate not placed.
+    EXPECT_EQ(it.rejected_draws, it.unplaced);
+    EXPECT_EQ(r.iterations[it.index + 1].candidates.size(), 50 - it.unplaced);
+    expected.push_back("CEM iteration " + std::to_string(it.index + 1) + ": " +
+                       std::to_string(50 - it.unplaced) +
+                       " of 50 candidates (cem.samples) placed; the mixture of iteration " +
+                       std::to_string(it.index) + " ran dry for " + std::to_string(it.unplaced) +
+                       ", each drawn cem.max_resamples = 1 times with its centre off the image or "
+                       "the objects' mask (" +
+                       std::to_string(it.rejected_draws) + " such draws in all)");
+  }
+  ASSERT_FALSE(expected.empty()) << "the seeds' mixture reaches past the strip";
+  EXPECT_EQ(lines, expected);
+  EXPECT_TRUE(cem_shortfalls(run_synthetic(CemOptions{}, 1, plain), CemOptions{}).empty());
+}
+
 TEST(Cem, TheOutlierGuardDropsAnIsolatedEliteAndRecordsIt) {
   // Seed 0 sits alone far from the peak with the highest E of all (Figure 5.6b's outlier).
   auto spiked = [](const Grasp2D& g, std::uint64_t id) {

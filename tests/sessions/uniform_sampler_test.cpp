@@ -70,6 +70,30 @@ TEST(UniformSampler, RandomCentresStayInsideTheBorderAndRepeat) {
   }
 }
 
+TEST(UniformSampler, RandomCentresWithoutDepthAreAShortfall) {
+  Scene scene;
+  scene.depth(cv::Rect(0, 0, 320, 480)).setTo(0.0f);  // no return on the left half
+  UniformSamplerOptions o;
+  o.grid = false;
+  RandomStream random(3);
+  const auto s = sample_uniform_grasps(scene.depth, o, kCount, kOpening, random);
+  // About half the centres (x uniform in [45, 595), no depth left of 320 and the window's pixel
+  // beside it) have no depth.
+  EXPECT_NEAR(static_cast<double>(s.rejected_depth) / kCount, (320 - 45) / 550.0, 0.06);
+  EXPECT_EQ(s.grasps.size() + s.rejected_depth, static_cast<std::size_t>(kCount));
+  EXPECT_EQ(s.shortfall(kCount), std::to_string(s.grasps.size()) +
+                                     " of 1000 uniform grasps asked; " +
+                                     std::to_string(s.rejected_depth) +
+                                     " random centres had no depth within "
+                                     "sampler.uniform.depth_window pixels");
+  EXPECT_EQ(s.shortfall(s.grasps.size()), "");
+  const cv::Mat small(80, 80, CV_32FC1, cv::Scalar(0.7));  // all border at 45 px
+  const auto none = sample_uniform_grasps(small, o, 10, kOpening, random);
+  EXPECT_EQ(none.shortfall(10),
+            "0 of 10 uniform grasps asked; the image leaves no centre inside "
+            "sampler.uniform.min_distance_from_border");
+}
+
 TEST(UniformSampler, CentresWithoutDepthAreCounted) {
   Scene scene;
   scene.depth(cv::Rect(0, 0, 320, 480)).setTo(0.0f);  // no return on the left half

@@ -66,6 +66,10 @@ struct GRASPSCOPE_SESSIONS_API SamplerDiagnostics {
   std::size_t accepted = 0;
   // One line: what each stage kept, and, when nothing was kept, the stage that dropped it all.
   std::string summary() const;
+  // Where fewer than `asked` grasps were kept, one line: how many, and the stage that ran dry
+  // (a stage before the draws that left no antipodal pair, or the draws: the antipodal pairs all
+  // drawn or sampler.max_rejection_samples spent, with what rejected them); else empty.
+  std::string shortfall(std::size_t asked) const;
   nlohmann::json to_json() const;
 };
 

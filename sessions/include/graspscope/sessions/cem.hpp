@@ -96,4 +96,10 @@ GRASPSCOPE_SESSIONS_API CemResult run_cem(const std::vector<Grasp2D>& seeds,
                                           const CemScorer& score, const CemAcceptance& accept,
                                           RandomStream& random);
 
+// A line for each iteration that drew fewer than options.samples candidates: how many, from
+// which iteration's mixture, and why (draws whose centre fell off the image or the objects' mask,
+// cem.max_resamples of them for each candidate left out); empty when every one was placed.
+GRASPSCOPE_SESSIONS_API std::vector<std::string> cem_shortfalls(const CemResult& result,
+                                                                const CemOptions& options);
+
 }  // namespace graspscope::sessions

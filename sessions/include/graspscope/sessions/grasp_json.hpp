@@ -31,17 +31,19 @@ GRASPSCOPE_SESSIONS_API std::vector<Grasp2D> grasps_from_json(const nlohmann::js
 
 // A grasps.json file (schema graspscope.grasps/1) as `sample` writes it: the grasps with their
 // ids (unique integers >= 0; the list index where a grasp has none), the camera, the gripper,
-// and, when the grasps were checked, each one's collision and the sampler's diagnostics.
+// and, when the grasps were checked, each one's collision and the sampler's diagnostics; and the
+// sampling's warnings.
 struct GraspFile {
   std::vector<Grasp2D> grasps;
   std::vector<std::int64_t> ids;
   render::CameraIntrinsics intrinsics;
   render::RigidTransform camera_pose;  // camera -> world
   Gripper gripper;
-  std::string collision_check;     // "mesh" or "occupancy"; empty when not checked
-  std::string unknown_space;       // an occupancy check's unseen space: "occupied" or "free"
-  std::vector<bool> in_collision;  // per grasp, when checked
-  nlohmann::json diagnostics;      // the sampler's per-stage counts, null when not known
+  std::string collision_check;        // "mesh" or "occupancy"; empty when not checked
+  std::string unknown_space;          // an occupancy check's unseen space: "occupied" or "free"
+  std::vector<bool> in_collision;     // per grasp, when checked
+  nlohmann::json diagnostics;         // the sampler's per-stage counts, null when not known
+  std::vector<std::string> warnings;  // what the sampling warned of (a shortfall, holes, ...)
 };
 GRASPSCOPE_SESSIONS_API nlohmann::json grasp_file_json(const GraspFile& file);
 GRASPSCOPE_SESSIONS_API void write_grasps_file(const GraspFile& file,

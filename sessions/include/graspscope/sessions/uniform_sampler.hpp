@@ -30,6 +30,9 @@ struct GRASPSCOPE_SESSIONS_API UniformSample {
   std::size_t rejected_depth = 0;  // centres without depth
   // "N grasps (M on the objects), K centres without depth"
   std::string summary() const;
+  // Random centres: where fewer than `asked` grasps were made, one line saying how many and why
+  // (centres without depth, or no room inside the border); else empty.
+  std::string shortfall(std::size_t asked) const;
   // {"sampler": "uniform", "grasps", "on_object", "rejected_depth", "summary"}
   nlohmann::json to_json() const;
 };
