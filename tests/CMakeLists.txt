@@ -160,6 +160,13 @@ add_test(NAME serve.ViewerInChromium
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/viewer_in_chromium.py
                  $<TARGET_FILE:graspscope>)
 set_tests_properties(serve.ViewerInChromium PROPERTIES TIMEOUT 300)
+# The session report (report.html of two demos) in the same headless Chromium from file://: its
+# contents, the final iteration's grasps of both scorers against results.json, figures at their
+# page size enlarged on a click, the same bytes for the same seed and no timings in it.
+add_test(NAME export.SessionReportInChromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/export/session_report_in_chromium.py
+                 $<TARGET_FILE:graspscope>)
+set_tests_properties(export.SessionReportInChromium PROPERTIES TIMEOUT 200)
 # Acknowledged labels survive a SIGKILL of the server mid-burst, and a store that cannot grow.
 add_test(NAME serve.LabelsSurviveAKilledServer
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve/label_durability.py

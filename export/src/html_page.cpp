@@ -1,5 +1,7 @@
 #include "html_page.hpp"
 
+#include <cstdint>
+
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 
@@ -24,6 +26,31 @@ std::string html_escape(const std::string& text) {
 
 std::string figure_data_uri(const std::filesystem::path& figure) {
   return data_uri(read_file(figure), figure.extension() == ".svg" ? "image/svg+xml" : "image/png");
+}
+
+std::pair<double, double> png_page_inches(const std::filesystem::path& figure) {
+  if (figure.extension() != ".png") return {0, 0};
+  const std::string bytes = read_file(figure);
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  // The signature, then IHDR (width, height), then chunks up to the image data.
+  if (bytes.size() < 33 || bytes.compare(12, 4, "IHDR") != 0) return {0, 0};
+  const double width = be32(16), height = be32(20);
+  for (std::size_t at = 8; at + 12 <= bytes.size();) {
+    const std::uint32_t length = be32(at);
+    const std::string type = bytes.substr(at + 4, 4);
+    if (type == "IDAT" || at + 12 + length > bytes.size()) break;
+    if (type == "pHYs" && length == 9 && bytes[at + 16] == 1) {  // unit: the metre
+      const double x_per_m = be32(at + 8), y_per_m = be32(at + 12);
+      if (x_per_m > 0 && y_per_m > 0)
+        return {width / (x_per_m * 0.0254), height / (y_per_m * 0.0254)};
+    }
+    at += 12 + length;
+  }
+  return {0, 0};
 }
 
 std::string data_uri(const std::string& bytes, const std::string& mime) {

@@ -14,8 +14,11 @@ std::string session_report_html(const std::filesystem::path& results_json,
   SessionViewFiles files;
   files.depth = data_uri(depth_view_png(saved.depth), "image/png");
   if (!saved.color.empty()) files.color = figure_data_uri(saved.folder / "color.png");
-  for (const ReportFigure& f : figures)
-    files.figures.push_back({f.file.filename().string(), f.caption, figure_data_uri(f.file)});
+  for (const ReportFigure& f : figures) {
+    const auto [width_in, height_in] = png_page_inches(f.file);
+    files.figures.push_back(
+        {f.file.filename().string(), f.caption, figure_data_uri(f.file), width_in, height_in});
+  }
   files.session_yaml = session_yaml;
   nlohmann::json view = session_view_json(saved, files);
   view["id"] = kReportRunId;

@@ -158,8 +158,14 @@ nlohmann::json session_view_json(const SavedSession& s, const SessionViewFiles& 
 
 nlohmann::json figures_json(const std::vector<ViewFigure>& figures) {
   nlohmann::json out = nlohmann::json::array();
-  for (const ViewFigure& f : figures)
-    out.push_back({{"file", f.file}, {"caption", f.caption}, {"src", f.src}});
+  for (const ViewFigure& f : figures) {
+    nlohmann::json figure = {{"file", f.file}, {"caption", f.caption}, {"src", f.src}};
+    if (f.width_in > 0 && f.height_in > 0) {
+      figure["width_in"] = f.width_in;
+      figure["height_in"] = f.height_in;
+    }
+    out.push_back(std::move(figure));
+  }
   return out;
 }
 

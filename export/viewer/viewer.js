@@ -294,9 +294,63 @@ function colorBar(table, label) {
     svg("text", { x: 260, y: 12, "font-size": 11 }, label));
 }
 
+// A figure as drawn for a paper: shown at its page size (CSS inches) where the page is known,
+// enlarged to its full resolution on a click.
 function figureList(figures) {
-  return (figures || []).map((fig) => el("figure", { class: "artifacts" }, el("img", { src: fig.src, alt: fig.caption, loading: "lazy" }),
-    el("figcaption", {}, fig.caption + " (" + fig.file + ")")));
+  return (figures || []).map((fig, i) => {
+    const img = el("img", { src: fig.src, alt: fig.caption, loading: "lazy", title: "click to enlarge",
+      class: "enlargeable", style: fig.width_in ? "width: " + fig.width_in.toFixed(3) + "in" : null });
+    img.addEventListener("click", () => enlarge(fig));
+    return el("figure", { class: "artifacts", id: "figure-" + i }, img, el("figcaption", {}, fig.caption + " (" + fig.file + ")"));
+  });
+}
+
+const lightbox = el("div", { id: "lightbox", hidden: true, title: "click or Esc to close" });
+document.body.append(lightbox);
+lightbox.addEventListener("click", () => { lightbox.hidden = true; });
+function enlarge(fig) {
+  lightbox.replaceChildren(el("img", { src: fig.src, alt: fig.caption }), el("p", {}, fig.caption + " (" + fig.file + "), full resolution; click or Esc to close"));
+  lightbox.hidden = false;
+}
+
+// Where the most likely class and E say different things: the class nearest E is two or more
+// classes from the most likely one (E 0.41 with class 0: p split between bins far apart).
+function valuesOf(view, p) {
+  return view.class_values && view.class_values.length === p.length ? view.class_values : p.map((_, k) => k / Math.max(1, p.length - 1));
+}
+function classNote(c, values) {
+  let nearest = 0;
+  values.forEach((v, k) => { if (Math.abs(v - c.E) < Math.abs(values[nearest] - c.E)) nearest = k; });
+  if (Math.abs(nearest - c.class) < 2) return "";
+  const rest = 1 - c.p[c.class];
+  return "E " + fixed(c.E) + " is nearest class " + nearest + " (" + fixed(values[nearest], 1) + "); the likeliest class " + c.class +
+    " holds p " + fixed(c.p[c.class], 2) + ", the other " + fixed(rest, 2) + " lies " + (nearest > c.class ? "above" : "below") + " it.";
+}
+
+// Every grasp of a run's final iteration, best first: id, E, most likely class, distribution,
+// and a note where class and E disagree.
+function finalGraspsTable(view, run, r) {
+  const last = run.iterations[run.iterations.length - 1];
+  const best = run.best.iteration === last.index ? run.best.id : null;
+  let notes = 0;
+  const rows = [...last.candidates].sort((a, b) => b.E - a.E || a.id - b.id).map((c) => {
+    const values = valuesOf(view, c.p);
+    const note = classNote(c, values);
+    notes += note ? 1 : 0;
+    const bars = svg("svg", { width: 6 * c.p.length, height: 14, class: "bars" },
+      c.p.map((v, k) => svg("rect", { x: k * 6, y: 14 - v * 14, width: 5, height: Math.max(0.5, v * 14) })));
+    return el("tr", { "data-id": c.id, class: note ? "disagree" : null },
+      el("td", { class: "num" }, "#" + c.id + (c.id === best ? " (best)" : "")),
+      el("td", { class: "num" }, fixed(c.E)),
+      el("td", { class: "num" }, c.class + " (" + fixed(values[c.class], 1) + ")"),
+      el("td", {}, bars, " ", el("span", { class: "p" }, c.p.map((v) => fixed(v, 2)).join(" "))),
+      el("td", { class: "note" }, note));
+  });
+  return el("div", { class: "final", id: "final-" + r },
+    el("h4", {}, run.name + ": " + (last.index === 0 ? "the seeds" : "iteration " + last.index) + ", " + last.candidates.length + " grasps, best first" +
+      (notes ? "; " + notes + " where class and E disagree" : "")),
+    el("table", { class: "plain grasps-table", "data-run": r },
+      el("tr", {}, ["grasp", "E", "class (value)", "distribution p over the classes", "note"].map((h) => el("th", {}, h))), rows));
 }
 
 // What a session's report has always said, below the interactive panels: each run's progress
@@ -311,19 +365,43 @@ function sessionDetails(view) {
       el("td", {}, it.rejected_draws));
   }));
   const f = view.grasp_function;
+  const values = (view.class_values || []).map((v) => fixed(v, 2)).join(", ");
   return el("section", { id: "details" },
-    el("h3", {}, "Cross-entropy method"),
+    el("h3", { id: "final-grasps" }, "The final iteration's grasps"),
+    el("p", { class: "note", id: "e-and-class" }, "E is the expected quality: the mean of the class values (" + values +
+      ") weighted by the grasp's distribution p. The class is the most likely single bin, the largest p. They agree when p is peaked; " +
+      "where the class nearest E is two or more classes from the most likely one (a spread p, as E 0.54 with class 0), a note says so: neither is wrong, they answer different questions."),
+    view.runs.map((run, r) => finalGraspsTable(view, run, r)),
+    view.runs.length > 1 ? el("p", { class: "note" }, "Each scorer ran its own CEM from the same seeds, so its final grasps are its own.") : [],
+    el("h3", { id: "cem" }, "Cross-entropy method"),
     el("table", { class: "plain", id: "cem-table" }, el("tr", {}, ["scorer", "iteration", "candidates", "elites", "outliers dropped",
       "best E", "mean E", "mixture components", "draws off the mask"].map((h) => el("th", {}, h))), rows),
-    el("h3", {}, "Diagnostics"),
+    el("h3", { id: "diagnostics" }, "Diagnostics"),
     el("p", {}, view.objects.length + " objects: " + view.objects.map((o) => o.name).join(", ") + "."),
     view.sampler_summary ? el("p", {}, "Sampler: " + view.sampler_summary) : [],
     f ? el("p", {}, "Grasp function: " + f.rows + " × " + f.cols + " cells of " + f.step + " px, " + f.grasps_scored +
       " grasps scored; kernel σ " + fixed(f.sigma_px, 2) + " px at " + fixed(f.grasp_depth, 3) + " m; raw peak E " +
       fixed(f.raw_peak_E) + ", smoothed peak E " + fixed(f.smoothed_peak_E) + ".") : [],
-    view.figures.length ? el("h3", {}, "Figures") : [],
+    view.warnings && view.warnings.length ? [el("h3", { id: "warnings" }, "Warnings"), el("ul", { id: "warning-list" }, view.warnings.map((w) => el("li", {}, w)))] : [],
+    view.figures.length ? el("h3", { id: "figures" }, "Figures") : [],
+    view.figures.length ? el("p", { class: "note" }, "At their size on a page; click one to see it at full resolution.") : [],
     figureList(view.figures),
-    view.session_yaml ? [el("h3", {}, "The session as run"), el("pre", { id: "session-yaml" }, view.session_yaml)] : []);
+    view.session_yaml ? [el("h3", { id: "session-as-run" }, "The session as run"), el("pre", { id: "session-yaml" }, view.session_yaml)] : []);
+}
+
+// Links to the session's sections, each scrolling to it (the address keeps the view's route).
+function sessionContents(view) {
+  const link = (target, text) => el("a", { href: "#", "data-target": target, onclick: (e) => {
+    e.preventDefault();
+    document.getElementById(target).scrollIntoView();
+  } }, text);
+  const items = [link("session-top", "Grasps on the image"),
+    [link("final-grasps", "The final iteration's grasps"), el("ul", {}, view.runs.map((run, r) => el("li", {}, link("final-" + r, run.name))))],
+    link("cem", "Cross-entropy method"), link("diagnostics", "Diagnostics"),
+    view.warnings && view.warnings.length ? link("warnings", "Warnings (" + view.warnings.length + ")") : null,
+    view.figures.length ? [link("figures", "Figures"), el("ul", {}, view.figures.map((fig, i) => el("li", {}, link("figure-" + i, fig.file))))] : null,
+    view.session_yaml ? link("session-as-run", "The session as run") : null];
+  return el("nav", { id: "toc" }, el("h3", {}, "Contents"), el("ul", {}, items.filter(Boolean).map((i) => el("li", {}, i))));
 }
 
 async function showSession(id) {
@@ -356,7 +434,7 @@ async function showSession(id) {
     el("button", { onclick: () => zoomBy(1 / state.zoom) }, "reset zoom"));
   const panels = el("div", { class: "panels" });
   const side = el("div", { class: "side", id: "side" });
-  main.replaceChildren(el("h2", {}, "Session ", view.title), toolbar,
+  main.replaceChildren(el("h2", { id: "session-top" }, "Session ", view.title), sessionContents(view), toolbar,
     el("div", { class: "layout" }, el("div", { class: "stage" }, panels, colorBar(table, "expected quality E")), side),
     sessionDetails(view));
 
@@ -867,6 +945,7 @@ window.addEventListener("keydown", (e) => {
     if (e.key === "Escape") e.target.blur();
     return;
   }
+  if (e.key === "Escape" && !lightbox.hidden) { lightbox.hidden = true; e.preventDefault(); return; }
   if (e.key === "?") { const h = document.getElementById("help"); h.hidden = !h.hidden; e.preventDefault(); return; }
   if (e.key === "Backspace" && !embedded) { location.hash = "#/"; e.preventDefault(); return; }
   if (viewKeys(e)) e.preventDefault();

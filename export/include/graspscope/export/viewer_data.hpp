@@ -24,6 +24,7 @@ GRASPSCOPE_EXPORT_API nlohmann::json colormap_view_json(const std::string& name)
 // A figure the page shows as it is: its file's name, its caption and where the page finds it.
 struct ViewFigure {
   std::string file, caption, src;
+  double width_in = 0, height_in = 0;  // the page as drawn, where known (0: not known)
 };
 
 // Where the page finds a session's images (URLs the server answers, or data: URIs in a report)
