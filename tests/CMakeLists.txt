@@ -145,6 +145,12 @@ add_test(NAME app.ShippedModels
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/shipped_models.py
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.ShippedModels PROPERTIES TIMEOUT 300)
+# README.md's figure examples run as written in a folder that holds only the assets, after the
+# README's own commands that make their inputs.
+add_test(NAME app.ReadmeFigures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/readme_figures.py
+                 $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.ReadmeFigures PROPERTIES TIMEOUT 300)
 
 graspscope_add_test_suite(serve
   serve/viewer_server_test.cpp
