@@ -60,6 +60,13 @@ if(TARGET graspscope::overlays)
   set_target_properties(bench_cem_figure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
+# Every session figure kind in-process, for bench/figures.sh.
+if(TARGET graspscope::export)
+  add_executable(bench_figures figures_bench.cpp)
+  target_link_libraries(bench_figures PRIVATE graspscope::export graspscope_build_flags)
+  set_target_properties(bench_figures PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
+
 # The PNG compressors on the figure bench/cem_figure.sh wrote: run_deflate is the overlays room's
 # own (not in its public headers), against libdeflate and zlib.
 if(TARGET graspscope::overlays)
