@@ -9,7 +9,8 @@
 # Python's imports and loading before matplotlib's first figure. Each repeat times WRITES writes
 # and takes their median; the table gives the medians of REPEATS repeats. A kind whose text does
 # not fit the column runs at the smallest width graspscope names (the table says so).
-#   bench/figures.sh [BUILD_DIR=build] [REPEATS=5] [WRITES=7]   (KEEP=DIR keeps every PNG)
+#   bench/figures.sh [BUILD_DIR=build] [REPEATS=5] [WRITES=7]   (KEEP=DIR keeps every PNG,
+#   KINDS="cem crops" runs those kinds only)
 # To add a kind: its name in KINDS below (with a branch in bench_figures.cpp where it is not a
 # session figure, reading its own input) and its function in figures_matplotlib.py's KINDS.
 set -euo pipefail
@@ -20,7 +21,7 @@ exe="$build_dir/bin/graspscope"
 dpi=150
 
 "$exe" demo --out "$work/demo" >/dev/null 2>&1
-KINDS="grasps sampling cem compare heatmap crops"
+KINDS=${KINDS:-grasps sampling cem compare heatmap crops}  # KINDS="cem crops" runs those only
 
 # The page of a PNG in inches from IHDR and pHYs: "W H".
 page_inches() {

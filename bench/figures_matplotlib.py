@@ -220,8 +220,10 @@ def aligned_crop(depth, c, size=32, window=96):
 
 
 def draw_crops(s, fig):
-    last = sorted(s.r["iterations"][-1]["candidates"], key=lambda c: (-c["expected"], c["id"]))[:24]
-    columns = 8 if fig.get_figwidth() >= 5 else 4
+    # The best 24 of every iteration's candidates, as graspscope's crops figure shows them.
+    every = {c["id"]: c for it in s.r["iterations"] for c in it["candidates"]}
+    last = sorted(every.values(), key=lambda c: (-c["expected"], c["id"]))[:24]
+    columns = 8
     rows = -(-len(last) // columns)
     axes = fig.subplots(rows, columns, squeeze=False).ravel()
     for ax in axes:
