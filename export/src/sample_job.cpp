@@ -38,15 +38,19 @@ SampleSummary write_sample(const sessions::SampleRun& run, const SampleJob& job,
   }
   std::vector<cv::Mat> crops;
   std::vector<std::string> captions;
+  overlays::CropMontageOptions montage;
   for (std::size_t i = 0; i < run.crops.size() && i < kMontageCrops; ++i) {
     crops.push_back(run.crops[i].depth);
-    captions.push_back("grasp " + std::to_string(i));
+    captions.push_back("grasp " + std::to_string(i));  // its id in grasps.json
+    const auto tips = run.sample.grasps[i].endpoints(run.built.scene.intrinsics);
+    montage.jaws.push_back(
+        {run.crops[i].transform.to_crop(tips[0]), run.crops[i].transform.to_crop(tips[1])});
   }
   overlays::write_crop_montage(crops, captions,
-                               crops.empty()
-                                   ? "no grasps, no crops"
-                                   : "aligned crops: 32 x 32, jaw axis along x, gray_r per crop",
-                               {}, out / "crops.png");
+                               crops.empty() ? "no grasps, no crops"
+                                             : "aligned crops: 32 x 32, jaw axis along x, jaws "
+                                               "in orange",
+                               montage, out / "crops.png");
   manifest.add("crops.png", "aligned 32 x 32 crops of the first grasps (Figure 5.2)");
   if (job.dataset) write_dataset(run, *job.dataset, manifest, job.spec.seed);
   manifest.write(out);

@@ -16,8 +16,11 @@ namespace graspscope::exporting {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr std::size_t kMontageCrops = 24;
-constexpr char kMontageTitle[] = "the best candidates: aligned 32 x 32 crops, jaw axis along x";
+constexpr int kMontageColumns = 8, kMontageRows = 3;
+constexpr std::size_t kMontageCrops = kMontageColumns * kMontageRows;
+constexpr double kMinCellPt = 54;  // a crop's side at a paper's size at least, points
+constexpr char kMontageTitle[] =
+    "the best candidates: aligned 32 x 32 crops, jaw axis along x, jaws in orange";
 
 // Sets knob, a size in inches of the figure's options (its width, one panel's or a crop cell's),
 // so that the figure fits style.size, measuring the page its layout_of() gives at each knob tried:
@@ -34,6 +37,24 @@ void fit_to_style(double& knob, const LayoutOf& layout_of, const FigureStyle& st
       knob, style.size, style.dpi);
 }
 
+// fit_to_style with the most panels a row, from columns down to 1, whose titles fit style's size
+// (a figure widens for its text, which fit_to_size finds too wide): the panels wrap into rows
+// rather than their text shrinking.
+template <typename LayoutOf>
+void fit_panels_to_style(int& columns, double& knob, const LayoutOf& layout_of,
+                         const FigureStyle& style) {
+  const double own = knob;
+  for (;; --columns) {
+    knob = own;
+    try {
+      fit_to_style(knob, layout_of, style);
+      return;
+    } catch (const Error&) {
+      if (columns <= 1) throw;  // the error names the smallest size that holds the text
+    }
+  }
+}
+
 overlays::CemFigureOptions cem_options(const FigureStyle& style) {
   overlays::CemFigureOptions c;
   c.colormap = style.colormap;
@@ -48,27 +69,62 @@ std::vector<const sessions::CemCandidate*> best_candidates(const sessions::CemRe
     for (const auto& c : it.candidates) all.push_back(&c);
   std::sort(all.begin(), all.end(),
             [](const auto* a, const auto* b) { return sessions::ranks_above(*a, *b); });
-  if (all.size() > kMontageCrops) all.resize(kMontageCrops);
   return all;
 }
 
-// The crops of the best candidates and their captions.
+// The crops of the best candidates, their captions and their jaws in crop pixels.
 struct Montage {
   std::vector<cv::Mat> crops;
   std::vector<std::string> captions;
+  std::vector<std::array<Eigen::Vector2d, 2>> jaws;
 };
 
-Montage montage_of(const SessionFigureData& d) {
+Montage montage_of(const SessionFigureData& d, std::size_t count) {
   Montage m;
-  for (const auto* c : best_candidates(*d.cem)) {
-    m.crops.push_back(sessions::crop_grasp(d.depth, c->grasp).depth);
+  std::vector<const sessions::CemCandidate*> best = best_candidates(*d.cem);
+  if (best.size() > count) best.resize(count);
+  for (const auto* c : best) {
+    const sessions::GraspCrop crop = sessions::crop_grasp(d.depth, c->grasp);
+    m.crops.push_back(crop.depth);
+    const auto tips = c->grasp.endpoints(d.intrinsics);
+    m.jaws.push_back({crop.transform.to_crop(tips[0]), crop.transform.to_crop(tips[1])});
     char text[64];
-    std::snprintf(text, sizeof text, "#%llu: class %d\nE = %.2f",
+    std::snprintf(text, sizeof text, "#%llu class %d\nE %.2f",
                   static_cast<unsigned long long>(c->id), c->quality.most_likely,
                   c->quality.expected);
     m.captions.emplace_back(text);
   }
   return m;
+}
+
+// The montage at style's size: at a paper's, the most columns (kMontageColumns at most, with
+// kMontageRows rows of crops) that fit it with cells that hold their captions' lines and are
+// kMinCellPt wide: fewer, larger crops rather than smaller text.
+void write_montage(const SessionFigureData& d, const FigureStyle& style, const fs::path& out) {
+  overlays::CropMontageOptions c;
+  c.dpi = style.dpi;
+  c.font_pt = style.font_pt;
+  Montage m = montage_of(d, kMontageCrops);
+  c.jaws = m.jaws;
+  for (int columns = kMontageColumns; !style.size.empty(); --columns) {
+    c.columns = columns;
+    c.cell_in = overlays::CropMontageOptions{}.cell_in;
+    m = montage_of(d, static_cast<std::size_t>(columns) * kMontageRows);
+    c.jaws = m.jaws;
+    const auto layout = [&] {
+      return overlays::crop_montage_layout(m.crops, m.captions, kMontageTitle, c);
+    };
+    try {
+      fit_to_style(c.cell_in, layout, style);
+    } catch (const Error&) {
+      if (columns == 1) throw;  // the size holds no column: the error names the least width
+      continue;
+    }
+    if (columns == 1 || (c.cell_in * overlays::kPointsPerInch >= kMinCellPt &&
+                         c.cell_in * overlays::kPointsPerInch >= layout().caption_width_pt))
+      break;
+  }
+  overlays::write_crop_montage(m.crops, m.captions, kMontageTitle, c, out);
 }
 
 }  // namespace
@@ -88,6 +144,9 @@ SessionFigureData session_figure_data(const SavedSession& s) {
     data.kernel_sigma = sigma->get<double>();
   if (const auto off = gf.find("include_off_object"); off != gf.end() && off->is_boolean())
     data.include_off_object = off->get<bool>();
+  data.scorer_name = s.scorer_name;
+  data.analytic_scorer =
+      s.results.value("/scorer/kind"_json_pointer, std::string("analytic")) == "analytic";
   return data;
 }
 
@@ -162,10 +221,17 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
       overlays::GraspFunctionFigureOptions h;
       h.colormap = style.colormap;
       h.dpi = style.dpi;
+      h.font_pt = style.font_pt;
       h.sigma_m = d.kernel_sigma;
       h.include_off_object = d.include_off_object;
-      fit_to_style(
-          h.width_in,
+      h.e_name = d.analytic_scorer ? "nominal E" : "network E";
+      const sessions::CemCandidate& best = d.cem->best();
+      char label[160];
+      std::snprintf(label, sizeof label, "CEM best, %s: E %.2f", d.scorer_name.c_str(),
+                    best.quality.expected);
+      h.best = overlays::MarkedGrasp{best.grasp.center, label};
+      fit_panels_to_style(
+          h.columns, h.width_in,
           [&] { return overlays::grasp_function_figure_layout(d.depth, *d.grasp_function, h); },
           style);
       overlays::write_grasp_function_figure(d.depth, *d.grasp_function, k, h, out);
@@ -176,23 +242,16 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
         throw_file_error(out, "the session's seeds were not sampled (sampler.grasps)");
       overlays::SamplingFigureOptions s;
       s.dpi = style.dpi;
-      fit_to_style(
-          s.width_in, [&] { return overlays::sampling_figure_layout(d.depth, *d.sample, {}, s); },
-          style);
+      s.font_pt = style.font_pt;
+      fit_panels_to_style(
+          s.columns, s.width_in,
+          [&] { return overlays::sampling_figure_layout(d.depth, *d.sample, {}, s); }, style);
       overlays::write_sampling_figure(d.depth, *d.sample, {}, k, d.gripper, s, out);
       return;
     }
-    case SessionFigure::kCrops: {
-      overlays::CropMontageOptions c;
-      c.dpi = style.dpi;
-      const Montage m = montage_of(d);
-      fit_to_style(
-          c.cell_in,
-          [&] { return overlays::crop_montage_layout(m.crops, m.captions, kMontageTitle, c); },
-          style);
-      overlays::write_crop_montage(m.crops, m.captions, kMontageTitle, c, out);
+    case SessionFigure::kCrops:
+      write_montage(d, style, out);
       return;
-    }
   }
 }
 

@@ -76,6 +76,8 @@ SessionFigureData figure_data(const sessions::SessionResults& r) {
   data.grasp_function = r.grasp_function ? &*r.grasp_function : nullptr;
   data.kernel_sigma = r.spec.grasp_function.sigma;
   data.include_off_object = r.spec.grasp_function.include_off_object;
+  data.scorer_name = r.spec.scorer.display_name();
+  data.analytic_scorer = r.spec.scorer.kind == sessions::ScorerKind::kAnalytic;
   return data;
 }
 

@@ -159,13 +159,13 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
 };
 
 // A vertical colour bar in bar (points): the map from lo (bottom) to hi (top), 1-2-5 ticks on
-// its right labelled in 9 pt, and label along its right side, reading upwards. Needs about 45 pt
-// right of the bar.
+// its right labelled in 9 pt, and label along its right side, reading upwards, in 10 pt. Needs
+// about 45 pt right of the bar. font_pt > 0: the tick labels in font_pt, the label 10/9 of it.
 void draw_colorbar(Canvas& canvas, const Rect& bar, const Colormap& map, double lo, double hi,
-                   const std::string& label);
+                   const std::string& label, double font_pt = 0);
 // What draw_colorbar draws right of bar: its ticks, their labels and its label, in points.
 GRASPSCOPE_OVERLAYS_INTERNAL Rect colorbar_labels_box(const Rect& bar, double lo, double hi,
-                                                      const std::string& label);
+                                                      const std::string& label, double font_pt = 0);
 
 // Sets the frames of panels stacked top to bottom in area, gap points apart, so that their plot
 // areas share one left and right edge and have heights in proportion to weights (empty: equal).

@@ -1,6 +1,7 @@
 #include "figure_parts.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "graspscope/core/error.hpp"
 
@@ -14,9 +15,9 @@ Colormap named_colormap(const std::string& name, const std::filesystem::path& ou
   }
 }
 
-TextStyle fitted(const std::string& text, TextStyle style, double width) {
+TextStyle fitted(const std::string& text, TextStyle style, double width, double min_pt) {
   const double w = measure_text(text, style).width;
-  if (w > width) style.size_pt = std::max(6.0, style.size_pt * width / w);
+  if (w > width) style.size_pt = std::max(min_pt, style.size_pt * width / w);
   return style;
 }
 
@@ -29,19 +30,23 @@ std::string title_head(const std::string& letter) {
 
 }  // namespace
 
-double panel_title_size(double width, const std::string& letter, const std::string& text,
-                        double size_pt) {
+double panel_title_width(const std::string& letter, const std::string& text, double size_pt) {
   TextStyle bold{size_pt};
   bold.bold = true;
-  const double w =
-      measure_text(title_head(letter), bold).width + measure_text(text, TextStyle{size_pt}).width;
-  return w > width ? std::max(6.0, size_pt * width / w) : size_pt;
+  return measure_text(title_head(letter), bold).width +
+         measure_text(text, TextStyle{size_pt}).width;
+}
+
+double panel_title_size(double width, const std::string& letter, const std::string& text,
+                        double size_pt, double min_pt) {
+  const double w = panel_title_width(letter, text, size_pt);
+  return w > width ? std::max(min_pt, size_pt * width / w) : size_pt;
 }
 
 void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
-                      const std::string& text, double size_pt) {
+                      const std::string& text, double size_pt, double min_pt) {
   const std::string head = title_head(letter);
-  TextStyle bold{panel_title_size(panel.width, letter, text, size_pt)};
+  TextStyle bold{panel_title_size(panel.width, letter, text, size_pt, min_pt)};
   bold.bold = true;
   bold.v_align = VAlign::kBottom;
   TextStyle plain = bold;
@@ -49,6 +54,26 @@ void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& lett
   const double y = panel.y - 4;
   canvas.draw_text(panel.x, y, head, bold);
   canvas.draw_text(panel.x + measure_text(head, bold).width, y, text, plain);
+}
+
+std::vector<std::string> wrap_words(const std::string& text, const TextStyle& style, double width) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string given; std::getline(in, given);) {
+    std::istringstream words(given);
+    std::string line;
+    for (std::string word; words >> word;) {
+      std::string longer = line.empty() ? word : line + " " + word;
+      if (!line.empty() && measure_text(longer, style).width > width) {
+        lines.push_back(line);
+        longer = word;
+      }
+      line = longer;
+    }
+    lines.push_back(line);
+  }
+  if (lines.empty()) lines.emplace_back();
+  return lines;
 }
 
 void fit_into(double& lo, double& hi, double limit) {

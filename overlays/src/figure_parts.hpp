@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <opencv2/core/types.hpp>
 #include <string>
+#include <vector>
 
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
@@ -27,16 +28,30 @@ std::string format(const char* pattern, Values... values) {
 // Colormap::named(name), its Error naming out.
 Colormap named_colormap(const std::string& name, const std::filesystem::path& out);
 
-// style, its size shrunk (to 6 pt at least) where text would not fit width.
-TextStyle fitted(const std::string& text, TextStyle style, double width);
+// style, its size shrunk (to min_pt at least) where text would not fit width.
+TextStyle fitted(const std::string& text, TextStyle style, double width, double min_pt = 6);
 
-// The size of draw_panel_title's text: size_pt, shrunk (to 6 pt at least) to fit width.
+// The width of draw_panel_title's text at size_pt, unshrunk.
+double panel_title_width(const std::string& letter, const std::string& text, double size_pt);
+
+// The size of draw_panel_title's text: size_pt, shrunk (to min_pt at least) to fit width.
 double panel_title_size(double width, const std::string& letter, const std::string& text,
-                        double size_pt);
+                        double size_pt, double min_pt = 6);
 
-// "(A) " in bold, then the rest, size_pt, 4 pt above the panel, shrunk to its width where needed.
+// "(A) " in bold, then the rest, size_pt, 4 pt above the panel, shrunk to its width where needed
+// (to min_pt at least).
 void draw_panel_title(Canvas& canvas, const Rect& panel, const std::string& letter,
-                      const std::string& text, double size_pt);
+                      const std::string& text, double size_pt, double min_pt = 6);
+
+// text's lines broken at its spaces only (so that numbers such as 0.012 stay whole), each line
+// filled greedily up to width; '\n' breaks a line; a word wider than width is a line of its own.
+std::vector<std::string> wrap_words(const std::string& text, const TextStyle& style, double width);
+
+// A figure's own text size own_pt where the smallest text asked is font_pt: all its sizes scaled
+// so that its smallest, smallest_pt, is font_pt; its own sizes where font_pt is 0.
+inline double text_pt(double own_pt, double smallest_pt, double font_pt) {
+  return font_pt > 0 ? own_pt * font_pt / smallest_pt : own_pt;
+}
 
 // [lo, hi] moved into [0, limit], shrunk only where it is longer: a crop's span within an image.
 void fit_into(double& lo, double& hi, double limit);

@@ -23,20 +23,22 @@
 namespace graspscope::overlays {
 namespace {
 
-constexpr double kGridAlpha = 0.7;  // the E cells over the depth
-constexpr int kMaxPixelsPerCell = 16;
 constexpr Rgb kPeakColor{228, 26, 28};
+constexpr Rgb kBestColor{255, 255, 255};
 constexpr Rgb kChipColor{175, 175, 175};
+constexpr Rgb kOutlineColor{255, 255, 255};
 
 // Markers, points.
-constexpr double kCrossArm = 3.0, kCircleRadius = 6.0, kMarkerLine = 1.6, kHalo = 1.0;
+constexpr double kCrossArm = 3.0, kCircleRadius = 6.0, kDiamondRadius = 4.5, kMarkerLine = 1.6,
+                 kHalo = 1.0;
 
 // Layout, points.
-constexpr double kMargin = 10, kGap = 10;
-constexpr double kTitleBand = 22, kPanelTitleBand = 15, kCaptionLine = 12;
-constexpr double kBarGap = 12, kBarWidth = 12, kBarRoom = 48;
-constexpr double kLegendLine = 16, kChipWidth = 20, kChipHeight = 11, kLegendSpacing = 14;
+constexpr double kMargin = 10, kGap = 10, kRowGap = 6, kCaptionGap = 4, kTitleGap = 4;
+constexpr double kBarGap = 12, kBarWidth = 12, kMinPanel = 72;
+constexpr double kLegendSpacing = 14, kLineSpacing = 1.25;
+// The figure's own sizes; at a paper's font_pt all scaled so that kSmallFont is font_pt.
 constexpr double kTitleFont = 11, kPanelFont = 10, kSmallFont = 9;
+constexpr double kMinOwnTitle = 6;  // the panel titles shrink to it at the figure's own sizes
 
 // The cells that hold a value in either grid and half a cell around them, within the image; pixel
 // (x, y) covers [x - 0.5, x + 0.5].
@@ -59,124 +61,247 @@ cv::Rect crop_of(const sessions::GraspFunction& f, const cv::Size& size) {
   return {left, top, right - left, bottom - top};
 }
 
-struct Layout {
-  GraspFunctionFigureLayout figure;
-  double caption_top = 0, legend_top = 0;
+enum class Marker { kCross, kCircle, kDiamond, kNoReturn };
+struct LegendItem {
+  Marker marker;
+  std::string text;
+  Rect chip;                 // canvas points
+  double text_x = 0, y = 0;  // the text's left end, and the line's centre
 };
 
-Layout plan(const cv::Mat& depth, const sessions::GraspFunction& f,
-            const GraspFunctionFigureOptions& o) {
-  Layout plan;
+struct Sizes {
+  double title, panel, small;
+  explicit Sizes(double font_pt)
+      : title(text_pt(kTitleFont, kSmallFont, font_pt)),
+        panel(text_pt(kPanelFont, kSmallFont, font_pt)),
+        small(text_pt(kSmallFont, kSmallFont, font_pt)) {}
+  double chip_width() const { return 2.2 * small; }
+  double chip_height() const { return 1.2 * small; }
+};
+
+const char* const kLetters[2] = {"A", "B"};
+// Short, so that the panels stay side by side at a text width (7 in); the captions say more.
+const char* const kPanelTitles[2] = {"raw, best jaw angle", "smoothed by the kernel"};
+
+struct Plan {
+  GraspFunctionFigureLayout figure;
+  Sizes sizes{0};
+  std::vector<std::string> title;
+  std::array<std::vector<std::string>, 2> captions;
+  std::array<double, 2> caption_top{};
+  std::string bar_label;
+  std::vector<LegendItem> legend;
+  double title_min_pt = 0;  // the panel titles' smallest size
+};
+
+std::string peak_text(const char* what, const std::string& e_name, double value) {
+  return std::isfinite(value) ? format("%s: %s %.2f", what, e_name.c_str(), value)
+                              : format("%s: none", what);
+}
+
+Plan plan(const cv::Mat& depth, const sessions::GraspFunction& f,
+          const GraspFunctionFigureOptions& o) {
+  Plan plan;
+  plan.sizes = Sizes(o.font_pt);
+  plan.title_min_pt = o.font_pt > 0 ? plan.sizes.panel : kMinOwnTitle;
+  const Sizes& z = plan.sizes;
   GraspFunctionFigureLayout& l = plan.figure;
   l.crop = crop_of(f, depth.size());
-  l.width_pt = o.width_in * kPointsPerInch;
+  plan.bar_label = o.e_name;
+  const double bar_room =
+      kBarGap + kBarWidth +
+      colorbar_labels_box({0, 0, kBarWidth, 100}, 0, 1, plan.bar_label, z.small).width + kMargin;
+  const double asked = o.width_in * kPointsPerInch;
+  // The panels are as wide as their titles at least, at the smallest size allowed (font_pt's, or
+  // kMinOwnTitle's shrunk where no size is asked): the page widens rather than text shrinks more.
+  const auto title_width = [&](int i) {
+    return panel_title_width(kLetters[i], kPanelTitles[i], plan.title_min_pt);
+  };
+  l.columns = o.columns;
   const double panel_w =
-      std::max(1.0, (l.width_pt - kMargin - kGap - kBarGap - kBarWidth - kBarRoom) / 2);
+      std::max({(asked - kMargin - (l.columns - 1) * kGap - bar_room) / l.columns,
+                std::max(title_width(0), title_width(1)), kMinPanel});
+  l.width_pt = kMargin + l.columns * panel_w + (l.columns - 1) * kGap + bar_room;
   l.scale = panel_w / l.crop.width;
   const double panel_h = l.crop.height * l.scale;
-  const double top = kMargin + kTitleBand + kPanelTitleBand;
-  l.panels[0] = {kMargin, top, panel_w, panel_h};
-  l.panels[1] = {kMargin + panel_w + kGap, top, panel_w, panel_h};
-  l.colorbar = {l.panels[1].x + panel_w + kBarGap, top, kBarWidth, panel_h};
-  plan.caption_top = top + panel_h + 4;
-  plan.legend_top = plan.caption_top + 2 * kCaptionLine + 2;
-  l.height_pt = plan.legend_top + kLegendLine + kMargin - 4;
+
+  TextStyle title{z.title};
+  const std::string title_text = o.title.empty()
+                                     ? format("grasp function: %s over %d x %d grasp centres",
+                                              o.e_name.c_str(), f.raw.cols, f.raw.rows)
+                                     : o.title;
+  plan.title = wrap_words(title_text, title, l.width_pt - 2 * kMargin);
+  TextStyle small{z.small};
+  plan.captions[0] = wrap_words(
+      format("grid step %d px, %zu grasps scored", f.step, f.grasps_scored), small, panel_w);
+  plan.captions[1] = wrap_words(
+      format("kernel sigma %.3g m = %.1f px at %.2f m; %s", o.sigma_m, f.sigma_px, f.grasp_depth,
+             o.include_off_object ? "off-object grasps smoothed in" : "on-object grasps only"),
+      small, panel_w);
+
+  const double panel_band = measure_text("(A)", TextStyle{z.panel}).height() + 4 + 2;
+  const double line = kLineSpacing * z.small;
+  double y = kMargin + plan.title.size() * kLineSpacing * z.title + kTitleGap;
+  for (int row = 0; row < 3 - l.columns; ++row) {
+    y += panel_band;
+    double captions_h = 0;
+    for (int col = 0; col < l.columns; ++col) {
+      const int i = row * l.columns + col;
+      l.panels[i] = {kMargin + col * (panel_w + kGap), y, panel_w, panel_h};
+      plan.caption_top[i] = y + panel_h + kCaptionGap;
+      captions_h = std::max(captions_h, plan.captions[i].size() * line);
+    }
+    y += panel_h + kCaptionGap + captions_h + kRowGap;
+  }
+  l.colorbar = {kMargin + l.columns * panel_w + (l.columns - 1) * kGap + kBarGap, l.panels[0].y,
+                kBarWidth, l.panels[1].y + panel_h - l.panels[0].y};
+
+  // The legend's items in lines as wide as the page allows.
+  std::vector<std::pair<Marker, std::string>> items = {
+      {Marker::kCross, peak_text("raw peak", o.e_name, f.raw_peak_value)},
+      {Marker::kCircle, peak_text("smoothed peak", "smoothed " + o.e_name, f.smoothed_peak_value)}};
+  if (o.best) items.push_back({Marker::kDiamond, o.best->label});
+  if (has_no_return(depth, l.crop)) items.push_back({Marker::kNoReturn, "no return"});
+  const double item_h = std::max(z.chip_height(), measure_text("0", small).height());
+  const double top = y, right = l.width_pt - kMargin;
+  double x = kMargin, widest = 0;
+  for (const auto& [marker, text] : items) {
+    const double w = z.chip_width() + 4 + measure_text(text, small).width;
+    if (x > kMargin && x + w > right) x = kMargin, y += item_h + 3;
+    LegendItem item{marker, text, {}, 0, 0};
+    item.y = y + item_h / 2;
+    item.chip = {x, item.y - z.chip_height() / 2, z.chip_width(), z.chip_height()};
+    item.text_x = x + z.chip_width() + 4;
+    plan.legend.push_back(item);
+    widest = std::max(widest, x + w);
+    l.width_pt = std::max(l.width_pt, x + w + kMargin);  // a legend entry wider than the page
+    x += w + kLegendSpacing;
+  }
+  l.legend = {kMargin, top, widest - kMargin, y + item_h - top};
+  l.height_pt = y + item_h + kMargin;
   return plan;
 }
 
-// grid as an ARGB32 surface of `per_cell` x `per_cell` pixels a cell: the colour map's colour at
-// kGridAlpha, transparent where NaN. The alpha is the image's own rather than cairo's
-// paint_with_alpha, whose SVG mask covers only the page's extent in the image's units. SVG viewers
-// smooth images however the pattern filter is set; with many pixels a cell only its edges soften.
-Surface grid_surface(const cv::Mat& grid, const Colormap& map, int per_cell) {
-  Surface surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, grid.cols * per_cell, grid.rows * per_cell),
-      cairo_surface_destroy);
-  cairo_surface_flush(surface.get());
-  unsigned char* data = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  std::vector<std::uint32_t> cells(grid.cols);
-  const auto alpha = static_cast<std::uint32_t>(std::lround(kGridAlpha * 255));
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) {
-      const double e = grid.at<double>(r, c);
-      const Rgb color = map.at(e);
-      auto premultiplied = [&](std::uint8_t v) {
-        return std::uint32_t(std::lround(v * alpha / 255.0));
-      };
-      cells[c] = std::isfinite(e) ? alpha << 24 | premultiplied(color.r) << 16 |
-                                        premultiplied(color.g) << 8 | premultiplied(color.b)
-                                  : 0u;
-    }
-    for (int y = r * per_cell; y < (r + 1) * per_cell; ++y) {
-      auto* row = reinterpret_cast<std::uint32_t*>(data + y * stride);
-      for (int x = 0; x < grid.cols * per_cell; ++x) row[x] = cells[x / per_cell];
-    }
-  }
-  cairo_surface_mark_dirty(surface.get());
+// The panel's pixels over the crop as write_grasp_function_figure documents them: the heat of
+// grid blended with the depth's shade, the depth's steps drawn as outlines.
+Surface blended_surface(const cv::Mat& depth, const cv::Rect& crop, const cv::Mat& grid,
+                        const sessions::GraspFunction& f, const Colormap& map) {
+  const auto [lo, hi] = depth_range(depth(crop));
+  const Colormap gray = Colormap::named("gray_r");
+  Surface surface = make_surface(crop.width, crop.height);
+  const auto mix = [](std::uint8_t heat, std::uint8_t shade) {
+    return static_cast<std::uint8_t>(
+        std::lround(kGraspFunctionHeatShare * heat + (1 - kGraspFunctionHeatShare) * shade));
+  };
+  // Nearer than the farthest return (the table, where there is one) by more than the step.
+  const auto near = [&, hi = hi](int x, int y) {
+    const float d =
+        depth.at<float>(std::clamp(y, 0, depth.rows - 1), std::clamp(x, 0, depth.cols - 1));
+    return d > 0 && d < hi - kGraspFunctionOutlineStep;
+  };
+  put_pixels(surface.get(), crop.height, crop.width, [&, lo = lo, hi = hi](int r, int c) {
+    const int x = crop.x + c, y = crop.y + r;
+    const bool object = near(x, y);
+    if (near(x + 1, y) != object || near(x - 1, y) != object || near(x, y + 1) != object ||
+        near(x, y - 1) != object)
+      return kOutlineColor;
+    const float d = depth.at<float>(y, x);
+    const Rgb shade = d > 0 ? gray.at((d - lo) / (hi - lo)) : kNoReturnColor;
+    const int row = static_cast<int>(std::floor((y - f.origin.y()) / f.step + 0.5));
+    const int col = static_cast<int>(std::floor((x - f.origin.x()) / f.step + 0.5));
+    if (row < 0 || col < 0 || row >= grid.rows || col >= grid.cols) return shade;
+    const double e = grid.at<double>(row, col);
+    if (!std::isfinite(e)) return shade;
+    const Rgb heat = map.at(e);
+    return Rgb{mix(heat.r, shade.r), mix(heat.g, shade.g), mix(heat.b, shade.b)};
+  });
   return surface;
 }
 
-void draw_cross(cairo_t* cr, double x, double y) {
-  for (const auto& [width, color] : {std::pair{kMarkerLine + 2 * kHalo, Rgb{255, 255, 255}},
-                                     std::pair{kMarkerLine, kPeakColor}}) {
+void stroke_haloed(cairo_t* cr, Rgb color) {
+  for (const auto& [width, c] :
+       {std::pair{kMarkerLine + 2 * kHalo, Rgb{255, 255, 255}}, std::pair{kMarkerLine, color}}) {
     cairo_set_line_width(cr, width);
-    set_source(cr, color);
-    cairo_move_to(cr, x - kCrossArm, y - kCrossArm);
-    cairo_line_to(cr, x + kCrossArm, y + kCrossArm);
-    cairo_move_to(cr, x - kCrossArm, y + kCrossArm);
-    cairo_line_to(cr, x + kCrossArm, y - kCrossArm);
-    cairo_stroke(cr);
+    set_source(cr, c);
+    cairo_stroke_preserve(cr);
   }
+  cairo_new_path(cr);
 }
 
-void draw_circle(cairo_t* cr, double x, double y) {
-  for (const auto& [width, color] : {std::pair{kMarkerLine + 2 * kHalo, Rgb{255, 255, 255}},
-                                     std::pair{kMarkerLine, kPeakColor}}) {
-    cairo_set_line_width(cr, width);
-    set_source(cr, color);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, x, y, kCircleRadius, 0, 2 * std::numbers::pi);
-    cairo_stroke(cr);
+void draw_marker(cairo_t* cr, Marker marker, double x, double y) {
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  switch (marker) {
+    case Marker::kCross:
+      cairo_move_to(cr, x - kCrossArm, y - kCrossArm);
+      cairo_line_to(cr, x + kCrossArm, y + kCrossArm);
+      cairo_move_to(cr, x - kCrossArm, y + kCrossArm);
+      cairo_line_to(cr, x + kCrossArm, y - kCrossArm);
+      stroke_haloed(cr, kPeakColor);
+      break;
+    case Marker::kCircle:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x, y, kCircleRadius, 0, 2 * std::numbers::pi);
+      stroke_haloed(cr, kPeakColor);
+      break;
+    case Marker::kDiamond:
+      cairo_move_to(cr, x, y - kDiamondRadius);
+      cairo_line_to(cr, x + kDiamondRadius, y);
+      cairo_line_to(cr, x, y + kDiamondRadius);
+      cairo_line_to(cr, x - kDiamondRadius, y);
+      cairo_close_path(cr);
+      set_source(cr, kBestColor);
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, 1.2);
+      set_source(cr, {0, 0, 0});
+      cairo_stroke(cr);
+      break;
+    case Marker::kNoReturn:
+      break;
   }
+  cairo_restore(cr);
 }
 
-// One panel: the faded depth, the grid at kGridAlpha, then the peaks (in points, clipped).
-void draw_panel(Canvas& canvas, const GraspFunctionFigureLayout& l, std::size_t index,
-                const FadedDepth& background, const cv::Mat& grid, const Colormap& map,
-                const sessions::GraspFunction& f) {
+// One panel: the blended pixels, then the markers (in points, clipped), the frame and the title.
+void draw_panel(Canvas& canvas, const Plan& plan, std::size_t index, const cv::Mat& depth,
+                const cv::Mat& grid, const Colormap& map, const sessions::GraspFunction& f,
+                const GraspFunctionFigureOptions& o) {
+  const GraspFunctionFigureLayout& l = plan.figure;
   cairo_t* cr = canvas.cr();
   const Rect& p = l.panels[index];
+  const Surface pixels = blended_surface(depth, l.crop, grid, f, map);
   enter_image_panel(cr, p.x, p.y, p.width, p.height, l.scale, l.crop);
-  cairo_translate(cr, 0.5, 0.5);  // pixel centres at integers
-  paint_faded_depth(cr, background);
-  if (!grid.empty()) {
-    const int per_cell = std::clamp(f.step, 1, kMaxPixelsPerCell);
-    const Surface cells = grid_surface(grid, map, per_cell);
-    cairo_save(cr);
-    cairo_translate(cr, f.origin.x() - f.step / 2.0, f.origin.y() - f.step / 2.0);
-    cairo_scale(cr, static_cast<double>(f.step) / per_cell, static_cast<double>(f.step) / per_cell);
-    cairo_set_source_surface(cr, cells.get(), 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-    cairo_paint(cr);
-    cairo_restore(cr);
-  }
+  cairo_set_source_surface(cr, pixels.get(), l.crop.x, l.crop.y);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
   cairo_restore(cr);
 
   cairo_save(cr);
   cairo_rectangle(cr, p.x, p.y, p.width, p.height);
   cairo_clip(cr);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  if (o.best) {
+    const Eigen::Vector2d at = l.to_canvas(index, o.best->center);
+    draw_marker(cr, Marker::kDiamond, at.x(), at.y());
+  }
   if (std::isfinite(f.raw_peak_value)) {
     const Eigen::Vector2d at = l.to_canvas(index, f.raw_peak);
-    draw_cross(cr, at.x(), at.y());
+    draw_marker(cr, Marker::kCross, at.x(), at.y());
   }
   if (std::isfinite(f.smoothed_peak_value)) {
     const Eigen::Vector2d at = l.to_canvas(index, f.smoothed_peak);
-    draw_circle(cr, at.x(), at.y());
+    draw_marker(cr, Marker::kCircle, at.x(), at.y());
   }
   cairo_restore(cr);
   draw_frame(canvas, p);
+  canvas.mark(BoxKind::kPanel, p, std::string(kLetters[index]) + " " + kPanelTitles[index]);
+  draw_panel_title(canvas, p, kLetters[index], kPanelTitles[index], plan.sizes.panel,
+                   plan.title_min_pt);
+  TextStyle caption{plan.sizes.small};
+  caption.v_align = VAlign::kTop;
+  for (std::size_t i = 0; i < plan.captions[index].size(); ++i)
+    canvas.draw_text(p.x, plan.caption_top[index] + i * kLineSpacing * plan.sizes.small,
+                     plan.captions[index][i], caption);
 }
 
 void check_grid(const cv::Mat& grid, const cv::Mat& raw, const char* name,
@@ -205,83 +330,46 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
                                  const std::filesystem::path& out) {
   if (depth.empty() || depth.type() != CV_32FC1)
     throw_file_error(out, "the depth image must be a non-empty H x W float32 image of metres");
-  // The panels need room beside the margins and the colour bar.
-  if (!(o.width_in * kPointsPerInch > 2 * kMargin + kGap + kBarGap + kBarWidth + kBarRoom + 72))
-    throw_file_error(
-        out, format("width_in must be a number of inches above %.1f, got %g",
-                    (2 * kMargin + kGap + kBarGap + kBarWidth + kBarRoom + 72) / kPointsPerInch,
-                    o.width_in));
+  if (!(o.width_in > 0 && std::isfinite(o.width_in)))
+    throw_file_error(out,
+                     format("width_in must be a positive number of inches, got %g", o.width_in));
+  if (!(o.font_pt >= 0 && std::isfinite(o.font_pt)))
+    throw_file_error(out,
+                     format("font_pt must be 0 or a positive number of points, got %g", o.font_pt));
+  if (o.columns != 1 && o.columns != 2)
+    throw_file_error(out, format("columns must be 1 or 2, got %d", o.columns));
   if (f.raw.type() != CV_64FC1)
     throw_file_error(out, "the grasp function's raw grid must be float64");
   check_grid(f.smoothed, f.raw, "smoothed", out);
   if (f.step < 1)
     throw_file_error(out, format("the grasp function's step must be >= 1 pixel, got %d", f.step));
-  const Colormap map = Colormap::named(o.colormap);
-  const Layout layout = plan(depth, f, o);
-  const GraspFunctionFigureLayout& l = layout.figure;
+  const Colormap map = named_colormap(o.colormap, out);
+  const Plan p = plan(depth, f, o);
+  const GraspFunctionFigureLayout& l = p.figure;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
-  const FadedDepth background = faded_depth(depth, l.crop);
-  draw_panel(canvas, l, 0, background, f.raw, map, f);
-  draw_panel(canvas, l, 1, background, f.smoothed, map, f);
+  draw_panel(canvas, p, 0, depth, f.raw, map, f, o);
+  draw_panel(canvas, p, 1, depth, f.smoothed, map, f, o);
   // One scale bar for both panels, which share the crop and the scale.
-  draw_scale_bar(canvas, l.panels[1], depth, l.crop, l.scale, k);
+  draw_scale_bar(canvas, l.panels[1], depth, l.crop, l.scale, k, p.sizes.small);
 
-  TextStyle title{kTitleFont};
+  TextStyle title{p.sizes.title};
   title.v_align = VAlign::kTop;
-  const std::string title_text =
-      o.title.empty()
-          ? format("grasp function: E over %d x %d grasp centres", f.raw.cols, f.raw.rows)
-          : o.title;
-  canvas.draw_text(kMargin, kMargin, title_text,
-                   fitted(title_text, title, l.width_pt - 2 * kMargin));
-  draw_panel_title(canvas, l.panels[0], "A", "raw, best jaw angle per centre", kPanelFont);
-  draw_panel_title(canvas, l.panels[1], "B", "smoothed by the pose uncertainty", kPanelFont);
+  for (std::size_t i = 0; i < p.title.size(); ++i)
+    canvas.draw_text(kMargin, kMargin + i * kLineSpacing * p.sizes.title, p.title[i], title);
 
-  TextStyle caption{kSmallFont};
-  caption.v_align = VAlign::kTop;
-  const std::string raw_lines[2] = {
-      format("centres %d px apart, %zu grasps scored", f.step, f.grasps_scored), ""};
-  const std::string smoothed_lines[2] = {
-      format("sigma = %.3g m = %.1f px at %.2f m", o.sigma_m, f.sigma_px, f.grasp_depth),
-      o.include_off_object ? "off-object grasps smoothed in" : "on-object grasps only"};
-  for (int i = 0; i < 2; ++i) {
-    const double y = layout.caption_top + i * kCaptionLine;
-    for (const auto& [p, text] :
-         {std::pair{&l.panels[0], &raw_lines[i]}, std::pair{&l.panels[1], &smoothed_lines[i]}})
-      if (!text->empty()) canvas.draw_text(p->x, y, *text, fitted(*text, caption, p->width));
+  cairo_t* cr = canvas.cr();
+  TextStyle text{p.sizes.small};
+  text.v_align = VAlign::kCenter;
+  text.within = true;
+  canvas.mark(BoxKind::kLegend, l.legend, "legend");
+  for (const LegendItem& item : p.legend) {
+    canvas.fill_rect(item.chip, item.marker == Marker::kNoReturn ? kNoReturnColor : kChipColor);
+    draw_marker(cr, item.marker, item.chip.x + item.chip.width / 2, item.y);
+    canvas.draw_text(item.text_x, item.y, item.text, text);
   }
 
-  // Legend: the two peaks, and the depth's no-return colour where the crop shows some.
-  cairo_t* cr = canvas.cr();
-  TextStyle text{kSmallFont};
-  text.v_align = VAlign::kCenter;
-  const double y = layout.legend_top + kLegendLine / 2;
-  double x = kMargin;
-  const auto item = [&](const std::string& label, auto draw_chip) {
-    draw_chip(Rect{x, y - kChipHeight / 2, kChipWidth, kChipHeight});
-    canvas.draw_text(x + kChipWidth + 4, y, label, text);
-    x += kChipWidth + 4 + measure_text(label, text).width + kLegendSpacing;
-  };
-  const auto peak = [&](const char* what, double value) {
-    return std::isfinite(value) ? format("%s (E %.2f)", what, value) : format("%s: none", what);
-  };
-  item(peak("raw peak", f.raw_peak_value), [&](const Rect& chip) {
-    canvas.fill_rect(chip, kChipColor);
-    cairo_save(cr);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    draw_cross(cr, chip.x + chip.width / 2, chip.y + chip.height / 2);
-    cairo_restore(cr);
-  });
-  item(peak("smoothed peak", f.smoothed_peak_value), [&](const Rect& chip) {
-    canvas.fill_rect(chip, kChipColor);
-    cairo_save(cr);
-    draw_circle(cr, chip.x + chip.width / 2, chip.y + chip.height / 2);
-    cairo_restore(cr);
-  });
-  if (has_no_return(depth, l.crop))
-    item("no return", [&](const Rect& chip) { canvas.fill_rect(chip, faded(kNoReturnColor)); });
-
-  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, "expected quality");
+  draw_colorbar(canvas, l.colorbar, map, 0.0, 1.0, p.bar_label, p.sizes.small);
+  canvas.mark(BoxKind::kColorbar, l.colorbar, "colour bar");
   canvas.save();
 }
 

@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -34,9 +35,11 @@ constexpr Rgb kChipColor{175, 175, 175};  // legend samples on about the faded t
 constexpr double kNormalLine = 0.75, kGraspLine = 0.8;
 
 // Layout, points.
-constexpr double kMargin = 10, kGap = 8, kPanelTitleBand = 15, kMinPanel = 36;
-constexpr double kLegendLine = 16, kChipWidth = 20, kChipHeight = 11, kLegendSpacing = 14;
-constexpr double kPanelFont = 9, kSmallFont = 9;
+constexpr double kMargin = 10, kGap = 8, kRowGap = 6, kMinPanel = 36, kPanelTitleBand = 15;
+constexpr double kLegendSpacing = 14;
+// The figure's own size of every text; font_pt where one is asked.
+constexpr double kFont = 9;
+constexpr double kMinOwnTitle = 6;  // the panel titles shrink to it at the figure's own size
 
 // The edges' bounding box with kPadPixels around, square and at least kMinCropPixels a side
 // where the image allows; pixel (x, y) covers [x - 0.5, x + 0.5].
@@ -84,10 +87,14 @@ void check_input(const cv::Mat& depth, const sessions::AntipodalSample& sample,
                  const std::filesystem::path& out) {
   if (depth.empty() || depth.type() != CV_32FC1)
     throw_file_error(out, "the depth image must be a non-empty H x W float32 image of metres");
-  const double least = 2 * kMargin + 2 * kGap + 3 * kMinPanel;
-  if (!(o.width_in * kPointsPerInch > least))
-    throw_file_error(out, format("width_in must be a number of inches above %.2f, got %g",
-                                 least / kPointsPerInch, o.width_in));
+  if (!(o.width_in > 0 && std::isfinite(o.width_in)))
+    throw_file_error(out,
+                     format("width_in must be a positive number of inches, got %g", o.width_in));
+  if (!(o.font_pt >= 0 && std::isfinite(o.font_pt)))
+    throw_file_error(out,
+                     format("font_pt must be 0 or a positive number of points, got %g", o.font_pt));
+  if (o.columns < 1 || o.columns > 3)
+    throw_file_error(out, format("columns must be 1, 2 or 3, got %d", o.columns));
   if (!in_collision.empty() && in_collision.size() != sample.grasps.size())
     throw_file_error(out, format("one collision flag per grasp is needed: %zu flags for %zu grasps",
                                  in_collision.size(), sample.grasps.size()));
@@ -143,28 +150,104 @@ void draw_candidates(cairo_t* cr, const sessions::AntipodalSample& sample,
   draw_grasps(cr, strokes, k, gripper);
 }
 
-double legend_top(const SamplingFigureLayout& l) { return l.panels[0].y + l.panels[0].height + 4; }
+const char* const kLetters[3] = {"A", "B", "C"};
 
-void draw_legend(Canvas& canvas, const SamplingFigureLayout& l,
-                 const std::vector<LegendItem>& items) {
-  cairo_t* cr = canvas.cr();
-  TextStyle text{kSmallFont};
-  text.v_align = VAlign::kCenter;
-  const double y = legend_top(l) + kLegendLine / 2;
-  double x = l.panels[0].x;
+// Short, so that they read at a column's width (3.5 in) too.
+std::array<std::string, 3> titles_of(const sessions::AntipodalSample& sample) {
+  return {format("edge map: %zu px", sample.diagnostics.edge_pixels), "edge normals",
+          format("%zu grasps", sample.grasps.size())};
+}
+
+struct PlacedItem {
+  LegendItem item;
+  Rect chip;
+  double text_x = 0, y = 0;  // the text's left end, the line's centre
+};
+
+struct Plan {
+  SamplingFigureLayout figure;
+  double font = kFont;
+  double title_min_pt = 0;  // the panel titles' smallest size
+  std::array<std::string, 3> titles;
+  std::vector<PlacedItem> legend;
+};
+
+Plan plan(const cv::Mat& depth, const sessions::AntipodalSample& sample,
+          const std::vector<bool>& in_collision, const SamplingFigureOptions& o) {
+  Plan p;
+  p.font = o.font_pt > 0 ? o.font_pt : kFont;
+  p.titles = titles_of(sample);
+  SamplingFigureLayout& l = p.figure;
+  l.crop = crop_of(depth, sample);
+  const double asked = o.width_in * kPointsPerInch;
+  // The panels are as wide as their titles at least, at the smallest size allowed (font_pt, or
+  // shrunk to kMinOwnTitle at the figure's own size): the page widens rather than text shrinks.
+  p.title_min_pt = o.font_pt > 0 ? p.font : kMinOwnTitle;
+  double widest_title = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    widest_title =
+        std::max(widest_title, panel_title_width(kLetters[i], p.titles[i], p.title_min_pt));
+  l.columns = o.columns;
+  const double panel_w = std::max(
+      {(asked - 2 * kMargin - (l.columns - 1) * kGap) / l.columns, kMinPanel, widest_title});
+  l.width_pt = 2 * kMargin + l.columns * panel_w + (l.columns - 1) * kGap;
+  l.scale = panel_w / l.crop.width;
+  const double panel_h = l.crop.height * l.scale;
+  const double band =
+      std::max(kPanelTitleBand, measure_text("(A)", TextStyle{p.font}).height() + 4.5);
+  double y = kMargin;
+  for (int i = 0; i < 3; ++i) {
+    const int row = i / l.columns, col = i % l.columns;
+    l.panels[i] = {kMargin + col * (panel_w + kGap),
+                   kMargin + band + row * (band + panel_h + kRowGap), panel_w, panel_h};
+    y = l.panels[i].y + panel_h;
+  }
+  const std::vector<LegendItem> items = legend_of(depth, l.crop, sample, in_collision);
+  const TextStyle text{p.font};
+  const double chip_w = 2.2 * p.font, chip_h = 1.2 * p.font;
+  const double item_h = std::max(chip_h, measure_text("0", text).height());
+  double x = kMargin, widest = kMargin;
+  const double top = y + 4;
+  y = top;
   for (const LegendItem& item : items) {
-    const Rect chip{x, y - kChipHeight / 2, kChipWidth, kChipHeight};
-    canvas.fill_rect(chip, item.marker == Marker::kNoReturn ? faded(kNoReturnColor) : kChipColor);
+    const double w = chip_w + 4 + measure_text(item.text, text).width;
+    if (x > kMargin && x + w > l.width_pt - kMargin) x = kMargin, y += item_h + 3;
+    PlacedItem placed{
+        item, {x, y + item_h / 2 - chip_h / 2, chip_w, chip_h}, x + chip_w + 4, y + item_h / 2};
+    p.legend.push_back(placed);
+    widest = std::max(widest, x + w);
+    x += w + kLegendSpacing;
+  }
+  l.width_pt = std::max(l.width_pt, widest + kMargin);
+  if (items.empty()) {
+    l.height_pt = top - 4 + kMargin;
+  } else {
+    l.legend = {kMargin, top, widest - kMargin, y + item_h - top};
+    l.height_pt = y + item_h + kMargin;
+  }
+  return p;
+}
+
+void draw_legend(Canvas& canvas, const Plan& p) {
+  if (p.legend.empty()) return;
+  cairo_t* cr = canvas.cr();
+  TextStyle text{p.font};
+  text.v_align = VAlign::kCenter;
+  text.within = true;
+  canvas.mark(BoxKind::kLegend, p.figure.legend, "legend");
+  for (const PlacedItem& placed : p.legend) {
+    const LegendItem& item = placed.item;
+    canvas.fill_rect(placed.chip,
+                     item.marker == Marker::kNoReturn ? faded(kNoReturnColor) : kChipColor);
     if (item.marker != Marker::kNoReturn) {
       cairo_save(cr);
       cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
       cairo_set_line_width(cr, 1.2);
       set_source(cr, item.marker == Marker::kFree ? kFreeColor : kCollisionColor);
-      draw_legend_glyph(cr, x + kChipWidth / 2, y);
+      draw_legend_glyph(cr, placed.chip.x + placed.chip.width / 2, placed.y);
       cairo_restore(cr);
     }
-    canvas.draw_text(x + kChipWidth + 4, y, item.text, text);
-    x += kChipWidth + 4 + measure_text(item.text, text).width + kLegendSpacing;
+    canvas.draw_text(placed.text_x, placed.y, item.text, text);
   }
 }
 
@@ -179,18 +262,7 @@ SamplingFigureLayout sampling_figure_layout(const cv::Mat& depth,
                                             const sessions::AntipodalSample& sample,
                                             const std::vector<bool>& in_collision,
                                             const SamplingFigureOptions& o) {
-  SamplingFigureLayout l;
-  l.crop = crop_of(depth, sample);
-  l.width_pt = o.width_in * kPointsPerInch;
-  const double panel_w = std::max(1.0, (l.width_pt - 2 * kMargin - 2 * kGap) / 3);
-  l.scale = panel_w / l.crop.width;
-  const double panel_h = l.crop.height * l.scale;
-  for (int i = 0; i < 3; ++i)
-    l.panels[i] = {kMargin + i * (panel_w + kGap), kMargin + kPanelTitleBand, panel_w, panel_h};
-  const bool legend = !legend_of(depth, l.crop, sample, in_collision).empty();
-  l.height_pt =
-      legend ? legend_top(l) + kLegendLine + kMargin - 4 : l.panels[0].y + panel_h + kMargin;
-  return l;
+  return plan(depth, sample, in_collision, o).figure;
 }
 
 void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample& sample,
@@ -198,7 +270,8 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
                            const sessions::Gripper& gripper, const SamplingFigureOptions& o,
                            const std::filesystem::path& out) {
   check_input(depth, sample, in_collision, o, out);
-  const SamplingFigureLayout l = sampling_figure_layout(depth, sample, in_collision, o);
+  const Plan p = plan(depth, sample, in_collision, o);
+  const SamplingFigureLayout& l = p.figure;
   Canvas canvas(out, l.width_pt / kPointsPerInch, l.height_pt / kPointsPerInch, o.dpi);
   cairo_t* cr = canvas.cr();
   const FadedDepth background = faded_depth(depth, l.crop);
@@ -214,21 +287,14 @@ void write_sampling_figure(const cv::Mat& depth, const sessions::AntipodalSample
   paint_faded_depth(cr, background);
   draw_candidates(cr, sample, in_collision, k, gripper, l.scale);
   cairo_restore(cr);
-  draw_scale_bar(canvas, l.panels[2], depth, l.crop, l.scale, k);
+  draw_scale_bar(canvas, l.panels[2], depth, l.crop, l.scale, k, o.font_pt);
 
-  // Short, so that they read at a column's width (3.5 in) too.
-  const std::string titles[3] = {format("edge map: %zu px", sample.diagnostics.edge_pixels),
-                                 "edge normals", format("%zu grasps", sample.grasps.size())};
-  const std::string letters[3] = {"A", "B", "C"};
-  double title_size = kPanelFont;  // one for all three, the largest that fits each
-  for (std::size_t i = 0; i < 3; ++i)
-    title_size = std::min(title_size,
-                          panel_title_size(l.panels[i].width, letters[i], titles[i], kPanelFont));
   for (std::size_t i = 0; i < 3; ++i) {
     draw_frame(canvas, l.panels[i]);
-    draw_panel_title(canvas, l.panels[i], letters[i], titles[i], title_size);
+    canvas.mark(BoxKind::kPanel, l.panels[i], std::string(kLetters[i]) + " " + p.titles[i]);
+    draw_panel_title(canvas, l.panels[i], kLetters[i], p.titles[i], p.font, p.title_min_pt);
   }
-  draw_legend(canvas, l, legend_of(depth, l.crop, sample, in_collision));
+  draw_legend(canvas, p);
   canvas.save();
 }
 

@@ -66,13 +66,16 @@ ScaleBar round_scale_bar(double points_per_metre, double width_pt) {
 
 std::optional<ScaleBar> draw_scale_bar(Canvas& canvas, const Rect& panel, const cv::Mat& depth,
                                        const cv::Rect& crop, double scale,
-                                       const render::CameraIntrinsics& k) {
+                                       const render::CameraIntrinsics& k, double font_pt) {
   const std::optional<double> z = median_return_depth(depth, crop);
   if (!z || !(scale > 0) || !(k.fx > 0)) return std::nullopt;
   // fx * L / Z image pixels for L metres at the median depth Z, times the panel's scale.
   ScaleBar bar = round_scale_bar(k.fx / *z * scale, panel.width);
-  const TextStyle label{
-      .size_pt = kLabelFont, .color = kInk, .h_align = HAlign::kCenter, .v_align = VAlign::kTop};
+  const TextStyle label{.size_pt = font_pt > 0 ? font_pt : kLabelFont,
+                        .color = kInk,
+                        .h_align = HAlign::kCenter,
+                        .v_align = VAlign::kTop,
+                        .within = true};  // on its plate, inside the panel
   const TextSize text = measure_text(bar.label, label);
   const double plate_w = std::max(bar.bar.width, text.width) + 2 * kPad;
   const double plate_h = kPad + text.height() + kGap + kThickness + kPad;

@@ -33,9 +33,9 @@ GRASPSCOPE_OVERLAYS_INTERNAL ScaleBar round_scale_bar(double points_per_metre, d
 // pixel, and returns where. A metre spans fx / median image pixels: the pinhole's fx * L / Z at
 // Z the median depth of the returns in the crop (a bar for that depth; nearer and farther
 // surfaces are larger and smaller). Nothing drawn (empty) without returns in the crop, or where
-// the panel is too small to hold the bar and its label.
+// the panel is too small to hold the bar and its label. The label is 8 pt, or font_pt when > 0.
 GRASPSCOPE_OVERLAYS_INTERNAL std::optional<ScaleBar> draw_scale_bar(
     Canvas& canvas, const Rect& panel, const cv::Mat& depth, const cv::Rect& crop, double scale,
-    const render::CameraIntrinsics& k);
+    const render::CameraIntrinsics& k, double font_pt = 0);
 
 }  // namespace graspscope::overlays

@@ -1,7 +1,8 @@
-// The crop montage (thesis Figure 5.2): crops in a grid of `columns`, each in gray_r over its own
-// range with whole, sharp pixels (in PNG, and in SVG and PDF rendered back at another
-// resolution), no returns in their colour, empty crops left blank, multi-line captions; the
-// same input gives the same bytes in every format; bad options name the file.
+// The crop montage (thesis Figures 3.2, 5.2): crops in a grid of `columns`, all in gray_r over
+// one range with whole, sharp pixels (in PNG, and in SVG and PDF rendered back at another
+// resolution), a colour bar of that range, the jaws where they are given, no returns in their
+// colour, empty crops left blank, multi-line captions that wrap rather than shrink; the same
+// input gives the same bytes in every format; bad options name the file.
 #include "graspscope/overlays/crop_montage.hpp"
 
 #include <gtest/gtest.h>
@@ -54,11 +55,11 @@ void expect_sharp(const PngImage& png, const Rect& cell, double dpi, const char*
   EXPECT_EQ(wrong, 0) << what;
 }
 
-TEST(CropMontage, CropsAreGrayRPerCropWithWholePixels) {
+TEST(CropMontage, CropsAreGrayROverOneRangeWithWholePixels) {
   testing::ScratchDir dir;
-  cv::Mat halves(32, 32, CV_32FC1, cv::Scalar(0.65));
-  halves(cv::Rect(16, 0, 16, 32)) = 0.9;  // gray_r over its own range: 0.65 white, 0.9 black
-  halves(cv::Rect(0, 0, 4, 4)) = 0.0f;    // no return
+  cv::Mat halves(32, 32, CV_32FC1, cv::Scalar(0.6));
+  halves(cv::Rect(16, 0, 16, 32)) = 0.65;  // halfway between the checkerboard's 0.6 and 0.7
+  halves(cv::Rect(0, 0, 4, 4)) = 0.0f;     // no return
   const std::vector<cv::Mat> crops{checkerboard(), cv::Mat(), halves};
   const std::vector<std::string> captions{"#1 class 2", "", "#3"};
   CropMontageOptions o;
@@ -80,8 +81,44 @@ TEST(CropMontage, CropsAreGrayRPerCropWithWholePixels) {
   // The empty crop's cell is blank.
   EXPECT_EQ(distance(crop_pixel(png, l.cells[1], 16, 16, o.dpi), kWhite), 0);
   EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 8, 16, o.dpi), kWhite), 0);
-  EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 24, 16, o.dpi), kBlack), 0);
+  const Rgb middle = Colormap::named("gray_r").at(0.5);
+  EXPECT_LE(distance(crop_pixel(png, l.cells[2], 24, 16, o.dpi), middle), 3);
   EXPECT_EQ(distance(crop_pixel(png, l.cells[2], 2, 2, o.dpi), kNoReturnColor), 0);
+  // The depth scale: the range of all the crops' returns, white (near) at the bottom of the bar.
+  EXPECT_DOUBLE_EQ(l.depth_lo, 0.6f);
+  EXPECT_DOUBLE_EQ(l.depth_hi, 0.7f);
+  EXPECT_GT(l.colorbar.x, l.cells[1].x + l.cells[1].width);
+  const double px = o.dpi / kPointsPerInch;
+  const auto bar_at = [&](double share) {  // from the bottom
+    return png.at(static_cast<int>((l.colorbar.x + l.colorbar.width / 2) * px),
+                  static_cast<int>((l.colorbar.y + l.colorbar.height * (1 - share)) * px));
+  };
+  const Colormap gray_r = Colormap::named("gray_r");
+  EXPECT_LE(distance(bar_at(0.02), gray_r.at(0.02)), 6);
+  EXPECT_LE(distance(bar_at(0.98), gray_r.at(0.98)), 6);
+}
+
+TEST(CropMontage, JawsAreDrawnWhereTheGraspPutsThem) {
+  testing::ScratchDir dir;
+  // A grasp 38 px wide in the image: 38 / 3 crop pixels (96 px brought to 32) either side of the
+  // crop's centre (15.5, 15.5), along x.
+  const double half = 38.0 / 3 / 2;
+  const std::vector<cv::Mat> crops{cv::Mat(32, 32, CV_32FC1, cv::Scalar(0.7))};
+  CropMontageOptions o;
+  o.jaws = {{Eigen::Vector2d(15.5 - half, 15.5), Eigen::Vector2d(15.5 + half, 15.5)}};
+  write_crop_montage(crops, {"#1"}, "jaws", o, dir / "m.png");
+  const PngImage png = read_png_image(dir / "m.png");
+  const Rect cell = crop_montage_layout(crops, {"#1"}, "jaws", o).cells[0];
+  const Rgb orange{255, 127, 14};
+  for (const double x : {15.5 - half, 15.5 + half}) {
+    EXPECT_LE(distance(crop_pixel(png, cell, x, 15.5, o.dpi), orange), 30) << x;
+    // The bar across the jaw: 0.1 of the cell either way.
+    EXPECT_LE(distance(crop_pixel(png, cell, x, 15.5 - 2.5, o.dpi), orange), 30) << x;
+  }
+  EXPECT_LE(distance(crop_pixel(png, cell, 15.5, 15.5, o.dpi), orange), 30);  // the axis
+  // Beyond the jaws, and off the axis, the crop: white (one depth: the range's near end).
+  EXPECT_EQ(distance(crop_pixel(png, cell, 15.5 + half + 3, 15.5, o.dpi), kWhite), 0);
+  EXPECT_EQ(distance(crop_pixel(png, cell, 15.5, 10, o.dpi), kWhite), 0);
 }
 
 TEST(CropMontage, CaptionLinesAndTheTitleSizeTheFigure) {
@@ -90,7 +127,16 @@ TEST(CropMontage, CaptionLinesAndTheTitleSizeTheFigure) {
   const CropMontageLayout one = crop_montage_layout(crops, {"a", "b", "c"}, "t", o);
   const CropMontageLayout two = crop_montage_layout(crops, {"a\nb", "b", "c"}, "t", o);
   EXPECT_NEAR(two.height_pt - one.height_pt, 10, 1e-9);  // a caption line
-  EXPECT_NEAR(one.width_pt, 2 * 8 + 3 * 128.0 / 150 * 72 + 2 * 6, 1e-9);
+  // The grid, then the colour bar 10 pt beyond it, 10 pt wide, its labels and a margin.
+  EXPECT_NEAR(one.colorbar.x, 8 + 3 * 128.0 / 150 * 72 + 2 * 6 + 10, 1e-9);
+  EXPECT_GT(one.width_pt, one.colorbar.x + 10 + 30 + 8);
+  // At font_pt 12, the captions are 12 pt: a line is 15 pt; a caption too long for its cell
+  // wraps at its spaces (a line more) rather than shrinking.
+  o.font_pt = 12;
+  const CropMontageLayout big = crop_montage_layout(crops, {"a", "b", "c"}, "t", o);
+  const CropMontageLayout wraps = crop_montage_layout(crops, {"aaaaa bbbbb", "b", "c"}, "t", o);
+  EXPECT_NEAR(wraps.height_pt - big.height_pt, 15, 1e-9);
+  o.font_pt = 0;
   const CropMontageLayout wide =
       crop_montage_layout(crops, {"a", "b", "c"}, std::string(120, 'm'), o);
   EXPECT_GT(wide.width_pt, one.width_pt + 500);  // the title fits
@@ -136,6 +182,12 @@ TEST(CropMontage, BadOptionsNameTheFile) {
                              dir / "m.png", "cell_in must be a positive number");
   testing::expect_file_error([&] { write_crop_montage(crops, {"a"}, "t", {}, dir / "m.tiff"); },
                              dir / "m.tiff", "unknown figure format");
+  o.cell_in = 1;
+  o.jaws = {{Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 1)},
+            {Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 1)}};
+  testing::expect_file_error([&] { write_crop_montage(crops, {"a"}, "t", o, dir / "m.png"); },
+                             dir / "m.png",
+                             "one pair of jaws per crop is needed: 2 pairs for 1 crops");
   EXPECT_FALSE(std::filesystem::exists(dir / "m.png"));
 }
 

@@ -1,7 +1,7 @@
-// The grasp-function figure: each cell of the raw and the smoothed grid shows the colour map's
-// colour of its E blended at alpha 0.7 over the faded depth, NaN cells and no-return pixels show
-// what lies under them, both peaks are marked in both panels; the same input gives the same bytes,
-// SVG and PDF render back, and bad input names the file.
+// The grasp-function figure: each pixel of the raw and the smoothed panel is the documented mix
+// of its cell's heat colour and the depth's gray_r shade, the objects outlined, NaN cells and
+// no-return pixels show the shade alone, both peaks are marked in both panels; the same input
+// gives the same bytes, SVG and PDF render back, and bad input names the file.
 #include "graspscope/overlays/grasp_function_figure.hpp"
 
 #include <gtest/gtest.h>
@@ -27,23 +27,20 @@ int distance(Rgb a, Rgb b) {
   return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
 }
 
-// The depth as the figure shows it: faded towards white by 0.45.
-Rgb faded(Rgb c) {
-  auto f = [](int v) { return static_cast<std::uint8_t>(std::lround(0.55 * v + 0.45 * 255)); };
-  return {f(c.r), f(c.g), f(c.b)};
-}
-
-// A cell of colour c at alpha 0.7 over the faded depth colour under it.
-Rgb blend(Rgb c, Rgb under) {
-  auto f = [](int a, int b) { return static_cast<std::uint8_t>(std::lround(0.7 * a + 0.3 * b)); };
-  return {f(c.r, under.r), f(c.g, under.g), f(c.b, under.b)};
+// kGraspFunctionHeatShare (0.6) of the heat colour, 0.4 of the depth's shade, rounded.
+Rgb blend(Rgb heat, Rgb shade) {
+  auto f = [](int a, int b) { return static_cast<std::uint8_t>(std::lround(0.6 * a + 0.4 * b)); };
+  return {f(heat.r, shade.r), f(heat.g, shade.g), f(heat.b, shade.b)};
 }
 
 // A 320 x 240 table at 0.70 m (black in gray_r: the far end) with a box at 0.60 m in the lower
-// right and a patch without returns in the upper left.
+// right (white: the near end), a ramp from 0.69 m to 0.62 m left to right, and a patch without
+// returns in the upper left.
 cv::Mat scene() {
   cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(0.70));
   depth(cv::Rect(250, 170, 60, 60)) = 0.60;
+  for (int y = 85; y < 135; ++y)
+    for (int x = 60; x < 200; ++x) depth.at<float>(y, x) = 0.69f - 0.0005f * (x - 60);
   depth(cv::Rect(25, 25, 10, 10)) = 0.0f;
   return depth;
 }
@@ -77,7 +74,53 @@ Rgb pixel_at(const PngImage& png, const GraspFunctionFigureLayout& l, std::size_
   return png.at(static_cast<int>(at.x()), static_cast<int>(at.y()));
 }
 
-TEST(GraspFunctionFigure, CellsBlendTheirQualitysColourOverTheFadedDepth) {
+// The image pixel that PNG pixel (px, py) shows in panel p: the pixels are painted nearest.
+cv::Point image_pixel(const GraspFunctionFigureLayout& l, std::size_t panel, int px, int py,
+                      double dpi) {
+  const double x = (px + 0.5) * kPointsPerInch / dpi, y = (py + 0.5) * kPointsPerInch / dpi;
+  return {l.crop.x + static_cast<int>(std::floor((x - l.panels[panel].x) / l.scale)),
+          l.crop.y + static_cast<int>(std::floor((y - l.panels[panel].y) / l.scale))};
+}
+
+TEST(GraspFunctionFigure, EveryPixelIsTheDocumentedMixOfHeatAndDepthShade) {
+  testing::ScratchDir dir;
+  const cv::Mat depth = scene();
+  const sessions::GraspFunction f = grid();
+  const GraspFunctionFigureOptions o;
+  write_grasp_function_figure(depth, f, render::primesense_intrinsics(), o, dir / "gf.png");
+  const PngImage png = read_png_image(dir / "gf.png");
+  const GraspFunctionFigureLayout l = grasp_function_figure_layout(depth, f, o);
+  const Colormap viridis = Colormap::named("viridis"), gray = Colormap::named("gray_r");
+  // Over the ramp, away from its outline and the peaks' markers: each PNG pixel is the mix of
+  // its cell's heat and the shade of the image pixel under it, gray_r over the crop's returns
+  // (0.60 to 0.70 m).
+  int checked = 0;
+  for (std::size_t panel : {0u, 1u}) {
+    const cv::Mat& grid = panel == 0 ? f.raw : f.smoothed;
+    for (int y = 95; y < 126; y += 6)
+      for (int x = 75; x < 190; x += 5) {
+        const Eigen::Vector2d at = l.to_canvas(panel, Eigen::Vector2d(x, y)) * o.dpi / 72;
+        const int px = static_cast<int>(at.x()), py = static_cast<int>(at.y());
+        const cv::Point image = image_pixel(l, panel, px, py, o.dpi);
+        const double d = depth.at<float>(image.y, image.x);
+        const int row = static_cast<int>(std::floor((image.y - 40) / 40.0 + 0.5));
+        const int col = static_cast<int>(std::floor((image.x - 40) / 40.0 + 0.5));
+        const Eigen::Vector2d center = f.cell_center(row, col);
+        if ((Eigen::Vector2d(image.x, image.y) - f.raw_peak).norm() < 20 ||
+            (Eigen::Vector2d(image.x, image.y) - f.smoothed_peak).norm() < 25)
+          continue;  // under a marker
+        ASSERT_NEAR(center.x(), image.x, 20);
+        const Rgb expected =
+            blend(viridis.at(grid.at<double>(row, col)), gray.at((d - 0.60) / (0.70 - 0.60)));
+        EXPECT_LE(distance(png.at(px, py), expected), 3)
+            << "panel " << panel << " image pixel " << image.x << ", " << image.y;
+        ++checked;
+      }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(GraspFunctionFigure, CellsBlendTheirQualitysColourWithTheDepthShade) {
   testing::ScratchDir dir;
   const cv::Mat depth = scene();
   const sessions::GraspFunction f = grid();
@@ -95,7 +138,7 @@ TEST(GraspFunctionFigure, CellsBlendTheirQualitysColourOverTheFadedDepth) {
   EXPECT_GT(l.panels[1].x, l.panels[0].x + l.panels[0].width);
 
   const Colormap viridis = Colormap::named("viridis");
-  const Rgb table = faded({0, 0, 0});
+  const Rgb table{0, 0, 0};  // the far end of gray_r
   // 17 px right of a cell's centre: inside the 40 px cell, clear of the peak markers.
   const Eigen::Vector2d aside(17, 0);
   const Eigen::Vector2d raw_peak = f.cell_center(2, 4), smoothed_peak = f.cell_center(3, 2);
@@ -115,7 +158,12 @@ TEST(GraspFunctionFigure, CellsBlendTheirQualitysColourOverTheFadedDepth) {
             4);
   // A NaN cell leaves the depth as it is: the table, and the no-return patch in its own colour.
   EXPECT_LE(distance(pixel_at(png, l, 0, f.cell_center(0, 0) + aside, o.dpi), table), 3);
-  EXPECT_LE(distance(pixel_at(png, l, 1, {30, 30}, o.dpi), faded(kNoReturnColor)), 3);
+  EXPECT_LE(distance(pixel_at(png, l, 1, {30, 30}, o.dpi), kNoReturnColor), 3);
+  // The box is outlined in white, on both sides of its edge, in both panels.
+  for (std::size_t panel : {0u, 1u}) {
+    EXPECT_LE(distance(pixel_at(png, l, panel, {249.5, 200}, o.dpi), {255, 255, 255}), 3);
+    EXPECT_LE(distance(pixel_at(png, l, panel, {280, 169.5}, o.dpi), {255, 255, 255}), 3);
+  }
   // The raw peak's cross meets at its centre, the smoothed peak's circle passes 6 pt right of
   // its centre; both in both panels.
   for (std::size_t panel : {0u, 1u}) {
@@ -157,7 +205,7 @@ TEST(GraspFunctionFigure, SameInputGivesSameBytesAndSvgAndPdfRenderBack) {
     EXPECT_NEAR(back.width, png.width, 1) << name;
     EXPECT_NEAR(back.height, png.height, 1) << name;
     EXPECT_LE(distance(pixel_at(back, l, 0, f.cell_center(2, 4) + aside, o.dpi),
-                       blend(viridis.at(0.9), faded({0, 0, 0}))),
+                       blend(viridis.at(0.9), {0, 0, 0})),
               12)
         << name;
     EXPECT_LE(distance(pixel_at(back, l, 0, f.cell_center(4, 6), o.dpi),
@@ -192,11 +240,17 @@ TEST(GraspFunctionFigure, BadInputNamesTheFile) {
   testing::expect_file_error(
       [&] { write_grasp_function_figure(wide, f, k, {}, dir / "depth.png"); }, dir / "depth.png",
       "float32");
-  GraspFunctionFigureOptions narrow;
-  narrow.width_in = 1;
+  GraspFunctionFigureOptions bad;
+  bad.width_in = 0;
   testing::expect_file_error(
-      [&] { write_grasp_function_figure(depth, f, k, narrow, dir / "narrow.png"); },
-      dir / "narrow.png", "width_in must be a number of inches above");
+      [&] { write_grasp_function_figure(depth, f, k, bad, dir / "bad.png"); }, dir / "bad.png",
+      "width_in must be a positive number of inches, got 0");
+  bad = {};
+  bad.columns = 3;
+  testing::expect_file_error(
+      [&] { write_grasp_function_figure(depth, f, k, bad, dir / "bad.png"); }, dir / "bad.png",
+      "columns must be 1 or 2, got 3");
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
 }
 
 }  // namespace

@@ -169,11 +169,21 @@ TEST(SamplingFigure, BadInputNamesTheFile) {
   testing::expect_file_error(
       [&] { write_sampling_figure(depth, s, {true}, kCamera, kGripper, {}, dir / "s.png"); },
       dir / "s.png", "1 flags for 2 grasps");
-  SamplingFigureOptions narrow;
-  narrow.width_in = 1;
+  SamplingFigureOptions bad;
+  bad.width_in = 0;
   testing::expect_file_error(
-      [&] { write_sampling_figure(depth, s, {}, kCamera, kGripper, narrow, dir / "s.png"); },
-      dir / "s.png", "width_in must be");
+      [&] { write_sampling_figure(depth, s, {}, kCamera, kGripper, bad, dir / "s.png"); },
+      dir / "s.png", "width_in must be a positive number of inches, got 0");
+  bad = {};
+  bad.columns = 4;
+  testing::expect_file_error(
+      [&] { write_sampling_figure(depth, s, {}, kCamera, kGripper, bad, dir / "s.png"); },
+      dir / "s.png", "columns must be 1, 2 or 3, got 4");
+  bad = {};
+  bad.font_pt = -1;
+  testing::expect_file_error(
+      [&] { write_sampling_figure(depth, s, {}, kCamera, kGripper, bad, dir / "s.png"); },
+      dir / "s.png", "font_pt must be 0 or a positive number of points, got -1");
   testing::expect_file_error(
       [&] {
         write_sampling_figure(cv::Mat(4, 4, CV_8UC1), s, {}, kCamera, kGripper, {}, dir / "s.png");

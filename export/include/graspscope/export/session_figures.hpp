@@ -32,13 +32,16 @@ struct SessionFigureData {
   const sessions::GraspFunction* grasp_function = nullptr;
   double kernel_sigma = 0.005;  // metres, as the grasp function was smoothed
   bool include_off_object = true;
+  // The scorer, for the legends: its name, and whether it is the analytic metric (which scores
+  // the grasp function's grid by the nominal grasp, without uncertainty) or a network.
+  std::string scorer_name;
+  bool analytic_scorer = true;
 };
 
 // A saved session's figure data: its images, camera, gripper, run, seeds and grasp function, with
 // the grasp function's settings as results.json saved them (the defaults where it has none).
 // Points into saved, which must outlive it.
 GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& saved);
-
 
 // Writes one figure as PNG, SVG or PDF by out's extension. Error naming out for another
 // extension or missing data (a session without a grasp function, without sampled seeds).

@@ -20,8 +20,10 @@
 namespace graspscope::overlays {
 
 struct SamplingFigureOptions {
-  double width_in = 7.5;  // the three panels side by side
+  double width_in = 7.5;  // the page; wider only where the panels' titles need more
   double dpi = 150;       // of a PNG
+  int columns = 3;        // panels a row: 3 (side by side), 2 or 1
+  double font_pt = 0;     // every text's size, points; 0: the figure's own (9 pt)
 };
 
 // Where the figure draws: the three panels show the same crop of the image at the same scale.
@@ -31,7 +33,9 @@ struct GRASPSCOPE_OVERLAYS_API SamplingFigureLayout {
   cv::Rect crop;
   double scale = 0;                    // points per image pixel
   double width_pt = 0, height_pt = 0;  // the canvas
+  int columns = 3;                     // panels a row, as the options ask
   std::array<Rect, 3> panels;          // canvas points: (A) edges, (B) normals, (C) grasps
+  Rect legend;                         // under the panels; empty without a legend
   // The canvas point (points) of image pixel (x, y) in panel 0, 1 or 2.
   Eigen::Vector2d to_canvas(std::size_t panel, const Eigen::Vector2d& pixel) const;
 };
@@ -46,7 +50,8 @@ sampling_figure_layout(const cv::Mat& depth, const sessions::AntipodalSample& sa
 // over the depth in gray_r; (C) the grasps over the depth as gqcnn draws them: free ones green
 // on top of those in collision in red, with a legend counting both, or all orange without
 // in_collision. Error naming out for an unknown extension, a depth that is not float32, a
-// width too small for the panels, or in_collision flags that do not match the grasps.
+// width or font size that is not positive, or in_collision flags that do not match the grasps.
+// Where the page is too narrow for the panels and their titles, the figure is wider than asked.
 GRASPSCOPE_OVERLAYS_API void write_sampling_figure(const cv::Mat& depth,
                                                    const sessions::AntipodalSample& sample,
                                                    const std::vector<bool>& in_collision,
