@@ -1,6 +1,7 @@
 // graspscope figure KIND --in results.json --out FILE: redraws one figure of a session's output
 // folder from its saved results, without recomputing anything.
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
@@ -18,6 +19,7 @@ struct FigureOptions {
   std::vector<std::string> names;
   std::string out;
   exporting::FigureStyle style;
+  bool json = false;
 };
 
 int run(const FigureOptions& o) {
@@ -52,7 +54,13 @@ int run(const FigureOptions& o) {
   } else {
     exporting::write_session_figure(exporting::parse_session_figure(o.kind), data, o.style, o.out);
   }
-  std::cout << o.out << "\n";
+  if (o.json) {
+    nlohmann::json summary = {{"kind", o.kind}, {"out", o.out}};
+    if (o.kind == "section") summary["section"] = exporting::section_json(data, o.style);
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::cout << o.out << "\n";
+  }
   return 0;
 }
 
@@ -66,12 +74,14 @@ void add_figure_command(CLI::App& app, Action& action) {
       "it), without recomputing: grasps (the final candidates coloured by E), sampling (edges, "
       "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
       "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
-      "function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops). The output's extension picks PNG, SVG "
+      "function, raw and smoothed), "
+      "crops (the best candidates' aligned crops) or section (the raw and smoothed grasp "
+      "function along one line of its grid). The output's extension picks PNG, SVG "
       "or PDF.");
-  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap or crops")
+  cmd->add_option("kind", o->kind, "grasps, sampling, cem, compare, heatmap, crops or section")
       ->required()
-      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops"}));
+      ->check(
+          CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "section"}));
   cmd->add_option("--in", o->inputs,
                   "A session's results.json (compare: one that compared scorers, or several)")
       ->required();
@@ -91,6 +101,17 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_flag("--class-labels", o->style.class_labels, "grasps: each grasp's class beside it");
   cmd->add_flag("--on-color", o->style.on_color,
                 "grasps: on the colour image (color.png of the folder) instead of the depth");
+  auto* row = cmd->add_option("--row", o->style.section_row,
+                              "section: the grasp function's grid row to cut along (default: "
+                              "the row through the smoothed peak)")
+                  ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--column", o->style.section_column,
+                  "section: cut along this grid column instead of a row")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(row);
+  cmd->add_flag(
+      "--json", o->json,
+      "Print a summary as JSON (section: the cells drawn, with their raw and smoothed E)");
   cmd->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

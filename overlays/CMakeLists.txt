@@ -7,6 +7,7 @@ graspscope_add_library(overlays
   src/figure_parts.cpp
   src/scale_bar.cpp
   src/sampling_figure.cpp
+  src/cross_section_figure.cpp
   src/crop_montage.cpp
   src/canvas.cpp
   src/page_layout.cpp

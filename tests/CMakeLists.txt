@@ -98,6 +98,7 @@ graspscope_add_test_suite(overlays
   overlays/grasp_function_figure_test.cpp
   overlays/scale_bar_test.cpp
   overlays/sampling_figure_test.cpp
+  overlays/cross_section_figure_test.cpp
   overlays/crop_montage_test.cpp
   overlays/png_file_test.cpp
   overlays/figure_size_test.cpp

@@ -1,11 +1,14 @@
 #include "graspscope/export/session_figures.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/cem_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
+#include "graspscope/overlays/cross_section_figure.hpp"
 #include "graspscope/overlays/figure_size.hpp"
 #include "graspscope/overlays/grasp_function_figure.hpp"
 #include "graspscope/overlays/quality_figure.hpp"
@@ -53,6 +56,24 @@ void fit_panels_to_style(int& columns, double& knob, const LayoutOf& layout_of,
       if (columns <= 1) throw;  // the error names the smallest size that holds the text
     }
   }
+}
+
+overlays::CrossSectionLine line_of(const FigureStyle& style) {
+  return style.section_column >= 0 ? overlays::CrossSectionLine{false, style.section_column}
+                                   : overlays::CrossSectionLine{true, style.section_row};
+}
+
+overlays::CrossSectionFigureOptions section_options(const SessionFigureData& d,
+                                                    const FigureStyle& style, const fs::path& out) {
+  if (d.grasp_function == nullptr)
+    throw_file_error(out, "the session has no grasp function (grasp_function.enabled)");
+  overlays::CrossSectionFigureOptions x;
+  x.dpi = style.dpi;
+  x.font_pt = style.font_pt;
+  x.e_name = d.analytic_scorer ? "nominal E" : "network E";
+  x.sigma_m = d.kernel_sigma;
+  x.line = line_of(style);
+  return x;
 }
 
 overlays::CemFigureOptions cem_options(const FigureStyle& style) {
@@ -161,17 +182,20 @@ const char* session_figure_name(SessionFigure figure) {
     case SessionFigure::kHeatmap:
       return "heatmap";
     case SessionFigure::kCrops:
+      return "crops";
+    case SessionFigure::kSection:
       break;
   }
-  return "crops";
+  return "section";
 }
 
 SessionFigure parse_session_figure(const std::string& name) {
   for (const SessionFigure f :
        {SessionFigure::kGrasps, SessionFigure::kSampling, SessionFigure::kCem,
-        SessionFigure::kHeatmap, SessionFigure::kCrops})
+        SessionFigure::kHeatmap, SessionFigure::kCrops, SessionFigure::kSection})
     if (name == session_figure_name(f)) return f;
-  throw Error("unknown figure '" + name + "' (expected grasps, sampling, cem, heatmap or crops)");
+  throw Error("unknown figure '" + name +
+              "' (expected grasps, sampling, cem, heatmap, crops or section)");
 }
 
 void write_session_figure(SessionFigure figure, const SessionFigureData& d,
@@ -252,7 +276,33 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
     case SessionFigure::kCrops:
       write_montage(d, style, out);
       return;
+    case SessionFigure::kSection: {
+      overlays::CrossSectionFigureOptions x = section_options(d, style, out);
+      fit_to_style(
+          x.width_in, [&] { return overlays::cross_section_figure_layout(*d.grasp_function, x); },
+          style);
+      overlays::write_cross_section_figure(*d.grasp_function, x, out);
+      return;
+    }
   }
+}
+
+nlohmann::json section_json(const SessionFigureData& d, const FigureStyle& style) {
+  if (d.grasp_function == nullptr)
+    throw Error("the session has no grasp function (grasp_function.enabled)");
+  const overlays::CrossSection s = overlays::cross_section(*d.grasp_function, line_of(style));
+  const auto values = [](const std::vector<double>& v) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const double e : v)
+      list.push_back(std::isfinite(e) ? nlohmann::json(e) : nlohmann::json());
+    return list;
+  };
+  return {{"along", s.line.along_row ? "row" : "column"},
+          {"index", s.line.index},
+          {"across", s.across},
+          {"position", s.position},
+          {"raw", values(s.raw)},
+          {"smoothed", values(s.smoothed)}};
 }
 
 void write_comparison_figure(const SessionFigureData& d, const std::vector<std::string>& names,

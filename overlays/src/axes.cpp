@@ -127,6 +127,13 @@ void Axes::add_grouped_bars(std::vector<std::string> categories, std::vector<Bar
   series_ = std::move(series);
 }
 
+void Axes::add_curve(Curve curve) {
+  GS_CHECK(curve.x.size() == curve.y.size(), "a curve needs one y per x");
+  if (!curve.legend.empty())
+    legend_.push_back({LegendEntry::kLine, curve.legend, curve.color, curve.style, curve.width_pt});
+  curves_.push_back(std::move(curve));
+}
+
 void Axes::add_legend_text(std::string text) {
   legend_.push_back({LegendEntry::kText, std::move(text), kInk});
 }
@@ -145,6 +152,8 @@ std::pair<double, double> Axes::content_x() const {
     for (double e : b.edges) take(e);
   }
   for (const VLine& l : vlines_) take(l.x);
+  for (const Curve& c : curves_)
+    for (double x : c.x) take(x);
   if (!std::isfinite(lo))
     return x_scale_ == Scale::kLog10 ? std::pair{1.0, 10.0} : std::pair{0.0, 1.0};
   return pad_range(lo, hi, x_scale_, 0.02);
@@ -165,6 +174,8 @@ std::pair<double, double> Axes::content_y() const {
   for (const BarSeries& s : series_) {
     for (double v : s.values) take(v);
   }
+  for (const Curve& c : curves_)
+    for (double v : c.y) take(v);
   const bool line_labels =
       std::any_of(vlines_.begin(), vlines_.end(), [](const VLine& l) { return !l.label.empty(); });
   if (y_scale_ == Scale::kLog10) {
@@ -435,6 +446,11 @@ void Axes::place_legend(Layout& l) const {
         take(l.map_x(k - group / 2 + s * width, x_scale_),
              l.map_x(k - group / 2 + (s + 1) * width, x_scale_), series_[s].values[k]);
     }
+    for (const Curve& curve : curves_)
+      for (std::size_t i = 0; i < curve.x.size(); ++i) {
+        const double x = l.map_x(curve.x[i], x_scale_);
+        take(x - 3, x + 3, curve.y[i]);  // a point, and its marker
+      }
     if (tallest > baseline) {
       if (c >= 2) continue;  // a lower corner over bars: the bars rise from under it
       // The box's bottom as a share of the plot height, from the bottom up; the data must stay
@@ -548,7 +564,48 @@ void Axes::draw_data(const Layout& l) const {
     const double x = l.map_x(v.x, x_scale_);
     canvas_->stroke_line(x, p.y, x, bottom, v.color, v.width_pt, v.style);
   }
+  for (const Curve& c : curves_) draw_curve(l, c);
   cairo_restore(cr);
+}
+
+// A curve's pieces between NaNs, and its markers.
+void Axes::draw_curve(const Layout& l, const Curve& c) const {
+  cairo_t* cr = canvas_->cr();
+  std::vector<std::pair<double, double>> piece;
+  const auto flush = [&] {
+    if (c.style != LineStyle::kSolid) {  // the canvas's dashes, a segment at a time
+      for (std::size_t i = 1; i < piece.size(); ++i)
+        canvas_->stroke_line(piece[i - 1].first, piece[i - 1].second, piece[i].first,
+                             piece[i].second, c.color, c.width_pt, c.style);
+    } else if (piece.size() > 1) {  // one path, so that its joints are round
+      cairo_save(cr);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      cairo_set_line_width(cr, c.width_pt);
+      set_source(cr, c.color);
+      cairo_move_to(cr, piece[0].first, piece[0].second);
+      for (std::size_t i = 1; i < piece.size(); ++i)
+        cairo_line_to(cr, piece[i].first, piece[i].second);
+      cairo_stroke(cr);
+      cairo_restore(cr);
+    }
+    piece.clear();
+  };
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    if (!std::isfinite(c.y[i]) || (y_scale_ == Scale::kLog10 && !(c.y[i] > 0))) {
+      flush();
+      continue;
+    }
+    piece.push_back({l.map_x(c.x[i], x_scale_), l.map_y(c.y[i], y_scale_)});
+    if (c.markers) {
+      set_source(cr, c.color);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, piece.back().first, piece.back().second, c.width_pt * 1.3, 0,
+                2 * std::numbers::pi);
+      cairo_fill(cr);
+    }
+  }
+  flush();
 }
 
 // Labels at the top of the lines, on a light backing.

@@ -51,6 +51,17 @@ struct BarSeries {
   std::vector<double> values;  // one per category, >= 0
 };
 
+// A line through the points (x[i], y[i]) in order, broken where a y is NaN; dots at the points
+// where markers is set.
+struct Curve {
+  std::vector<double> x, y;  // of one size
+  Rgb color{31, 119, 180};
+  LineStyle style = LineStyle::kSolid;
+  double width_pt = 1.5;
+  bool markers = false;
+  std::string legend;  // its legend entry; none when empty
+};
+
 struct Tick {
   double value = 0;
   std::string label;  // empty for a minor tick
@@ -104,6 +115,7 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   // series gets one bar per category, the series side by side within 0.8 of a category.
   void add_grouped_bars(std::vector<std::string> categories, std::vector<BarSeries> series);
   void add_legend_text(std::string text);  // a legend line without a swatch, e.g. a count
+  void add_curve(Curve curve);
 
   // The layout for the content added so far, in canvas points: the room around the plot area
   // that tick labels, axis labels, title and letter need, and the plot area within the frame.
@@ -137,6 +149,7 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   // draw()'s parts, in the order it draws them: the grid under the data, the labels over it.
   void draw_grid(const Layout& l) const;
   void draw_data(const Layout& l) const;
+  void draw_curve(const Layout& l, const Curve& curve) const;
   void draw_line_labels(const Layout& l) const;
   void draw_spines_and_ticks(const Layout& l) const;
   void draw_labels(const Layout& l) const;
@@ -155,6 +168,7 @@ class GRASPSCOPE_OVERLAYS_INTERNAL Axes {
   std::vector<VLine> vlines_;
   std::vector<std::string> categories_;
   std::vector<BarSeries> series_;
+  std::vector<Curve> curves_;
   std::vector<LegendEntry> legend_;  // in the order added
 };
 

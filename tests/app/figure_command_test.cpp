@@ -149,5 +149,57 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-c.png")));
 }
 
+// The section's cells are the saved grids' values along the line, as numpy reads the .npy files:
+// the row through the smoothed peak by default, a row or a column asked for.
+TEST_F(FigureCommand, SectionDrawsTheGridsValuesAlongItsLine) {
+  const std::string check = R"(
+import json, math, sys
+import numpy as np
+folder, summary = sys.argv[1], json.load(sys.stdin)
+results = json.load(open(folder + "/results.json"))["grasp_function"]
+raw = np.load(folder + "/grasp_function_raw.npy")
+smoothed = np.load(folder + "/grasp_function_smoothed.npy")
+s = summary["section"]
+if sys.argv[2] == "peak":
+    peak = results["smoothed_peak"]["pixel"]
+    assert s["along"] == "row" and s["index"] == round((peak[1] - results["origin"][1]) / results["step"]), s["index"]
+along = s["along"] == "row"
+line_raw = raw[s["index"], :] if along else raw[:, s["index"]]
+line_smoothed = smoothed[s["index"], :] if along else smoothed[:, s["index"]]
+cells = np.arange(len(line_raw)) * results["step"] + results["origin"][0 if along else 1]
+assert np.allclose(s["position"], cells), (s["position"][:3], cells[:3])
+for drawn, grid in ((s["raw"], line_raw), (s["smoothed"], line_smoothed)):
+    assert len(drawn) == len(grid)
+    for d, g in zip(drawn, grid):
+        assert (d is None and math.isnan(g)) or d == g, (d, g)
+print("ok", s["along"], s["index"], len(grid))
+)";
+  for (const auto& [options, mode] :
+       {std::pair{"", "peak"}, std::pair{" --row 1", "row"}, std::pair{" --column 2", "column"}}) {
+    const auto fig = run_graspscope("figure section --json" + std::string(options) + " --in " +
+                                    results() + " --out " + quoted(path("section.png")));
+    ASSERT_EQ(fig.exit_code, 0) << fig.err;
+    write_text(path("section.json"), fig.out);
+    const auto py = testing::run_python(
+        check, quoted(*dir_ / "run") + " " + mode + " < " + quoted(path("section.json")));
+    EXPECT_EQ(py.exit_code, 0) << options << ": " << py.err;
+    EXPECT_EQ(py.out.rfind("ok", 0), 0u) << py.out;
+  }
+  auto bad = run_graspscope("figure section --row 999 --in " + results() + " --out " +
+                            quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("row 999 is outside the grasp function's"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  bad = run_graspscope("figure section --row 1 --column 1 --in " + results() + " --out " +
+                       quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("excludes"), std::string::npos) << bad.err;
+  bad = run_graspscope("figure section --row -3 --in " + results() + " --out " +
+                       quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
+}
+
 }  // namespace
 }  // namespace graspscope

@@ -38,7 +38,7 @@ std::vector<FigureKind> figure_kinds() {
   std::vector<FigureKind> kinds;
   for (const SessionFigure f :
        {SessionFigure::kGrasps, SessionFigure::kSampling, SessionFigure::kCem,
-        SessionFigure::kHeatmap, SessionFigure::kCrops})
+        SessionFigure::kHeatmap, SessionFigure::kCrops, SessionFigure::kSection})
     kinds.push_back(
         {session_figure_name(f), [f](const auto& saved, const auto& style, const auto& out) {
            draw_session_figure(f, saved, style, out);

@@ -24,6 +24,9 @@ struct FigureStyle {
   overlays::GlyphStyle glyph;
   bool class_labels = false;
   bool on_color = false;
+  // The section figure: the grid row, or column, it cuts the grasp function along (-1: the row
+  // through the smoothed peak).
+  int section_row = -1, section_column = -1;
 };
 
 }  // namespace graspscope::exporting

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,8 @@
 
 namespace graspscope::exporting {
 
-enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops };
-// "grasps", "sampling", "cem", "heatmap", "crops"; parse: Error listing them.
+enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops, kSection };
+// "grasps", "sampling", "cem", "heatmap", "crops", "section"; parse: Error listing them.
 GRASPSCOPE_EXPORT_API const char* session_figure_name(SessionFigure figure);
 GRASPSCOPE_EXPORT_API SessionFigure parse_session_figure(const std::string& name);
 
@@ -48,6 +49,12 @@ GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& 
 GRASPSCOPE_EXPORT_API void write_session_figure(SessionFigure figure, const SessionFigureData& data,
                                                 const FigureStyle& style,
                                                 const std::filesystem::path& out);
+
+// The cells the section figure draws at style's section_row / section_column, as JSON: "along"
+// ("row" or "column"), "index", "across" (the line's image pixel), "position" (pixels along it),
+// "raw" and "smoothed" (null where NaN). Error without a grasp function or for a line outside it.
+GRASPSCOPE_EXPORT_API nlohmann::json section_json(const SessionFigureData& data,
+                                                  const FigureStyle& style);
 
 // Sessions on one scene through the CEM side by side (Figures 5.7, 5.8), one row per run.
 GRASPSCOPE_EXPORT_API void write_comparison_figure(
