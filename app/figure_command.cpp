@@ -27,6 +27,15 @@ int run(const FigureOptions& o) {
   if (!compare && o.inputs.size() != 1)
     throw Error("--in: the " + o.kind + " figure draws one session; compare draws several");
   overlays::Colormap::named(o.style.colormap);  // an Error listing the names
+  if (o.kind == "sampling" && exporting::is_grasps_file(o.inputs.front())) {
+    // A `sample` folder's grasps.json: its stages, free and colliding grasps apart.
+    exporting::write_sample_figure(exporting::read_saved_sample(o.inputs.front()), o.style, o.out);
+    if (o.json)
+      std::cout << nlohmann::json({{"kind", o.kind}, {"out", o.out}}).dump(2) << "\n";
+    else
+      std::cout << o.out << "\n";
+    return 0;
+  }
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
   const exporting::SavedSession& s = saved.front();
@@ -83,7 +92,8 @@ void add_figure_command(CLI::App& app, Action& action) {
       ->check(
           CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "section"}));
   cmd->add_option("--in", o->inputs,
-                  "A session's results.json (compare: one that compared scorers, or several)")
+                  "A session's results.json (compare: one that compared scorers, or several; "
+                  "sampling: or a `sample` folder's grasps.json)")
       ->required();
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")

@@ -47,6 +47,8 @@ graspscope_add_library(export
   src/session_folder.cpp
   src/session_report.cpp
   src/saved_session.cpp
+  src/saved_sample.cpp
+  src/sampler_edges_file.cpp
   src/session_figures.cpp)
 target_link_libraries(graspscope_export
   PUBLIC graspscope::sessions graspscope::overlays)

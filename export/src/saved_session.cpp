@@ -12,6 +12,7 @@
 #include "graspscope/render/camera_json.hpp"
 #include "graspscope/render/depth_image_file.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
+#include "sampler_edges_file.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
@@ -138,13 +139,7 @@ SavedSession read_saved_session(const fs::path& path) {
     const nlohmann::json& sampler = r.at("sampler");
     s.sample.diagnostics.edge_pixels = sampler.value("edge_pixels", std::size_t{0});
     if (const auto edges = sampler.find("edges"); edges != sampler.end() && edges->is_string()) {
-      const fs::path file = beside(s.folder, *edges, path);
-      const NpyArray a = read_npy(file);
-      if (a.type != NpyType::kFloat64 || a.shape.size() != 2 || a.shape[1] != 4)
-        throw_file_error(file, "expected a float64 N x 4 array of x, y, nx, ny");
-      const auto v = a.values<double>();
-      for (std::size_t i = 0; i < a.shape[0]; ++i)
-        s.sample.edges.push_back({{v[4 * i], v[4 * i + 1]}, {v[4 * i + 2], v[4 * i + 3]}});
+      s.sample.edges = read_sampler_edges_file(beside(s.folder, *edges, path));
     }
     if (const nlohmann::json& f = r.at("grasp_function"); !f.is_null()) {
       sessions::GraspFunction gf;

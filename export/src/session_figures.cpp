@@ -42,20 +42,41 @@ void fit_to_style(double& knob, const LayoutOf& layout_of, const FigureStyle& st
 
 // fit_to_style with the most panels a row, from columns down to 1, whose titles fit style's size
 // (a figure widens for its text, which fit_to_size finds too wide): the panels wrap into rows
-// rather than their text shrinking.
+// rather than their text shrinking. Where none fits, the error names the smallest size of the
+// layout that needs the least: one panel a row for a width, all in a row for a width and height.
 template <typename LayoutOf>
 void fit_panels_to_style(int& columns, double& knob, const LayoutOf& layout_of,
                          const FigureStyle& style) {
   const double own = knob;
+  const int most = columns;
+  std::string first_error;
   for (;; --columns) {
     knob = own;
     try {
       fit_to_style(knob, layout_of, style);
       return;
-    } catch (const Error&) {
-      if (columns <= 1) throw;  // the error names the smallest size that holds the text
+    } catch (const Error& e) {
+      if (columns == most) first_error = e.what();
+      if (columns <= 1) {
+        if (style.size.size() == 2) throw Error(first_error);
+        throw;
+      }
     }
   }
+}
+
+// The sampling figure at style's size, its panels wrapping into rows where needed.
+void write_sampling(const cv::Mat& depth, const sessions::AntipodalSample& sample,
+                    const std::vector<bool>& in_collision, const render::CameraIntrinsics& k,
+                    const sessions::Gripper& gripper, const FigureStyle& style,
+                    const fs::path& out) {
+  overlays::SamplingFigureOptions s;
+  s.dpi = style.dpi;
+  s.font_pt = style.font_pt;
+  fit_panels_to_style(
+      s.columns, s.width_in,
+      [&] { return overlays::sampling_figure_layout(depth, sample, in_collision, s); }, style);
+  overlays::write_sampling_figure(depth, sample, in_collision, k, gripper, s, out);
 }
 
 overlays::CrossSectionLine line_of(const FigureStyle& style) {
@@ -261,18 +282,11 @@ void write_session_figure(SessionFigure figure, const SessionFigureData& d,
       overlays::write_grasp_function_figure(d.depth, *d.grasp_function, k, h, out);
       return;
     }
-    case SessionFigure::kSampling: {
+    case SessionFigure::kSampling:
       if (d.sample == nullptr || d.sample->edges.empty())
         throw_file_error(out, "the session's seeds were not sampled (sampler.grasps)");
-      overlays::SamplingFigureOptions s;
-      s.dpi = style.dpi;
-      s.font_pt = style.font_pt;
-      fit_panels_to_style(
-          s.columns, s.width_in,
-          [&] { return overlays::sampling_figure_layout(d.depth, *d.sample, {}, s); }, style);
-      overlays::write_sampling_figure(d.depth, *d.sample, {}, k, d.gripper, s, out);
+      write_sampling(d.depth, *d.sample, {}, k, d.gripper, style, out);
       return;
-    }
     case SessionFigure::kCrops:
       write_montage(d, style, out);
       return;
@@ -303,6 +317,11 @@ nlohmann::json section_json(const SessionFigureData& d, const FigureStyle& style
           {"position", s.position},
           {"raw", values(s.raw)},
           {"smoothed", values(s.smoothed)}};
+}
+
+void write_sample_figure(const SavedSample& s, const FigureStyle& style, const fs::path& out) {
+  write_sampling(s.depth, s.sample, s.grasps.in_collision, s.grasps.intrinsics, s.grasps.gripper,
+                 style, out);
 }
 
 void write_comparison_figure(const SessionFigureData& d, const std::vector<std::string>& names,

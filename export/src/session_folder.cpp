@@ -10,6 +10,7 @@
 #include "graspscope/core/npy.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/export/session_figures.hpp"
+#include "sampler_edges_file.hpp"
 #include "session_report.hpp"
 #include "session_results_json.hpp"
 
@@ -44,10 +45,7 @@ nlohmann::json write_frame(const sessions::SessionResults& r, const fs::path& ou
 
 void write_sampler_edges(const std::vector<sessions::EdgePoint>& points, const fs::path& out,
                          Manifest& manifest, nlohmann::json& files) {
-  std::vector<double> edges;
-  for (const auto& e : points)
-    edges.insert(edges.end(), {e.pixel.x(), e.pixel.y(), e.normal.x(), e.normal.y()});
-  write_npy(out / "sampler_edges.npy", NpyType::kFloat64, {points.size(), 4}, edges.data());
+  write_sampler_edges_file(points, out / kSamplerEdgesFile);
   manifest.add("sampler_edges.npy", "the sampler's edge points: N x 4 float64 x, y, nx, ny");
   files["sampler_edges"] = "sampler_edges.npy";
 }

@@ -89,12 +89,13 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
                                   quoted(path("cem6.png")));
   ASSERT_EQ(fig.exit_code, 0) << fig.err;
   EXPECT_NEAR(overlays::read_png_image(path("cem6.png")).width, 600, 3);
-  ASSERT_EQ(run_graspscope("figure heatmap --in " + results() + " --size 8,2 --dpi 100 --out " +
+  // 7 pt text at the least (the default with --size) needs 3 in of height beside 8 in.
+  ASSERT_EQ(run_graspscope("figure heatmap --in " + results() + " --size 8,3 --dpi 100 --out " +
                            quoted(path("h.png")))
                 .exit_code,
             0);
   const auto h = overlays::read_png_image(path("h.png"));
-  EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
+  EXPECT_LE(h.height, 301);  // narrower than 8 in, so that it is no taller than 3 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
   // Held by the height: the CEM grid's legend wraps onto more lines as it narrows, so its height
@@ -147,6 +148,40 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
              "not a complete graspscope.results/1 file");
   EXPECT_FALSE(std::filesystem::exists(path("c.png")));
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-c.png")));
+}
+
+// A `sample` folder's grasps.json redraws the sampling figure `sample` drew, from its depth.npy
+// and sampler_edges.npy; the uniform sampler's has no stages to draw.
+TEST_F(FigureCommand, SamplingFromASampleFolder) {
+  const auto sample = run_graspscope("sample " + quoted(*dir_ / "box.stl") + " --grasps 20 --out " +
+                                     quoted(path("sample")));
+  ASSERT_EQ(sample.exit_code, 0) << sample.err;
+  const auto fig = run_graspscope("figure sampling --in " + quoted(path("sample") / "grasps.json") +
+                                  " --out " + quoted(path("from_sample.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_EQ(read_text(path("from_sample.png")), read_text(path("sample") / "sampling.png"));
+  const auto column = run_graspscope("figure sampling --size column --in " +
+                                     quoted(path("sample") / "grasps.json") + " --out " +
+                                     quoted(path("from_sample.svg")));
+  ASSERT_EQ(column.exit_code, 0) << column.err;
+  const auto uniform =
+      run_graspscope("sample " + quoted(*dir_ / "box.stl") +
+                     " --sampler uniform --uniform-step 40 --out " + quoted(path("uniform")));
+  ASSERT_EQ(uniform.exit_code, 0) << uniform.err;
+  const auto bad =
+      run_graspscope("figure sampling --in " + quoted(path("uniform") / "grasps.json") + " --out " +
+                     quoted(path("uniform.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("diagnostics.edges: no sampler_edges.npy named"), std::string::npos)
+      << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("uniform.png")));
+  std::filesystem::remove(path("sample") / "sampler_edges.npy");
+  const auto missing =
+      run_graspscope("figure sampling --in " + quoted(path("sample") / "grasps.json") + " --out " +
+                     quoted(path("missing.png")));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("sampler_edges.npy"), std::string::npos) << missing.err;
 }
 
 // The section's cells are the saved grids' values along the line, as numpy reads the .npy files:

@@ -34,6 +34,9 @@ void draw_session_figure(SessionFigure figure, const SavedSession& saved, const 
   write_session_figure(figure, session_figure_data(saved), style, out);
 }
 
+// A `sample` folder's grasps.json, read back (FigureLayout's set-up makes it).
+const SavedSample* sample_ = nullptr;
+
 std::vector<FigureKind> figure_kinds() {
   std::vector<FigureKind> kinds;
   for (const SessionFigure f :
@@ -43,6 +46,10 @@ std::vector<FigureKind> figure_kinds() {
         {session_figure_name(f), [f](const auto& saved, const auto& style, const auto& out) {
            draw_session_figure(f, saved, style, out);
          }});
+  kinds.push_back({"sampling from grasps.json",
+                   [](const SavedSession&, const FigureStyle& style, const fs::path& out) {
+                     write_sample_figure(*sample_, style, out);
+                   }});
   kinds.push_back(
       {"compare", [](const SavedSession& saved, const FigureStyle& style, const fs::path& out) {
          ASSERT_TRUE(saved.comparison.has_value());
@@ -70,8 +77,14 @@ class FigureLayout : public ::testing::Test {
     const auto demo = run_graspscope("demo --out " + quoted(*dir_ / "demo"));
     ASSERT_EQ(demo.exit_code, 0) << demo.err;
     saved_ = new SavedSession(read_saved_session(*dir_ / "demo" / "results.json"));
+    const auto sample =
+        run_graspscope("sample " + quoted(testing::source_dir() / "assets/sessions/demo.yaml") +
+                       " --out " + quoted(*dir_ / "sample"));
+    ASSERT_EQ(sample.exit_code, 0) << sample.err;
+    sample_ = new SavedSample(read_saved_sample(*dir_ / "sample" / "grasps.json"));
   }
   static void TearDownTestSuite() {
+    delete sample_;
     delete saved_;
     delete dir_;
   }

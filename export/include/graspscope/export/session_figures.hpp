@@ -10,6 +10,7 @@
 
 #include "graspscope/export/export.hpp"
 #include "graspscope/export/figure_style.hpp"
+#include "graspscope/export/saved_sample.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
@@ -49,6 +50,11 @@ GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& 
 GRASPSCOPE_EXPORT_API void write_session_figure(SessionFigure figure, const SessionFigureData& data,
                                                 const FigureStyle& style,
                                                 const std::filesystem::path& out);
+
+// The sampling figure of a `sample` folder: its edges, normals and grasps, free and colliding
+// ones apart where grasps.json has the collisions. Error naming out for another extension.
+GRASPSCOPE_EXPORT_API void write_sample_figure(const SavedSample& sample, const FigureStyle& style,
+                                               const std::filesystem::path& out);
 
 // The cells the section figure draws at style's section_row / section_column, as JSON: "along"
 // ("row" or "column"), "index", "across" (the line's image pixel), "position" (pixels along it),
