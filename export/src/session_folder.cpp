@@ -94,6 +94,9 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
       {SessionFigure::kCem,
        "CEM snapshots: every iteration's candidates, elites marked (Figure 5.4)"},
       {SessionFigure::kHeatmap, "the grasp function, raw and smoothed, peaks marked (Figure 3.5)"},
+      {SessionFigure::kSection,
+       "the raw and smoothed grasp function along the grid row through the smoothed peak "
+       "(Figure 3.5)"},
       {SessionFigure::kSampling, "sampling stages: edges, edge normals, seeds (Figure 5.1)"},
       {SessionFigure::kCrops,
        "aligned crops of the best candidates with class and E (Figure 5.2)"}};
@@ -109,7 +112,9 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
     figures.push_back({out / (stem + ".png"), caption});
   };
   for (const auto& [kind, caption] : kinds) {
-    if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
+    if ((kind == SessionFigure::kHeatmap || kind == SessionFigure::kSection) &&
+        data.grasp_function == nullptr)
+      continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
     emit(session_figure_name(kind), caption,
          [&, kind = kind](const fs::path& p) { write_session_figure(kind, data, style, p); });
