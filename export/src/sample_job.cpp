@@ -28,11 +28,10 @@ void write_dataset(const sessions::SampleRun& run, const fs::path& folder, const
 // Everything after the frame files: grasps.json, figures, dataset.
 SampleSummary write_sample(const sessions::SampleRun& run, const SampleJob& job,
                            const fs::path& out, Manifest& manifest) {
-  sessions::GraspFile file = run.grasp_file();
+  const sessions::GraspFile file = run.grasp_file();
   if (!run.uniform) {  // the edge points, for `figure sampling --in grasps.json`
     write_sampler_edges_file(run.sample.edges, out / kSamplerEdgesFile);
     manifest.add(kSamplerEdgesFile, "the sampler's edge points: N x 4 float64 x, y, nx, ny");
-    file.diagnostics["edges"] = kSamplerEdgesFile;
   }
   sessions::write_grasps_file(file, out / "grasps.json");
   manifest.add("grasps.json", "antipodal grasps with the sampler's diagnostics and collisions");

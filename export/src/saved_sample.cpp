@@ -1,5 +1,7 @@
 #include "graspscope/export/saved_sample.hpp"
 
+#include <string>
+
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/render/depth_image_file.hpp"
@@ -17,10 +19,12 @@ SavedSample read_saved_sample(const fs::path& path) {
   s.folder = path.parent_path();
   s.grasps = sessions::read_grasps_file(path);
   const nlohmann::json& d = s.grasps.diagnostics;
-  if (!d.is_object() || d.value("edges", std::string()) != kSamplerEdgesFile)
+  if (!d.is_object() || d.value("sampler", std::string()) == "uniform")
+    throw_file_error(path, "made by the uniform sampler, which has no stages to draw");
+  if (!fs::exists(s.folder / kSamplerEdgesFile))
     throw_file_error(path,
-                     "diagnostics.edges: no sampler_edges.npy named (the antipodal sampler writes "
-                     "it; the uniform sampler has no stages to draw)");
+                     "no sampler_edges.npy beside it (`sample` writes it with the "
+                     "antipodal sampler)");
   s.depth = render::read_depth_image(s.folder / "depth.npy", s.grasps.intrinsics,
                                      "the grasps file's camera");
   s.sample.grasps = s.grasps.grasps;

@@ -172,7 +172,8 @@ TEST_F(FigureCommand, SamplingFromASampleFolder) {
       run_graspscope("figure sampling --in " + quoted(path("uniform") / "grasps.json") + " --out " +
                      quoted(path("uniform.png")));
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("diagnostics.edges: no sampler_edges.npy named"), std::string::npos)
+  EXPECT_NE(bad.err.find("made by the uniform sampler, which has no stages to draw"),
+            std::string::npos)
       << bad.err;
   EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(path("uniform.png")));
@@ -181,7 +182,8 @@ TEST_F(FigureCommand, SamplingFromASampleFolder) {
       run_graspscope("figure sampling --in " + quoted(path("sample") / "grasps.json") + " --out " +
                      quoted(path("missing.png")));
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("sampler_edges.npy"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("no sampler_edges.npy beside it"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.err.find('\n'), missing.err.size() - 1) << missing.err;
 }
 
 // The section's cells are the saved grids' values along the line, as numpy reads the .npy files:

@@ -23,8 +23,8 @@ struct SavedSample {
 GRASPSCOPE_EXPORT_API bool is_grasps_file(const std::filesystem::path& path);
 
 // Error naming the file (and what is missing) when grasps.json is not a graspscope.grasps/1
-// file, has no edges (the uniform sampler's, or a folder from before they were written), or
-// depth.npy or sampler_edges.npy is missing or of the wrong shape.
+// file, is the uniform sampler's (no stages), or depth.npy or sampler_edges.npy beside it is
+// missing (a folder from before `sample` wrote the edges) or of the wrong shape.
 GRASPSCOPE_EXPORT_API SavedSample read_saved_sample(const std::filesystem::path& grasps_json);
 
 }  // namespace graspscope::exporting
