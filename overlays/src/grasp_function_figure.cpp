@@ -76,7 +76,8 @@ struct Sizes {
         panel(text_pt(kPanelFont, kSmallFont, font_pt)),
         small(text_pt(kSmallFont, kSmallFont, font_pt)) {}
   double chip_width() const { return 2.2 * small; }
-  double chip_height() const { return 1.2 * small; }
+  // As tall as the circle marker with its halo at least.
+  double chip_height() const { return std::max(1.2 * small, 2 * (kCircleRadius + kHalo) + 1); }
 };
 
 const char* const kLetters[2] = {"A", "B"};
