@@ -17,6 +17,9 @@ constexpr Rgb kRawColor{31, 119, 180}, kSmoothedColor{214, 39, 40}, kKernelColor
 constexpr double kMargin = 8, kTitleGap = 2, kLineSpacing = 1.25;
 constexpr double kTitleFont = 10;  // at least font_pt
 constexpr int kKernelSamples = 81;
+// The axes' label size, the room left of the plot for the y ticks and label, and the least
+// plot width, points.
+constexpr double kAxisLabelFont = 11, kAxisRoom = 50, kLeastPlot = 160;
 
 struct Plan {
   CrossSectionFigureLayout figure;
@@ -32,14 +35,19 @@ bool on_line(const CrossSection& s, const Eigen::Vector2d& peak) {
   return std::abs((s.line.along_row ? peak.y() : peak.x()) - s.across) < 0.5;
 }
 
+std::string x_label(const sessions::GraspFunction& f, const CrossSection& s,
+                    const CrossSectionFigureOptions& o) {
+  const double px_per_cm = o.sigma_m > 0 ? f.sigma_px / o.sigma_m / 100 : 0;
+  const char* axis = s.line.along_row ? "x" : "y";
+  return px_per_cm > 0 ? format("image %s, px (%.1f px = 1 cm)", axis, px_per_cm)
+                       : format("image %s, px", axis);
+}
+
 // The axes of the figure, with everything added: the curves, the peaks and the kernel.
 Axes axes_of(Canvas& canvas, const Rect& frame, const sessions::GraspFunction& f,
              const CrossSection& s, const CrossSectionFigureOptions& o) {
   Axes axes(canvas, frame);
-  const double px_per_cm = o.sigma_m > 0 ? f.sigma_px / o.sigma_m / 100 : 0;
-  const char* axis = s.line.along_row ? "x" : "y";
-  axes.set_x_label(px_per_cm > 0 ? format("image %s, px (%.1f px = 1 cm)", axis, px_per_cm)
-                                 : format("image %s, px", axis));
+  axes.set_x_label(x_label(f, s, o));
   axes.set_y_label(o.e_name);
   // x: the cells where either curve holds more than a fiftieth of its top, 4 sigma and a cell
   // around them (the whole line where none does), within the line.
@@ -94,7 +102,13 @@ Plan plan(const sessions::GraspFunction& f, const CrossSectionFigureOptions& o) 
   l.section = cross_section(f, o.line);
   const CrossSection& s = l.section;
   p.title_pt = std::max(kTitleFont, o.font_pt);
-  l.width_pt = o.width_in * kPointsPerInch;
+  // As wide as the axes' label and the room beside it for the y ticks and label at least (the
+  // axes' text keeps its size): the page widens rather than text runs over.
+  l.width_pt = std::max(
+      o.width_in * kPointsPerInch,
+      2 * kMargin +
+          std::max(kLeastPlot,
+                   kAxisRoom + measure_text(x_label(f, s, o), TextStyle{kAxisLabelFont}).width));
   const std::string through = s.line.index == o.line.index ? "" : ", through the smoothed peak";
   p.title = wrap_words(format("the grasp function along grid %s %d (at %s %.0f px)%s",
                               s.line.along_row ? "row" : "column", s.line.index,

@@ -186,6 +186,20 @@ TEST_F(FigureCommand, SamplingFromASampleFolder) {
   EXPECT_EQ(missing.err.find('\n'), missing.err.size() - 1) << missing.err;
 }
 
+// The heatmap, crops, sampling and section at a size too small for their 7 pt text: exit 2, one
+// line naming the least width, nothing written.
+TEST_F(FigureCommand, MapsAtASizeTooSmallNameTheLeastWidth) {
+  for (const std::string kind : {"heatmap", "crops", "sampling", "section"}) {
+    const auto r = run_graspscope("figure " + kind + " --size 1 --in " + results() + " --out " +
+                                  quoted(path("small.png")));
+    EXPECT_EQ(r.exit_code, 2) << kind;
+    EXPECT_NE(r.err.find("the smallest width that holds them is"), std::string::npos)
+        << kind << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(path("small.png"))) << kind;
+  }
+}
+
 // The section's cells are the saved grids' values along the line, as numpy reads the .npy files:
 // the row through the smoothed peak by default, a row or a column asked for.
 TEST_F(FigureCommand, SectionDrawsTheGridsValuesAlongItsLine) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -15,6 +16,8 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/canvas.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/render/camera_intrinsics.hpp"
+#include "graspscope/sessions/grasp_crop.hpp"
 #include "test_support.hpp"
 
 namespace graspscope::overlays {
@@ -119,6 +122,36 @@ TEST(CropMontage, JawsAreDrawnWhereTheGraspPutsThem) {
   // Beyond the jaws, and off the axis, the crop: white (one depth: the range's near end).
   EXPECT_EQ(distance(crop_pixel(png, cell, 15.5 + half + 3, 15.5, o.dpi), kWhite), 0);
   EXPECT_EQ(distance(crop_pixel(png, cell, 15.5, 10, o.dpi), kWhite), 0);
+}
+
+// A grasp's jaw tips taken into its crop, as the session's montage takes them: on the crop's x
+// axis through its centre, half the opening in crop pixels (width_px / 3 / 2) either side,
+// whatever the grasp's angle; and drawn there.
+TEST(CropMontage, AGraspsJawsLandWhereItsOpeningPutsThem) {
+  testing::ScratchDir dir;
+  const cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(0.7));
+  const render::CameraIntrinsics k = render::primesense_intrinsics();
+  sessions::Grasp2D g;
+  g.center = {300, 220};
+  g.angle = 0.7;
+  g.depth = 0.68;
+  g.width = 0.05;
+  const sessions::GraspCrop crop = sessions::crop_grasp(depth, g);
+  const auto tips = g.endpoints(k);
+  const std::array<Eigen::Vector2d, 2> jaws{crop.transform.to_crop(tips[0]),
+                                            crop.transform.to_crop(tips[1])};
+  const double half = g.width_px(k) / 3 / 2;
+  EXPECT_NEAR(jaws[0].x(), 15.5 - half, 1e-9);
+  EXPECT_NEAR(jaws[1].x(), 15.5 + half, 1e-9);
+  EXPECT_NEAR(jaws[0].y(), 15.5, 1e-9);
+  EXPECT_NEAR(jaws[1].y(), 15.5, 1e-9);
+  CropMontageOptions o;
+  o.jaws = {jaws};
+  write_crop_montage({crop.depth}, {"#7"}, "jaws", o, dir / "m.png");
+  const PngImage png = read_png_image(dir / "m.png");
+  const Rect cell = crop_montage_layout({crop.depth}, {"#7"}, "jaws", o).cells[0];
+  for (const double x : {15.5 - half, 15.5 + half})
+    EXPECT_LE(distance(crop_pixel(png, cell, x, 15.5 - 2.5, o.dpi), {255, 127, 14}), 30) << x;
 }
 
 TEST(CropMontage, CaptionLinesAndTheTitleSizeTheFigure) {
