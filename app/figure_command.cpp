@@ -1,6 +1,7 @@
 // graspscope figure KIND --in results.json --out FILE: redraws one figure of a session's output
 // folder from its saved results, without recomputing anything.
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
@@ -21,6 +22,7 @@ struct FigureOptions {
   std::string out;
   exporting::FigureStyle style;
   bool range_fixed = false;  // --vmin or --vmax given
+  bool json = false;
 };
 
 // --vmin, --vmax and --auto-range: one colour range of E, or an Error naming the option.
@@ -33,6 +35,17 @@ void check_range(const exporting::FigureStyle& style, bool fixed) {
 }
 
 int run(const FigureOptions& o) {
+  // The figure's file, and with --json a summary (extra: the kind's own keys).
+  const auto report = [&o](nlohmann::json extra = nlohmann::json::object()) {
+    if (!o.json) {
+      std::cout << o.out << "\n";
+      return 0;
+    }
+    nlohmann::json summary = {{"kind", o.kind}, {"out", o.out}};
+    summary.update(extra);
+    std::cout << summary.dump(2) << "\n";
+    return 0;
+  };
   // The audit's and the confusion's figures, from audit.json and metrics.json.
   if (const auto dataset = exporting::find_dataset_figure(o.kind)) {
     if (o.inputs.size() != 1)
@@ -40,8 +53,7 @@ int run(const FigureOptions& o) {
                   (exporting::is_audit_figure(*dataset) ? "audit.json" : "metrics.json"));
     overlays::Colormap::named(o.style.colormap);  // an Error listing the names
     exporting::redraw_dataset_figure(*dataset, o.inputs.front(), o.style, o.out);
-    std::cout << o.out << "\n";
-    return 0;
+    return report();
   }
   const bool compare = o.kind == "compare";
   check_range(o.style, o.range_fixed);
@@ -53,8 +65,12 @@ int run(const FigureOptions& o) {
   if (o.kind == "grasps" && exporting::is_qualities_file(o.inputs.front())) {
     if (o.style.iteration) throw Error("--iteration: a score's qualities.json has no iterations");
     exporting::write_qualities_figure(o.inputs.front(), o.style, o.out);
-    std::cout << o.out << "\n";
-    return 0;
+    return report();
+  }
+  if (o.kind == "sampling" && exporting::is_grasps_file(o.inputs.front())) {
+    // A `sample` folder's grasps.json: its stages, free and colliding grasps apart.
+    exporting::write_sample_figure(exporting::read_saved_sample(o.inputs.front()), o.style, o.out);
+    return report();
   }
   std::vector<exporting::SavedSession> saved;
   for (const auto& in : o.inputs) saved.push_back(exporting::read_saved_session(in));
@@ -83,8 +99,8 @@ int run(const FigureOptions& o) {
   } else {
     exporting::write_session_figure(exporting::parse_session_figure(o.kind), data, o.style, o.out);
   }
-  std::cout << o.out << "\n";
-  return 0;
+  if (o.kind == "section") return report({{"section", exporting::section_json(data, o.style)}});
+  return report();
 }
 
 }  // namespace
@@ -97,24 +113,25 @@ void add_figure_command(CLI::App& app, Action& action) {
       "it), without recomputing: grasps (the final candidates coloured by E), sampling (edges, "
       "normals, seeds), cem (the CEM snapshot grid), compare (the runs of the CEM side "
       "by side: a session's two scorers, or several sessions of one scene), heatmap (the grasp "
-      "function, raw and smoothed) or "
-      "crops (the best candidates' aligned crops) or seeds (the seeds coloured by their most "
-      "likely class, Figure 5.3). From an audit's audit.json: histogram (the "
+      "function, raw and smoothed), "
+      "crops (the best candidates' aligned crops), seeds (the seeds coloured by their most "
+      "likely class, Figure 5.3) or section (the raw and smoothed grasp function along one "
+      "line of its grid). From an audit's audit.json: histogram (the "
       "metric with the threshold), edges (each binning method's edges), counts (grasps per "
       "class), samples (crops of each class, from the audited dataset); from a confusion's "
       "metrics.json: confusion (the matrices), differences (predicted - true bin). The "
       "output's extension picks PNG, SVG or PDF.");
   cmd->add_option("kind", o->kind,
-                  "grasps, sampling, cem, compare, heatmap, crops, seeds, histogram, edges, "
-                  "counts, samples, confusion or differences")
+                  "grasps, sampling, cem, compare, heatmap, crops, seeds, section, histogram, "
+                  "edges, counts, samples, confusion or differences")
       ->required()
-      ->check(
-          CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "seeds",
-                         "histogram", "edges", "counts", "samples", "confusion", "differences"}));
+      ->check(CLI::IsMember({"grasps", "sampling", "cem", "compare", "heatmap", "crops", "seeds",
+                             "section", "histogram", "edges", "counts", "samples", "confusion",
+                             "differences"}));
   cmd->add_option("--in", o->inputs,
                   "A session's results.json (compare: one that compared scorers, or several; "
-                  "grasps: also a score's qualities.json); an audit.json or metrics.json, or the "
-                  "folder holding it")
+                  "grasps: also a score's qualities.json; sampling: also a `sample` folder's "
+                  "grasps.json); an audit.json or metrics.json, or the folder holding it")
       ->required();
   add_out_option(*cmd, o->out, "The figure file: .png, .svg or .pdf");
   cmd->add_option("--names", o->names, "compare: a name per run (default: the scorers' names)")
@@ -146,6 +163,17 @@ void add_figure_command(CLI::App& app, Action& action) {
   cmd->add_option_function<std::size_t>(
       "--iteration", [o](std::size_t k) { o->style.iteration = k; },
       "grasps: draw CEM iteration K's candidates (0: the seeds; default: the last)");
+  auto* row = cmd->add_option("--row", o->style.section_row,
+                              "section: the grasp function's grid row to cut along (default: "
+                              "the row through the smoothed peak)")
+                  ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--column", o->style.section_column,
+                  "section: cut along this grid column instead of a row")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(row);
+  add_json_flag(
+      *cmd, o->json,
+      "Print a summary as JSON (section: the cells drawn, with their raw and smoothed E)");
   cmd->callback([o, vmin, vmax, &action] {
     o->range_fixed = vmin->count() > 0 || vmax->count() > 0;
     action = [o] { return run(*o); };

@@ -10,6 +10,7 @@
 #include "graspscope/core/npy.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/export/session_figures.hpp"
+#include "sampler_edges_file.hpp"
 #include "session_report.hpp"
 #include "session_results_json.hpp"
 
@@ -44,10 +45,7 @@ nlohmann::json write_frame(const sessions::SessionResults& r, const fs::path& ou
 
 void write_sampler_edges(const std::vector<sessions::EdgePoint>& points, const fs::path& out,
                          Manifest& manifest, nlohmann::json& files) {
-  std::vector<double> edges;
-  for (const auto& e : points)
-    edges.insert(edges.end(), {e.pixel.x(), e.pixel.y(), e.normal.x(), e.normal.y()});
-  write_npy(out / "sampler_edges.npy", NpyType::kFloat64, {points.size(), 4}, edges.data());
+  write_sampler_edges_file(points, out / kSamplerEdgesFile);
   manifest.add("sampler_edges.npy", "the sampler's edge points: N x 4 float64 x, y, nx, ny");
   files["sampler_edges"] = "sampler_edges.npy";
 }
@@ -76,6 +74,8 @@ SessionFigureData figure_data(const sessions::SessionResults& r) {
   data.grasp_function = r.grasp_function ? &*r.grasp_function : nullptr;
   data.kernel_sigma = r.spec.grasp_function.sigma;
   data.include_off_object = r.spec.grasp_function.include_off_object;
+  data.scorer_name = r.spec.scorer.display_name();
+  data.analytic_scorer = r.spec.scorer.kind == sessions::ScorerKind::kAnalytic;
   return data;
 }
 
@@ -94,6 +94,9 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
       {SessionFigure::kCem,
        "CEM snapshots: every iteration's candidates, elites marked (Figure 5.4)"},
       {SessionFigure::kHeatmap, "the grasp function, raw and smoothed, peaks marked (Figure 3.5)"},
+      {SessionFigure::kSection,
+       "the raw and smoothed grasp function along the grid row through the smoothed peak "
+       "(Figure 3.5)"},
       {SessionFigure::kSampling, "sampling stages: edges, edge normals, seeds (Figure 5.1)"},
       {SessionFigure::kCrops,
        "aligned crops of the best candidates with class and E (Figure 5.2)"}};
@@ -109,7 +112,9 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
     figures.push_back({out / (stem + ".png"), caption});
   };
   for (const auto& [kind, caption] : kinds) {
-    if (kind == SessionFigure::kHeatmap && data.grasp_function == nullptr) continue;
+    if ((kind == SessionFigure::kHeatmap || kind == SessionFigure::kSection) &&
+        data.grasp_function == nullptr)
+      continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
     emit(session_figure_name(kind), caption,
          [&, kind = kind](const fs::path& p) { write_session_figure(kind, data, style, p); });

@@ -89,12 +89,13 @@ TEST_F(FigureCommand, SizeAndDpiAreHonoured) {
                                   quoted(path("cem6.png")));
   ASSERT_EQ(fig.exit_code, 0) << fig.err;
   EXPECT_NEAR(overlays::read_png_image(path("cem6.png")).width, 600, 3);
-  ASSERT_EQ(run_graspscope("figure heatmap --in " + results() + " --size 8,2 --dpi 100 --out " +
+  // 7 pt text at the least (the default with --size) needs 3 in of height beside 8 in.
+  ASSERT_EQ(run_graspscope("figure heatmap --in " + results() + " --size 8,3 --dpi 100 --out " +
                            quoted(path("h.png")))
                 .exit_code,
             0);
   const auto h = overlays::read_png_image(path("h.png"));
-  EXPECT_LE(h.height, 201);  // narrower than 8 in, so that it is no taller than 2 in
+  EXPECT_LE(h.height, 301);  // narrower than 8 in, so that it is no taller than 3 in
   EXPECT_LT(h.width, 800);
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-h.png")));
   // Held by the height: the CEM grid's legend and titles wrap onto more lines as it narrows, so
@@ -216,6 +217,108 @@ TEST_F(FigureCommand, BadRequestsAreExitTwoWithOneLine) {
              "not a complete graspscope.results/1 file");
   EXPECT_FALSE(std::filesystem::exists(path("c.png")));
   EXPECT_FALSE(std::filesystem::exists(path(".graspscope-size-c.png")));
+}
+
+// A `sample` folder's grasps.json redraws the sampling figure `sample` drew, from its depth.npy
+// and sampler_edges.npy; the uniform sampler's has no stages to draw.
+TEST_F(FigureCommand, SamplingFromASampleFolder) {
+  const auto sample = run_graspscope("sample " + quoted(*dir_ / "box.stl") + " --grasps 20 --out " +
+                                     quoted(path("sample")));
+  ASSERT_EQ(sample.exit_code, 0) << sample.err;
+  const auto fig = run_graspscope("figure sampling --in " + quoted(path("sample") / "grasps.json") +
+                                  " --out " + quoted(path("from_sample.png")));
+  ASSERT_EQ(fig.exit_code, 0) << fig.err;
+  EXPECT_EQ(read_text(path("from_sample.png")), read_text(path("sample") / "sampling.png"));
+  const auto column = run_graspscope("figure sampling --size column --in " +
+                                     quoted(path("sample") / "grasps.json") + " --out " +
+                                     quoted(path("from_sample.svg")));
+  ASSERT_EQ(column.exit_code, 0) << column.err;
+  const auto uniform =
+      run_graspscope("sample " + quoted(*dir_ / "box.stl") +
+                     " --sampler uniform --uniform-step 40 --out " + quoted(path("uniform")));
+  ASSERT_EQ(uniform.exit_code, 0) << uniform.err;
+  const auto bad =
+      run_graspscope("figure sampling --in " + quoted(path("uniform") / "grasps.json") + " --out " +
+                     quoted(path("uniform.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("made by the uniform sampler, which has no stages to draw"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("uniform.png")));
+  std::filesystem::remove(path("sample") / "sampler_edges.npy");
+  const auto missing =
+      run_graspscope("figure sampling --in " + quoted(path("sample") / "grasps.json") + " --out " +
+                     quoted(path("missing.png")));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no sampler_edges.npy beside it"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.err.find('\n'), missing.err.size() - 1) << missing.err;
+}
+
+// The heatmap, crops, sampling and section at a size too small for their 7 pt text: exit 2, one
+// line naming the least width, nothing written.
+TEST_F(FigureCommand, MapsAtASizeTooSmallNameTheLeastWidth) {
+  for (const std::string kind : {"heatmap", "crops", "sampling", "section"}) {
+    const auto r = run_graspscope("figure " + kind + " --size 1 --in " + results() + " --out " +
+                                  quoted(path("small.png")));
+    EXPECT_EQ(r.exit_code, 2) << kind;
+    EXPECT_NE(r.err.find("the smallest width that holds them is"), std::string::npos)
+        << kind << ": " << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(path("small.png"))) << kind;
+  }
+}
+
+// The section's cells are the saved grids' values along the line, as numpy reads the .npy files:
+// the row through the smoothed peak by default, a row or a column asked for.
+TEST_F(FigureCommand, SectionDrawsTheGridsValuesAlongItsLine) {
+  const std::string check = R"(
+import json, math, sys
+import numpy as np
+folder, summary = sys.argv[1], json.load(sys.stdin)
+results = json.load(open(folder + "/results.json"))["grasp_function"]
+raw = np.load(folder + "/grasp_function_raw.npy")
+smoothed = np.load(folder + "/grasp_function_smoothed.npy")
+s = summary["section"]
+if sys.argv[2] == "peak":
+    peak = results["smoothed_peak"]["pixel"]
+    assert s["along"] == "row" and s["index"] == round((peak[1] - results["origin"][1]) / results["step"]), s["index"]
+along = s["along"] == "row"
+line_raw = raw[s["index"], :] if along else raw[:, s["index"]]
+line_smoothed = smoothed[s["index"], :] if along else smoothed[:, s["index"]]
+cells = np.arange(len(line_raw)) * results["step"] + results["origin"][0 if along else 1]
+assert np.allclose(s["position"], cells), (s["position"][:3], cells[:3])
+for drawn, grid in ((s["raw"], line_raw), (s["smoothed"], line_smoothed)):
+    assert len(drawn) == len(grid)
+    for d, g in zip(drawn, grid):
+        assert (d is None and math.isnan(g)) or d == g, (d, g)
+print("ok", s["along"], s["index"], len(grid))
+)";
+  for (const auto& [options, mode] :
+       {std::pair{"", "peak"}, std::pair{" --row 1", "row"}, std::pair{" --column 2", "column"}}) {
+    const auto fig = run_graspscope("figure section --json" + std::string(options) + " --in " +
+                                    results() + " --out " + quoted(path("section.png")));
+    ASSERT_EQ(fig.exit_code, 0) << fig.err;
+    write_text(path("section.json"), fig.out);
+    const auto py = testing::run_python(
+        check, quoted(*dir_ / "run") + " " + mode + " < " + quoted(path("section.json")));
+    EXPECT_EQ(py.exit_code, 0) << options << ": " << py.err;
+    EXPECT_EQ(py.out.rfind("ok", 0), 0u) << py.out;
+  }
+  auto bad = run_graspscope("figure section --row 999 --in " + results() + " --out " +
+                            quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("row 999 is outside the grasp function's"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  bad = run_graspscope("figure section --row 1 --column 1 --in " + results() + " --out " +
+                       quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("excludes"), std::string::npos) << bad.err;
+  bad = run_graspscope("figure section --row -3 --in " + results() + " --out " +
+                       quoted(path("bad.png")));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.find('\n'), bad.err.size() - 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("bad.png")));
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct FigureStyle {
   bool ids = false;
   // grasps: the CEM iteration drawn (0: the seeds); empty: the last.
   std::optional<std::size_t> iteration;
+  // The section figure: the grid row, or column, it cuts the grasp function along (-1: the row
+  // through the smoothed peak).
+  int section_row = -1, section_column = -1;
 };
 
 }  // namespace graspscope::exporting

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "graspscope/export/export.hpp"
 #include "graspscope/export/figure_style.hpp"
+#include "graspscope/export/saved_sample.hpp"
 #include "graspscope/export/saved_session.hpp"
 #include "graspscope/sessions/antipodal_sampler.hpp"
 #include "graspscope/sessions/cem.hpp"
@@ -17,9 +19,10 @@
 
 namespace graspscope::exporting {
 
-// kSeeds: the seeds coloured by their most likely class (Figure 5.3).
-enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops, kSeeds };
-// "grasps", "sampling", "cem", "heatmap", "crops", "seeds"; parse: Error listing them.
+// kSeeds: the seeds coloured by their most likely class (Figure 5.3); kSection: the grasp
+// function along one grid line (Figure 3.5).
+enum class SessionFigure { kGrasps, kSampling, kCem, kHeatmap, kCrops, kSeeds, kSection };
+// "grasps", "sampling", "cem", "heatmap", "crops", "seeds", "section"; parse: Error listing them.
 GRASPSCOPE_EXPORT_API const char* session_figure_name(SessionFigure figure);
 GRASPSCOPE_EXPORT_API SessionFigure parse_session_figure(const std::string& name);
 
@@ -33,6 +36,10 @@ struct SessionFigureData {
   const sessions::GraspFunction* grasp_function = nullptr;
   double kernel_sigma = 0.005;  // metres, as the grasp function was smoothed
   bool include_off_object = true;
+  // The scorer, for the legends: its name, and whether it is the analytic metric (which scores
+  // the grasp function's grid by the nominal grasp, without uncertainty) or a network.
+  std::string scorer_name;
+  bool analytic_scorer = true;
 };
 
 // A saved session's figure data: its images, camera, gripper, run, seeds and grasp function, with
@@ -45,6 +52,17 @@ GRASPSCOPE_EXPORT_API SessionFigureData session_figure_data(const SavedSession& 
 GRASPSCOPE_EXPORT_API void write_session_figure(SessionFigure figure, const SessionFigureData& data,
                                                 const FigureStyle& style,
                                                 const std::filesystem::path& out);
+
+// The sampling figure of a `sample` folder: its edges, normals and grasps, free and colliding
+// ones apart where grasps.json has the collisions. Error naming out for another extension.
+GRASPSCOPE_EXPORT_API void write_sample_figure(const SavedSample& sample, const FigureStyle& style,
+                                               const std::filesystem::path& out);
+
+// The cells the section figure draws at style's section_row / section_column, as JSON: "along"
+// ("row" or "column"), "index", "across" (the line's image pixel), "position" (pixels along it),
+// "raw" and "smoothed" (null where NaN). Error without a grasp function or for a line outside it.
+GRASPSCOPE_EXPORT_API nlohmann::json section_json(const SessionFigureData& data,
+                                                  const FigureStyle& style);
 
 // Sessions on one scene through the CEM side by side (Figures 5.7, 5.8), one row per run.
 GRASPSCOPE_EXPORT_API void write_comparison_figure(
