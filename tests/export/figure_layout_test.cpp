@@ -83,10 +83,9 @@ const SavedSample* sample_ = nullptr;
 
 std::vector<FigureKind> figure_kinds() {
   std::vector<FigureKind> kinds;
-  for (const SessionFigure f :
-       {SessionFigure::kGrasps, SessionFigure::kSampling, SessionFigure::kCem,
-        SessionFigure::kHeatmap, SessionFigure::kCrops, SessionFigure::kSeeds,
-        SessionFigure::kSection})
+  for (const SessionFigure f : {SessionFigure::kGrasps, SessionFigure::kSampling,
+                                SessionFigure::kCem, SessionFigure::kHeatmap, SessionFigure::kCrops,
+                                SessionFigure::kSeeds, SessionFigure::kSection})
     kinds.push_back(
         {session_figure_name(f), [f](const auto& saved, const auto& style, const auto& out) {
            draw_session_figure(f, saved, style, out);
@@ -276,7 +275,9 @@ TEST_F(FigureLayout, EveryKindWritesItsTextAsSvgTextAndPdfTextWhereThePngPutsIt)
     const auto svg_png = overlays::read_png_image(*dir_ / (kind.name + "-svg.png"));
     const double px_per_pt = kDpi / overlays::kPointsPerInch;
     for (const overlays::LayoutBox& box : recorder.pages()[0].boxes) {
-      if (box.kind != overlays::BoxKind::kText) continue;
+      // Ink is measured against a plain background: a text drawn within a panel (an id over the
+      // glyphs) shares its box with imagery that the two renderers antialias apart.
+      if (box.kind != overlays::BoxKind::kText || box.within) continue;
       const Ink a = ink_in(png, box.rect, px_per_pt), b = ink_in(svg_png, box.rect, px_per_pt);
       EXPECT_NEAR(b.amount / a.amount, 1, 0.3) << kind.name << ": " << box.label;
       EXPECT_NEAR(b.x, a.x, 1.5) << kind.name << ": " << box.label;
