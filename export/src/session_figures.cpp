@@ -261,10 +261,9 @@ const char* session_figure_name(SessionFigure figure) {
 }
 
 SessionFigure parse_session_figure(const std::string& name) {
-  for (const SessionFigure f :
-       {SessionFigure::kGrasps, SessionFigure::kSampling, SessionFigure::kCem,
-        SessionFigure::kHeatmap, SessionFigure::kCrops, SessionFigure::kSeeds,
-        SessionFigure::kSection})
+  for (const SessionFigure f : {SessionFigure::kGrasps, SessionFigure::kSampling,
+                                SessionFigure::kCem, SessionFigure::kHeatmap, SessionFigure::kCrops,
+                                SessionFigure::kSeeds, SessionFigure::kSection})
     if (name == session_figure_name(f)) return f;
   throw Error("unknown figure '" + name +
               "' (expected grasps, sampling, cem, heatmap, crops, seeds or section)");

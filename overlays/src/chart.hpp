@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <utility>
@@ -227,5 +229,12 @@ struct ChartPage {  // inches
 // Error of fit_to_size naming the smallest size that holds it). Empty size: own.
 GRASPSCOPE_OVERLAYS_INTERNAL ChartPage fit_chart_page(std::span<const double> size, ChartPage own,
                                                       PageSize least, double dpi);
+
+// Writes the one chart build(canvas) makes onto out at size (as fit_chart_page; the chart is
+// built once on a canvas that is never saved to measure it, then on out's) at dpi.
+GRASPSCOPE_OVERLAYS_INTERNAL void write_single_chart(const std::filesystem::path& out,
+                                                     ChartPage own, std::span<const double> size,
+                                                     double dpi,
+                                                     const std::function<Axes(Canvas&)>& build);
 
 }  // namespace graspscope::overlays

@@ -44,4 +44,19 @@ ChartPage fit_chart_page(std::span<const double> size, ChartPage own, PageSize l
   return {fitted.width_pt / kPointsPerInch, fitted.height_pt / kPointsPerInch};
 }
 
+void write_single_chart(const std::filesystem::path& out, ChartPage own,
+                        std::span<const double> size, double dpi,
+                        const std::function<Axes(Canvas&)>& build) {
+  ChartPage page = own;
+  if (!size.empty()) {
+    Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
+    Axes axes = build(probe);
+    Axes* const stack[] = {&axes};
+    page = fit_chart_page(size, own, stacked_min_page(stack, 0), dpi);
+  }
+  Canvas canvas(out, page.width_in, page.height_in, dpi);
+  build(canvas).draw();
+  canvas.save();
+}
+
 }  // namespace graspscope::overlays

@@ -281,17 +281,7 @@ void write_difference_figure(const std::vector<DifferenceSeries>& series,
     axes.set_legend(series.size() > 1 ? LegendPlace::kBest : LegendPlace::kNone);
     return axes;
   };
-  const ChartPage own{6.4, 4.0};
-  ChartPage page = own;
-  if (!options.size.empty()) {
-    Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
-    Axes axes = build(probe);
-    Axes* const stack[] = {&axes};
-    page = fit_chart_page(options.size, own, stacked_min_page(stack, 0), options.dpi);
-  }
-  Canvas canvas(out, page.width_in, page.height_in, options.dpi);
-  build(canvas).draw();
-  canvas.save();
+  write_single_chart(out, {6.4, 4.0}, options.size, options.dpi, build);
 }
 
 }  // namespace graspscope::overlays

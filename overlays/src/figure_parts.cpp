@@ -96,6 +96,17 @@ double snapped(double value_pt, double dpi) {
   return std::round(value_pt * px) / px;
 }
 
+void check_image_figure(const cv::Mat& depth, double width_in, double font_pt,
+                        const std::filesystem::path& out) {
+  if (depth.empty() || depth.type() != CV_32FC1)
+    throw_file_error(out, "the depth image must be a non-empty H x W float32 image of metres");
+  if (!(width_in > 0 && std::isfinite(width_in)))
+    throw_file_error(out, format("width_in must be a positive number of inches, got %g", width_in));
+  if (!(font_pt >= 0 && std::isfinite(font_pt)))
+    throw_file_error(out,
+                     format("font_pt must be 0 or a positive number of points, got %g", font_pt));
+}
+
 void draw_frame(Canvas& canvas, const Rect& p, Rgb color) {
   canvas.stroke_line(p.x, p.y, p.x + p.width, p.y, color, 0.6);
   canvas.stroke_line(p.x, p.y + p.height, p.x + p.width, p.y + p.height, color, 0.6);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 #include <string>
 #include <vector>
@@ -63,6 +64,12 @@ Eigen::Vector2d panel_point(const Rect& panel, const cv::Rect& crop, double scal
 
 // The point nearest value_pt on the grid of a PNG's pixels at dpi, so that edges there are crisp.
 double snapped(double value_pt, double dpi);
+
+// Error naming out unless depth is a non-empty float32 image of metres, width_in a positive number
+// of inches and font_pt 0 or a positive number of points: what a figure drawn on a depth image
+// needs of its options.
+void check_image_figure(const cv::Mat& depth, double width_in, double font_pt,
+                        const std::filesystem::path& out);
 
 // A 0.6 pt frame along the panel's edges.
 void draw_frame(Canvas& canvas, const Rect& panel, Rgb color = kPanelFrameColor);

@@ -329,14 +329,7 @@ void write_grasp_function_figure(const cv::Mat& depth, const sessions::GraspFunc
                                  const render::CameraIntrinsics& k,
                                  const GraspFunctionFigureOptions& o,
                                  const std::filesystem::path& out) {
-  if (depth.empty() || depth.type() != CV_32FC1)
-    throw_file_error(out, "the depth image must be a non-empty H x W float32 image of metres");
-  if (!(o.width_in > 0 && std::isfinite(o.width_in)))
-    throw_file_error(out,
-                     format("width_in must be a positive number of inches, got %g", o.width_in));
-  if (!(o.font_pt >= 0 && std::isfinite(o.font_pt)))
-    throw_file_error(out,
-                     format("font_pt must be 0 or a positive number of points, got %g", o.font_pt));
+  check_image_figure(depth, o.width_in, o.font_pt, out);
   if (o.columns != 1 && o.columns != 2)
     throw_file_error(out, format("columns must be 1 or 2, got %d", o.columns));
   if (f.raw.type() != CV_64FC1)

@@ -304,17 +304,7 @@ void write_class_counts(const ClassCounts& c, const std::filesystem::path& out) 
     axes.add_grouped_bars(classes, series);
     return axes;
   };
-  const ChartPage own{c.width_in, c.height_in};
-  ChartPage page = own;
-  if (!c.size.empty()) {
-    Canvas probe("probe.svg", own.width_in, own.height_in);  // measured on, never saved
-    Axes axes = build(probe);
-    Axes* const stack[] = {&axes};
-    page = fit_chart_page(c.size, own, stacked_min_page(stack, 0), c.dpi);
-  }
-  Canvas canvas(out, page.width_in, page.height_in, c.dpi);
-  build(canvas).draw();
-  canvas.save();
+  write_single_chart(out, {c.width_in, c.height_in}, c.size, c.dpi, build);
 }
 
 }  // namespace graspscope::overlays

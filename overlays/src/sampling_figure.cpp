@@ -85,14 +85,7 @@ std::vector<LegendItem> legend_of(const cv::Mat& depth, const cv::Rect& crop,
 void check_input(const cv::Mat& depth, const sessions::AntipodalSample& sample,
                  const std::vector<bool>& in_collision, const SamplingFigureOptions& o,
                  const std::filesystem::path& out) {
-  if (depth.empty() || depth.type() != CV_32FC1)
-    throw_file_error(out, "the depth image must be a non-empty H x W float32 image of metres");
-  if (!(o.width_in > 0 && std::isfinite(o.width_in)))
-    throw_file_error(out,
-                     format("width_in must be a positive number of inches, got %g", o.width_in));
-  if (!(o.font_pt >= 0 && std::isfinite(o.font_pt)))
-    throw_file_error(out,
-                     format("font_pt must be 0 or a positive number of points, got %g", o.font_pt));
+  check_image_figure(depth, o.width_in, o.font_pt, out);
   if (o.columns < 1 || o.columns > 3)
     throw_file_error(out, format("columns must be 1, 2 or 3, got %d", o.columns));
   if (!in_collision.empty() && in_collision.size() != sample.grasps.size())

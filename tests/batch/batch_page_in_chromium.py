@@ -9,17 +9,15 @@ state, thumbnails and figures that load, the failures table with each reason.
 import argparse
 import json
 import os
-import signal
 import subprocess
 import sys
 import tempfile
-import threading
 
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checklist import check, failures  # noqa: E402
+from checklist import check, failures, stop_after  # noqa: E402
 from headless_chromium import start_driver  # noqa: E402
 from small_batch import write_small_batch  # noqa: E402
 
@@ -41,9 +39,7 @@ def main():
     parser.add_argument("source")
     parser.add_argument("--screenshot")
     args = parser.parse_args()
-    watchdog = threading.Timer(240, lambda: os.kill(os.getpid(), signal.SIGTERM))
-    watchdog.daemon = True
-    watchdog.start()
+    stop_after(240)
     with tempfile.TemporaryDirectory() as root:
         batch = write_small_batch(root, args.source, with_plate=True)  # the plate fails to sample
         run = subprocess.run([args.graspscope, "batch", batch, "--out", f"{root}/out"],

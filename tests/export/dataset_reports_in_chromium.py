@@ -11,17 +11,15 @@ import argparse
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import threading
 
 import numpy as np
 from selenium.webdriver.support.ui import WebDriverWait
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checklist import check, failures  # noqa: E402
+from checklist import check, failures, stop_after  # noqa: E402
 from headless_chromium import start_driver  # noqa: E402
 
 # Attribute values that name a file: anything but a data: URI, an #anchor or javascript.
@@ -56,9 +54,7 @@ def main():
     parser.add_argument("graspscope")
     parser.add_argument("source")
     args = parser.parse_args()
-    watchdog = threading.Timer(240, lambda: os.kill(os.getpid(), signal.SIGTERM))
-    watchdog.daemon = True
-    watchdog.start()
+    stop_after(240)
     with tempfile.TemporaryDirectory() as root:
         write_dataset(root)
         for out in ("audit", "audit_again"):

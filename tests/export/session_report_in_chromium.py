@@ -19,15 +19,13 @@ by a watchdog.
 import argparse
 import json
 import os
-import signal
 import struct
 import subprocess
 import sys
 import tempfile
-import threading
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checklist import check, failures  # noqa: E402
+from checklist import check, failures, stop_after  # noqa: E402
 from headless_chromium import start_driver  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
@@ -172,9 +170,7 @@ def main():
     parser.add_argument("graspscope")
     parser.add_argument("--screenshots")
     args = parser.parse_args()
-    watchdog = threading.Timer(150, lambda: os.kill(os.getpid(), signal.SIGTERM))
-    watchdog.daemon = True
-    watchdog.start()
+    stop_after(150)
     with tempfile.TemporaryDirectory() as root:
         for name in ("a", "b"):
             subprocess.run([args.graspscope, "demo", "--out", f"{root}/{name}"], check=True,

@@ -18,14 +18,13 @@ import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 import urllib.request
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checklist import check, failures  # noqa: E402
+from checklist import check, failures, stop_after  # noqa: E402
 from headless_chromium import start_driver  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
@@ -323,9 +322,7 @@ def main():
     parser.add_argument("--screenshots")
     args = parser.parse_args()
     # A watchdog: whatever hangs, the test ends within its budget.
-    watchdog = threading.Timer(240, lambda: os.kill(os.getpid(), signal.SIGTERM))
-    watchdog.daemon = True
-    watchdog.start()
+    stop_after(240)
     with tempfile.TemporaryDirectory() as root:
         ROOT = root
         make_outputs(args.graspscope, root)
