@@ -47,6 +47,7 @@ std::string x_label(const sessions::GraspFunction& f, const CrossSection& s,
 Axes axes_of(Canvas& canvas, const Rect& frame, const sessions::GraspFunction& f,
              const CrossSection& s, const CrossSectionFigureOptions& o) {
   Axes axes(canvas, frame);
+  axes.set_smallest_text(o.font_pt);
   axes.set_x_label(x_label(f, s, o));
   axes.set_y_label(o.e_name);
   // x: the cells where either curve holds more than a fiftieth of its top, 4 sigma and a cell
