@@ -60,7 +60,7 @@ if(TARGET graspscope::overlays)
   set_target_properties(bench_cem_figure PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
-# Every session figure kind in-process, for bench/figures.sh.
+# Every figure kind of `graspscope figure` in-process, for bench/figures.sh.
 if(TARGET graspscope::export)
   add_executable(bench_figures figures_bench.cpp)
   target_link_libraries(bench_figures PRIVATE graspscope::export graspscope_build_flags)

@@ -1,19 +1,26 @@
 #!/usr/bin/python3
 """The Python peer of bench/figures.sh: each figure kind of `graspscope figure` drawn with
-matplotlib (Agg) from the same saved session (results.json and the .npy files beside it), at the
-page size and DPI graspscope's figure has, the way it is made in Python: the depth in gray_r with
-imshow, grasp glyphs (jaw line and two jaw bars) as one LineCollection coloured by E in viridis,
-elites over a white outline, outliers crossed, the best in red, colour bars, legends, panel
-titles. Times the drawing and savefig of each of WRITES writes (not the imports or the loading)
-and prints their median, and the seconds the imports and loading took.
+matplotlib (Agg) from the same saved files graspscope reads (a session's results.json and the .npy
+files beside it, a `sample` folder's grasps.json, a `score` folder's qualities.json, an audit.json
+and the dataset it names, a confusion's metrics.json), at the page size and DPI graspscope's
+figure has, the way it is made in Python: the depth in gray_r with imshow, grasp glyphs (jaw line
+and two jaw bars) as one LineCollection coloured by E in viridis, elites over a white outline,
+outliers crossed, the best in red, colour bars, legends, panel titles; histograms, bar charts and
+annotated matrices with matplotlib's own calls. Times the drawing and savefig of each of WRITES
+writes (not the imports or the loading, except for grasps@score, whose loading is in each write as
+graspscope's write_qualities_figure reads its files in each) and prints their median, and the
+seconds the imports and loading took.
 
-    /usr/bin/python3 bench/figures_matplotlib.py KIND SESSION_FOLDER OUT.png WIDTH_IN HEIGHT_IN DPI WRITES
+    /usr/bin/python3 bench/figures_matplotlib.py KIND IN OUT.png WIDTH_IN HEIGHT_IN DPI WRITES
 
-A kind is one function below, KINDS maps its name to it: to add a kind (the audit's histogram,
-edges, counts and samples, confusion's matrix, the seeds, the section), write its function from
-the same inputs graspscope reads and add it to KINDS, then its line to bench/figures.sh.
+KIND is a figure kind, with @sample (IN a `sample` folder's grasps.json) or @score (a `score`
+folder's qualities.json) for the kinds that read another file than results.json. A kind is one
+loader and one drawing function below, KINDS maps its name to them: to add a kind, write its
+functions from the same inputs graspscope reads and add it to KINDS, then its name to
+bench/figures.sh.
 """
 import json
+import os
 import sys
 import time
 
@@ -32,18 +39,26 @@ JAW_LENGTH = 0.02  # metres, the default gripper's
 NO_RETURN = (214 / 255, 96 / 255, 77 / 255)
 
 
-class Session:
-    def __init__(self, folder):
-        self.r = json.load(open(folder + "/results.json"))
-        self.depth = np.load(folder + "/depth.npy")
-        self.folder = folder
-        self.fx = self.r["camera"]["intrinsics"]["_fx"]  # autolab_core's .intr keys
+class Depth:
+    """A depth image with the gray_r map graspscope draws it in."""
+
+    def __init__(self, depth, fx):
+        self.depth = depth
+        self.fx = fx
         returns = self.depth[self.depth > 0]
         self.lo, self.hi = float(returns.min()), float(returns.max())
         gray = plt.get_cmap("gray_r").copy()
         gray.set_bad(NO_RETURN)
         self.gray = gray
         self.masked = np.ma.masked_where(~(self.depth > 0), self.depth)
+
+
+class Session(Depth):
+    def __init__(self, results_json):
+        self.r = json.load(open(results_json))
+        self.folder = os.path.dirname(os.path.abspath(results_json))
+        super().__init__(np.load(self.folder + "/depth.npy"),
+                         self.r["camera"]["intrinsics"]["_fx"])  # autolab_core's .intr keys
 
     def runs(self):
         out = [(self.r["scorer"]["name"], self.r["iterations"], self.r["best"])]
@@ -81,9 +96,10 @@ def depth_panel(ax, s, title):
 
 def scale_bar(ax, s):
     length = 0.1 * s.fx / float(np.median(s.depth[s.depth > 0]))
-    w, h = s.depth.shape[1], s.depth.shape[0]
-    ax.plot([w * 0.95 - length, w * 0.95], [h * 0.93, h * 0.93], color="k", lw=2)
-    ax.text(w * 0.95 - length / 2, h * 0.9, "10 cm", ha="center", va="bottom", fontsize=6,
+    (x0, x1), (y1, y0) = ax.get_xlim(), ax.get_ylim()  # the view, y down
+    x, y = x0 + 0.95 * (x1 - x0), y0 + 0.93 * (y1 - y0)
+    ax.plot([x - length, x], [y, y], color="k", lw=2)
+    ax.text(x - length / 2, y - 0.03 * (y1 - y0), "10 cm", ha="center", va="bottom", fontsize=6,
             bbox={"fc": "white", "ec": "none", "alpha": 0.8, "pad": 1})
 
 
@@ -235,21 +251,300 @@ def draw_crops(s, fig):
     fig.suptitle("the best candidates: aligned 32 x 32 crops, jaw axis along x", fontsize=7)
 
 
-KINDS = {"grasps": draw_grasps, "sampling": draw_sampling, "cem": draw_cem, "compare": draw_compare,
-         "heatmap": draw_heatmap, "crops": draw_crops}
+def draw_seeds(s, fig):
+    seeds = s.r["iterations"][0]["candidates"]
+    k = len(s.r["scorer"]["class_values"])
+    classes = np.array([c["class"] for c in seeds])
+    colours = plt.get_cmap("viridis")(classes / max(k - 1, 1))
+    ax = fig.add_axes([0.04, 0.05, 0.66, 0.8])
+    depth_panel(ax, s, f"{len(seeds)} seeds coloured by their most likely class")
+    ax.add_collection(LineCollection(glyph_segments(grasp_rows(seeds), s.fx),
+                                     colors=np.tile(colours, (3, 1)), linewidths=1.0))
+    scale_bar(ax, s)
+    handles = [Line2D([], [], color=plt.get_cmap("viridis")(c / max(k - 1, 1)), marker="s", lw=0,
+                      markersize=8, label=f"class {c}: {int((classes == c).sum())}") for c in range(k)]
+    fig.legend(handles=handles, loc="upper right", frameon=False, fontsize=7)
+
+
+def draw_section(s, fig):
+    f = s.r["grasp_function"]
+    raw = np.load(s.folder + "/" + f["files"]["raw"])
+    smoothed = np.load(s.folder + "/" + f["files"]["smoothed"])
+    step, (ox, oy) = f["step"], f["origin"]
+    peak_x, peak_y = f["smoothed_peak"]["pixel"]
+    row = int(round((peak_y - oy) / step))
+    x = ox + step * np.arange(f["cols"])
+    ax = fig.add_subplot(1, 1, 1)
+    ax.plot(x, raw[row], color="#1f77b4", lw=0.8, marker="o", markersize=1.5, label="raw")
+    ax.plot(x, smoothed[row], color="#d62728", lw=2, label=f"smoothed, sigma {f['sigma_px']:.1f} px")
+    kernel = np.exp(-0.5 * ((x - peak_x) / f["sigma_px"]) ** 2) * np.nanmax(raw[row])
+    ax.plot(x, kernel, ":", color="0.3", label="kernel, scaled")
+    ax.axvline(peak_x, ls="--", color="#d62728", lw=0.8, label="smoothed peak")
+    drawn = x[(np.nan_to_num(raw[row]) > 0) | (np.nan_to_num(smoothed[row]) > 0.01)]
+    ax.set_xlim(drawn.min() - 3 * step, drawn.max() + 3 * step)
+    ax.set_ylim(0, 1.4 * np.nanmax(raw[row]))
+    ax.grid(axis="y", color="0.9")
+    ax.spines[["top", "right"]].set_visible(False)
+    ax.set_xlabel(f"image x, px ({0.01 * s.fx / f['grasp_depth']:.1f} px = 1 cm)")
+    ax.set_ylabel("nominal E")
+    ax.legend(loc="upper right", fontsize=7)
+    ax.set_title(f"the grasp function along grid row {row} (at y {oy + step * row:.0f} px), "
+                 "through the smoothed peak", fontsize=7, loc="left", wrap=True)
+
+
+class Sample(Depth):
+    """A `sample` folder: grasps.json, depth.npy and (with edges) sampler_edges.npy."""
+
+    def __init__(self, grasps_json, edges=True):
+        self.g = json.load(open(grasps_json))
+        folder = os.path.dirname(os.path.abspath(grasps_json))
+        super().__init__(np.load(folder + "/depth.npy"), self.g["camera"]["intrinsics"]["_fx"])
+        if edges:
+            self.edges = np.load(folder + "/sampler_edges.npy")
+
+
+def sample_rows(grasps):
+    """grasps.json's grasps as grasp_rows lays them out (E and flags 0)."""
+    return np.array([[g["center"][0], g["center"][1], g["angle"], g["depth"], g["width_px"], 0, 0]
+                     for g in grasps])
+
+
+def zoom(axes, s, rows):
+    """The view graspscope draws a `sample` or `score` folder in: the grasps' box with a margin."""
+    ends = glyph_segments(rows, s.fx).reshape(-1, 2)
+    lo, hi = ends.min(0), ends.max(0)
+    margin = 0.15 * (hi - lo).max()
+    for ax in axes:
+        ax.set_xlim(lo[0] - margin, hi[0] + margin)
+        ax.set_ylim(hi[1] + margin, lo[1] - margin)
+
+
+def draw_sample_sampling(s, fig):
+    axes = fig.subplots(2, 2).ravel()
+    axes[3].axis("off")
+    axes[0].imshow(np.zeros_like(s.depth), cmap="gray", vmin=0, vmax=1)
+    axes[0].scatter(s.edges[:, 0], s.edges[:, 1], s=0.3, c="white", marker="s", linewidths=0)
+    axes[0].set_xticks([])
+    axes[0].set_yticks([])
+    axes[0].set_title(f"(A) edge map: {len(s.edges)} px", fontsize=7, loc="left")
+    depth_panel(axes[1], s, "(B) edge normals")
+    axes[1].quiver(s.edges[:, 0], s.edges[:, 1], s.edges[:, 2], -s.edges[:, 3], color="#1f77b4",
+                   scale=40, width=0.004)
+    grasps = s.g["grasps"]
+    depth_panel(axes[2], s, f"(C) {len(grasps)} grasps")
+    hit = np.array([g["collision"] for g in grasps])
+    rows = sample_rows(grasps)
+    for mask, colour in ((~hit, "#2ca02c"), (hit, "#d62728")):
+        if mask.any():
+            axes[2].add_collection(LineCollection(glyph_segments(rows[mask], s.fx), colors=colour,
+                                                  linewidths=0.8))
+    zoom(axes[:3], s, rows)
+    scale_bar(axes[2], s)
+    fig.legend(handles=[Line2D([], [], color="#2ca02c", lw=2, label=f"free: {int((~hit).sum())}"),
+                        Line2D([], [], color="#d62728", lw=2, label=f"in collision: {int(hit.sum())}")],
+               loc="lower left", ncol=2, frameon=False, fontsize=7)
+
+
+def draw_score_grasps(qualities_json, fig):
+    # Loaded in each write, as write_qualities_figure reads its files in each.
+    q = json.load(open(qualities_json))
+    s = Sample(os.path.dirname(os.path.abspath(qualities_json)) + "/grasps.json", edges=False)
+    by_id = {g["id"]: g for g in s.g["grasps"]}
+    e = np.array([g["expected_quality"] for g in q["grasps"]])
+    rows = sample_rows([by_id[g["id"]] for g in q["grasps"]])
+    order = np.argsort(e, kind="stable")
+    rows, e = rows[order], e[order]
+    ax = fig.add_subplot(1, 1, 1)
+    depth_panel(ax, s, f"{len(rows)} grasps coloured by expected quality")
+    ax.add_collection(LineCollection(glyph_segments(rows, s.fx),
+                                     colors=np.tile(plt.get_cmap("viridis")(e), (3, 1)), linewidths=1.0))
+    best = glyph_segments(rows[-1:], s.fx)
+    ax.add_collection(LineCollection(best, colors="white", linewidths=4))
+    ax.add_collection(LineCollection(best, colors="#d62728", linewidths=2.5))
+    zoom([ax], s, rows)
+    scale_bar(ax, s)
+    colour_bar(fig, ax)
+    ax.set_xlabel(f"best grasp (red): depth {rows[-1, 3]:.3f} m, E = {e[-1]:.3f}")
+
+
+def audit_histogram(ax, a, colour="#1f77b4", label=True):
+    h = a["histogram"]
+    edges, counts = np.array(h["edges"]), np.array(h["counts"])
+    ax.bar(edges[:-1], counts, width=np.diff(edges), align="edge", color=colour,
+           label=f"{int(counts.sum())} grasps not in collision" if label else None)
+    ax.spines[["top", "right"]].set_visible(False)
+    ax.grid(axis="y", color="0.9")
+    ax.set_axisbelow(True)
+    ax.set_ylabel("grasps")
+    return counts
+
+
+def threshold_arrow(ax, a, counts):
+    t = a["threshold"]
+    top = counts.max()
+    ax.annotate(f"threshold {t:g}", xy=(t, 0.15 * top), xytext=(t, 1.1 * top), ha="center",
+                fontsize=6, arrowprops={"arrowstyle": "-|>", "color": "k"})
+
+
+def draw_histogram(a, fig):
+    ax = fig.add_subplot(1, 1, 1)
+    counts = audit_histogram(ax, a)
+    threshold_arrow(ax, a, counts)
+    ax.plot([], [], " ", label=f"{a['collisions']} in collision, not shown")
+    ax.legend(loc="upper left", fontsize=6)
+    ax.set_xlabel(a["metric"])
+    ax.set_title(f"{a['metric']} of {a['count']} grasps", fontsize=7)
+
+
+METHODS = ("percentile", "log", "jenks", "jenks-normalised")
+METHOD_COLOURS = ("#ff7f0e", "#2ca02c", "#d62728", "#9467bd")
+
+
+def draw_edges(a, fig):
+    methods = [m for m in METHODS if m in a["methods"]]
+    axes = fig.subplots(len(methods) + 1, 1, sharex=True)
+    counts = audit_histogram(axes[0], a)
+    threshold_arrow(axes[0], a, counts)
+    axes[0].legend(loc="upper left", fontsize=6)
+    axes[0].set_title(f"{a['metric']} of {a['count']} grasps", fontsize=7)
+    for i, (ax, m, colour) in enumerate(zip(axes[1:], methods, METHOD_COLOURS)):
+        audit_histogram(ax, a, colour="0.78", label=False)
+        for e in a["methods"][m]["edges"]:
+            ax.axvline(e, color=colour, lw=1.5)
+        ax.set_title(f"{m}: {len(a['methods'][m]['edges'])} edges", fontsize=7)
+    for i, ax in enumerate(axes):
+        ax.text(-0.12, 1.05, f"({chr(65 + i)})", transform=ax.transAxes, fontweight="bold")
+    axes[-1].set_xlabel(a["metric"])
+
+
+def draw_counts(a, fig):
+    methods = [m for m in METHODS if m in a["methods"]]
+    ax = fig.add_subplot(1, 1, 1)
+    values = a["methods"][methods[0]]["class_values"]
+    x = np.arange(len(values))
+    width = 0.8 / len(methods)
+    for i, (m, colour) in enumerate(zip(methods, METHOD_COLOURS)):
+        ax.bar(x + (i - (len(methods) - 1) / 2) * width, np.maximum(a["methods"][m]["counts"], 0.5),
+               width, color=colour, label=m)
+    ax.set_yscale("log")
+    ax.set_ylim(1, 3 * a["count"])
+    ax.set_xticks(x, [f"{v:.1f}" + (" (collision)" if k == 0 else "") for k, v in enumerate(values)],
+                  rotation=30, ha="right")
+    ax.spines[["top", "right"]].set_visible(False)
+    ax.grid(axis="y", color="0.9")
+    ax.set_axisbelow(True)
+    ax.legend(loc="upper left", fontsize=6)
+    ax.set_xlabel("class")
+    ax.set_ylabel("grasps")
+    ax.set_title("grasps per quality class", fontsize=7)
+
+
+class Audit(dict):
+    """audit.json, with the class samples' crops read from the dataset it names."""
+
+    def __init__(self, audit_json):
+        super().__init__(json.load(open(audit_json)))
+        samples = self["class_samples"]
+        shards = {}
+        self.crops = []
+        for c in samples["classes"]:
+            row = []
+            for x in c["samples"]:
+                if x["shard"] not in shards:
+                    shards[x["shard"]] = np.load(
+                        f"{self['dataset']}/tensors/{samples['image_field']}_{x['shard']:05d}.npz")["arr_0"]
+                row.append(np.squeeze(shards[x["shard"]][x["row"]]))
+            self.crops.append(row)
+
+
+def draw_samples(a, fig):
+    classes = a["class_samples"]["classes"]
+    columns = min(6 if fig.get_figwidth() < 5 else 8, max(len(c["samples"]) for c in classes))
+    every = np.concatenate([np.ravel(c) for row in a.crops for c in row])
+    lo, hi = float(every.min()), float(every.max())
+    axes = fig.subplots(len(classes), columns, squeeze=False)
+    for r, (c, crops) in enumerate(zip(classes, a.crops)):
+        for k, ax in enumerate(axes[r]):
+            ax.set_xticks([])
+            ax.set_yticks([])
+            if k >= len(crops):
+                ax.axis("off")
+                continue
+            image = ax.imshow(crops[k], cmap="gray_r", vmin=lo, vmax=hi, interpolation="nearest")
+            ax.set_xlabel(f"class {c['label']}\n({c['value']:.1f})" if k == 0 else
+                          f"#{c['samples'][k]['index']}", fontsize=7, loc="left")
+    bar = fig.colorbar(image, ax=list(axes.ravel()), fraction=0.05, pad=0.02)
+    bar.set_label("depth (m)")
+    fig.suptitle(f"random samples per class ({a['class_samples']['method']})", fontsize=7)
+
+
+def load_json(path):
+    return json.load(open(path))
+
+
+def draw_confusion(m, fig):
+    models = m["models"]
+    axes = fig.subplots(len(models), 1, squeeze=False).ravel()
+    for ax, model in zip(axes, models):
+        share = 100 * np.array(model["row_normalised"])
+        counts = np.array(model["matrix"])
+        image = ax.imshow(share, cmap="viridis", vmin=0, vmax=100)
+        for (i, j), n in np.ndenumerate(counts):
+            ax.text(j, i, f"{n}\n{share[i, j]:.0f}%", ha="center", va="center", fontsize=6,
+                    color="black" if share[i, j] > 60 else "white")
+        ticks = range(len(model["names"]))
+        ax.set_xticks(ticks, model["names"])
+        ax.set_yticks(ticks, model["names"])
+        ax.set_xlabel("predicted bin")
+        ax.set_ylabel("true bin")
+        ax.set_title(f"$\\bf{{{model['name']}}}$\naccuracy {model['accuracy']:.3f}, MAE "
+                     f"{model['mae']:.3f} bins,\nQWK {model['qwk']:.3f}", fontsize=7)
+    bar = fig.colorbar(image, ax=axes[0], fraction=0.05, pad=0.04)
+    bar.set_label("share of the true bin (%)")
+
+
+def draw_differences(m, fig):
+    models = m["models"]
+    ax = fig.add_subplot(1, 1, 1)
+    n = len(models[0]["difference_counts"])
+    x = np.arange(n) - n // 2
+    width = 0.8 / len(models)
+    for i, model in enumerate(models):
+        share = 100 * np.array(model["difference_counts"]) / model["samples"]
+        ax.bar(x + (i - (len(models) - 1) / 2) * width, share, width, label=model["name"])
+    ax.set_xticks(x, [f"{d:+d}" if d else "0" for d in x])
+    ax.spines[["top", "right"]].set_visible(False)
+    ax.grid(axis="y", color="0.9")
+    ax.set_axisbelow(True)
+    ax.legend(fontsize=6)
+    ax.set_xlabel("predicted bin - true bin")
+    ax.set_ylabel("samples (%)")
+    ax.set_title("spread around the diagonal", fontsize=7)
+
+
+# name: (loader of IN, drawing function of the loaded data and the figure)
+KINDS = {"grasps": (Session, draw_grasps), "sampling": (Session, draw_sampling),
+         "cem": (Session, draw_cem), "compare": (Session, draw_compare),
+         "heatmap": (Session, draw_heatmap), "crops": (Session, draw_crops),
+         "seeds": (Session, draw_seeds), "section": (Session, draw_section),
+         "sampling@sample": (Sample, draw_sample_sampling), "grasps@score": (str, draw_score_grasps),
+         "histogram": (load_json, draw_histogram), "edges": (load_json, draw_edges),
+         "counts": (load_json, draw_counts), "samples": (Audit, draw_samples),
+         "confusion": (load_json, draw_confusion), "differences": (load_json, draw_differences)}
 
 
 def main():
-    kind, folder, out = sys.argv[1:4]
+    kind, path, out = sys.argv[1:4]
     width, height, dpi = (float(v) for v in sys.argv[4:7])
     writes = int(sys.argv[7])
-    session = Session(folder)
+    load, draw = KINDS[kind]
+    data = load(path)
     loaded = time.perf_counter() - T0
     seconds = []
     for _ in range(writes):
         start = time.perf_counter()
         fig = plt.figure(figsize=(width, height), dpi=dpi)
-        KINDS[kind](session, fig)
+        draw(data, fig)
         fig.savefig(out, dpi=dpi)
         plt.close(fig)
         seconds.append(time.perf_counter() - start)
