@@ -203,7 +203,7 @@ def draw_compare(s, fig):
 
 def draw_heatmap(s, fig):
     f = s.r["grasp_function"]
-    axes = fig.subplots(1, 2)
+    axes = fig.subplots(2, 1) if fig.get_figwidth() < 5 else fig.subplots(1, 2)  # as graspscope wraps
     step, (ox, oy) = f["step"], f["origin"]
     extent = [ox - step / 2, ox + (f["cols"] - 0.5) * step, oy + (f["rows"] - 0.5) * step, oy - step / 2]
     for ax, which, title in ((axes[0], "raw", "(A) raw, best jaw angle per centre"),
