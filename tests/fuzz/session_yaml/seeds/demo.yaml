@@ -25,6 +25,11 @@ compare:
   kind: analytic
   analytic: {samples: 1, grasp_sigma_t: 0, grasp_sigma_r: 0, object_sigma_t: 0, object_sigma_r: 0,
              friction_sigma: 0}
+# The grasp function on a grid 6 px apart, smoothed by a 12 mm kernel (9 px at 0.7 m, 1.5 grid
+# steps): raw and smoothed differ visibly (the smoothed peak leaves the raw one's outlier).
+grasp_function:
+  step: 6
+  sigma: 0.012
 cem:
   seeds: 200
   samples: 50

@@ -3,7 +3,7 @@ seed: 3
 scene:
   objects:
     - name: 'box'
-      mesh: '/tmp/tmpxyrnt5zw/tiny/meshes/box.obj'
+      mesh: '/tmp/tmpstfxmv2i/tiny/meshes/box.obj'
       scale: 1
       fit_size: 0
       stable_pose: 0
