@@ -239,7 +239,9 @@ std::vector<Eigen::Vector3d> import_triangle_corners(const fs::path& path, doubl
   if (answer[0] != kCorners || bytes % sizeof(Eigen::Vector3d) != 0)
     throw_file_error(path, "cannot read mesh: the importer gave a broken answer");
   std::vector<Eigen::Vector3d> corners(bytes / sizeof(Eigen::Vector3d));
-  std::memcpy(static_cast<void*>(corners.data()), answer.data() + 1, bytes);
+  // A file of no triangles answers no corners (the caller refuses it): nothing to copy, and
+  // memcpy may not be handed the empty vector's null data.
+  if (bytes > 0) std::memcpy(static_cast<void*>(corners.data()), answer.data() + 1, bytes);
   return corners;
 }
 
