@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "fit_to_style.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/overlays/confusion_figure.hpp"
@@ -157,17 +158,15 @@ void write_class_samples(const nlohmann::json& a, const fs::path& source,
   montage.columns = std::max(member(samples, "per_class", source).get<int>(), 1);
   montage.dpi = style.dpi;
   Montage m = class_montage(classes, source, images, montage.columns);
+  const double own_cell_in = montage.cell_in;  // each column count's search starts from it
   for (; !style.size.empty(); --montage.columns) {
     m = class_montage(classes, source, images, montage.columns);
+    montage.cell_in = own_cell_in;
     try {
-      montage.cell_in = overlays::fit_to_size(
-          [&](double cell_in) {
-            overlays::CropMontageOptions o = montage;
-            o.cell_in = cell_in;
-            const auto l = overlays::crop_montage_layout(m.crops, m.captions, title, o);
-            return overlays::PageSize{l.width_pt, l.height_pt};
-          },
-          montage.cell_in, style.size, style.dpi);
+      fit_to_style(
+          montage.cell_in,
+          [&] { return overlays::crop_montage_layout(m.crops, m.captions, title, montage); },
+          style);
       if (montage.columns == 1 || captions_fit(m, montage, title, style.font_pt)) break;
     } catch (const Error&) {
       if (montage.columns == 1) throw;

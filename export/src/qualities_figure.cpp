@@ -1,12 +1,11 @@
 #include "graspscope/export/qualities_figure.hpp"
 
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 
+#include "fit_to_style.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/json_file.hpp"
 #include "graspscope/export/qualities_file.hpp"
-#include "graspscope/overlays/figure_size.hpp"
 #include "graspscope/overlays/quality_figure.hpp"
 #include "graspscope/render/depth_image_file.hpp"
 #include "graspscope/sessions/grasp_json.hpp"
@@ -15,13 +14,7 @@ namespace graspscope::exporting {
 namespace fs = std::filesystem;
 
 bool is_qualities_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw_file_error(path, "cannot be read");
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw_file_error(path, "is not JSON");
-  const auto schema = j.find("schema");
-  return j.is_object() && schema != j.end() && schema->is_string() &&
-         schema->get<std::string>().rfind("graspscope.qualities/", 0) == 0;
+  return has_schema(read_json_file(path), "graspscope.qualities/1");
 }
 
 void write_qualities_figure(const fs::path& qualities_json, const FigureStyle& style,
@@ -56,14 +49,9 @@ void write_qualities_figure(const fs::path& qualities_json, const FigureStyle& s
   o.glyph = style.glyph;
   o.font_pt = style.font_pt;
   o.range = style.range;
-  if (!style.size.empty())
-    o.width_in = overlays::fit_to_size(
-        [&](double w) {
-          o.width_in = w;
-          const auto l = overlays::quality_figure_layout(depth, grasps, file.intrinsics, o, e);
-          return overlays::PageSize{l.width_pt, l.height_pt};
-        },
-        o.width_in, style.size, style.dpi);
+  fit_to_style(
+      o.width_in,
+      [&] { return overlays::quality_figure_layout(depth, grasps, file.intrinsics, o, e); }, style);
   overlays::write_quality_figure(depth, grasps, e, file.intrinsics, file.gripper, o, out);
 }
 

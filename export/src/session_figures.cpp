@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fit_to_style.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/cem_figure.hpp"
 #include "graspscope/overlays/crop_montage.hpp"
@@ -24,21 +25,6 @@ constexpr std::size_t kMontageCrops = kMontageColumns * kMontageRows;
 constexpr double kMinCellPt = 54;  // a crop's side at a paper's size at least, points
 constexpr char kMontageTitle[] =
     "the best candidates: aligned 32 x 32 crops, jaw axis along x, jaws in orange";
-
-// Sets knob, a size in inches of the figure's options (its width, one panel's or a crop cell's),
-// so that the figure fits style.size, measuring the page its layout_of() gives at each knob tried:
-// nothing is drawn until the figure is, once, at the knob found. Without a size, the knob stays.
-template <typename LayoutOf>
-void fit_to_style(double& knob, const LayoutOf& layout_of, const FigureStyle& style) {
-  if (style.size.empty()) return;
-  knob = overlays::fit_to_size(
-      [&](double k) {
-        knob = k;
-        const auto l = layout_of();
-        return overlays::PageSize{l.width_pt, l.height_pt};
-      },
-      knob, style.size, style.dpi);
-}
 
 // fit_to_style with the most panels a row, from columns down to 1, whose titles fit style's size
 // (a figure widens for its text, which fit_to_size finds too wide): the panels wrap into rows

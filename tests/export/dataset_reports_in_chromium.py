@@ -2,7 +2,8 @@
 """The audit's and the confusion's report.html are self-contained: each copied alone into an empty
 folder links no file beside it (no src or href but data: URIs and the page's own #anchors), and
 opened there from file:// in Debian's headless Chromium (tests/support/headless_chromium.py, its
-flags keep it off the network) shows every figure (each <img> decoded, naturalWidth > 0). The
+flags keep it off the network: --host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1) shows
+every figure (each <img> decoded, naturalWidth > 0). The
 same input gives the same report bytes.
 
     /usr/bin/python3 tests/export/dataset_reports_in_chromium.py GRASPSCOPE SOURCE_DIR
