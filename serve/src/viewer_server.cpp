@@ -26,7 +26,9 @@ constexpr char kPagePolicy[] =
 }  // namespace
 
 void answer_json(httplib::Response& response, const nlohmann::json& body) {
-  response.set_content(body.dump(), kJsonType);
+  // A request's bytes that are not UTF-8 (a path, a parameter) quoted in the answer become U+FFFD.
+  response.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                       kJsonType);
 }
 
 void answer_error(httplib::Response& response, int status, const std::string& message) {

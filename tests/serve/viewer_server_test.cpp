@@ -297,6 +297,10 @@ TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
       {"/api/runs/" + dataset + "/datapoints?per_page=100000", 400, "per_page"},
       {"/api/runs/" + session + "/crop.png?grasp=999999", 404, "grasp 999999"},
       {"/api/nothing", 404, "no such page"},
+      // Bytes that are not UTF-8, quoted in the answer's JSON as U+FFFD.
+      {"/api/r%CE%CEuns", 404, "no such page or API route: /api/r\xEF\xBF\xBD\xEF\xBF\xBDuns"},
+      {"/api/runs/%CE%CE/session", 404, "no such page"},
+      {"/api/runs/" + session + "/files/%CE%FF.json", 404, "not listed"},
   };
   for (const Case& c : cases) {
     const nlohmann::json answer = get_json(c.path, c.status);
