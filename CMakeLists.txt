@@ -54,7 +54,10 @@ endif()
 # Every dependency is a Debian 12 package (scripts/install-deps).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# imgcodecs for a test only: graspscope reads and writes PNG through libpng and cairo, which keeps
+# the ~125 libraries of its codecs (GDAL and their own) out of every process.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo dnn)
+find_package(PNG REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters io)
 find_package(assimp REQUIRED)
 find_package(octomap REQUIRED)

@@ -23,10 +23,11 @@ graspscope_add_library(render
   src/occupancy_map.cpp
   src/mesh_ray_caster.cpp
   src/depth_image_file.cpp
+  src/grey_png.cpp
   src/depth_inpaint.cpp)
 target_link_libraries(graspscope_render
   PUBLIC graspscope::core Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_photo opencv_imgcodecs assimp::assimp Qhull::qhull_r embree TBB::tbb ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS}
+  PRIVATE opencv_imgproc opencv_photo PNG::PNG assimp::assimp Qhull::qhull_r embree TBB::tbb ${OCTOMAP_LIBRARIES} ${CMAKE_DL_LIBS}
           # pcl::VoxelGrid is compiled from pcl_filters' templates (point_cloud.cpp), so of PCL only
           # libpcl_common is loaded: no VTK, and start-up stays as it was.
           ${PCL_COMMON_LIBRARIES})

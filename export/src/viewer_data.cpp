@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <vector>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/overlays/colormap.hpp"
+#include "graspscope/overlays/png_file.hpp"
 
 namespace graspscope::exporting {
 namespace {
@@ -16,12 +16,6 @@ std::string hex_color(const overlays::Rgb& c) {
   char text[8];
   std::snprintf(text, sizeof text, "#%02x%02x%02x", c.r, c.g, c.b);
   return text;
-}
-
-std::string encode_png(const cv::Mat& bgr) {
-  std::vector<unsigned char> bytes;
-  GS_CHECK(cv::imencode(".png", bgr, bytes), "OpenCV encodes 8-bit PNG");
-  return {bytes.begin(), bytes.end()};
 }
 
 // A grid as rows of numbers, null where it is NaN (JSON has no NaN).
@@ -93,7 +87,7 @@ std::string depth_view_png(const cv::Mat& depth) {
               : overlays::kNoReturnColor;
       bgr.at<cv::Vec3b>(y, x) = {c.b, c.g, c.r};
     }
-  return encode_png(bgr);
+  return overlays::png_bytes(bgr);
 }
 
 nlohmann::json colormap_view_json(const std::string& name) {

@@ -14,18 +14,23 @@
 
 namespace graspscope::overlays {
 
-void write_png(const cv::Mat& image, const std::filesystem::path& path) {
+std::string png_bytes(const cv::Mat& image) {
   GS_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1, "PNG images are 8-bit BGR or grey");
-  if (image.cols > kMaxImageSide || image.rows > kMaxImageSide)
-    throw_file_error(path, format("cannot write a %d x %d px image: at most %d px a side",
-                                  image.cols, image.rows, kMaxImageSide));
-  if (image.channels() == 3) return write_surface_png(color_surface(image).get(), path);
+  GS_CHECK(image.cols <= kMaxImageSide && image.rows <= kMaxImageSide, "a PNG of a writable size");
+  if (image.channels() == 3) return encode_png(color_surface(image).get(), 0);
   const Surface surface = make_surface(image.cols, image.rows);
   put_pixels(surface.get(), image.rows, image.cols, [&](int r, int c) {
     const std::uint8_t v = image.at<std::uint8_t>(r, c);
     return Rgb{v, v, v};
   });
-  write_surface_png(surface.get(), path);
+  return encode_png(surface.get(), 0);
+}
+
+void write_png(const cv::Mat& image, const std::filesystem::path& path) {
+  if (image.cols > kMaxImageSide || image.rows > kMaxImageSide)
+    throw_file_error(path, format("cannot write a %d x %d px image: at most %d px a side",
+                                  image.cols, image.rows, kMaxImageSide));
+  write_file_atomically(path, png_bytes(image));
 }
 
 namespace {

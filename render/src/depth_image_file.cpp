@@ -5,7 +5,6 @@
 #include <cstring>
 #include <fstream>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 
@@ -13,6 +12,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/input_bounds.hpp"
 #include "graspscope/core/npy.hpp"
+#include "grey_png.hpp"
 
 namespace graspscope::render {
 namespace {
@@ -87,16 +87,7 @@ cv::Mat read_mask_image(const std::filesystem::path& path, const CameraIntrinsic
   cv::Mat mask;
   if (path.extension() == ".png") {
     require_png_size(path, k);
-    cv::Mat image;
-    try {
-      image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-      // an empty image: refused below
-    }
-    if (image.empty() || image.channels() != 1 ||
-        (image.depth() != CV_8U && image.depth() != CV_16U))
-      throw_file_error(path, "expected an 8- or 16-bit grey PNG mask (non-zero = object)");
-    image.convertTo(mask, CV_16U);
+    mask = read_grey_png(path, static_cast<std::size_t>(k.width) * k.height);
   } else {
     const NpyArray array = read_npy(path);
     const auto [rows, cols] = image_size(array.shape);

@@ -131,5 +131,66 @@ np.save(out + "/neg.npy", np.array([[0, -1, 0], [0, 0, 0]], dtype=np.int32))
                              dir / "neg.npy", "mask ids must be 0..65535");
 }
 
+// Grey PNGs of every kind a mask tool writes, made here from the PNG specification with Python's
+// zlib alone: 16-bit ids, 1-bit, Adam7-interlaced; colour, damaged and truncated files refused.
+TEST(DepthImageFile, GreyPngMasksOfEveryBitDepthAndInterlace) {
+  testing::ScratchDir dir;
+  const auto make = testing::run_python(R"(
+import sys, struct, zlib
+out = sys.argv[1]
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+def png(width, height, depth, colour, rows, interlace=0):
+    head = struct.pack(">IIBBBBB", width, height, depth, colour, 0, 0, interlace)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", head) + chunk(b"IDAT", zlib.compress(rows))
+            + chunk(b"IEND", b""))
+def pack(values, depth):  # one row of pixel values, filter byte 0 first
+    if depth == 16:
+        return b"\0" + b"".join(struct.pack(">H", v) for v in values)
+    bits = "".join(format(v, "0%db" % depth) for v in values)
+    bits += "0" * (-len(bits) % 8)
+    return b"\0" + bytes(int(bits[i:i + 8], 2) for i in range(0, len(bits), 8))
+ids = [[0, 300, 65535], [1, 0, 4097]]
+open(out + "/m16.png", "wb").write(png(3, 2, 16, 0, b"".join(pack(r, 16) for r in ids)))
+open(out + "/m1.png", "wb").write(png(3, 2, 1, 0, pack([1, 0, 1], 1) + pack([0, 1, 0], 1)))
+grey = [[10, 20, 30], [40, 50, 60]]
+passes = [(0, 0, 8, 8), (4, 0, 8, 8), (0, 4, 4, 8), (2, 0, 4, 4), (0, 2, 2, 4), (1, 0, 2, 2),
+          (0, 1, 1, 2)]  # Adam7: x0, y0, dx, dy
+data = b""
+for x0, y0, dx, dy in passes:
+    for y in range(y0, 2, dy):
+        row = [grey[y][x] for x in range(x0, 3, dx)]
+        if row:
+            data += pack(row, 8)
+open(out + "/mi.png", "wb").write(png(3, 2, 8, 0, data, interlace=1))
+open(out + "/rgb.png", "wb").write(png(3, 2, 8, 2, b"".join(b"\0" + bytes(9) for _ in range(2))))
+whole = png(3, 2, 16, 0, b"".join(pack(r, 16) for r in ids))
+open(out + "/cut.png", "wb").write(whole[:len(whole) - 20])
+bad = bytearray(whole)
+bad[41] ^= 0xFF  # inside the IDAT's compressed data
+open(out + "/bad.png", "wb").write(bytes(bad))
+)",
+                                        testing::quoted(dir.path()));
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const cv::Mat m16 = read_mask_image(dir / "m16.png", camera(3, 2));
+  ASSERT_EQ(m16.type(), CV_16UC1);
+  const std::uint16_t ids[2][3] = {{0, 300, 65535}, {1, 0, 4097}};
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(m16.at<std::uint16_t>(r, c), ids[r][c]) << r << c;
+  const cv::Mat m1 = read_mask_image(dir / "m1.png", camera(3, 2));
+  EXPECT_EQ(m1.at<std::uint16_t>(0, 0), 255);
+  EXPECT_EQ(m1.at<std::uint16_t>(0, 1), 0);
+  EXPECT_EQ(m1.at<std::uint16_t>(1, 1), 255);
+  const cv::Mat mi = read_mask_image(dir / "mi.png", camera(3, 2));
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(mi.at<std::uint16_t>(r, c), 10 * (3 * r + c + 1));
+  testing::expect_file_error([&] { read_mask_image(dir / "rgb.png", camera(3, 2)); },
+                             dir / "rgb.png", "expected a grey PNG");
+  testing::expect_file_error([&] { read_mask_image(dir / "cut.png", camera(3, 2)); },
+                             dir / "cut.png", "not a readable PNG image");
+  testing::expect_file_error([&] { read_mask_image(dir / "bad.png", camera(3, 2)); },
+                             dir / "bad.png", "not a readable PNG image");
+}
+
 }  // namespace
 }  // namespace graspscope::render

@@ -10,7 +10,11 @@
 
 namespace graspscope::overlays {
 
-// image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1); written atomically.
+// image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1), at most 32767 px a side
+// (GS_CHECK): the bytes of its PNG file.
+GRASPSCOPE_OVERLAYS_API std::string png_bytes(const cv::Mat& image);
+
+// The same, written atomically; error naming the file for an image too large to write.
 GRASPSCOPE_OVERLAYS_API void write_png(const cv::Mat& image, const std::filesystem::path& path);
 
 // The PNG file scaled down (never up) to at most max_width px wide, as the bytes of a PNG: the
