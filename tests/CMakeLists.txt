@@ -152,6 +152,11 @@ add_test(NAME app.RunKilledPartWay
                  $<TARGET_FILE:graspscope> ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.RunKilledPartWay PROPERTIES TIMEOUT 300)
 
+add_test(NAME app.StartupLibraries
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/startup_libraries.py
+                 $<TARGET_FILE:graspscope>)
+set_tests_properties(app.StartupLibraries PROPERTIES TIMEOUT 60)
+
 # README.md's figure examples run as written in a folder that holds only the assets, after the
 # README's own commands that make their inputs.
 add_test(NAME app.ReadmeFigures
