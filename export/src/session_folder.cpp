@@ -8,6 +8,7 @@
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
 #include "graspscope/core/npy.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "graspscope/export/frame_files.hpp"
 #include "graspscope/export/session_figures.hpp"
 #include "sampler_edges_file.hpp"
@@ -102,37 +103,45 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
        "aligned crops of the best candidates with class and E (Figure 5.2)"}};
   std::vector<std::string> formats = spec.outputs.formats;
   if (std::find(formats.begin(), formats.end(), "png") == formats.end()) formats.push_back("png");
-  std::vector<ReportFigure> figures;
-  auto emit = [&](const std::string& stem, const std::string& caption,
-                  const std::function<void(const fs::path&)>& draw) {
-    for (const auto& format : formats) {
-      draw(out / (stem + "." + format));
-      manifest.add(stem + "." + format, caption);
-    }
-    figures.push_back({out / (stem + ".png"), caption});
+  // The figures are drawn on all cores, each into its own files, and listed in this order.
+  struct Figure {
+    std::string stem, caption;
+    std::function<void(const fs::path&)> draw;
   };
+  std::vector<Figure> drawn;
   for (const auto& [kind, caption] : kinds) {
     if ((kind == SessionFigure::kHeatmap || kind == SessionFigure::kSection) &&
         data.grasp_function == nullptr)
       continue;
     if (kind == SessionFigure::kSampling && data.sample == nullptr) continue;
-    emit(session_figure_name(kind), caption,
-         [&, kind = kind](const fs::path& p) { write_session_figure(kind, data, style, p); });
+    drawn.push_back({session_figure_name(kind), caption, [&, kind = kind](const fs::path& p) {
+                       write_session_figure(kind, data, style, p);
+                     }});
   }
-  if (!r.frame.color.empty()) {
-    FigureStyle on_color = style;
-    on_color.on_color = true;
-    emit("grasps_color", "the final candidates on the colour image coloured by E (Figure 3.4)",
-         [&](const fs::path& p) {
-           write_session_figure(SessionFigure::kGrasps, data, on_color, p);
-         });
-  }
-  if (r.comparison) {
-    const std::vector<std::string> names = {spec.scorer.display_name(), r.comparison->name};
-    emit("compare", "the two scorers through the CEM from the same seeds (Figures 5.7, 5.8)",
-         [&](const fs::path& p) {
-           write_comparison_figure(data, names, {&r.cem, &r.comparison->cem}, style, p);
-         });
+  FigureStyle on_color = style;
+  on_color.on_color = true;
+  if (!r.frame.color.empty())
+    drawn.push_back({"grasps_color",
+                     "the final candidates on the colour image coloured by E (Figure 3.4)",
+                     [&](const fs::path& p) {
+                       write_session_figure(SessionFigure::kGrasps, data, on_color, p);
+                     }});
+  const std::vector<std::string> names = {spec.scorer.display_name(),
+                                          r.comparison ? r.comparison->name : ""};
+  if (r.comparison)
+    drawn.push_back({"compare",
+                     "the two scorers through the CEM from the same seeds (Figures 5.7, 5.8)",
+                     [&](const fs::path& p) {
+                       write_comparison_figure(data, names, {&r.cem, &r.comparison->cem}, style, p);
+                     }});
+  parallel_for(drawn.size() * formats.size(), [&](std::size_t i) {
+    const Figure& figure = drawn[i / formats.size()];
+    figure.draw(out / (figure.stem + "." + formats[i % formats.size()]));
+  });
+  std::vector<ReportFigure> figures;
+  for (const Figure& figure : drawn) {
+    for (const auto& format : formats) manifest.add(figure.stem + "." + format, figure.caption);
+    figures.push_back({out / (figure.stem + ".png"), figure.caption});
   }
   return figures;
 }

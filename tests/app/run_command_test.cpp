@@ -185,7 +185,15 @@ TEST(RunCommand, OneThreadAndTwoGiveTheSameResultsBytes) {
   const std::string one = read_text(dir / "one/results.json");
   EXPECT_GT(one.size(), 1000u);
   EXPECT_TRUE(one == read_text(dir / "two/results.json"));
-  EXPECT_EQ(read_text(dir / "one/cem.png"), read_text(dir / "two/cem.png"));
+  // Every file the same bytes (the figures are drawn on all cores), but the stages' seconds.
+  std::size_t compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "one")) {
+    const std::string name = entry.path().filename().string();
+    if (name == "timings.json") continue;
+    EXPECT_TRUE(read_text(entry.path()) == read_text(dir / "two" / name)) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 15u);
 }
 
 TEST(RunCommand, ABadSessionIsExitTwoWithOneLineAndNothingWritten) {
