@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/parallel.hpp"
 
 namespace graspscope::sessions {
 
@@ -94,26 +95,22 @@ namespace {
 
 // One row's best starts a[lo] <= ... <= a[hi] (>= base), kept for backtracking as a bit sequence:
 // for each row in turn, a[i] - a[i - 1] zeros and a one (a[lo - 1] = base). At most 2 bits a row.
-// Written from the last row backwards, the order the row solver finds them in.
+// Row i's one lies at position (i - lo) + (a[i] - base), so rows may be put in any order; rows
+// whose positions share no word may be put from two threads at once.
 class MonotoneStarts {
  public:
   MonotoneStarts() = default;
   MonotoneStarts(std::size_t lo, std::size_t hi, std::size_t base)
-      : lo_(lo), hi_(hi), base_(base), words_((2 * (hi - lo + 1) + 63) / 64 + 1, 0) {}
+      : lo_(lo), base_(base), words_((2 * (hi - lo + 1) + 63) / 64 + 1, 0) {}
 
-  // Rows strictly descending from hi to lo.
+  // The word that holds row's one.
+  std::size_t word_of(std::size_t row, std::size_t start) const {
+    return position(row, start) / 64;
+  }
+
   void put(std::size_t row, std::size_t start) {
-    if (row == hi_) {
-      GS_CHECK(start >= base_ && start - base_ <= hi_ - lo_ + 1, "a start outside its window");
-      position_ = (hi_ - lo_ + 1) + (start - base_);
-    } else {
-      GS_CHECK(start <= previous_, "SMAWK's starts are not monotone");
-      position_ -= previous_ - start;
-    }
-    --position_;
-    words_[position_ / 64] |= std::uint64_t{1} << (position_ % 64);
-    previous_ = start;
-    if (row == lo_) GS_CHECK(position_ == previous_ - base_, "the start sequence did not close");
+    const std::size_t p = position(row, start);
+    words_[p / 64] |= std::uint64_t{1} << (p % 64);
   }
 
   std::size_t get(std::size_t row) const {
@@ -132,8 +129,13 @@ class MonotoneStarts {
   }
 
  private:
-  std::size_t lo_ = 0, hi_ = 0, base_ = 0;
-  std::size_t position_ = 0, previous_ = 0;
+  std::size_t position(std::size_t row, std::size_t start) const {
+    GS_CHECK(row >= lo_ && start >= base_ && (row - lo_) + (start - base_) < 64 * words_.size(),
+             "a start outside its window");
+    return (row - lo_) + (start - base_);
+  }
+
+  std::size_t lo_ = 0, base_ = 0;
   std::vector<std::uint64_t> words_;
 };
 
@@ -155,48 +157,101 @@ struct Starts {
   std::size_t size() const { return to - from; }
 };
 
+// Row i's leftmost best start among jlo .. jhi (<= i): the least row[j - 1] + ssq(j, i).
+struct Best {
+  double value = std::numeric_limits<double>::infinity();
+  std::size_t j = 0;
+};
+
+Best best_start(const JenksCosts& cost, const double* row, std::size_t i, std::size_t jlo,
+                std::size_t jhi) {
+  Best best{std::numeric_limits<double>::infinity(), jlo};
+  for (std::size_t j = jlo; j <= jhi; ++j) {
+    const double c = row[j - 1] + cost(j, i);
+    if (c < best.value) best = {c, j};
+  }
+  return best;
+}
+
+constexpr std::size_t kChunk = std::size_t{1} << 16;  // values a task of the pool takes
+
+// The same in chunks on the pool, their bests taken in order (ties to the lower j).
+Best best_start_on_all_cores(const JenksCosts& cost, const double* row, std::size_t i,
+                             std::size_t jlo, std::size_t jhi) {
+  std::vector<Best> bests((jhi - jlo) / kChunk + 1);
+  parallel_for(bests.size(), [&](std::size_t c) {
+    bests[c] =
+        best_start(cost, row, i, jlo + c * kChunk, std::min(jhi, jlo + (c + 1) * kChunk - 1));
+  });
+  Best best = bests.front();
+  for (const Best& b : bests)
+    if (b.value < best.value) best = b;
+  return best;
+}
+
 // One row of the programme, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), for rows lo .. hi over
 // starts j in [jlo, jhi], in place: `row` holds D[q-1] on entry and D[q] on return. Bisection at
 // the top (the best start of the middle row splits the rest into two independent halves, solved
 // right half first so that every entry a half still reads is still D[q-1]) and SMAWK on the
 // parts of at most leaf_rows rows, whose work buffers stay small (12 bytes a row).
+//
+// On two or more threads the first bisection's halves run at once, each with its own solver:
+// the right half in place as before, the left half in place below the first entry the right
+// half reads (its middle row's best start - 1) and into a side buffer from there, copied into
+// the row once both are done. The starts the two put into one word of the bit sequence wait
+// until then too. Every entry is computed as on one thread: the same row bit for bit.
 class RowSolver {
  public:
-  RowSolver(const JenksCosts& cost, std::vector<double>& row, MonotoneStarts& starts,
-            std::size_t leaf_rows)
-      : cost_(cost), row_(row.data()), starts_(starts), leaf_rows_(leaf_rows) {}
+  RowSolver(const JenksCosts& cost, double* row, MonotoneStarts& starts, std::size_t leaf_rows)
+      : cost_(cost), row_(row), starts_(starts), leaf_rows_(leaf_rows) {}
 
   void solve(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
     if (lo > hi) return;
     if (hi - lo < leaf_rows_) return leaf(lo, hi, jlo, std::min(jhi, hi));
     const std::size_t mid = lo + (hi - lo) / 2;
-    const Best best = scan(mid, jlo, std::min(mid, jhi));
+    const Best best = best_start(cost_, row_, mid, jlo, std::min(mid, jhi));
     solve(mid + 1, hi, best.j, jhi);
-    starts_.put(mid, best.j);
-    row_[mid] = best.value;
+    put(mid, best.j, best.value);
     if (mid > lo) solve(lo, mid - 1, jlo, best.j);
+  }
+
+  // solve(), the first bisection's halves at once where there are two threads.
+  void solve_on_all_cores(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
+    if (lo > hi || hi - lo < leaf_rows_ || thread_count() < 2) return solve(lo, hi, jlo, jhi);
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const Best best = best_start_on_all_cores(cost_, row_, mid, jlo, std::min(mid, jhi));
+    const std::size_t shared = starts_.word_of(mid, best.j);
+    RowSolver left(cost_, row_, starts_, leaf_rows_), right(cost_, row_, starts_, leaf_rows_);
+    left.shared_word_ = right.shared_word_ = shared;
+    left.side_from_ = std::max(best.j - 1, lo);
+    left.side_.resize(mid - left.side_from_);
+    parallel_for(2, [&](std::size_t half) {
+      if (half == 1) right.solve(mid + 1, hi, best.j, jhi);
+      if (half == 0 && mid > lo) left.solve(lo, mid - 1, jlo, best.j);
+    });
+    std::copy(left.side_.begin(), left.side_.end(), row_ + left.side_from_);
+    for (const RowSolver* half : {&left, &right})
+      for (const auto& [i, j] : half->deferred_) starts_.put(i, j);
+    put(mid, best.j, best.value);
   }
 
  private:
   using Index = std::uint32_t;  // JenksCosts holds fewer than 2^32 values
-  struct Best {
-    double value;
-    std::size_t j;
-  };
 
   double entry(std::size_t i, std::size_t j) const {
     return j <= i ? row_[j - 1] + cost_(j, i) : std::numeric_limits<double>::infinity();
   }
 
-  // The leftmost best start of row i among the starts jlo .. jhi (<= i).
-  Best scan(std::size_t i, std::size_t jlo, std::size_t jhi) const {
-    Best best{std::numeric_limits<double>::infinity(), jlo};
-    const double* row = row_;
-    for (std::size_t j = jlo; j <= jhi; ++j) {
-      const double c = row[j - 1] + cost_(j, i);
-      if (c < best.value) best = {c, j};
-    }
-    return best;
+  // Row i's entry D[q][i] and its best start j.
+  void put(std::size_t i, std::size_t j, double value) {
+    if (i >= side_from_)
+      side_[i - side_from_] = value;
+    else
+      row_[i] = value;
+    if (starts_.word_of(i, j) == shared_word_)
+      deferred_.emplace_back(i, j);
+    else
+      starts_.put(i, j);
   }
 
   void leaf(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
@@ -206,8 +261,7 @@ class RowSolver {
     // Descending, so that the entry each row reads (its start - 1 < the row) is still D[q-1].
     for (std::size_t i = hi + 1; i-- > lo;) {
       const std::size_t j = best_[i - lo];
-      starts_.put(i, j);
-      row_[i] = row_[j - 1] + cost_(j, i);
+      put(i, j, row_[j - 1] + cost_(j, i));
     }
   }
 
@@ -254,6 +308,12 @@ class RowSolver {
   double* row_;
   MonotoneStarts& starts_;
   const std::size_t leaf_rows_;
+  // Where this solver runs beside another: its entries from side_from_ on go to side_, its
+  // starts in the word both write to deferred_.
+  std::size_t side_from_ = std::numeric_limits<std::size_t>::max();
+  std::vector<double> side_;
+  std::size_t shared_word_ = std::numeric_limits<std::size_t>::max();
+  std::vector<std::pair<std::size_t, std::size_t>> deferred_;
   std::size_t leaf_lo_ = 0;
   std::vector<Index> best_;
   // One column buffer per level of the recursion (at most 64 levels: count halves each time).
@@ -276,25 +336,22 @@ JenksPartition exact_jenks(const JenksCosts& cost, int k, std::size_t leaf_rows)
   }
   // Row 0: one class over 0 .. i.
   std::vector<double> row(m);
-  for (std::size_t i = 0; i < m; ++i) row[i] = cost(0, i);
+  parallel_for((m + kChunk - 1) / kChunk, [&](std::size_t c) {
+    for (std::size_t i = c * kChunk; i < std::min(m, (c + 1) * kChunk); ++i) row[i] = cost(0, i);
+  });
   // Rows 1 .. classes - 2 in full; q + 1 classes need at least q + 1 values, and the classes
   // still to come need one value each.
   std::vector<MonotoneStarts> starts(classes - 1);
   for (std::size_t q = 1; q + 1 < classes; ++q) {
     const std::size_t hi = m - 1 - (classes - 1 - q);
     starts[q] = MonotoneStarts(q, hi, q);
-    RowSolver(cost, row, starts[q], leaf_rows).solve(q, hi, q, hi);
+    RowSolver(cost, row.data(), starts[q], leaf_rows).solve_on_all_cores(q, hi, q, hi);
   }
   // The last row only at i = m - 1.
   const std::size_t q = classes - 1;
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t best_j = q;
-  for (std::size_t j = q; j < m; ++j) {
-    const double c = row[j - 1] + cost(j, m - 1);
-    if (c < best) best = c, best_j = j;
-  }
-  result.within_ss = best;
-  result.starts[q] = best_j;
+  const Best last = best_start_on_all_cores(cost, row.data(), m - 1, q, m - 1);
+  result.within_ss = last.value;
+  result.starts[q] = last.j;
   for (std::size_t c = q - 1; c >= 1; --c)
     result.starts[c] = starts[c].get(result.starts[c + 1] - 1);
   return result;

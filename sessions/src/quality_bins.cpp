@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "jenks.hpp"
 
 namespace graspscope::sessions {
@@ -174,46 +176,72 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
       break;
   }
 
-  // Per-class counts, means and sums of squares over the finite values.
+  // Per-class counts, means and sums of squares over the finite values, on all cores: each
+  // chunk of the column sums on its own and the chunks add up in their order, so the numbers are
+  // the same whatever the number of threads.
   const std::size_t k = static_cast<std::size_t>(b.classes);
+  const std::size_t n_values = column.values.size();
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  const std::size_t chunks = (n_values + kChunk - 1) / kChunk;
+  auto over_chunks = [&](const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
+    parallel_for(chunks,
+                 [&](std::size_t c) { body(c, c * kChunk, std::min(n_values, (c + 1) * kChunk)); });
+  };
+  std::vector<std::int8_t> labels(n_values);  // at most 64 classes
+  std::vector<std::vector<double>> chunk_sum(chunks, std::vector<double>(k, 0.0));
+  std::vector<std::vector<std::size_t>> chunk_count(chunks, std::vector<std::size_t>(k, 0));
+  over_chunks([&](std::size_t c, std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i) {
+      labels[i] = static_cast<std::int8_t>(b.label_of(column.values[i], column.is_collision(i)));
+      if (labels[i] < 0) continue;
+      ++chunk_count[c][labels[i]];
+      chunk_sum[c][labels[i]] += column.values[i];
+    }
+  });
   std::vector<double> sum(k, 0.0);
   b.counts.assign(k, 0);
-  std::vector<std::int8_t> labels(column.values.size());  // at most 64 classes
-  for (std::size_t i = 0; i < column.values.size(); ++i) {
-    labels[i] = static_cast<std::int8_t>(b.label_of(column.values[i], column.is_collision(i)));
-    if (labels[i] < 0) {
-      ++b.nonfinite;
-      continue;
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (std::size_t label = 0; label < k; ++label) {
+      b.counts[label] += chunk_count[c][label];
+      sum[label] += chunk_sum[c][label];
     }
-    ++b.counts[labels[i]];
-    sum[labels[i]] += column.values[i];
-  }
-  if (b.nonfinite == column.values.size()) throw Error(source + ": no finite metric values to bin");
+  std::size_t finite = 0;
+  for (std::size_t count : b.counts) finite += count;
+  b.nonfinite = n_values - finite;
+  if (finite == 0) throw Error(source + ": no finite metric values to bin");
   b.means.assign(k, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t c = 0; c < k; ++c)
     if (b.counts[c] > 0) b.means[c] = sum[c] / static_cast<double>(b.counts[c]);
-  b.within_ss.assign(k, 0.0);
-  for (std::size_t i = 0; i < column.values.size(); ++i) {
-    if (labels[i] < 0) continue;
-    const double d = column.values[i] - b.means[labels[i]];
-    b.within_ss[labels[i]] += d * d;
-  }
   // GVF = 1 - SDCM / SDAM over the values the method split: classes >= 1, or every finite
   // value for the threshold.
   const std::size_t first = options.method == BinMethod::kThreshold ? 0 : 1;
-  double total = 0.0, n = 0.0, within = 0.0;
+  double total = 0.0, n = 0.0;
   for (std::size_t c = first; c < k; ++c) {
     total += sum[c];
     n += static_cast<double>(b.counts[c]);
-    within += b.within_ss[c];
   }
-  double sdam = 0.0;
   const double grand = n > 0 ? total / n : 0.0;
-  for (std::size_t i = 0; i < column.values.size(); ++i)
-    if (labels[i] >= static_cast<int>(first)) {
-      const double d = column.values[i] - grand;
-      sdam += d * d;
+  std::vector<double> chunk_sdam(chunks, 0.0);
+  over_chunks([&](std::size_t c, std::size_t from, std::size_t to) {
+    std::fill(chunk_sum[c].begin(), chunk_sum[c].end(), 0.0);  // now the sums of squares
+    for (std::size_t i = from; i < to; ++i) {
+      if (labels[i] < 0) continue;
+      const double d = column.values[i] - b.means[labels[i]];
+      chunk_sum[c][labels[i]] += d * d;
+      if (labels[i] >= static_cast<int>(first)) {
+        const double g = column.values[i] - grand;
+        chunk_sdam[c] += g * g;
+      }
     }
+  });
+  b.within_ss.assign(k, 0.0);
+  double sdam = 0.0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    for (std::size_t label = 0; label < k; ++label) b.within_ss[label] += chunk_sum[c][label];
+    sdam += chunk_sdam[c];
+  }
+  double within = 0.0;
+  for (std::size_t c = first; c < k; ++c) within += b.within_ss[c];
   b.gvf = sdam > 0 ? 1.0 - within / sdam : 1.0;
   b.class_values = class_values(b.classes);
 
