@@ -12,33 +12,37 @@
 
 namespace graspscope::sessions {
 
-void sort_values(std::vector<double>& values) {
-  constexpr std::size_t kSmall = 4096;  // below this std::sort wins
-  const std::size_t n = values.size();
-  if (n < kSmall) {
-    std::sort(values.begin(), values.end());
-    return;
-  }
-  // Order-preserving keys: negative values have all bits flipped, others the sign bit set. The
-  // keys live in the values' own storage and one scratch buffer, read and written by memcpy.
-  constexpr int kBits = 11, kDigits = 6, kBuckets = 1 << kBits;
-  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
-  std::vector<std::uint64_t> scratch(n);
-  std::vector<std::array<std::size_t, kBuckets>> count(kDigits);
-  for (auto& c : count) c.fill(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(values[i]);
-    const std::uint64_t key = (bits >> 63) ? ~bits : bits | kSign;
-    scratch[i] = key;
-    for (int d = 0; d < kDigits; ++d) ++count[d][(key >> (d * kBits)) & (kBuckets - 1)];
-  }
-  auto* in = reinterpret_cast<unsigned char*>(scratch.data());
-  auto* out = reinterpret_cast<unsigned char*>(values.data());
-  for (int d = 0; d < kDigits; ++d) {
+namespace {
+
+constexpr int kRadixBits = 11, kBuckets = 1 << kRadixBits;
+using Histograms = std::vector<std::array<std::size_t, kBuckets>>;  // one a digit
+
+// Order-preserving unsigned keys of floating-point values: negative values have all bits
+// flipped, others the sign bit set.
+template <typename Key, typename Float>
+Key key_of(Float value) {
+  constexpr Key kSign = Key{1} << (8 * sizeof(Key) - 1);
+  const Key bits = std::bit_cast<Key>(value);
+  return (bits & kSign) ? ~bits : bits | kSign;
+}
+
+template <typename Key, typename Float>
+Float value_of(Key key) {
+  constexpr Key kSign = Key{1} << (8 * sizeof(Key) - 1);
+  return std::bit_cast<Float>((key & kSign) ? key & ~kSign : ~key);
+}
+
+// The n keys at `in` sorted by LSD passes of kRadixBits, through a second buffer of as many at
+// `out`, read and written by memcpy (either may be another type's storage); count holds each
+// digit's histogram. A digit that every key shares leaves the order as it is and is skipped
+// (values from float32 have 29 zero low bits, values of one binade share the exponent). Returns
+// the buffer that holds the sorted keys.
+template <typename Key>
+unsigned char* radix_passes(unsigned char* in, unsigned char* out, std::size_t n,
+                            Histograms& count) {
+  for (std::size_t d = 0; d < count.size(); ++d) {
     std::array<std::size_t, kBuckets>& c = count[d];
-    const int shift = d * kBits;
-    // A digit that every key shares leaves the order as it is (values from float32 have 29
-    // zero low bits, values of one binade share the exponent).
+    const int shift = static_cast<int>(d) * kRadixBits;
     if (std::find(c.begin(), c.end(), n) != c.end()) continue;
     std::size_t offset = 0;
     for (std::size_t& b : c) {
@@ -47,16 +51,66 @@ void sort_values(std::vector<double>& values) {
       offset += here;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      std::uint64_t key;
-      std::memcpy(&key, in + 8 * i, 8);
-      std::memcpy(out + 8 * c[(key >> shift) & (kBuckets - 1)]++, &key, 8);
+      Key key;
+      std::memcpy(&key, in + sizeof(Key) * i, sizeof(Key));
+      std::memcpy(out + sizeof(Key) * c[(key >> shift) & (kBuckets - 1)]++, &key, sizeof(Key));
     }
     std::swap(in, out);
   }
+  return in;
+}
+
+template <typename Key>
+Histograms histograms_of(const Key* keys, std::size_t n) {
+  Histograms count((8 * sizeof(Key) + kRadixBits - 1) / kRadixBits);
+  for (auto& c : count) c.fill(0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t d = 0; d < count.size(); ++d)
+      ++count[d][(keys[i] >> (d * kRadixBits)) & (kBuckets - 1)];
+  return count;
+}
+
+}  // namespace
+
+void sort_values(std::vector<double>& values) {
+  constexpr std::size_t kSmall = 4096;  // below this std::sort wins
+  const std::size_t n = values.size();
+  if (n < kSmall) {
+    std::sort(values.begin(), values.end());
+    return;
+  }
+  auto* storage = reinterpret_cast<unsigned char*>(values.data());
+  const bool from_float32 = std::all_of(values.begin(), values.end(), [](double v) {
+    return std::fabs(v) <= std::numeric_limits<float>::max() &&
+           static_cast<double>(static_cast<float>(v)) == v;
+  });
+  if (from_float32) {
+    // Values a float32 holds exactly (a dataset's metric, as a rule) sort as 32-bit keys: three
+    // passes over half the bytes. The second buffer is the front half of the values' storage.
+    std::vector<std::uint32_t> keys(n);
+    for (std::size_t i = 0; i < n; ++i)
+      keys[i] = key_of<std::uint32_t>(static_cast<float>(values[i]));
+    Histograms count = histograms_of(keys.data(), n);
+    const unsigned char* sorted = radix_passes<std::uint32_t>(
+        reinterpret_cast<unsigned char*>(keys.data()), storage, n, count);
+    // From the last: the double written at 8 i covers keys 2 i and 2 i + 1, already read.
+    for (std::size_t i = n; i-- > 0;) {
+      std::uint32_t key;
+      std::memcpy(&key, sorted + 4 * i, 4);
+      values[i] = static_cast<double>(value_of<std::uint32_t, float>(key));
+    }
+    return;
+  }
+  // The keys live in the values' own storage and one scratch buffer.
+  std::vector<std::uint64_t> scratch(n);
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = key_of<std::uint64_t>(values[i]);
+  Histograms count = histograms_of(scratch.data(), n);
+  const unsigned char* sorted = radix_passes<std::uint64_t>(
+      reinterpret_cast<unsigned char*>(scratch.data()), storage, n, count);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t key;
-    std::memcpy(&key, in + 8 * i, 8);
-    values[i] = std::bit_cast<double>((key >> 63) ? key & ~kSign : ~key);
+    std::memcpy(&key, sorted + 8 * i, 8);
+    values[i] = value_of<std::uint64_t, double>(key);
   }
 }
 

@@ -9,6 +9,8 @@
 #include <limits>
 #include <random>
 
+#include "graspscope/core/parallel.hpp"
+
 namespace graspscope::sessions {
 namespace {
 
@@ -101,11 +103,19 @@ TEST(Jenks, MatchesBruteForceWithTiesThroughTheBisection) {
         d.swap(next);
       }
       for (std::size_t leaf : {std::size_t{1}, std::size_t{3}, std::size_t{16}, kJenksLeafRows}) {
+        // One thread, and two (the first bisection's halves at once where it runs): the same
+        // partition and sum bit for bit.
+        set_thread_count(1);
         const JenksPartition p = exact_jenks(v, k, leaf);
+        set_thread_count(2);
+        const JenksPartition on_two = exact_jenks(v, k, leaf);
+        set_thread_count(0);
         ASSERT_EQ(static_cast<int>(p.starts.size()), classes);
         EXPECT_NEAR(p.within_ss, d[n - 1], 1e-9 * (1 + d[n - 1]))
             << "trial " << trial << " k " << k << " leaf " << leaf;
         EXPECT_NEAR(partition_ss(x, v, p), d[n - 1], 1e-9 * (1 + d[n - 1]));
+        EXPECT_EQ(on_two.starts, p.starts) << "trial " << trial << " k " << k << " leaf " << leaf;
+        EXPECT_EQ(on_two.within_ss, p.within_ss);
       }
     }
   }
@@ -124,11 +134,23 @@ TEST(Jenks, SortValuesEqualsStdSort) {
     for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(x[i], expected[i]) << "n " << n << " at " << i;
   }
   // Digits every key shares are skipped: values from float32 (29 zero low bits), one binade,
-  // one value.
+  // one value. Values a float32 holds sort as 32-bit keys: of both signs over many binades,
+  // with zeros of both signs and subnormal floats; and one value that no float holds sends the
+  // rest back to 64-bit keys.
   std::uniform_real_distribution<float> u(1.0f, 2.0f);
-  for (int kind = 0; kind < 3; ++kind) {
+  for (int kind = 0; kind < 5; ++kind) {
     std::vector<double> x(50000);
-    for (double& v : x) v = kind == 0 ? -u(random) : kind == 1 ? 1.0 + u(random) / 4 : 0.5;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const float f = static_cast<float>(normal(random) * std::pow(10, i % 9 - 4.0));
+      x[i] = kind == 0     ? -u(random)
+             : kind == 1   ? 1.0 + u(random) / 4
+             : kind == 2   ? 0.5
+             : i % 13 == 0 ? -0.0
+             : i % 17 == 0 ? 0.0
+             : i % 19 == 0 ? std::numeric_limits<float>::denorm_min() * static_cast<float>(i % 5)
+                           : f;
+    }
+    if (kind == 4) x[x.size() / 2] = 1.0 + 1e-12;
     std::vector<double> expected = x;
     std::sort(expected.begin(), expected.end());
     sort_values(x);
