@@ -56,6 +56,6 @@ echo "| method | seconds | within-class sum of squares |"
 echo "|---|---:|---:|"
 echo "| graspscope exact Jenks, in-process (sort + programme) | $i | $jenks_wss |"
 echo "| graspscope bins --method jenks (whole process, peak $m MiB) | $o | $jenks_wss |"
-echo "| the same on all $(nproc) cores (peak $em MiB) | $e | $jenks_wss |"
+echo "| the same on all $(getconf _NPROCESSORS_ONLN) cores (peak $em MiB) | $e | $jenks_wss |"
 echo "| scikit-learn KMeans(5, n_init=20), fit only | $t | $kmeans_wss |"
 awk -v a="$o" -v b="$t" -v c="$i" 'BEGIN {printf "\nscikit-learn / graspscope time: %.1fx in-process, %.1fx whole process\n", b / c, b / a}'
