@@ -34,6 +34,7 @@ sessions::SceneSpec SceneOptions::scene_spec(const std::string& mesh) const {
   object.load.scale = scale;
   if (fit_size > 0) object.load.fit_size = fit_size;
   object.stable_pose = stable_pose;
+  object.as_modelled = as_modelled;
   sessions::SceneSpec spec;
   spec.objects = {object};
   spec.table = !no_table;
@@ -61,11 +62,16 @@ void add_scene_options(CLI::App& cmd, SceneOptions& o) {
                  "Scale the mesh so its largest extent is this many metres")
       ->check(CLI::PositiveNumber)
       ->excludes(scale);
-  cmd.add_option(
-         "--stable-pose", o.stable_pose,
-         "Index of the stable pose, 0 = the most probable (poses with p >= 0.01, by probability)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  auto* stable_pose =
+      cmd.add_option("--stable-pose", o.stable_pose,
+                     "Index of the stable pose, 0 = the most probable (poses with p >= 0.01, by "
+                     "probability)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
+  cmd.add_flag("--as-modelled", o.as_modelled,
+               "Rest the mesh as modelled, its lowest point on the table, instead of in a stable "
+               "pose (its stable poses are then not computed)")
+      ->excludes(stable_pose);
   cmd.add_option(
       "--intrinsics", o.intrinsics_file,
       "Camera intrinsics, autolab_core .intr JSON (the camera flags override its values)");

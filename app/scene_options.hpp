@@ -20,6 +20,7 @@ struct SceneOptions {
   double scale = 1.0;
   double fit_size = 0.0;
   int stable_pose = 0;
+  bool as_modelled = false;
   std::string intrinsics_file, camera_pose_file;
   std::shared_ptr<SchemaOptions> camera;  // the height and intrinsics flags
   bool no_table = false;

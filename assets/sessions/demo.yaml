@@ -4,7 +4,8 @@
 # grasp function; and the same seeds through the CEM scored by the nominal metric alone (no pose
 # or friction uncertainty), drawn side by side (compare.png). Lengths in metres, angles in degrees; every key not given has its default
 # (`graspscope session --defaults` lists them all). stable_pose indexes each mesh's resting
-# poses by probability; the mug's pose 2 stands it upright.
+# poses by probability; the mug's pose 2 stands it upright. A sphere has no pose that holds
+# (none with p >= 0.01): as_modelled rests it as modelled, its lowest point on the table.
 seed: 0
 scene:
   camera: {height: 0.7}
@@ -14,7 +15,7 @@ scene:
     - {name: cylinder, mesh: ../meshes/cylinder.stl, stable_pose: 0, rotation_deg: 0, offset: [0.0, 0.09]}
     - {name: mug, mesh: ../meshes/mug.obj, stable_pose: 2, rotation_deg: -30, offset: [0.14, 0.06]}
     - {name: l_shape, mesh: ../meshes/l_shape.off, stable_pose: 0, rotation_deg: 45, offset: [-0.12, -0.09]}
-    - {name: sphere, mesh: ../meshes/sphere.ply, stable_pose: 0, rotation_deg: 0, offset: [0.02, -0.06]}
+    - {name: sphere, mesh: ../meshes/sphere.ply, as_modelled: true, rotation_deg: 0, offset: [0.02, -0.06]}
     - {name: plate, mesh: ../meshes/plate.stl, stable_pose: 0, rotation_deg: -10, offset: [0.15, -0.1]}
 scorer:
   name: robust (25 perturbations)

@@ -12,7 +12,7 @@ scene:
     - {name: cylinder, mesh: ../meshes/cylinder.stl, stable_pose: 0, rotation_deg: 0, offset: [0.0, 0.09]}
     - {name: mug, mesh: ../meshes/mug.obj, stable_pose: 2, rotation_deg: -30, offset: [0.14, 0.06]}
     - {name: l_shape, mesh: ../meshes/l_shape.off, stable_pose: 0, rotation_deg: 45, offset: [-0.12, -0.09]}
-    - {name: sphere, mesh: ../meshes/sphere.ply, stable_pose: 0, rotation_deg: 0, offset: [0.02, -0.06]}
+    - {name: sphere, mesh: ../meshes/sphere.ply, as_modelled: true, rotation_deg: 0, offset: [0.02, -0.06]}
     - {name: plate, mesh: ../meshes/plate.stl, stable_pose: 0, rotation_deg: -10, offset: [0.15, -0.1]}
 scorer:
   name: GUANT (small, 6 classes)

@@ -53,6 +53,7 @@ nlohmann::json scene_json(const sessions::BuiltScene& built) {
          {"bounding_box_m",
           {vector_json(o.mass.bounding_box.min()), vector_json(o.mass.bounding_box.max())}},
          {"stable_pose", o.stable_pose},
+         {"as_modelled", o.as_modelled},
          {"stable_poses", poses},
          {"pose_object_to_world", render::transform_json(built.scene.objects[i].pose)},
          {"warnings", o.warnings}});

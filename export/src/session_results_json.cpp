@@ -95,6 +95,7 @@ nlohmann::json session_results_json(const sessions::SessionResults& r,
     objects.push_back({{"name", o.name},
                        {"mesh", std::filesystem::absolute(o.mesh).lexically_normal().string()},
                        {"stable_pose", o.stable_pose},
+                       {"as_modelled", o.as_modelled},
                        {"mass", o.mass.mass},
                        {"vertices", o.vertex_count},
                        {"triangles", o.triangle_count}});

@@ -262,4 +262,14 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
   return poses;
 }
 
+StablePose modelled_pose(const TriangleMesh& mesh, const Eigen::Vector3d& center_of_mass) {
+  GS_CHECK(!mesh.vertices.empty(), "a mesh with vertices");
+  StablePose pose;
+  pose.probability = 1.0;
+  pose.face_normal = -Eigen::Vector3d::UnitZ();
+  pose.pose.translation() =
+      Eigen::Vector3d(-center_of_mass.x(), -center_of_mass.y(), -bounding_box(mesh).min().z());
+  return pose;
+}
+
 }  // namespace graspscope::render

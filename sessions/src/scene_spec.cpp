@@ -32,12 +32,24 @@ BuiltScene build_scene(const SceneSpec& spec) {
     placed.warnings = loaded.warnings;
     try {
       placed.mass = render::mass_properties(loaded.mesh, kObjectDensity);
-      placed.stable_poses = render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
+      placed.stable_poses =
+          object.as_modelled ? std::vector<render::StablePose>{render::modelled_pose(
+                                   loaded.mesh, placed.mass.center_of_mass)}
+                             : render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
     } catch (const Error& e) {
       throw_file_error(object.mesh, e.what());  // a flat or degenerate mesh
     }
     for (const auto& w : placed.mass.warnings)
       placed.warnings.push_back(object.mesh.string() + ": " + w);
+    placed.as_modelled = object.as_modelled;
+    placed.stable_pose = object.stable_pose;
+    auto refuse = [&](const std::string& what) {
+      if (object.origin.empty()) throw_file_error(object.mesh, what);
+      throw Error(object.origin + ".stable_pose: " + what);
+    };
+    if (object.as_modelled && object.stable_pose != 0)
+      refuse("stable pose " + std::to_string(object.stable_pose) +
+             " given with as_modelled: the mesh rests either in a stable pose or as modelled");
     const render::StablePose most_probable = placed.stable_poses.front();
     const double best = most_probable.probability;
     std::erase_if(placed.stable_poses,
@@ -48,18 +60,14 @@ BuiltScene build_scene(const SceneSpec& spec) {
       placed.warnings.push_back(object.mesh.string() +
                                 ": no stable pose has p >= 0.01 (a round "
                                 "object?); using the most probable one, p = " +
-                                std::to_string(best));
+                                std::to_string(best) +
+                                " (as_modelled, or --as-modelled, rests it as modelled)");
     }
-    placed.stable_pose = object.stable_pose;
     const int count = static_cast<int>(placed.stable_poses.size());
-    if (object.stable_pose < 0 || object.stable_pose >= count) {
-      const std::string what = "stable pose " + std::to_string(object.stable_pose) +
-                               " does not exist: " + object.mesh.string() + " has " +
-                               std::to_string(count) + " stable poses with p >= 0.01 (indices 0.." +
-                               std::to_string(count - 1) + ")";
-      if (object.origin.empty()) throw_file_error(object.mesh, what);
-      throw Error(object.origin + ".stable_pose: " + what);
-    }
+    if (object.stable_pose < 0 || object.stable_pose >= count)
+      refuse("stable pose " + std::to_string(object.stable_pose) +
+             " does not exist: " + object.mesh.string() + " has " + std::to_string(count) +
+             " stable poses with p >= 0.01 (indices 0.." + std::to_string(count - 1) + ")");
     Eigen::Isometry3d on_table = Eigen::Isometry3d::Identity();
     on_table.translation() << object.offset.x(), object.offset.y(), 0.0;
     on_table.rotate(Eigen::AngleAxisd(object.rotation, Eigen::Vector3d::UnitZ()));

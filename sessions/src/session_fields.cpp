@@ -81,6 +81,9 @@ void visit_object(OptionVisitor& v, ObjectSpec& o) {
   o.load.fit_size = fit > 0 ? std::optional<double>(fit) : std::nullopt;
   v.integer("stable_pose", o.stable_pose,
             {"resting pose, by probability (0 = likeliest; `render` lists them)", "", 0, 1e6});
+  v.flag("as_modelled", o.as_modelled,
+         "rest the mesh as modelled, its lowest point on the table, instead of in a stable pose "
+         "(its stable poses are then not computed)");
   visit_degrees(v, "rotation_deg", o.rotation, {"rotation about the table normal", "", -360, 360});
   std::vector<double> offset = {o.offset.x(), o.offset.y()};
   v.numbers("offset", offset, 2, false, {"[x, y] on the table from its centre", "m", -10, 10});

@@ -83,6 +83,29 @@ TEST(RenderCommand, FormatsChooseTheFiles) {
   EXPECT_NE(bad.err.find("unknown format 'jpeg'"), std::string::npos) << bad.err;
 }
 
+// --as-modelled: a round mesh rests as modelled, with no round-object warning; scene.json says so
+// and lists the one pose. It excludes --stable-pose.
+TEST(RenderCommand, AsModelledRestsTheMeshAsItIs) {
+  ScratchDir dir;
+  render::write_mesh(render::make_sphere(0.04, 4), dir / "ball.ply");
+  const std::string base = "render " + quoted(dir / "ball.ply") + " --formats npy,scene --out ";
+  const auto stable = run_graspscope(base + quoted(dir / "stable"));
+  ASSERT_EQ(stable.exit_code, 0) << stable.err;
+  EXPECT_NE(stable.err.find("no stable pose has p >= 0.01"), std::string::npos) << stable.err;
+  const auto modelled = run_graspscope(base + quoted(dir / "modelled") + " --as-modelled");
+  ASSERT_EQ(modelled.exit_code, 0) << modelled.err;
+  EXPECT_EQ(modelled.err.find("stable pose"), std::string::npos) << modelled.err;
+  const nlohmann::json object =
+      nlohmann::json::parse(testing::read_text(dir / "modelled/scene.json"))["objects"][0];
+  EXPECT_EQ(object["as_modelled"], true);
+  ASSERT_EQ(object["stable_poses"].size(), 1u);
+  EXPECT_EQ(object["stable_poses"][0]["probability"], 1.0);
+  const auto both = run_graspscope(base + quoted(dir / "both") + " --as-modelled --stable-pose 1");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  EXPECT_FALSE(fs::exists(dir / "both"));
+}
+
 TEST(RenderCommand, ViewsAreSeededAndReproducible) {
   ScratchDir dir;
   render::write_mesh(render::make_mug(0.035, 0.09, 0.005, 24), dir / "mug.ply");

@@ -46,6 +46,46 @@ TEST(SceneSpec, PlacesObjectsOnTheTableInTheirStablePose) {
   EXPECT_NEAR(first.max().z(), 0.03, 1e-8);
 }
 
+// as_modelled: the mesh keeps its orientation, its lowest point on the table and its centre of
+// mass above its offset; a sphere so placed has no round-object warning (its stable poses, none
+// of which holds, are not computed).
+TEST(SceneSpec, AsModelledKeepsTheMeshOrientation) {
+  ScratchDir dir;
+  Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
+  tilted.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  tilted.translation() << 0.2, -0.4, 0.7;
+  const render::TriangleMesh box =
+      render::transformed(render::make_box({0.03, 0.045, 0.06}), tilted);
+  render::write_mesh(box, dir / "box.ply");
+  render::write_mesh(render::make_sphere(0.04, 4), dir / "ball.ply");
+  write_text(dir / "scene.yaml",
+             "scene:\n  objects:\n"
+             "    - {mesh: box.ply, as_modelled: true, offset: [0.1, -0.05]}\n"
+             "    - {mesh: ball.ply, as_modelled: true}\n"
+             "    - {mesh: ball.ply}\n");
+  const BuiltScene built = build_scene(read_scene_file(dir / "scene.yaml"));
+  const Eigen::Isometry3d& pose = built.scene.objects[0].pose;
+  EXPECT_TRUE(pose.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-15));
+  const render::TriangleMesh& loaded = *built.scene.objects[0].mesh;  // PLY: float32 coordinates
+  const auto placed = render::bounding_box(render::transformed(loaded, pose));
+  EXPECT_NEAR(placed.min().z(), 0.0, 1e-12);
+  EXPECT_NEAR(placed.max().z() - placed.min().z(),
+              render::bounding_box(box).max().z() - render::bounding_box(box).min().z(), 1e-7);
+  const Eigen::Vector3d com = pose * built.objects[0].mass.center_of_mass;
+  EXPECT_NEAR(com.x(), 0.1, 1e-12);
+  EXPECT_NEAR(com.y(), -0.05, 1e-12);
+  EXPECT_TRUE(built.objects[0].as_modelled);
+  ASSERT_EQ(built.objects[0].stable_poses.size(), 1u);
+  EXPECT_EQ(built.objects[0].stable_poses[0].probability, 1.0);
+  auto round_warning = [&](std::size_t i) {
+    for (const std::string& w : built.objects[i].warnings)
+      if (w.find("no stable pose has p >= 0.01") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_FALSE(round_warning(1));
+  EXPECT_TRUE(round_warning(2));  // the same sphere in a stable pose
+}
+
 void expect_bad_yaml(const std::string& text, const std::string& fragment) {
   ScratchDir dir;
   render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.stl");
@@ -76,6 +116,8 @@ TEST(SceneSpec, BadFilesNameTheFileLineAndKey) {
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: missing.stl}\n", "missing.stl: no such file");
   expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, stable_pose: 6}\n",
                   "scene.yaml:3: scene.objects[0].stable_pose: stable pose 6 does not exist");
+  expect_bad_yaml("scene:\n  objects:\n    - {mesh: box.stl, stable_pose: 1, as_modelled: true}\n",
+                  "scene.objects[0].stable_pose: stable pose 1 given with as_modelled");
   expect_bad_yaml(
       "scene:\n  objects:\n    - mesh: box.stl\n      scale:\n        a: 1\n        b: 2\n",
       "scene.objects[0].scale: expected a number > 0, found a mapping");

@@ -35,4 +35,10 @@ GRASPSCOPE_RENDER_API std::vector<StablePose> stable_poses(const TriangleMesh& m
                                                            const Eigen::Vector3d& center_of_mass,
                                                            double min_probability = 0.01);
 
+// The mesh as modelled, set down on the table: not rotated, its lowest point on z = 0 and the
+// centre of mass straight above the origin; probability 1, the one pose the user fixed. Costs a
+// pass over the vertices, where stable_poses() needs the convex hull.
+GRASPSCOPE_RENDER_API StablePose modelled_pose(const TriangleMesh& mesh,
+                                               const Eigen::Vector3d& center_of_mass);
+
 }  // namespace graspscope::render

@@ -26,8 +26,9 @@ struct ObjectSpec {
   std::string name;
   std::filesystem::path mesh;
   render::MeshLoadOptions load;
-  int stable_pose = 0;                               // index into the poses sorted by probability
-  double rotation = 0.0;                             // radians about the table normal
+  int stable_pose = 0;       // index into the poses sorted by probability
+  bool as_modelled = false;  // rest as modelled, lowest point down: no stable poses computed
+  double rotation = 0.0;     // radians about the table normal
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // metres on the table
   // Where the object was described ("scene.yaml:7: scene.objects[1]"), for errors found later;
   // empty when it came from the command line.
@@ -51,8 +52,9 @@ struct PlacedObject {
   std::string name;
   std::filesystem::path mesh;
   render::MassProperties mass;
-  std::vector<render::StablePose> stable_poses;
+  std::vector<render::StablePose> stable_poses;  // the modelled pose alone when as_modelled
   int stable_pose = 0;
+  bool as_modelled = false;
   std::size_t vertex_count = 0, triangle_count = 0;
   std::vector<std::string> warnings;
 };
