@@ -6,6 +6,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -60,22 +61,29 @@ bool is_empty_zip(const fs::path& path) {
          bytes.size() == 22 + u16(20);
 }
 
-// The current member, opened raw, into bytes (sized to its uncompressed size): deflated members
-// inflated by libdeflate, about twice as fast as the zlib inside minizip (a 4 MB shard of depth
-// images: 24 ms against 50), and the CRC checked; false when damaged.
-bool read_member(unzFile zip, const unz_file_info64& info, int method, std::string& bytes) {
-  std::string raw(info.compressed_size, '\0');
-  const int read =
-      raw.empty() ? 0 : unzReadCurrentFile(zip, raw.data(), static_cast<unsigned>(raw.size()));
-  if (unzCloseCurrentFile(zip) != UNZ_OK || read != static_cast<int>(raw.size())) return false;
+// The current member, opened raw, into bytes (sized to its uncompressed size): its compressed
+// bytes read straight from the file at the offset minizip found (minizip's own reads copy them
+// through a 16 KB buffer and compute a CRC of the compressed bytes, a tenth of an audit's
+// time), deflated members inflated by libdeflate, about twice as fast as the zlib inside
+// minizip (a 4 MB shard of depth images: 24 ms against 50), and the CRC checked; false when
+// damaged or cut short.
+bool read_member(std::FILE* file, unzFile zip, const unz_file_info64& info, int method,
+                 std::string& bytes) {
+  const std::uint64_t offset = unzGetCurrentFileZStreamPos64(zip);
+  if (unzCloseCurrentFile(zip) != UNZ_OK) return false;
+  std::unique_ptr<char[]> raw(new char[std::max<std::uint64_t>(info.compressed_size, 1)]);
+  if (info.compressed_size > 0 &&
+      (fseeko(file, static_cast<off_t>(offset), SEEK_SET) != 0 ||
+       std::fread(raw.get(), 1, info.compressed_size, file) != info.compressed_size))
+    return false;
   if (method == 0) {
-    if (raw.size() != bytes.size()) return false;
-    bytes = std::move(raw);
+    if (info.compressed_size != bytes.size()) return false;
+    std::memcpy(bytes.data(), raw.get(), bytes.size());
   } else if (method == Z_DEFLATED) {
     thread_local const std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)>
         inflater(libdeflate_alloc_decompressor(), libdeflate_free_decompressor);
     if (inflater == nullptr ||
-        libdeflate_deflate_decompress(inflater.get(), raw.data(), raw.size(), bytes.data(),
+        libdeflate_deflate_decompress(inflater.get(), raw.get(), info.compressed_size, bytes.data(),
                                       bytes.size(), nullptr) != LIBDEFLATE_SUCCESS)
       return false;
   } else {
@@ -96,11 +104,15 @@ NpzEntries read_npz(const fs::path& path) {
     throw_file_error(path, "not an NPZ file (not a zip archive, or truncated)");
   }
   const std::uint64_t archive_size = fs::file_size(path);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                             &std::fclose);
   NpzEntries entries;
   auto fail = [&](const std::string& what) {
     unzClose(zip);
     throw_file_error(path, what);
   };
+  if (file == nullptr) fail("cannot be opened");
+  std::setvbuf(file.get(), nullptr, _IONBF, 0);  // each member is one read of its own
   int status = unzGoToFirstFile(zip);
   for (; status == UNZ_OK; status = unzGoToNextFile(zip)) {
     unz_file_info64 info;
@@ -123,7 +135,7 @@ NpzEntries read_npz(const fs::path& path) {
     if (unzOpenCurrentFile2(zip, &method, nullptr, /*raw=*/1) != UNZ_OK)
       fail("cannot open member " + member);
     std::string bytes(info.uncompressed_size, '\0');
-    if (!read_member(zip, info, method, bytes))
+    if (!read_member(file.get(), zip, info, method, bytes))
       fail("member " + member + " is corrupt or truncated");
     if (member.size() > 4 && member.compare(member.size() - 4, 4, ".npy") == 0)
       member.resize(member.size() - 4);
