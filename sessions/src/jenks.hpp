@@ -69,8 +69,10 @@ struct JenksPartition {
 
 // k >= 1 (GS_CHECK); no values gives no classes. costs must hold all its distinct values.
 // leaf_rows: the most rows SMAWK solves at once below the bisection (its buffers take 12 bytes
-// a row); a test sets it small to run the bisection on small inputs.
-constexpr std::size_t kJenksLeafRows = std::size_t{1} << 20;
+// a row, 3 MB for each of the two solvers that run at once; the bisection's levels above cost
+// one evaluation a value each, against SMAWK's 16); a test sets it small to run the bisection on
+// small inputs.
+constexpr std::size_t kJenksLeafRows = std::size_t{1} << 18;
 GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const JenksCosts& costs, int k,
                                                         std::size_t leaf_rows = kJenksLeafRows);
 GRASPSCOPE_SESSIONS_INTERNAL JenksPartition exact_jenks(const WeightedValues& values, int k,
