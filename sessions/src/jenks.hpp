@@ -24,7 +24,8 @@ struct WeightedValues {
 };
 // Sorts finite values ascending: an LSD radix sort on the values' bits (passes of 11 bits, the
 // passes whose digit is the same for every value skipped), linear in n and several times faster
-// than std::sort on the millions of values of a dataset. Needs one scratch buffer of n words.
+// than std::sort on the millions of values of a dataset. Needs one scratch buffer of n words (of
+// n 32-bit keys, in three passes, when a float32 holds every value exactly).
 GRASPSCOPE_SESSIONS_INTERNAL void sort_values(std::vector<double>& values);
 
 // values must be sorted ascending and finite.
