@@ -4,7 +4,9 @@
 
 #include <csetjmp>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,19 +16,10 @@
 namespace graspscope::render {
 namespace {
 
-// What the libpng callbacks share: the file's bytes, the read position and libpng's last error.
+// What the libpng callbacks share: libpng's last error.
 struct Decoding {
-  const std::string* bytes = nullptr;
-  std::size_t at = 0;
   char error[200] = {};
 };
-
-void read_bytes(png_structp png, png_bytep out, png_size_t size) {
-  auto* d = static_cast<Decoding*>(png_get_io_ptr(png));
-  if (size > d->bytes->size() - d->at) png_error(png, "the file ends inside the image");
-  std::memcpy(out, d->bytes->data() + d->at, size);
-  d->at += size;
-}
 
 [[noreturn]] void on_error(png_structp png, png_const_charp message) {
   auto* d = static_cast<Decoding*>(png_get_error_ptr(png));
@@ -52,7 +45,7 @@ bool read_header(png_structp png, png_infop info, Header& header) {
   return true;
 }
 
-// The rows into rows, (1 or 2: 16-bit words little-endian) a pixel.
+// The rows into rows, bytes_per_pixel (1, or 2 for 16-bit words, little-endian) a pixel.
 bool read_rows(png_structp png, png_infop info, const Header& header, png_bytep* rows,
                std::size_t bytes_per_pixel) {
   if (setjmp(png_jmpbuf(png))) return false;
@@ -71,14 +64,14 @@ bool read_rows(png_structp png, png_infop info, const Header& header, png_bytep*
 struct Reader {
   png_structp png = nullptr;
   png_infop info = nullptr;
-  explicit Reader(Decoding& d) {
+  Reader(Decoding& d, std::FILE* file) {
     png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &d, on_error, on_warning);
     if (png) info = png_create_info_struct(png);
     if (!info) {
       png_destroy_read_struct(&png, nullptr, nullptr);
       throw std::bad_alloc();
     }
-    png_set_read_fn(png, &d, read_bytes);
+    png_init_io(png, file);  // read as libpng needs: a file's size bounds nothing here
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
@@ -88,12 +81,16 @@ struct Reader {
 }  // namespace
 
 cv::Mat read_grey_png(const std::filesystem::path& path, std::size_t max_pixels) {
-  const std::string bytes = read_file(path);
-  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+  require_readable_file(path);
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                             &std::fclose);
+  png_byte signature[8] = {};
+  if (file == nullptr) throw_file_error(path, "cannot be opened");
+  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
     throw_file_error(path, "not a PNG image");
   Decoding d;
-  d.bytes = &bytes;
-  Reader reader(d);
+  Reader reader(d, file.get());
+  png_set_sig_bytes(reader.png, 8);
   auto refuse = [&] {
     throw_file_error(path, std::string("not a readable PNG image: ") + d.error);
   };
