@@ -143,6 +143,7 @@ void add_epsilon_command(CLI::App& app, Action& action) {
   robust->description("Also the robust epsilon, the mean over this many perturbations. " +
                       robust->get_description());
   add_seed_option(*cmd, options->seed, "Seed of the perturbations");
+  add_threads_option(*cmd);
   add_json_flag(*cmd, options->json, "Print the result as JSON");
   cmd->callback([options, schema, robust, &action] {
     schema->apply([&](sessions::OptionVisitor& v) { visit_epsilon(v, *options); });

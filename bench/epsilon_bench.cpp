@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "graspscope/core/npy.hpp"
+#include "graspscope/core/parallel.hpp"
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/sessions/ferrari_canny.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_epsilon MESH WORKDIR GRASPS SECONDS\n");
     return 2;
   }
+  set_thread_count(1);  // one core, as the Python peer: robust_ferrari_canny would use every core
   const std::filesystem::path work = argv[2];
   const std::size_t n = std::strtoul(argv[3], nullptr, 10);
   const double seconds = std::atof(argv[4]);

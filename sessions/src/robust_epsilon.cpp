@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/parallel.hpp"
 
 namespace graspscope::sessions {
 namespace {
@@ -74,15 +75,18 @@ RobustEpsilon robust_ferrari_canny(const GraspableObject& object, const JawGrasp
                                    const std::vector<Perturbation>& perturbations) {
   GS_CHECK(!perturbations.empty(), "a robust epsilon needs at least one perturbation");
   RobustEpsilon result;
-  result.samples.reserve(perturbations.size());
-  FerrariCannyParams sampled = params;
-  for (const Perturbation& p : perturbations) {
-    sampled.friction = p.friction;
-    const double eps =
-        ferrari_canny(object, perturbed_grasp(grasp, p, object.center_of_mass()), sampled).epsilon;
-    result.samples.push_back(eps);
-    result.mean += eps;
-  }
+  // On all cores, each perturbation's epsilon into its own slot and the mean summed in order:
+  // the same numbers for any number of threads.
+  result.samples.assign(perturbations.size(), 0.0);
+  parallel_for(perturbations.size(), [&](std::size_t i) {
+    FerrariCannyParams sampled = params;
+    sampled.friction = perturbations[i].friction;
+    result.samples[i] =
+        ferrari_canny(object, perturbed_grasp(grasp, perturbations[i], object.center_of_mass()),
+                      sampled)
+            .epsilon;
+  });
+  for (double eps : result.samples) result.mean += eps;
   result.mean /= static_cast<double>(perturbations.size());
   return result;
 }

@@ -112,6 +112,11 @@ TEST(EpsilonCommand, RobustIsTheMeanOfItsSamplesAndSeeded) {
               std::accumulate(samples.begin(), samples.end(), 0.0) / 25, 1e-15);
   EXPECT_EQ(a["robust_samples"], b["robust_samples"]);
   EXPECT_NE(a["robust_samples"], c["robust_samples"]);
+  // The perturbations run on all cores: one thread and two give the same numbers, bit for bit.
+  const auto one = epsilon(dir / "box.obj", grasp + " --seed 3 --threads 1");
+  const auto two = epsilon(dir / "box.obj", grasp + " --seed 3 --threads 2");
+  EXPECT_EQ(one.dump(), two.dump());
+  EXPECT_EQ(one.dump(), a.dump());
   const auto text =
       run_graspscope("epsilon " + shell_quote((dir / "box.obj").string()) + " " + grasp);
   EXPECT_NE(text.out.find("robust_epsilon"), std::string::npos) << text.out;
