@@ -12,6 +12,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -34,10 +35,12 @@ constexpr char kToken[] = "0123456789abcdef0123456789abcdef";
   std::abort();
 }
 
-// Whether answer holds a whole response: its head and as many body bytes as it says.
-bool complete(const std::string& answer) {
+// Whether answer holds a whole response: its head and as many body bytes as it says (none to a
+// HEAD request, which is answered with the head alone).
+bool complete(const std::string& answer, bool head_request) {
   const std::size_t head_end = answer.find("\r\n\r\n");
   if (head_end == std::string::npos) return false;
+  if (head_request) return true;
   std::size_t length = 0;
   for (const char* name : {"\r\nContent-Length: ", "\r\ncontent-length: "})
     if (const std::size_t at = answer.find(name); at != std::string::npos && at < head_end)
@@ -45,9 +48,31 @@ bool complete(const std::string& answer) {
   return answer.size() >= head_end + 4 + length;
 }
 
+// Whether request holds a whole HTTP request by its own framing: its head and as many body bytes
+// as its Content-Length says, a chunked body with its last chunk, or no body for a method that
+// sends none. One that does not is cut short: the server would wait for the rest (a POST with
+// neither header, until the stream ends).
+bool whole_request(const std::string& request) {
+  const std::size_t head_end = request.find("\r\n\r\n");
+  if (head_end == std::string::npos) return false;
+  std::string head = request.substr(0, head_end);
+  for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (head.find("\r\ntransfer-encoding:") != std::string::npos)
+    return request.size() >= 5 && request.compare(request.size() - 5, 5, "0\r\n\r\n") == 0;
+  const std::size_t at = head.find("\r\ncontent-length:");
+  if (at == std::string::npos)
+    return head.rfind("get ", 0) == 0 || head.rfind("head ", 0) == 0 ||
+           head.rfind("options ", 0) == 0 || head.rfind("delete ", 0) == 0;
+  const std::size_t length = std::strtoull(head.c_str() + at + 17, nullptr, 10);
+  return request.size() - (head_end + 4) >= length;
+}
+
 // The bytes of the first answer to request. The connection stays open (HTTP/1.1 keeps it alive)
-// until a whole answer is in; a request the server still waits on after 1 s (a body shorter
-// than it says) gets the end of the stream, and then the server has 5 s to answer or close.
+// until a whole answer is in. A request cut short gets the end of the stream at once, and any
+// other that the server still waits on after 1 s (it reads the request otherwise than
+// whole_request does) gets it then; the server then has 5 s to answer or close. (The end of
+// the stream must not come sooner: the server does not answer a client that has closed its
+// side.)
 std::string answer_to(int port, const std::string& request) {
   const int socket_fd = ::socket(AF_INET, SOCK_STREAM, 0);
   if (socket_fd < 0) finding("no socket");
@@ -63,8 +88,10 @@ std::string answer_to(int port, const std::string& request) {
     sent += static_cast<std::size_t>(n);
   }
   std::string answer;
-  bool ended = false;
-  for (int waited_ms = 0; !complete(answer);) {
+  bool ended = !whole_request(request);
+  if (ended) ::shutdown(socket_fd, SHUT_WR);
+  const bool head_request = request.rfind("HEAD ", 0) == 0;
+  for (int waited_ms = 0; !complete(answer, head_request);) {
     pollfd p{socket_fd, POLLIN, 0};
     if (::poll(&p, 1, 100) <= 0) {
       waited_ms += 100;
