@@ -16,7 +16,9 @@ namespace graspscope::overlays {
 
 std::string png_bytes(const cv::Mat& image) {
   GS_CHECK(image.type() == CV_8UC3 || image.type() == CV_8UC1, "PNG images are 8-bit BGR or grey");
-  GS_CHECK(image.cols <= kMaxImageSide && image.rows <= kMaxImageSide, "a PNG of a writable size");
+  if (image.cols > kMaxImageSide || image.rows > kMaxImageSide)
+    throw Error(format("cannot encode a %d x %d px image as PNG: at most %d px a side", image.cols,
+                       image.rows, kMaxImageSide));
   if (image.channels() == 3) return encode_png(color_surface(image).get(), 0);
   const Surface surface = make_surface(image.cols, image.rows);
   put_pixels(surface.get(), image.rows, image.cols, [&](int r, int c) {

@@ -97,7 +97,8 @@ std::shared_ptr<const ViewerApi::LoadedSession> ViewerApi::session(const Catalog
   nlohmann::json view = exporting::session_view_json(*saved, files);
   view["id"] = e.id;
   view["name"] = e.name;
-  loaded->view = view.dump();
+  // A folder name or session file that is not UTF-8 is quoted with U+FFFD, as every answer is.
+  loaded->view = view.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   loaded->depth_png = exporting::depth_view_png(saved->depth);
   loaded->session = std::move(saved);
   std::lock_guard lock(mutex_);

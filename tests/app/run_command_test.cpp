@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 
 #include "graspscope/render/mesh_io.hpp"
 #include "graspscope/render/primitives.hpp"
@@ -185,7 +187,15 @@ TEST(RunCommand, OneThreadAndTwoGiveTheSameResultsBytes) {
   const std::string one = read_text(dir / "one/results.json");
   EXPECT_GT(one.size(), 1000u);
   EXPECT_TRUE(one == read_text(dir / "two/results.json"));
-  // Every file the same bytes (the figures are drawn on all cores), but the stages' seconds.
+  // The same files, every one the same bytes (the figures are drawn on all cores), but the
+  // stages' seconds.
+  auto names_in = [](const std::filesystem::path& folder) {
+    std::set<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+      names.insert(entry.path().filename().string());
+    return names;
+  };
+  EXPECT_EQ(names_in(dir / "one"), names_in(dir / "two"));
   std::size_t compared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "one")) {
     const std::string name = entry.path().filename().string();

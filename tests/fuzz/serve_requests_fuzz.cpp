@@ -48,29 +48,28 @@ bool complete(const std::string& answer, bool head_request) {
   return answer.size() >= head_end + 4 + length;
 }
 
-// Whether request holds a whole HTTP request by its own framing: its head and as many body bytes
-// as its Content-Length says, a chunked body with its last chunk, or no body for a method that
-// sends none. One that does not is cut short: the server would wait for the rest (a POST with
-// neither header, until the stream ends).
-bool whole_request(const std::string& request) {
+// Whether request is cut short by its own framing, so that the server would only wait for the
+// rest: no end of its head, a body shorter than its Content-Length, or a POST, PUT or PATCH with
+// neither Content-Length nor Transfer-Encoding (read until the stream ends). A request with a
+// Transfer-Encoding counts as whole: the server may answer it (the 1 s grace covers the rest).
+bool cut_short(const std::string& request) {
   const std::size_t head_end = request.find("\r\n\r\n");
-  if (head_end == std::string::npos) return false;
+  if (head_end == std::string::npos) return true;
   std::string head = request.substr(0, head_end);
   for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (head.find("\r\ntransfer-encoding:") != std::string::npos)
-    return request.size() >= 5 && request.compare(request.size() - 5, 5, "0\r\n\r\n") == 0;
+  if (head.find("\r\ntransfer-encoding:") != std::string::npos) return false;
   const std::size_t at = head.find("\r\ncontent-length:");
   if (at == std::string::npos)
-    return head.rfind("get ", 0) == 0 || head.rfind("head ", 0) == 0 ||
-           head.rfind("options ", 0) == 0 || head.rfind("delete ", 0) == 0;
+    return head.rfind("post ", 0) == 0 || head.rfind("put ", 0) == 0 ||
+           head.rfind("patch ", 0) == 0;
   const std::size_t length = std::strtoull(head.c_str() + at + 17, nullptr, 10);
-  return request.size() - (head_end + 4) >= length;
+  return request.size() - (head_end + 4) < length;
 }
 
 // The bytes of the first answer to request. The connection stays open (HTTP/1.1 keeps it alive)
 // until a whole answer is in. A request cut short gets the end of the stream at once, and any
 // other that the server still waits on after 1 s (it reads the request otherwise than
-// whole_request does) gets it then; the server then has 5 s to answer or close. (The end of
+// cut_short does) gets it then; the server then has 5 s to answer or close. (The end of
 // the stream must not come sooner: the server does not answer a client that has closed its
 // side.)
 std::string answer_to(int port, const std::string& request) {
@@ -88,7 +87,7 @@ std::string answer_to(int port, const std::string& request) {
     sent += static_cast<std::size_t>(n);
   }
   std::string answer;
-  bool ended = !whole_request(request);
+  bool ended = cut_short(request);
   if (ended) ::shutdown(socket_fd, SHUT_WR);
   const bool head_request = request.rfind("HEAD ", 0) == 0;
   for (int waited_ms = 0; !complete(answer, head_request);) {

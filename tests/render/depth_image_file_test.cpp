@@ -166,9 +166,14 @@ open(out + "/mi.png", "wb").write(png(3, 2, 8, 0, data, interlace=1))
 open(out + "/rgb.png", "wb").write(png(3, 2, 8, 2, b"".join(b"\0" + bytes(9) for _ in range(2))))
 whole = png(3, 2, 16, 0, b"".join(pack(r, 16) for r in ids))
 open(out + "/cut.png", "wb").write(whole[:len(whole) - 20])
-bad = bytearray(whole)
-bad[41] ^= 0xFF  # inside the IDAT's compressed data
-open(out + "/bad.png", "wb").write(bytes(bad))
+crc = bytearray(whole)
+crc[41] ^= 0xFF  # inside the IDAT: its CRC no longer holds
+open(out + "/crc.png", "wb").write(bytes(crc))
+stream = bytearray(zlib.compress(b"".join(pack(r, 16) for r in ids)))
+stream[0] ^= 0xFF  # not a zlib stream, in a chunk whose CRC holds
+head = struct.pack(">IIBBBBB", 3, 2, 16, 0, 0, 0, 0)
+open(out + "/bad.png", "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", head) +
+                                   chunk(b"IDAT", bytes(stream)) + chunk(b"IEND", b""))
 )",
                                         testing::quoted(dir.path()));
   ASSERT_EQ(make.exit_code, 0) << make.err;
@@ -188,6 +193,8 @@ open(out + "/bad.png", "wb").write(bytes(bad))
                              dir / "rgb.png", "expected a grey PNG");
   testing::expect_file_error([&] { read_mask_image(dir / "cut.png", camera(3, 2)); },
                              dir / "cut.png", "not a readable PNG image");
+  testing::expect_file_error([&] { read_mask_image(dir / "crc.png", camera(3, 2)); },
+                             dir / "crc.png", "not a readable PNG image");
   testing::expect_file_error([&] { read_mask_image(dir / "bad.png", camera(3, 2)); },
                              dir / "bad.png", "not a readable PNG image");
 }

@@ -353,6 +353,26 @@ TEST_F(ViewerServerTest, BadRequestsGetA4xxAndTheServerGoesOn) {
   EXPECT_EQ(with_cookie->status, 200);
 }
 
+// A session folder named in bytes that are not UTF-8: listed and viewed, the name quoted with
+// U+FFFD.
+TEST_F(ViewerServerTest, ASessionFolderWhoseNameIsNotUtf8IsServed) {
+  const fs::path plain = folder_->dir / "runs/demo", odd = folder_->dir / "runs/d\xCE\xCEmo";
+  fs::rename(plain, odd);
+  const std::string replaced = "d\xEF\xBF\xBD\xEF\xBF\xBDmo";
+  std::string id;
+  const nlohmann::json runs = get_json("/api/runs").at("runs");
+  for (const auto& run : runs)
+    if (run.at("kind") == "session" &&
+        run.at("name").get<std::string>().find(replaced) != std::string::npos)
+      id = run.at("id");
+  EXPECT_FALSE(id.empty()) << runs.dump();
+  if (!id.empty()) {
+    EXPECT_NE(get_json("/api/runs/" + id + "/session").at("name").get<std::string>().find(replaced),
+              std::string::npos);
+  }
+  fs::rename(odd, plain);
+}
+
 // A bounded load on loopback: 4 clients x 250 keep-alive requests, mixed routes, no error.
 TEST_F(ViewerServerTest, ConcurrentClientsGetEveryAnswer) {
   const std::string session = id_of("session"), dataset = id_of("dataset");

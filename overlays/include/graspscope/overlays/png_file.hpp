@@ -10,8 +10,8 @@
 
 namespace graspscope::overlays {
 
-// image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1), at most 32767 px a side
-// (GS_CHECK): the bytes of its PNG file.
+// image: H x W 8-bit BGR (CV_8UC3) or grey (CV_8UC1): the bytes of its PNG file; Error for an
+// image of more than 32767 px a side.
 GRASPSCOPE_OVERLAYS_API std::string png_bytes(const cv::Mat& image);
 
 // The same, written atomically; error naming the file for an image too large to write.
