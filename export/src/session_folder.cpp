@@ -118,22 +118,23 @@ std::vector<ReportFigure> write_figures(const sessions::SessionResults& r, const
                        write_session_figure(kind, data, style, p);
                      }});
   }
-  FigureStyle on_color = style;
-  on_color.on_color = true;
-  if (!r.frame.color.empty())
+  if (!r.frame.color.empty()) {
+    FigureStyle on_color = style;
+    on_color.on_color = true;
     drawn.push_back({"grasps_color",
                      "the final candidates on the colour image coloured by E (Figure 3.4)",
-                     [&](const fs::path& p) {
+                     [&, on_color](const fs::path& p) {
                        write_session_figure(SessionFigure::kGrasps, data, on_color, p);
                      }});
-  const std::vector<std::string> names = {spec.scorer.display_name(),
-                                          r.comparison ? r.comparison->name : ""};
-  if (r.comparison)
+  }
+  if (r.comparison) {
+    std::vector<std::string> names = {spec.scorer.display_name(), r.comparison->name};
     drawn.push_back({"compare",
                      "the two scorers through the CEM from the same seeds (Figures 5.7, 5.8)",
-                     [&](const fs::path& p) {
+                     [&, names](const fs::path& p) {
                        write_comparison_figure(data, names, {&r.cem, &r.comparison->cem}, style, p);
                      }});
+  }
   parallel_for(drawn.size() * formats.size(), [&](std::size_t i) {
     const Figure& figure = drawn[i / formats.size()];
     figure.draw(out / (figure.stem + "." + formats[i % formats.size()]));

@@ -97,8 +97,7 @@ std::shared_ptr<const ViewerApi::LoadedSession> ViewerApi::session(const Catalog
   nlohmann::json view = exporting::session_view_json(*saved, files);
   view["id"] = e.id;
   view["name"] = e.name;
-  // A folder name or session file that is not UTF-8 is quoted with U+FFFD, as every answer is.
-  loaded->view = view.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  loaded->view = json_text(view);
   loaded->depth_png = exporting::depth_view_png(saved->depth);
   loaded->session = std::move(saved);
   std::lock_guard lock(mutex_);

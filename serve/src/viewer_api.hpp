@@ -33,6 +33,9 @@ void add_api_post_route(httplib::Server& server, const std::string& pattern,
 // JSON answers go out as "application/json; charset=utf-8", a type cpp-httplib does not compress:
 // it would brotli-compress "application/json" at its slowest setting, 250 ms for a session's view.
 constexpr char kJsonType[] = "application/json; charset=utf-8";
+// The text of an answer's JSON: bytes that are not UTF-8 (a request's path or parameter, a folder
+// name, a session file) quoted as U+FFFD.
+std::string json_text(const nlohmann::json& body);
 void answer_json(httplib::Response& response, const nlohmann::json& body);
 void answer_error(httplib::Response& response, int status, const std::string& message);
 

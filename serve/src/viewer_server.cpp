@@ -25,10 +25,12 @@ constexpr char kPagePolicy[] =
 
 }  // namespace
 
+std::string json_text(const nlohmann::json& body) {
+  return body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 void answer_json(httplib::Response& response, const nlohmann::json& body) {
-  // A request's bytes that are not UTF-8 (a path, a parameter) quoted in the answer become U+FFFD.
-  response.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                       kJsonType);
+  response.set_content(json_text(body), kJsonType);
 }
 
 void answer_error(httplib::Response& response, int status, const std::string& message) {

@@ -157,15 +157,14 @@ class MonotoneStarts {
   MonotoneStarts(std::size_t lo, std::size_t hi, std::size_t base)
       : lo_(lo), base_(base), words_((2 * (hi - lo + 1) + 63) / 64 + 1, 0) {}
 
-  // The word that holds row's one.
-  std::size_t word_of(std::size_t row, std::size_t start) const {
-    return position(row, start) / 64;
+  // Where row's one lies.
+  std::size_t position(std::size_t row, std::size_t start) const {
+    GS_CHECK(row >= lo_ && start >= base_ && (row - lo_) + (start - base_) < 64 * words_.size(),
+             "a start outside its window");
+    return (row - lo_) + (start - base_);
   }
 
-  void put(std::size_t row, std::size_t start) {
-    const std::size_t p = position(row, start);
-    words_[p / 64] |= std::uint64_t{1} << (p % 64);
-  }
+  void put(std::size_t position) { words_[position / 64] |= std::uint64_t{1} << (position % 64); }
 
   std::size_t get(std::size_t row) const {
     std::size_t ones = row - lo_ + 1;  // the position of this many-th one
@@ -183,12 +182,6 @@ class MonotoneStarts {
   }
 
  private:
-  std::size_t position(std::size_t row, std::size_t start) const {
-    GS_CHECK(row >= lo_ && start >= base_ && (row - lo_) + (start - base_) < 64 * words_.size(),
-             "a start outside its window");
-    return (row - lo_) + (start - base_);
-  }
-
   std::size_t lo_ = 0, base_ = 0;
   std::vector<std::uint64_t> words_;
 };
@@ -274,7 +267,7 @@ class RowSolver {
     if (lo > hi || hi - lo < leaf_rows_ || thread_count() < 2) return solve(lo, hi, jlo, jhi);
     const std::size_t mid = lo + (hi - lo) / 2;
     const Best best = best_start_on_all_cores(cost_, row_, mid, jlo, std::min(mid, jhi));
-    const std::size_t shared = starts_.word_of(mid, best.j);
+    const std::size_t shared = starts_.position(mid, best.j) / 64;
     RowSolver left(cost_, row_, starts_, leaf_rows_), right(cost_, row_, starts_, leaf_rows_);
     left.shared_word_ = right.shared_word_ = shared;
     left.side_from_ = std::max(best.j - 1, lo);
@@ -285,7 +278,7 @@ class RowSolver {
     });
     std::copy(left.side_.begin(), left.side_.end(), row_ + left.side_from_);
     for (const RowSolver* half : {&left, &right})
-      for (const auto& [i, j] : half->deferred_) starts_.put(i, j);
+      for (const std::size_t position : half->deferred_) starts_.put(position);
     put(mid, best.j, best.value);
   }
 
@@ -302,10 +295,11 @@ class RowSolver {
       side_[i - side_from_] = value;
     else
       row_[i] = value;
-    if (starts_.word_of(i, j) == shared_word_)
-      deferred_.emplace_back(i, j);
+    const std::size_t position = starts_.position(i, j);
+    if (position / 64 == shared_word_)
+      deferred_.push_back(position);
     else
-      starts_.put(i, j);
+      starts_.put(position);
   }
 
   void leaf(std::size_t lo, std::size_t hi, std::size_t jlo, std::size_t jhi) {
@@ -367,7 +361,7 @@ class RowSolver {
   std::size_t side_from_ = std::numeric_limits<std::size_t>::max();
   std::vector<double> side_;
   std::size_t shared_word_ = std::numeric_limits<std::size_t>::max();
-  std::vector<std::pair<std::size_t, std::size_t>> deferred_;
+  std::vector<std::size_t> deferred_;  // bit positions
   std::size_t leaf_lo_ = 0;
   std::vector<Index> best_;
   // One column buffer per level of the recursion (at most 64 levels: count halves each time).
