@@ -70,7 +70,9 @@ def states_of(out):
 def main():
     assert os.environ.get("SLURM_CONF"), "SLURM_CONF is not set: run this under the ctest fixture"
     with tempfile.TemporaryDirectory() as scratch:
-        batch = write_small_batch(scratch, SOURCE)
+        # 8 seeds: 32 items, 8 a shard, so that a task runs for a second or more and the kill
+        # in part 2 lands inside it however fast the items are.
+        batch = write_small_batch(scratch, SOURCE, seeds=8)
         local = os.path.join(scratch, "local")
         done = graspscope("batch", batch, "--out", local, "--jobs", "2")
         assert done.returncode == 0, done.stderr
@@ -91,8 +93,11 @@ def main():
         second = submit(batch, killed)
         slurm_jobs.wait_for_state(second["array_job"], 1, "RUNNING", timeout_s=TIMEOUT)
         pid = slurm_jobs.batch_pid(second["array_job"], 1, timeout_s=TIMEOUT)
-        time.sleep(0.3)  # inside its first items
-        os.kill(pid, signal.SIGKILL)
+        time.sleep(0.2)  # inside its first items
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            raise AssertionError(f"task 1 ended before it could be killed: {logs(second)}")
         states = wait_for(second)
         assert states[1] == "FAILED", (states, logs(second))
         shard_states = states_of(killed)
