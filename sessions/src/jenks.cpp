@@ -132,16 +132,16 @@ WeightedValues collapse_sorted(std::span<const double> sorted) {
 }
 
 JenksCosts::JenksCosts(std::size_t distinct, double shift)
-    : shift_(shift), sums_(distinct + 1), counts_(distinct + 1, 0) {}
+    : shift_(shift), prefix_(distinct + 1) {}
 
 void JenksCosts::add(double value, std::uint32_t count) {
-  GS_CHECK(size_ + 1 < sums_.size(), "more distinct values than JenksCosts was sized for");
-  GS_CHECK(count <= std::numeric_limits<std::uint32_t>::max() - counts_[size_],
+  GS_CHECK(size_ + 1 < prefix_.size(), "more distinct values than JenksCosts was sized for");
+  const Prefix p = prefix_[size_];
+  GS_CHECK(count <= std::numeric_limits<std::uint32_t>::max() - p.count,
            "Jenks takes fewer than 2^32 values");
   const double x = value - shift_, w = count;
-  const Sums& p = sums_[size_];
-  sums_[size_ + 1] = {p.s1 + w * x, p.s2 + w * x * x};
-  counts_[size_ + 1] = counts_[size_] + count;
+  prefix_[size_ + 1] = {p.s1 + w * x, p.count + count};
+  s2_ += w * x * x;
   ++size_;
 }
 
@@ -204,7 +204,7 @@ struct Starts {
   std::size_t size() const { return to - from; }
 };
 
-// Row i's leftmost best start among jlo .. jhi (<= i): the least row[j - 1] + ssq(j, i).
+// Row i's leftmost best start among jlo .. jhi (<= i): the least row[j - 1] + cost(j, i).
 struct Best {
   double value = std::numeric_limits<double>::infinity();
   std::size_t j = 0;
@@ -236,10 +236,10 @@ Best best_start_on_all_cores(const JenksCosts& cost, const double* row, std::siz
   return best;
 }
 
-// One row of the programme, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), for rows lo .. hi over
-// starts j in [jlo, jhi], in place: `row` holds D[q-1] on entry and D[q] on return. Bisection at
+// One row of the programme, E[q][i] = min_j E[q-1][j-1] + cost(j, i), for rows lo .. hi over
+// starts j in [jlo, jhi], in place: `row` holds E[q-1] on entry and E[q] on return. Bisection at
 // the top (the best start of the middle row splits the rest into two independent halves, solved
-// right half first so that every entry a half still reads is still D[q-1]) and SMAWK on the
+// right half first so that every entry a half still reads is still E[q-1]) and SMAWK on the
 // parts of at most leaf_rows rows, whose work buffers stay small (12 bytes a row).
 //
 // On two or more threads the first bisection's halves run at once, each with its own solver:
@@ -289,7 +289,7 @@ class RowSolver {
     return j <= i ? row_[j - 1] + cost_(j, i) : std::numeric_limits<double>::infinity();
   }
 
-  // Row i's entry D[q][i] and its best start j.
+  // Row i's entry E[q][i] and its best start j.
   void put(std::size_t i, std::size_t j, double value) {
     if (i >= side_from_)
       side_[i - side_from_] = value;
@@ -306,7 +306,7 @@ class RowSolver {
     leaf_lo_ = lo;
     best_.assign(hi - lo + 1, 0);
     smawk(lo, 1, hi - lo + 1, Starts{jlo, jhi + 1}, 0);
-    // Descending, so that the entry each row reads (its start - 1 < the row) is still D[q-1].
+    // Descending, so that the entry each row reads (its start - 1 < the row) is still E[q-1].
     for (std::size_t i = hi + 1; i-- > lo;) {
       const std::size_t j = best_[i - lo];
       put(i, j, row_[j - 1] + cost_(j, i));
@@ -379,7 +379,7 @@ JenksPartition exact_jenks(const JenksCosts& cost, int k, std::size_t leaf_rows)
   const std::size_t classes = std::min<std::size_t>(static_cast<std::size_t>(k), m);
   result.starts.assign(classes, 0);
   if (classes == 1) {
-    result.within_ss = cost(0, m - 1);
+    result.within_ss = std::max(0.0, cost(0, m - 1) + cost.sum_of_squares());
     return result;
   }
   // Row 0: one class over 0 .. i.
@@ -398,7 +398,7 @@ JenksPartition exact_jenks(const JenksCosts& cost, int k, std::size_t leaf_rows)
   // The last row only at i = m - 1.
   const std::size_t q = classes - 1;
   const Best last = best_start_on_all_cores(cost, row.data(), m - 1, q, m - 1);
-  result.within_ss = last.value;
+  result.within_ss = std::max(0.0, last.value + cost.sum_of_squares());
   result.starts[q] = last.j;
   for (std::size_t c = q - 1; c >= 1; --c)
     result.starts[c] = starts[c].get(result.starts[c + 1] - 1);

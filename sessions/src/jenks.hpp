@@ -3,9 +3,11 @@
 // sorted distinct values, D[q][i] = min_j D[q-1][j-1] + ssq(j, i), each row's minima found in
 // linear time by SMAWK (the best j never moves left as i grows: the costs are totally monotone),
 // so O(k m) time, m the number of distinct values: ties are collapsed into counts first, so the
-// many equal labels of a dataset cost nothing. Memory: the prefix sums (20 bytes a distinct
-// value), one row of the programme updated in place (8 bytes) and, per row, the best starts as a
-// monotone bit sequence (2 bits) for backtracking. Exact: no restarts, no sampling.
+// many equal labels of a dataset cost nothing. The programme runs on E[q][i] = D[q][i] - (the
+// sum of x^2 over values 0 .. i), whose class cost is -(sum of x)^2 / count: the same minima
+// without prefix sums of x^2. Memory: the prefix sums of count and x (12 bytes a distinct
+// value), one row of the programme updated in place (8 bytes) and, per row, the best starts as
+// a monotone bit sequence (2 bits) for backtracking. Exact: no restarts, no sampling.
 #pragma once
 
 #include <cstddef>
@@ -31,34 +33,40 @@ GRASPSCOPE_SESSIONS_INTERNAL void sort_values(std::vector<double>& values);
 // values must be sorted ascending and finite.
 GRASPSCOPE_SESSIONS_INTERNAL WeightedValues collapse_sorted(std::span<const double> sorted);
 
-// The programme's input: prefix sums of count, count x and count x^2 over the distinct values
-// in ascending order, x shifted by a value near the middle for precision (Ckmeans.1d.dp's
-// choice). Built one distinct value at a time, so a caller can stream them from sorted data.
+// The programme's input: prefix sums of count and count x over the distinct values in
+// ascending order, and the sum of count x^2 over them all, x shifted by a value near the middle
+// for precision (Ckmeans.1d.dp's choice). Built one distinct value at a time, so a caller can
+// stream them from sorted data.
 class GRASPSCOPE_SESSIONS_INTERNAL JenksCosts {
  public:
   JenksCosts(std::size_t distinct, double shift);
   void add(double value, std::uint32_t count);  // the next distinct value, ascending
   std::size_t size() const { return size_; }
   // How many values (with multiplicity) lie before distinct value s.
-  std::uint32_t count_before(std::size_t s) const { return counts_[s]; }
-  // Sum of squares of distinct values j .. i inclusive.
+  std::uint32_t count_before(std::size_t s) const { return prefix_[s].count; }
+  // The class of distinct values j .. i inclusive: its sum of squares less the sum of x^2 over
+  // it, -(sum of x)^2 / count. Over any partition of the values the two differ by
+  // sum_of_squares() alone.
   double operator()(std::size_t j, std::size_t i) const {
-    const Sums& a = sums_[j];
-    const Sums& b = sums_[i + 1];
+    const Prefix& a = prefix_[j];
+    const Prefix& b = prefix_[i + 1];
     const double s1 = b.s1 - a.s1;
-    const double w = static_cast<double>(counts_[i + 1] - counts_[j]);
-    const double ssq = (b.s2 - a.s2) - s1 * s1 / w;
-    return ssq > 0.0 ? ssq : 0.0;
+    return -(s1 * s1) / static_cast<double>(b.count - a.count);
   }
+  double sum_of_squares() const { return s2_; }  // of count x^2 over every value
 
  private:
-  struct Sums {
-    double s1 = 0.0, s2 = 0.0;
+#pragma pack(push, 4)
+  struct Prefix {
+    double s1 = 0.0;
+    std::uint32_t count = 0;  // fewer than 2^32 values (GS_CHECK)
   };
+#pragma pack(pop)
+  static_assert(sizeof(Prefix) == 12);
   double shift_;
+  double s2_ = 0.0;
   std::size_t size_ = 0;
-  std::vector<Sums> sums_;
-  std::vector<std::uint32_t> counts_;  // fewer than 2^32 values (GS_CHECK)
+  std::vector<Prefix> prefix_;
 };
 
 struct JenksPartition {
