@@ -17,6 +17,7 @@ graspscope_add_library(sessions
   src/grasp_collision.cpp
   src/grasp_quality.cpp
   src/jenks.cpp
+  src/metric_values.cpp
   src/quality_bins.cpp
   src/confusion_metrics.cpp
   src/wrench_hull.cpp

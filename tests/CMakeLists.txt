@@ -69,6 +69,7 @@ graspscope_add_test_suite(sessions
   sessions/grasp_quality_test.cpp
   sessions/jenks_test.cpp
   sessions/quality_bins_test.cpp
+  sessions/metric_values_test.cpp
   sessions/confusion_metrics_test.cpp
   sessions/dataset_audit_test.cpp
   sessions/wrench_hull_test.cpp

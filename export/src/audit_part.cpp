@@ -173,10 +173,12 @@ void write_audit_part(const AuditPart& part, const fs::path& out, Manifest& mani
       {"collided", {{"file", "collided.npy"}, {"dtype", "|u1"}}}};
   const std::vector<std::size_t> shape{pass.metric.size()};
   if (float32) {
-    const std::vector<float> values(pass.metric.begin(), pass.metric.end());
-    write_npy(out / "metric.npy", NpyType::kFloat32, shape, values.data());
+    GS_CHECK(pass.metric.is_float32(), "float32 shards give float32 values");
+    write_npy(out / "metric.npy", NpyType::kFloat32, shape, pass.metric.floats().data());
   } else {
-    write_npy(out / "metric.npy", NpyType::kFloat64, shape, pass.metric.data());
+    std::vector<double> values(pass.metric.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = pass.metric[i];
+    write_npy(out / "metric.npy", NpyType::kFloat64, shape, values.data());
   }
   write_npy(out / "collided.npy", NpyType::kUint8, shape, pass.collided.data());
   write_json_file(out / "part.json", j);
@@ -266,7 +268,7 @@ AuditPart read_audit_part(const fs::path& folder) {
     if (collided.shape != std::vector<std::size_t>{rows} || collided.type != NpyType::kUint8)
       throw_file_error(folder / "collided.npy",
                        "must be " + std::to_string(rows) + " uint8 values, the shards' rows");
-    pass.metric = npy_as_doubles(metric);
+    pass.metric = sessions::MetricValues(npy_as_doubles(metric));
     const auto flags = collided.values<std::uint8_t>();
     pass.collided.assign(flags.begin(), flags.end());
   } catch (const nlohmann::json::exception& e) {

@@ -70,9 +70,13 @@ nlohmann::json audit_json(const sessions::AuditResult& a, const sessions::AuditO
         {"flagged", a.shuffle.flagged}}}};
   // What the figures are redrawn from (dataset_figures.hpp): the histogram of the metric of the
   // grasps not in collision, and where each class sample lies in the dataset.
+  const auto drawn = [&](std::size_t i) { return std::isfinite(a.metric[i]) && !a.collided[i]; };
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.metric.size(); ++i) count += drawn(i);
   std::vector<double> values;
+  values.reserve(count);  // a dataset's millions: not twice over, as growing would take
   for (std::size_t i = 0; i < a.metric.size(); ++i)
-    if (std::isfinite(a.metric[i]) && !a.collided[i]) values.push_back(a.metric[i]);
+    if (drawn(i)) values.push_back(a.metric[i]);
   if (!values.empty()) {
     const overlays::MetricBins bins =
         overlays::metric_bins(values, kHistogramBins, false, dataset.string());

@@ -169,8 +169,7 @@ std::shared_ptr<const DatasetView::Binned> DatasetView::binned(
       return binned_.front().second;
     }
   const std::vector<float>& values = column_locked(metric);
-  const std::vector<double> as_double(values.begin(), values.end());
-  const sessions::MetricColumn column{as_double, collided};
+  const sessions::MetricColumn column{std::span<const float>(values), collided};
   auto b = std::make_shared<Binned>();
   try {
     b->binning = sessions::bin_metric(column, options, "metric " + metric);

@@ -193,7 +193,7 @@ void keep_majority_formats(const AuditPass& pass, bool strict, ShuffleSums& shuf
                     result.damaged);
       continue;
     }
-    std::copy_n(result.metric.begin() + row, shard.rows, result.metric.begin() + kept);
+    result.metric.move_down(row, shard.rows, kept);
     std::copy_n(result.collided.begin() + row, shard.rows, result.collided.begin() + kept);
     kept += shard.rows;
     result.shards.emplace_back(shard.number, shard.rows);
@@ -208,9 +208,8 @@ void keep_majority_formats(const AuditPass& pass, bool strict, ShuffleSums& shuf
       report.count += shard.rows;
     }
   }
-  result.metric.resize(kept);
+  result.metric.truncate(kept);
   result.collided.resize(kept);
-  result.metric.shrink_to_fit();
   result.collided.shrink_to_fit();
 }
 
@@ -227,13 +226,13 @@ ShuffleCheck shuffle_check(const ShuffleSums& sums) {
 }
 
 void count_metric_values(const MetricColumn& column, double threshold, AuditResult& result) {
-  for (std::size_t i = 0; i < column.values.size(); ++i) {
-    if (!std::isfinite(column.values[i])) {
+  for (std::size_t i = 0; i < column.size(); ++i) {
+    if (!std::isfinite(column.value(i))) {
       ++result.nonfinite;
       continue;
     }
     result.collisions += column.is_collision(i);
-    result.positives += !column.is_collision(i) && column.values[i] > threshold;
+    result.positives += !column.is_collision(i) && column.value(i) > threshold;
   }
 }
 
@@ -257,12 +256,11 @@ std::vector<MethodReport> bin_with_every_method(const MetricColumn& column, cons
 // Up to per_class random rows of each class (their images still to read).
 std::vector<ClassSamples> pick_class_samples(const Binning& binning, const MetricColumn& column,
                                              int per_class, RandomStream& random) {
-  const std::size_t n = column.values.size();
+  const std::size_t n = column.size();
   GS_CHECK(n < std::numeric_limits<std::uint32_t>::max(), "fewer than 2^32 datapoints");
   std::vector<std::int8_t> labels(n);  // at most 64 classes
   for (std::size_t i = 0; i < n; ++i)
-    labels[i] =
-        static_cast<std::int8_t>(binning.label_of(column.values[i], column.is_collision(i)));
+    labels[i] = static_cast<std::int8_t>(binning.label_of(column.value(i), column.is_collision(i)));
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), random.engine());
@@ -368,7 +366,7 @@ void AuditPass::append(AuditPass&& later) {
     for (std::size_t f = 0; f < nf; ++f) formats.push_back(index[f][later.formats[s * nf + f]]);
   std::move(later.shards.begin(), later.shards.end(), std::back_inserter(shards));
   std::move(later.damaged.begin(), later.damaged.end(), std::back_inserter(damaged));
-  metric.insert(metric.end(), later.metric.begin(), later.metric.end());
+  metric.append(later.metric);
   collided.insert(collided.end(), later.collided.begin(), later.collided.end());
 }
 
@@ -402,7 +400,14 @@ AuditPass read_audit_pass(const TensorDatasetReader& reader, const AuditOptions&
         if (read.damage) return record_damage(o.strict, *read.damage, pass.damaged);
         pass.shards.push_back({shards[i].number, read.rows, read.shuffle,
                                unusual_files(reader, shards[i], pass.fields)});
-        pass.metric.insert(pass.metric.end(), read.metric.begin(), read.metric.end());
+        if (pass.metric.empty()) {
+          // Room for every shard the size of the first (a dataset's shards are, but its last):
+          // the column grown by doubling would take up to twice its size, and the heap keeps
+          // the buffers it outgrew.
+          pass.metric.reserve(read.rows * (shards.size() - i));
+          pass.collided.reserve(pass.collision_flags ? read.rows * (shards.size() - i) : 0);
+        }
+        pass.metric.append(read.metric);
         pass.collided.insert(pass.collided.end(), read.collided.begin(), read.collided.end());
         for (std::size_t f = 0; f < nf; ++f) {
           std::vector<FieldFormat>& known = pass.distinct[f];

@@ -131,8 +131,7 @@ WeightedValues collapse_sorted(std::span<const double> sorted) {
   return out;
 }
 
-JenksCosts::JenksCosts(std::size_t distinct, double shift)
-    : shift_(shift), prefix_(distinct + 1) {}
+JenksCosts::JenksCosts(std::size_t distinct, double shift) : shift_(shift), prefix_(distinct + 1) {}
 
 void JenksCosts::add(double value, std::uint32_t count) {
   GS_CHECK(size_ + 1 < prefix_.size(), "more distinct values than JenksCosts was sized for");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/parallel.hpp"
@@ -19,9 +20,9 @@ constexpr BinMethod kMethods[] = {BinMethod::kPercentile, BinMethod::kLog, BinMe
 // made of.
 std::vector<double> binnable(const MetricColumn& column) {
   std::vector<double> x;
-  x.reserve(column.values.size());
-  for (std::size_t i = 0; i < column.values.size(); ++i)
-    if (std::isfinite(column.values[i]) && !column.is_collision(i)) x.push_back(column.values[i]);
+  x.reserve(column.size());
+  for (std::size_t i = 0; i < column.size(); ++i)
+    if (std::isfinite(column.value(i)) && !column.is_collision(i)) x.push_back(column.value(i));
   return x;
 }
 
@@ -29,6 +30,18 @@ std::vector<double> sorted_binnable(const MetricColumn& column) {
   std::vector<double> x = binnable(column);
   sort_values(x);
   return x;
+}
+
+// 0, 1 or 2: no finite value, one distinct finite value, or more.
+std::size_t distinct_finite_up_to_two(const MetricColumn& column) {
+  std::optional<double> first;
+  for (std::size_t i = 0; i < column.size(); ++i) {
+    const double v = column.value(i);
+    if (!std::isfinite(v)) continue;
+    if (!first) first = v;
+    if (v != *first) return 2;
+  }
+  return first ? 1 : 0;
 }
 
 std::vector<double> percentile_edges(const std::vector<double>& x, int bins) {
@@ -142,21 +155,29 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   Binning b;
   b.method = options.method;
   b.classes = options.method == BinMethod::kThreshold ? 2 : options.classes;
-  std::vector<double> x = sorted_binnable(column);
   const int bins = b.classes - 1;  // classes 1 .. K-1
   const auto identity = [](double v) { return v; };
-  std::size_t binnable_distinct = distinct(x, identity);
+  // How many classes the values can fill: the threshold splits every finite value, the other
+  // methods the binnable ones beside class 0. The sorted copy of the binnable values lives only
+  // as long as its method needs it.
+  std::size_t possible = 0;
   switch (options.method) {
     case BinMethod::kPercentile:
-      b.edges = percentile_edges(x, bins);
+    case BinMethod::kLog: {
+      const std::vector<double> x = sorted_binnable(column);
+      possible = 1 + distinct(x, identity);
+      b.edges =
+          options.method == BinMethod::kPercentile ? percentile_edges(x, bins) : log_edges(x, bins);
       break;
-    case BinMethod::kLog:
-      b.edges = log_edges(x, bins);
-      break;
-    case BinMethod::kJenks:
+    }
+    case BinMethod::kJenks: {
+      std::vector<double> x = sorted_binnable(column);
+      possible = 1 + distinct(x, identity);
       b.edges = jenks_edges(std::move(x), bins, identity, column);
       break;
+    }
     case BinMethod::kJenksNormalised: {
+      std::vector<double> x = sorted_binnable(column);
       double mean = 0.0, var = 0.0;
       for (double v : x) mean += v;
       mean /= std::max<std::size_t>(x.size(), 1);
@@ -167,12 +188,13 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
         return sigma > 0 ? std::clamp((v - mean) / sigma, -clip, clip) : 0.0;
       };
       // Clipping merges the values beyond the clip: Jenks sees fewer distinct values.
-      binnable_distinct = distinct(x, z);
+      possible = 1 + distinct(x, z);
       b.edges = jenks_edges(std::move(x), bins, z, column);
       break;
     }
     case BinMethod::kThreshold:
       b.edges = {options.threshold};
+      possible = distinct_finite_up_to_two(column);  // of 2 classes
       break;
   }
 
@@ -180,7 +202,7 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   // chunk of the column sums on its own and the chunks add up in their order, so the numbers are
   // the same whatever the number of threads.
   const std::size_t k = static_cast<std::size_t>(b.classes);
-  const std::size_t n_values = column.values.size();
+  const std::size_t n_values = column.size();
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   const std::size_t chunks = (n_values + kChunk - 1) / kChunk;
   auto over_chunks = [&](const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
@@ -192,10 +214,10 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   std::vector<std::vector<std::size_t>> chunk_count(chunks, std::vector<std::size_t>(k, 0));
   over_chunks([&](std::size_t c, std::size_t from, std::size_t to) {
     for (std::size_t i = from; i < to; ++i) {
-      labels[i] = static_cast<std::int8_t>(b.label_of(column.values[i], column.is_collision(i)));
+      labels[i] = static_cast<std::int8_t>(b.label_of(column.value(i), column.is_collision(i)));
       if (labels[i] < 0) continue;
       ++chunk_count[c][labels[i]];
-      chunk_sum[c][labels[i]] += column.values[i];
+      chunk_sum[c][labels[i]] += column.value(i);
     }
   });
   std::vector<double> sum(k, 0.0);
@@ -226,10 +248,10 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
     std::fill(chunk_sum[c].begin(), chunk_sum[c].end(), 0.0);  // now the sums of squares
     for (std::size_t i = from; i < to; ++i) {
       if (labels[i] < 0) continue;
-      const double d = column.values[i] - b.means[labels[i]];
+      const double d = column.value(i) - b.means[labels[i]];
       chunk_sum[c][labels[i]] += d * d;
       if (labels[i] >= static_cast<int>(first)) {
-        const double g = column.values[i] - grand;
+        const double g = column.value(i) - grand;
         chunk_sdam[c] += g * g;
       }
     }
@@ -245,15 +267,6 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
   b.gvf = sdam > 0 ? 1.0 - within / sdam : 1.0;
   b.class_values = class_values(b.classes);
 
-  // The threshold splits every finite value, the other methods the binnable ones beside class 0.
-  std::size_t possible = 1 + binnable_distinct;
-  if (options.method == BinMethod::kThreshold) {
-    std::vector<double> finite;
-    for (double v : column.values)
-      if (std::isfinite(v)) finite.push_back(v);
-    sort_values(finite);
-    possible = distinct(finite, identity);
-  }
   b.classes_possible = static_cast<int>(std::min<std::size_t>(possible, k));
   if (b.classes_possible < b.classes)
     b.warnings.push_back(
@@ -268,9 +281,9 @@ Binning bin_metric(const MetricColumn& column, const BinOptions& options,
 }
 
 std::vector<std::int32_t> label_values(const Binning& binning, const MetricColumn& column) {
-  std::vector<std::int32_t> labels(column.values.size());
+  std::vector<std::int32_t> labels(column.size());
   for (std::size_t i = 0; i < labels.size(); ++i)
-    labels[i] = binning.label_of(column.values[i], column.is_collision(i));
+    labels[i] = binning.label_of(column.value(i), column.is_collision(i));
   return labels;
 }
 
@@ -319,16 +332,16 @@ EdgeStability edge_stability(const MetricColumn& column, const BinOptions& optio
     }
     s.share_near_edges = static_cast<double>(near) / static_cast<double>(x.size());
   }
-  const std::size_t n = column.values.size();
+  const std::size_t n = column.size();
   std::size_t finite_count = 0;
-  for (double v : column.values) finite_count += std::isfinite(v);
+  for (std::size_t i = 0; i < n; ++i) finite_count += std::isfinite(column.value(i));
   if (finite_count == 0 || bootstraps <= 0) return s;
   // The k-th finite value is value k unless some are not finite (4 bytes a value then).
   std::vector<std::uint32_t> finite;
   if (finite_count < n) {
     GS_CHECK(n < std::numeric_limits<std::uint32_t>::max(), "fewer than 2^32 values");
     for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(column.values[i])) finite.push_back(static_cast<std::uint32_t>(i));
+      if (std::isfinite(column.value(i))) finite.push_back(static_cast<std::uint32_t>(i));
   }
   const auto finite_value = [&](std::size_t k) { return finite.empty() ? k : finite[k]; };
   s.sample_size = std::min(sample_size, finite_count);
@@ -339,7 +352,7 @@ EdgeStability edge_stability(const MetricColumn& column, const BinOptions& optio
   for (int b = 0; b < bootstraps; ++b) {
     for (std::size_t j = 0; j < s.sample_size; ++j) {
       const std::size_t i = finite_value(pick(random.engine()));
-      values[j] = column.values[i];
+      values[j] = column.value(i);
       collided[j] = column.is_collision(i);
     }
     const Binning resampled = bin_metric({values, collided}, options, "bootstrap resample");

@@ -75,7 +75,8 @@ TEST(DatasetAudit, CountsMatchNumpyAndFieldsMatchExactly) {
   EXPECT_TRUE(a.collision_flags);
   EXPECT_EQ(a.fields.size(), 4u);
   EXPECT_EQ(a.fields.at("depth_ims_tf_table").datapoint_shape, (std::vector<std::size_t>{8, 8, 1}));
-  EXPECT_NE(a.metric[0], 0.5);  // robust_ferrari_canny, not ferrari_canny
+  EXPECT_NE(a.metric[0], 0.5);         // robust_ferrari_canny, not ferrari_canny
+  EXPECT_TRUE(a.metric.is_float32());  // as the shards hold it: half the memory of doubles
   const auto r = testing::run_python(R"(
 import sys, glob, numpy as np
 d = sys.argv[1] + "/tensors/"

@@ -2,13 +2,13 @@
 // shard of every field (or of the fields asked for) once, on all cores (a pool of readers
 // feeding the checks in shard order, so results do not depend on the number of threads, and a
 // few shards in memory at a time; each shard then costs some 60 bytes besides its metric
-// values); report the fields, the damage, the collisions,
-// positives and non-finite metric values; bin the metric with every method side by side (edges,
-// counts, GVF, edge stability); check the shuffle (consecutive images within a shard against
-// random pairs: hierarchical, unshuffled data has consecutive images far more alike); and pick
-// random samples of each class for a montage. The reading (pass 1) can run in parts, one process
-// each (`audit --shard I/N`): the parts' passes, appended in shard order, finish into exactly
-// the audit of the whole.
+// values, kept as float32 where the shards hold them so: 5 bytes a datapoint with its collision
+// flag); report the fields, the damage, the collisions, positives and non-finite metric values; bin
+// the metric with every method side by side (edges, counts, GVF, edge stability); check the shuffle
+// (consecutive images within a shard against random pairs: hierarchical, unshuffled data has
+// consecutive images far more alike); and pick random samples of each class for a montage. The
+// reading (pass 1) can run in parts, one process each (`audit --shard I/N`): the parts' passes,
+// appended in shard order, finish into exactly the audit of the whole.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +20,7 @@
 
 #include "graspscope/core/shard.hpp"
 #include "graspscope/sessions/export.hpp"
+#include "graspscope/sessions/metric_values.hpp"
 #include "graspscope/sessions/quality_bins.hpp"
 #include "graspscope/sessions/tensor_dataset_reader.hpp"
 
@@ -84,7 +85,7 @@ struct GRASPSCOPE_SESSIONS_API AuditResult {
   std::map<std::string, FieldReport> fields;  // the fields read
   std::vector<DamagedShard> damaged;
   std::vector<MethodReport> methods;  // every method, in all_bin_methods() order
-  std::vector<double> metric;         // the metric of every good datapoint
+  MetricValues metric;                // the metric of every good datapoint
   std::vector<std::uint8_t> collided;
   ShuffleCheck shuffle;
   std::vector<ClassSamples> samples;  // of options.bins.method
@@ -131,7 +132,7 @@ struct GRASPSCOPE_SESSIONS_API AuditPass {
   std::vector<std::uint32_t> formats;              // shard x field: an index into distinct
   std::vector<PassShard> shards;                   // read whole
   std::vector<DamagedShard> damaged;               // at reading
-  std::vector<double> metric;                      // of shards, one after another
+  MetricValues metric;                             // of shards, one after another
   std::vector<std::uint8_t> collided;
   // Appends the pass over the shards that follow this one's, of the same dataset and fields.
   void append(AuditPass&& later);

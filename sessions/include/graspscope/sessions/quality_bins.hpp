@@ -19,6 +19,7 @@
 #include "graspscope/core/random_stream.hpp"
 #include "graspscope/sessions/export.hpp"
 #include "graspscope/sessions/grasp_quality.hpp"
+#include "graspscope/sessions/metric_values.hpp"
 
 namespace graspscope::sessions {
 
@@ -37,13 +38,33 @@ struct GRASPSCOPE_SESSIONS_API BinOptions {
   void validate(const std::string& source) const;
 };
 
-// The metric values and their collision flags (empty: metric == 0 is a collision).
-struct MetricColumn {
-  std::span<const double> values;
-  std::span<const std::uint8_t> collided;
+// The metric values, as doubles or as float32 values, and their collision flags (empty:
+// metric == 0 is a collision).
+class MetricColumn {
+ public:
+  MetricColumn(std::span<const double> values, std::span<const std::uint8_t> collided)
+      : doubles_(values), size_(values.size()), collided_(collided) {}
+  MetricColumn(std::span<const float> values, std::span<const std::uint8_t> collided)
+      : floats_(values), float32_(true), size_(values.size()), collided_(collided) {}
+  MetricColumn(const MetricValues& values, std::span<const std::uint8_t> collided)
+      : floats_(values.floats()),
+        doubles_(values.doubles()),
+        float32_(values.is_float32()),
+        size_(values.size()),
+        collided_(collided) {}
+
+  std::size_t size() const { return size_; }
+  double value(std::size_t i) const { return float32_ ? floats_[i] : doubles_[i]; }
   bool is_collision(std::size_t i) const {
-    return collided.empty() ? values[i] == 0.0 : collided[i] != 0;
+    return collided_.empty() ? value(i) == 0.0 : collided_[i] != 0;
   }
+
+ private:
+  std::span<const float> floats_;
+  std::span<const double> doubles_;
+  bool float32_ = false;
+  std::size_t size_ = 0;
+  std::span<const std::uint8_t> collided_;
 };
 
 struct GRASPSCOPE_SESSIONS_API Binning {
