@@ -29,6 +29,7 @@ from headless_chromium import start_driver  # noqa: E402
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
+from selenium.common.exceptions import StaleElementReferenceException
 from selenium.webdriver.support.ui import Select, WebDriverWait
 
 
@@ -67,8 +68,21 @@ def api(base, token, path):
         return json.load(response)
 
 
+def waiting(driver, seconds):
+    """A WebDriverWait that looks again where the page redrew an element between two calls."""
+    return WebDriverWait(driver, seconds, ignored_exceptions=(StaleElementReferenceException,))
+
+
+def crops_captioned(driver, text):
+    """The data-index of each crop whose caption holds text, read in one script: the page redraws
+    its crops as labels arrive, so elements found in one WebDriver call may be gone in the next."""
+    return driver.execute_script(
+        "return [...document.querySelectorAll('#crops figure')]"
+        ".filter(f => f.innerText.includes(arguments[0])).map(f => f.dataset.index)", text)
+
+
 def wait_ready(driver, view):
-    WebDriverWait(driver, 15).until(
+    waiting(driver, 15).until(
         lambda d: d.execute_script("return document.body.dataset.ready") == view)
 
 
@@ -133,13 +147,13 @@ def test_session(driver, base, token, session_id, shots):
     glyph = driver.find_element(By.CSS_SELECTOR, f"#panel-0 .grasp[data-id='{best['id']}'] circle")
     driver.execute_script("arguments[0].scrollIntoView({block: 'center'})", glyph)
     ActionChains(driver).move_to_element(glyph).perform()
-    WebDriverWait(driver, 5).until(lambda d: d.find_element(By.ID, "tooltip").is_displayed())
+    waiting(driver, 5).until(lambda d: d.find_element(By.ID, "tooltip").is_displayed())
     tip_id = driver.find_element(By.ID, "tooltip-id").text
     tip_e = driver.find_element(By.ID, "tooltip-e").text
     check(f"#{best['id']}" in tip_id, f"hovering the best grasp shows its id ({tip_id})")
     check(f"E = {best_candidate['E']:.3f}" in tip_e, f"and its E ({tip_e})")
     crop = driver.find_elements(By.CSS_SELECTOR, "#tooltip img")
-    WebDriverWait(driver, 5).until(
+    waiting(driver, 5).until(
         lambda d: crop and d.execute_script("return arguments[0].naturalWidth", crop[0]) == 32)
     check(True, "and its aligned crop (32 x 32) from the server")
     shot(driver, shots, "session_hover")
@@ -162,24 +176,24 @@ def test_dataset(driver, base, token, audit_id, shots):
     methods = driver.find_elements(By.CSS_SELECTOR, "#methods tr")
     check(len(methods) == 1 + 5, f"the audit lists its five binning methods ({len(methods) - 1})")
     driver.find_element(By.ID, "open-dataset").click()
-    WebDriverWait(driver, 15).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#histogram .edge"))
+    waiting(driver, 15).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#histogram .edge"))
     dataset_id = driver.current_url.rsplit("/", 1)[1]
     before = [e.get_attribute("x1") for e in driver.find_elements(By.CSS_SELECTOR, "#histogram .edge")]
     check(len(before) == 4, f"its histogram shows the 4 edges of 6 classes ({len(before)})")
     shot(driver, shots, "dataset_jenks_normalised")
     Select(driver.find_element(By.ID, "method")).select_by_value("percentile")
-    WebDriverWait(driver, 15).until(lambda d: [e.get_attribute("x1") for e in d.find_elements(
+    waiting(driver, 15).until(lambda d: [e.get_attribute("x1") for e in d.find_elements(
         By.CSS_SELECTOR, "#histogram .edge")] != before)
     answer = api(base, token, f"runs/{dataset_id}/bins?method=percentile")
     counts = [int(td.text) for td in driver.find_elements(By.CSS_SELECTOR, "#bins-table tr:nth-child(2) td")[1:]]
     check(counts == answer["binning"]["counts"], f"choosing percentile redraws its counts {counts}")
     driver.find_element(By.CSS_SELECTOR, "#classes-chips button[data-class='3']").click()
-    WebDriverWait(driver, 10).until(lambda d: "class 3" in d.find_element(By.ID, "crops").text)
+    waiting(driver, 10).until(lambda d: "class 3" in d.find_element(By.ID, "crops").text)
     captions = driver.find_elements(By.CSS_SELECTOR, "#crops figcaption")
     check(captions and all("class 3" in c.text for c in captions),
           f"class 3's page shows {len(captions)} crops of class 3")
     image = driver.find_element(By.CSS_SELECTOR, "#crops img")
-    WebDriverWait(driver, 10).until(lambda d: d.execute_script("return arguments[0].naturalWidth", image) == 32)
+    waiting(driver, 10).until(lambda d: d.execute_script("return arguments[0].naturalWidth", image) == 32)
     check(True, "each crop is the datapoint's 32 x 32 image")
     shot(driver, shots, "dataset_class_page")
     box = driver.find_element(By.ID, "filter-expression")
@@ -188,14 +202,14 @@ def test_dataset(driver, base, token, audit_id, shots):
     metric = np.concatenate([np.load(f"{ROOT}/dataset/tensors/robust_ferrari_canny_{s:05d}.npz")["arr_0"] for s in range(3)])
     want = api(base, token, f"runs/{dataset_id}/datapoints?method=percentile&class=3&"
                "filter=robust_ferrari_canny%20%3E%200.004%20and%20collision_free%20%3D%3D%201")["total"]
-    WebDriverWait(driver, 10).until(lambda d: f"({want} datapoints)" in d.find_element(By.ID, "page-label").text)
+    waiting(driver, 10).until(lambda d: f"({want} datapoints)" in d.find_element(By.ID, "page-label").text)
     values = [float(c.text.split("\n")[1]) for c in driver.find_elements(By.CSS_SELECTOR, "#crops figcaption")]
     check(all(v > 0.004 for v in values) and want <= int(np.sum(metric > 0.004)),
           f"a filter keeps the {want} datapoints of class 3 with metric > 0.004")
     box.clear()
     box.send_keys("robust_ferrari_canny >")
     driver.find_element(By.ID, "apply-filter").click()
-    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.ID, "datapoints-error"))
+    waiting(driver, 10).until(lambda d: d.find_elements(By.ID, "datapoints-error"))
     check("expected a finite number" in driver.find_element(By.ID, "datapoints-error").text,
           "a bad filter shows the server's message")
 
@@ -210,7 +224,7 @@ def test_confusion(driver, base, confusion_id, shots):
     cell = driver.find_element(By.CSS_SELECTOR, "table.matrix[data-model='0'] td[data-truth='2'][data-pred='2']")
     check(int(cell.text) == int(np.sum((truth == 2) & (pred == 2))), f"cell (2, 2) counts {cell.text}")
     cell.click()
-    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
+    waiting(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
     samples = sorted(int(f.get_attribute("data-sample")) for f in
                      driver.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
     check(samples == sorted(np.flatnonzero((truth == 2) & (pred == 2)).tolist()[:60]),
@@ -233,9 +247,9 @@ def test_labelling(driver, base, token, session_id, dataset_id, shots):
     # The queue: n pins the next candidate, best first; one key labels it.
     for grasp, key in zip(chosen, ["4", "g", "b"]):
         body.send_keys("n")
-        WebDriverWait(driver, 5).until(lambda d: f"#{grasp}" in d.find_element(By.ID, "pinned").text)
+        waiting(driver, 5).until(lambda d: f"#{grasp}" in d.find_element(By.ID, "pinned").text)
         body.send_keys(key)
-        WebDriverWait(driver, 5).until(lambda d: d.find_elements(
+        waiting(driver, 5).until(lambda d: d.find_elements(
             By.CSS_SELECTOR, f"#panel-0 .grasp.labelled[data-id='{grasp}']"))
     stored = {str(l["grasp"]): l["labels"][-1]["value"] for l in api(base, token, f"runs/{session_id}/labels")["labels"]}
     check(stored == dict(zip(chosen, ["4", "good", "bad"])), f"the three best grasps labelled with n 4 n g n b: {stored}")
@@ -247,38 +261,38 @@ def test_labelling(driver, base, token, session_id, dataset_id, shots):
     body = driver.find_element(By.TAG_NAME, "body")
     for _ in range(3):
         body.send_keys("n")
-    WebDriverWait(driver, 5).until(lambda d: f"#{chosen[2]}" in d.find_element(By.ID, "pinned").text)
+    waiting(driver, 5).until(lambda d: f"#{chosen[2]}" in d.find_element(By.ID, "pinned").text)
     body.send_keys("z")
-    WebDriverWait(driver, 5).until(lambda d: not d.find_elements(
+    waiting(driver, 5).until(lambda d: not d.find_elements(
         By.CSS_SELECTOR, f"#panel-0 .grasp.labelled[data-id='{chosen[2]}']"))
     check(sorted(str(l["grasp"]) for l in api(base, token, f"runs/{session_id}/labels")["labels"]) == sorted(chosen[:2]),
           "z undoes the pinned one's")
 
     driver.get(f"{base}/#/dataset/{dataset_id}")
     wait_ready(driver, f"dataset/{dataset_id}")
-    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#crops figure.cursor"))
-    first = [f.get_attribute("data-index") for f in driver.find_elements(By.CSS_SELECTOR, "#crops figure")][:5]
+    waiting(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#crops figure.cursor"))
+    first = crops_captioned(driver, "")[:5]
     body = driver.find_element(By.TAG_NAME, "body")
     for _ in range(5):
         body.send_keys("2")
         time.sleep(0.15)
-    WebDriverWait(driver, 10).until(lambda d: sum("you: 2" in f.text for f in d.find_elements(By.CSS_SELECTOR, "#crops figure")) == 5)
+    waiting(driver, 10).until(lambda d: len(crops_captioned(d, "you: 2")) == 5)
     stored = sorted(str(l["index"]) for l in api(base, token, f"runs/{dataset_id}/labels")["labels"])
     check(stored == sorted(first), f"five datapoints labelled with one key each, the cursor moving on: {stored}")
     shot(driver, shots, "labels_dataset")
     body.send_keys("z")
-    WebDriverWait(driver, 10).until(lambda d: sum("you: 2" in f.text for f in d.find_elements(By.CSS_SELECTOR, "#crops figure")) == 4)
+    waiting(driver, 10).until(lambda d: len(crops_captioned(d, "you: 2")) == 4)
     driver.refresh()
     wait_ready(driver, f"dataset/{dataset_id}")
-    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#crops figure"))
-    shown = sorted(f.get_attribute("data-index") for f in driver.find_elements(By.CSS_SELECTOR, "#crops figure") if "you: 2" in f.text)
+    waiting(driver, 10).until(lambda d: len(crops_captioned(d, "you: 2")) >= 4)
+    shown = sorted(crops_captioned(driver, "you: 2"))
     check(shown == sorted(first[:4]), f"after undoing the last and a reload, four remain: {shown}")
 
 
 def test_report(driver, shots):
     report = f"file://{ROOT}/demo/report.html"
     driver.get(report)
-    WebDriverWait(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
+    waiting(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
     results = json.load(open(f"{ROOT}/demo/results.json"))
     last = results["iterations"][-1]["candidates"]
     check(sorted(drawn_ids(driver)) == sorted(str(c["id"]) for c in last),
@@ -290,24 +304,24 @@ def test_report(driver, shots):
           "its slider moves to the seeds")
     glyph = driver.find_element(By.CSS_SELECTOR, "#panel-0 .grasp circle")
     ActionChains(driver).move_to_element(glyph).perform()
-    WebDriverWait(driver, 5).until(lambda d: d.find_element(By.ID, "tooltip").is_displayed())
+    waiting(driver, 5).until(lambda d: d.find_element(By.ID, "tooltip").is_displayed())
     check("E = " in driver.find_element(By.ID, "tooltip-e").text, "hovering shows a grasp's E")
     driver.find_element(By.ID, "heatmap").click()
     check(driver.find_element(By.CSS_SELECTOR, "#panel-0 image.heat").get_attribute("visibility") == "visible",
           "and the heatmap layer works offline")
     shot(driver, shots, "report_offline")
     driver.get(f"file://{ROOT}/audit/report.html")
-    WebDriverWait(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
+    waiting(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
     rows = len(driver.find_elements(By.CSS_SELECTOR, "#methods tr"))
     figures = len(driver.find_elements(By.CSS_SELECTOR, "figure.artifacts img"))
     check(rows == 6 and figures >= 3,
           f"the audit's report.html shows its methods ({rows - 1}) and figures ({figures}) offline")
     driver.get(f"file://{ROOT}/confusion/report.html")
-    WebDriverWait(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
+    waiting(driver, 15).until(lambda d: d.execute_script("return document.body.dataset.ready"))
     truth = np.load(f"{ROOT}/truth.npy")
     pred = np.load(f"{ROOT}/model_a.npy").argmax(1)
     driver.find_element(By.CSS_SELECTOR, "table.matrix[data-model='0'] td[data-truth='1'][data-pred='1']").click()
-    WebDriverWait(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
+    waiting(driver, 10).until(lambda d: d.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
     samples = sorted(int(f.get_attribute("data-sample")) for f in driver.find_elements(By.CSS_SELECTOR, "#cell-samples figure"))
     check(samples == sorted(np.flatnonzero((truth == 1) & (pred == 1)).tolist()[:60]) and
           driver.find_elements(By.ID, "cell-montage"),
