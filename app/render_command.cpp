@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/export/render_job.hpp"
+#include "graspscope/export/scene_json.hpp"
 #include "scene_options.hpp"
 #include "shared_options.hpp"
 
@@ -43,6 +44,22 @@ void check_output_size(const RenderOptions& o, const sessions::BuiltScene& built
   }
 }
 
+// The stable poses that a render into out computed before (its scene.json), to reuse: most of a
+// process's setup at 100k triangles. A scene.json that cannot be read is a warning, and the
+// poses are computed again.
+sessions::KnownStablePoses earlier_stable_poses(const std::filesystem::path& out,
+                                                std::vector<std::string>& warnings) {
+  const std::filesystem::path file = out / "scene.json";
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) return {};
+  try {
+    return exporting::read_known_stable_poses(file);
+  } catch (const Error& e) {
+    warnings.push_back(std::string(e.what()) + " (its stable poses are computed again)");
+    return {};
+  }
+}
+
 int run(const RenderOptions& o, const CLI::App& command) {
   exporting::RenderJob job;
   job.files = o.scene.frame_files();
@@ -52,10 +69,13 @@ int run(const RenderOptions& o, const CLI::App& command) {
   if (o.noise) job.spec.noise = render::DepthNoise{};
 
   // Everything that can be wrong with the input fails here, before the first file is written.
-  const sessions::BuiltScene built = sessions::build_scene(o.scene.scene_spec(o.mesh));
+  std::vector<std::string> warnings;
+  const sessions::KnownStablePoses known = earlier_stable_poses(o.out, warnings);
+  const sessions::BuiltScene built = sessions::build_scene(o.scene.scene_spec(o.mesh), known);
   check_output_size(o, built);
   Manifest manifest("render", recorded_options(command), o.seed);
-  const auto summary = exporting::run_render_job(built, job, o.out, manifest);
+  auto summary = exporting::run_render_job(built, job, o.out, manifest);
+  summary.warnings.insert(summary.warnings.begin(), warnings.begin(), warnings.end());
   if (o.json) {
     nlohmann::json report = summary.to_json();
     report["out"] = o.out;
@@ -64,7 +84,10 @@ int run(const RenderOptions& o, const CLI::App& command) {
   } else {
     for (const auto& w : summary.warnings) std::cerr << "graspscope: warning: " << w << "\n";
     std::cerr << "graspscope: rendered " << summary.frames << " view(s) of " << o.mesh << " into "
-              << o.out << " (" << manifest.artifacts().size() << " files, manifest.json)\n";
+              << o.out << " (" << manifest.artifacts().size() << " files, manifest.json)";
+    if (!summary.stable_poses_reused.empty())  // delete scene.json to compute them again
+      std::cerr << "; the stable poses of the same mesh reused from its scene.json";
+    std::cerr << "\n";
   }
   return 0;
 }
@@ -79,7 +102,8 @@ void add_render_command(CLI::App& app, Action& action) {
       "seen straight down from 0.7 m by a 640 x 480 camera (fx = fy = 525, cx = 319.5, cy = 239.5, "
       "gqcnn's Primesense default). Writes depth.npy (float32 metres), depth.png, color.png, "
       "mask.npy, mask.png, camera.intr, camera.tf, cloud.pcd, occupancy.bt, scene.json and "
-      "manifest.json into --out.");
+      "manifest.json into --out. Where --out holds a scene.json of the same mesh (by its hash), "
+      "its stable poses are reused instead of computed again.");
   cmd->add_option("mesh", options->mesh,
                   "Mesh file: any format assimp reads (OBJ, STL, PLY, OFF, DAE, glTF, ...)")
       ->required();

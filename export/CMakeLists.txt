@@ -33,6 +33,7 @@ graspscope_add_library(export
   src/human_labels_file.cpp
   src/frame_files.cpp
   src/render_job.cpp
+  src/scene_json.cpp
   src/sample_job.cpp
   src/qualities_file.cpp
   src/score_job.cpp

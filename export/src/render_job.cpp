@@ -7,61 +7,21 @@
 #include "graspscope/core/atomic_file.hpp"
 #include "graspscope/core/error.hpp"
 #include "graspscope/core/json_file.hpp"
+#include "graspscope/export/scene_json.hpp"
 #include "graspscope/render/camera_json.hpp"
 
 namespace graspscope::exporting {
 namespace fs = std::filesystem;
 
 nlohmann::json RenderSummary::to_json() const {
-  return {{"renderer", renderer}, {"frames", frames}, {"seconds", seconds}, {"warnings", warnings}};
+  return {{"renderer", renderer},
+          {"frames", frames},
+          {"seconds", seconds},
+          {"warnings", warnings},
+          {"stable_poses_reused", stable_poses_reused}};
 }
 
 namespace {
-
-nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-nlohmann::json scene_json(const sessions::BuiltScene& built) {
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < built.objects.size(); ++i) {
-    const auto& o = built.objects[i];
-    nlohmann::json poses = nlohmann::json::array();
-    for (const auto& p : o.stable_poses) {
-      poses.push_back(
-          {{"probability", p.probability}, {"face_normal", vector_json(p.face_normal)}});
-    }
-    // A solid's mass and inertia need a closed mesh; an open one has only a surface centroid.
-    nlohmann::json inertia = nullptr, mass = nullptr;
-    if (!o.mass.from_surface) {
-      mass = o.mass.mass;
-      inertia = nlohmann::json::array();
-      for (int r = 0; r < 3; ++r)
-        inertia.push_back({o.mass.inertia(r, 0), o.mass.inertia(r, 1), o.mass.inertia(r, 2)});
-    }
-    objects.push_back(
-        {{"name", o.name},
-         {"id", built.scene.objects[i].id},
-         {"mesh", o.mesh.string()},
-         {"vertices", o.vertex_count},
-         {"triangles", o.triangle_count},
-         {"closed", o.mass.closed},
-         {"from_surface", o.mass.from_surface},
-         {"volume_m3", o.mass.volume},
-         {"mass_kg", mass},
-         {"density_kg_m3", sessions::kObjectDensity},
-         {"center_of_mass_m", vector_json(o.mass.center_of_mass)},
-         {"inertia_kg_m2", inertia},
-         {"bounding_box_m",
-          {vector_json(o.mass.bounding_box.min()), vector_json(o.mass.bounding_box.max())}},
-         {"stable_pose", o.stable_pose},
-         {"as_modelled", o.as_modelled},
-         {"stable_poses", poses},
-         {"pose_object_to_world", render::transform_json(built.scene.objects[i].pose)},
-         {"warnings", o.warnings}});
-  }
-  return {{"objects", objects},
-          {"table", built.scene.table.enabled},
-          {"camera", render::camera_json(built.scene.intrinsics, built.scene.camera_pose)}};
-}
 
 std::string view_folder(int index) {
   char name[32];
@@ -96,8 +56,10 @@ RenderSummary run_render_job(const sessions::BuiltScene& built, const RenderJob&
   job.files.validate(render::scene_reach(built.scene, spec.request.table,
                                          spec.views > 0 ? &spec.view_ranges : nullptr));
   RenderSummary summary;
-  for (const auto& o : built.objects)
+  for (const auto& o : built.objects) {
     summary.warnings.insert(summary.warnings.end(), o.warnings.begin(), o.warnings.end());
+    if (o.stable_poses_known) summary.stable_poses_reused.push_back(o.name);
+  }
   sessions::RenderSpec request = spec;
   const RenderFormats& formats = job.files.formats;
   request.request.depth = formats.depth_npy || formats.depth_png || formats.cloud ||

@@ -12,6 +12,7 @@
 
 #include "convex_hull.hpp"
 #include "graspscope/core/error.hpp"
+#include "graspscope/core/stable_id.hpp"
 #include "mesh_edges.hpp"
 
 namespace graspscope::render {
@@ -260,6 +261,19 @@ std::vector<StablePose> stable_poses(const TriangleMesh& mesh, const Eigen::Vect
     poses.push_back(pose);
   }
   return poses;
+}
+
+std::string stable_pose_key(const TriangleMesh& mesh) {
+  constexpr std::string_view kMethod = "graspscope stable poses 1: hull, topple, 0.5 degree merge";
+  std::string bytes(kMethod);
+  const auto add = [&](const void* data, std::size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  };
+  const std::uint64_t counts[] = {mesh.vertices.size(), mesh.triangles.size()};
+  add(counts, sizeof counts);
+  for (const Eigen::Vector3d& v : mesh.vertices) add(v.data(), 3 * sizeof(double));
+  for (const Eigen::Vector3i& t : mesh.triangles) add(t.data(), 3 * sizeof(int));
+  return stable_id(bytes);
 }
 
 StablePose modelled_pose(const TriangleMesh& mesh, const Eigen::Vector3d& center_of_mass) {

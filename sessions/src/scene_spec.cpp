@@ -12,7 +12,7 @@ namespace fs = std::filesystem;
 
 constexpr double kMinPoseProbability = 0.01;  // Dex-Net's cut
 
-BuiltScene build_scene(const SceneSpec& spec) {
+BuiltScene build_scene(const SceneSpec& spec, const KnownStablePoses& known) {
   BuiltScene built;
   built.scene.table.enabled = spec.table;
   built.backend = spec.camera.backend;
@@ -32,10 +32,17 @@ BuiltScene build_scene(const SceneSpec& spec) {
     placed.warnings = loaded.warnings;
     try {
       placed.mass = render::mass_properties(loaded.mesh, kObjectDensity);
-      placed.stable_poses =
-          object.as_modelled ? std::vector<render::StablePose>{render::modelled_pose(
-                                   loaded.mesh, placed.mass.center_of_mass)}
-                             : render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
+      if (object.as_modelled) {
+        placed.stable_poses = {render::modelled_pose(loaded.mesh, placed.mass.center_of_mass)};
+      } else {
+        placed.stable_pose_key = render::stable_pose_key(loaded.mesh);
+        const auto it = known.find(placed.stable_pose_key);
+        placed.stable_poses_known = it != known.end() && !it->second.empty();
+        placed.stable_poses =
+            placed.stable_poses_known
+                ? it->second
+                : render::stable_poses(loaded.mesh, placed.mass.center_of_mass, 0.0);
+      }
     } catch (const Error& e) {
       throw_file_error(object.mesh, e.what());  // a flat or degenerate mesh
     }

@@ -1,6 +1,7 @@
 // End-to-end: the graspscope executable, its files, and numpy / Python reading them.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "graspscope/render/mesh_io.hpp"
@@ -104,6 +105,68 @@ TEST(RenderCommand, AsModelledRestsTheMeshAsItIs) {
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
   EXPECT_FALSE(fs::exists(dir / "both"));
+}
+
+// A render into a folder whose scene.json came from the same mesh reuses the stable poses there
+// (every file the same bytes as when they were computed); a changed mesh, a scene.json that
+// cannot be read, or one from a mesh resting as modelled, gets them computed afresh.
+TEST(RenderCommand, StablePosesOfTheSameMeshAreReusedFromTheFoldersSceneJson) {
+  ScratchDir dir;
+  render::write_mesh(render::make_box({0.03, 0.045, 0.06}), dir / "box.obj");
+  const std::string command =
+      "render " + quoted(dir / "box.obj") + " --formats npy,scene --json --out ";
+  const auto reused = [&](const fs::path& out) {
+    const auto r = run_graspscope(command + quoted(out));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["stable_poses_reused"];
+  };
+  const auto files = [&](const fs::path& out) {
+    std::map<std::string, std::string> bytes;
+    for (const char* name : {"depth.npy", "scene.json", "manifest.json"})
+      bytes[name] = testing::read_text(out / name);
+    return bytes;
+  };
+  EXPECT_EQ(reused(dir / "out"), nlohmann::json::array());
+  const auto computed = files(dir / "out");
+  const nlohmann::json scene = nlohmann::json::parse(computed.at("scene.json"));
+  const nlohmann::json& box = scene["objects"][0];
+  ASSERT_TRUE(box["mesh_hash"].is_string());
+  EXPECT_EQ(box["mesh_hash"].get<std::string>().size(), 16u);
+  ASSERT_EQ(box["stable_poses"].size(), 6u);  // a box rests on any of its faces
+  EXPECT_EQ(reused(dir / "out"), nlohmann::json::array({"box"}));
+  EXPECT_EQ(files(dir / "out"), computed);
+  // What is reused is what the file says: a probability changed there comes back.
+  nlohmann::json marked = scene;
+  marked["objects"][0]["stable_poses"][1]["probability"] = 0.123456789;
+  testing::write_text(dir / "out/scene.json", marked.dump());
+  EXPECT_EQ(reused(dir / "out"), nlohmann::json::array({"box"}));
+  const auto again = nlohmann::json::parse(testing::read_text(dir / "out/scene.json"));
+  EXPECT_EQ(again["objects"][0]["stable_poses"][1]["probability"], 0.123456789);
+  // Another mesh under the same name has another key: its poses are computed.
+  render::write_mesh(render::make_box({0.03, 0.045, 0.07}), dir / "box.obj");
+  EXPECT_EQ(reused(dir / "out"), nlohmann::json::array());
+  const auto other = nlohmann::json::parse(testing::read_text(dir / "out/scene.json"));
+  EXPECT_NE(other["objects"][0]["mesh_hash"], box["mesh_hash"]);
+  EXPECT_NE(other["objects"][0]["stable_poses"][1]["probability"], 0.123456789);
+  // A scene.json that cannot be read is a warning naming it, and the poses are computed.
+  testing::write_text(dir / "out/scene.json", "{\"objects\": [{\"mesh_hash\": 7}]}");
+  const auto damaged = run_graspscope(command + quoted(dir / "out"));
+  ASSERT_EQ(damaged.exit_code, 0) << damaged.err;
+  const nlohmann::json summary = nlohmann::json::parse(damaged.out);
+  EXPECT_EQ(summary["stable_poses_reused"], nlohmann::json::array());
+  ASSERT_EQ(summary["warnings"].size(), 1u) << summary.dump();
+  const std::string warning = summary["warnings"][0];
+  EXPECT_NE(warning.find((dir / "out/scene.json").string()), std::string::npos) << warning;
+  EXPECT_NE(warning.find("objects[0].mesh_hash"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("computed again"), std::string::npos) << warning;
+  // A mesh resting as modelled has no stable poses to keep.
+  const auto modelled = run_graspscope(command + quoted(dir / "modelled") + " --as-modelled");
+  ASSERT_EQ(modelled.exit_code, 0) << modelled.err;
+  EXPECT_TRUE(nlohmann::json::parse(
+                  testing::read_text(dir / "modelled/scene.json"))["objects"][0]["mesh_hash"]
+                  .is_null());
+  const auto twice = run_graspscope(command + quoted(dir / "modelled") + " --as-modelled");
+  EXPECT_EQ(nlohmann::json::parse(twice.out)["stable_poses_reused"], nlohmann::json::array());
 }
 
 TEST(RenderCommand, ViewsAreSeededAndReproducible) {

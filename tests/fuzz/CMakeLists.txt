@@ -6,7 +6,7 @@
 set(fuzz_targets
   npy npz numeric_file session_yaml scene_yaml intrinsics transform grasps_json qualities_json
   results_json bins_json predictions class_predictions depth_image mesh_header mesh_load
-  onnx_inputs serve_requests)
+  onnx_inputs serve_requests scene_json)
 # What each target reads through: the libraries, and the room whose private header it includes.
 set(fuzz_link_npy core)
 set(fuzz_link_npz core)
@@ -26,6 +26,7 @@ set(fuzz_link_mesh_header render)
 set(fuzz_link_mesh_load render)
 set(fuzz_link_onnx_inputs sessions)
 set(fuzz_link_serve_requests serve)
+set(fuzz_link_scene_json export)
 
 if(GRASPSCOPE_FUZZ)
   add_custom_target(fuzz_all)

@@ -142,6 +142,12 @@ def make(binary, work):
     put("intrinsics", "skew.intr", '{"_fx": 525, "_fy": 520, "_cx": 319.5, "_cy": 239.5, '
         '"_skew": 0.5, "_width": 640, "_height": 480, "_frame": "primesense"}')
     put("transform", "camera.tf", read(os.path.join(sample, "camera.tf")))
+    for name, extra in (("box", []), ("sphere_as_modelled", ["--as-modelled"])):
+        rendered = os.path.join(work, "render_" + name)
+        mesh = "box.obj" if name == "box" else "sphere.ply"
+        run(binary, "render", os.path.join(MESHES, mesh), "--formats", "scene", "--out", rendered,
+            *extra)
+        put("scene_json", name + ".json", read(os.path.join(rendered, "scene.json")))
     score = os.path.join(work, "score")
     run(binary, "score", os.path.join(sample, "grasps.json"), "--scene",
         os.path.join(sample, "scene.yaml"), "--out", score)

@@ -27,6 +27,7 @@ struct GRASPSCOPE_EXPORT_API RenderSummary {
   int frames = 0;
   double seconds = 0.0;
   std::vector<std::string> warnings;
+  std::vector<std::string> stable_poses_reused;  // objects whose poses were known, not computed
   nlohmann::json to_json() const;
 };
 

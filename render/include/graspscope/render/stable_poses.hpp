@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "graspscope/render/export.hpp"
@@ -34,6 +35,11 @@ inline constexpr double kStablePoseMergeAngle = 0.5 * std::numbers::pi / 180;
 GRASPSCOPE_RENDER_API std::vector<StablePose> stable_poses(const TriangleMesh& mesh,
                                                            const Eigen::Vector3d& center_of_mass,
                                                            double min_probability = 0.01);
+
+// The key under which the stable poses of mesh may be kept and reused: 16 hex digits, the
+// FNV-1a hash of its vertices and triangles as loaded and of the version of stable_poses()'s
+// method (raised whenever the poses it gives change).
+GRASPSCOPE_RENDER_API std::string stable_pose_key(const TriangleMesh& mesh);
 
 // The mesh as modelled, set down on the table: not rotated, its lowest point on z = 0 and the
 // centre of mass straight above the origin; probability 1, the one pose the user fixed. Costs a

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct PlacedObject {
   std::filesystem::path mesh;
   render::MassProperties mass;
   std::vector<render::StablePose> stable_poses;  // the modelled pose alone when as_modelled
+  std::string stable_pose_key;                   // render::stable_pose_key of the mesh loaded
+  bool stable_poses_known = false;               // reused, not computed (build_scene's known)
   int stable_pose = 0;
   bool as_modelled = false;
   std::size_t vertex_count = 0, triangle_count = 0;
@@ -65,10 +68,15 @@ struct BuiltScene {
   render::RenderBackend backend = render::RenderBackend::kAuto;  // the camera's
 };
 
-// Loads every mesh, computes its mass properties and stable poses and places it; Error naming the
-// mesh file (or the object's place in the scene file) when it cannot be analysed or its
-// stable-pose index does not exist.
-GRASPSCOPE_SESSIONS_API BuiltScene build_scene(const SceneSpec& spec);
+// Stable poses computed before (a scene.json in the output folder), by their mesh's
+// render::stable_pose_key: the poses with p >= 0.01 that a PlacedObject holds.
+using KnownStablePoses = std::map<std::string, std::vector<render::StablePose>>;
+
+// Loads every mesh, computes its mass properties and stable poses (or takes them from known,
+// under the mesh's key) and places it; Error naming the mesh file (or the object's place in the
+// scene file) when it cannot be analysed or its stable-pose index does not exist.
+GRASPSCOPE_SESSIONS_API BuiltScene build_scene(const SceneSpec& spec,
+                                               const KnownStablePoses& known = {});
 
 // Reads the `scene:` section of a session file (session_spec.hpp); paths are relative to the
 // file's folder. Errors name the file, line and key.
