@@ -92,6 +92,8 @@ sessions::KnownStablePoses read_known_stable_poses(const fs::path& file) {
       pose.probability = p["probability"].get<double>();
       if (!(pose.probability >= 0.0 && pose.probability <= 1.0))
         fail(key + ".probability", "expected a number from 0 to 1");
+      if (!poses.empty() && pose.probability > poses.back().probability)
+        fail(key + ".probability", "expected the poses most probable first");
       const nlohmann::json& n = p["face_normal"];
       if (!n.is_array() || n.size() != 3 || !n[0].is_number() || !n[1].is_number() ||
           !n[2].is_number())

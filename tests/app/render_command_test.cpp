@@ -135,19 +135,33 @@ TEST(RenderCommand, StablePosesOfTheSameMeshAreReusedFromTheFoldersSceneJson) {
   ASSERT_EQ(box["stable_poses"].size(), 6u);  // a box rests on any of its faces
   EXPECT_EQ(reused(dir / "out"), nlohmann::json::array({"box"}));
   EXPECT_EQ(files(dir / "out"), computed);
-  // What is reused is what the file says: a probability changed there comes back.
+  // What is reused is what the file says: a probability changed there (still in order) comes
+  // back.
   nlohmann::json marked = scene;
-  marked["objects"][0]["stable_poses"][1]["probability"] = 0.123456789;
+  nlohmann::json& listed = marked["objects"][0]["stable_poses"];
+  const double mark =
+      (listed[0]["probability"].get<double>() + listed[2]["probability"].get<double>()) / 2;
+  ASSERT_NE(mark, listed[1]["probability"].get<double>());
+  listed[1]["probability"] = mark;
   testing::write_text(dir / "out/scene.json", marked.dump());
   EXPECT_EQ(reused(dir / "out"), nlohmann::json::array({"box"}));
   const auto again = nlohmann::json::parse(testing::read_text(dir / "out/scene.json"));
-  EXPECT_EQ(again["objects"][0]["stable_poses"][1]["probability"], 0.123456789);
+  EXPECT_EQ(again["objects"][0]["stable_poses"][1]["probability"], mark);
   // Another mesh under the same name has another key: its poses are computed.
   render::write_mesh(render::make_box({0.03, 0.045, 0.07}), dir / "box.obj");
   EXPECT_EQ(reused(dir / "out"), nlohmann::json::array());
   const auto other = nlohmann::json::parse(testing::read_text(dir / "out/scene.json"));
   EXPECT_NE(other["objects"][0]["mesh_hash"], box["mesh_hash"]);
-  EXPECT_NE(other["objects"][0]["stable_poses"][1]["probability"], 0.123456789);
+  EXPECT_NE(other["objects"][0]["stable_poses"][1]["probability"], mark);
+  // Poses out of order are not what graspscope wrote: a warning, and computed again.
+  nlohmann::json unordered = other;
+  std::swap(unordered["objects"][0]["stable_poses"][0], unordered["objects"][0]["stable_poses"][5]);
+  testing::write_text(dir / "out/scene.json", unordered.dump());
+  const auto swapped = run_graspscope(command + quoted(dir / "out"));
+  ASSERT_EQ(swapped.exit_code, 0) << swapped.err;
+  EXPECT_EQ(nlohmann::json::parse(swapped.out)["stable_poses_reused"], nlohmann::json::array());
+  EXPECT_NE(swapped.out.find("most probable first"), std::string::npos) << swapped.out;
+  EXPECT_EQ(nlohmann::json::parse(testing::read_text(dir / "out/scene.json")), other);
   // A scene.json that cannot be read is a warning naming it, and the poses are computed.
   testing::write_text(dir / "out/scene.json", "{\"objects\": [{\"mesh_hash\": 7}]}");
   const auto damaged = run_graspscope(command + quoted(dir / "out"));
