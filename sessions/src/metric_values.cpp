@@ -27,7 +27,7 @@ void MetricValues::reserve(std::size_t n) {
 }
 
 void MetricValues::widen() {
-  doubles_.reserve(std::max(floats_.capacity(), floats_.size()));
+  doubles_.reserve(floats_.capacity());  // room for what was reserved
   doubles_.assign(floats_.begin(), floats_.end());
   std::vector<float>().swap(floats_);
   float32_ = false;
