@@ -404,8 +404,9 @@ AuditPass read_audit_pass(const TensorDatasetReader& reader, const AuditOptions&
           // Room for every shard the size of the first (a dataset's shards are, but its last):
           // the column grown by doubling would take up to twice its size, and the heap keeps
           // the buffers it outgrew.
-          pass.metric.reserve(read.rows * (shards.size() - i));
-          pass.collided.reserve(pass.collision_flags ? read.rows * (shards.size() - i) : 0);
+          const std::size_t rows = read.rows * (shards.size() - i);
+          pass.metric.reserve(rows);
+          pass.collided.reserve(rows);  // a flag a row, from collision_free or metric == 0
         }
         pass.metric.append(read.metric);
         pass.collided.insert(pass.collided.end(), read.collided.begin(), read.collided.end());
